@@ -1,0 +1,16 @@
+//! Plinth's numerical core: the steady state of `M x'' + C x' + K x = F(t)` under periodic loads.
+//!
+//! Pure Rust: no I/O, no clock, no platform crates. Everything is SI (N, m, kg, s, rad).
+//!
+//! Pipeline (seed paper, Eqs. 7–13):
+//! case → validate → assemble M, C, K at the C.G. (rigid-body transform `Tᵀ K T` of every
+//! support) → modes and stability → Fourier coefficients of each load → one complex solve per
+//! distinct frequency (one factorisation, all right-hand sides) → time history, amplitudes,
+//! response at points.
+//!
+//! Complex-amplitude convention used everywhere: a real signal `a cos ωt + b sin ωt` is
+//! `Re(X e^{iωt})` with `X = a − i b`.
+
+pub mod load;
+pub mod rigid;
+pub mod system;

@@ -1,0 +1,52 @@
+//! Periodic loads in canonical SI form: a spatial pattern over the DOFs times a scalar time law.
+//!
+//! The case format (with Hz, amplitude/phase, crank angle and rpm, kgf) is converted into these
+//! types at the edge; the solver only sees rad/s, seconds and newtons.
+
+use nalgebra::DVector;
+
+/// One load component: `F(t) = pattern · law(t)`.
+///
+/// For a general n-DOF system the pattern is a unit vector on one DOF; for a rigid block a force
+/// at a point becomes a force plus moments about the C.G. (`M = r × F`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadComponent {
+    /// Label used in messages and plots (e.g. `F_ex`).
+    pub name: String,
+    /// Distribution over the DOFs (dimensionless multiplier of `law`, length n).
+    pub pattern: DVector<f64>,
+    /// Scalar periodic time law (N or N·m).
+    pub law: TimeLaw,
+}
+
+/// A scalar periodic function of time, in N (or N·m).
+#[derive(Clone, Debug, PartialEq)]
+pub enum TimeLaw {
+    /// A constant value.
+    Constant(f64),
+    /// A finite sum of harmonic terms, each with its own frequency.
+    Harmonics(Vec<HarmonicTerm>),
+    /// Samples uniformly spaced over one period, first sample at `t = 0`, the closing sample
+    /// (equal to the first) already removed.
+    Table(SampledPeriod),
+}
+
+/// `cos · cos(ω t) + sin · sin(ω t)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HarmonicTerm {
+    /// Circular frequency ω (rad/s), > 0.
+    pub omega_rad_s: f64,
+    /// Coefficient of `cos ωt`.
+    pub cos: f64,
+    /// Coefficient of `sin ωt`.
+    pub sin: f64,
+}
+
+/// A table of values sampled uniformly over one period.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SampledPeriod {
+    /// Period τ (s), > 0.
+    pub period_s: f64,
+    /// `samples[j]` is the value at `t = j τ / N`, `N = samples.len()`.
+    pub samples: Vec<f64>,
+}

@@ -1,0 +1,45 @@
+//! Rigid-body kinematics (seed Eq. 1): the 6×6 transform from C.G. motion to motion at a point.
+//!
+//! DOF order everywhere: `p, q, r, theta_x, theta_y, theta_z` (translations along and rotations
+//! about x, y, z; z up; right-hand rule).
+
+use nalgebra::{Matrix6, Vector3};
+
+/// DOF names of a rigid body, in the seed's symbols.
+pub const RIGID_DOF_NAMES: [&str; 6] = ["p", "q", "r", "theta_x", "theta_y", "theta_z"];
+
+/// `T(a)` such that the displacement at point `a` (relative to the C.G., m) is `T · X_cg`.
+///
+/// Seed Eq. 1: `p_A = p − y_A θz + z_A θy`, `q_A = q + x_A θz − z_A θx`,
+/// `r_A = r − x_A θy + y_A θx`, rotations unchanged. A support with 6×6 stiffness `K_A` at `a`
+/// contributes `Tᵀ K_A T` at the C.G.; a load `(F, M)` at `a` contributes `Tᵀ (F, M)`, i.e. the same
+/// force and `M + a × F`.
+pub fn point_transform(a: Vector3<f64>) -> Matrix6<f64> {
+    let (x, y, z) = (a.x, a.y, a.z);
+    #[rustfmt::skip]
+    let t = Matrix6::new(
+        1.0, 0.0, 0.0, 0.0,   z,  -y,
+        0.0, 1.0, 0.0,  -z, 0.0,   x,
+        0.0, 0.0, 1.0,   y,  -x, 0.0,
+        0.0, 0.0, 0.0, 1.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    );
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_transfer_is_force_plus_lever_moment() {
+        let a = Vector3::new(0.3, -1.2, 2.0);
+        let f = Vector3::new(10.0, -4.0, 7.0);
+        let load_at_a = nalgebra::Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0);
+        let at_cg = point_transform(a).transpose() * load_at_a;
+        let m = a.cross(&f);
+        let expected = nalgebra::Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z);
+        assert!((at_cg - expected).norm() < 1e-12);
+    }
+}

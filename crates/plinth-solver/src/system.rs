@@ -1,0 +1,52 @@
+//! The linear system `M x'' + C x' + K x = F(t)` and its dynamic stiffness per frequency.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+/// A linear n-DOF system with constant matrices. Matrices need not be symmetric.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinearSystem {
+    /// One name per degree of freedom (`x1`…`xn`, or `p`, `q`, `r`, `theta_x`, `theta_y`, `theta_z`).
+    pub dof_names: Vec<String>,
+    /// Mass matrix M (kg, kg·m, kg·m² by DOF kind).
+    pub mass: DMatrix<f64>,
+    /// Damping matrix C (N·s/m, N·m·s/rad, …).
+    pub damping: DMatrix<f64>,
+    /// Stiffness matrix K (N/m, N·m/rad, …).
+    pub stiffness: DMatrix<f64>,
+}
+
+impl LinearSystem {
+    /// Number of degrees of freedom.
+    pub fn n_dof(&self) -> usize {
+        self.dof_names.len()
+    }
+}
+
+/// The complex dynamic stiffness `Z(ω)` such that `Z(ω) X = F` for a harmonic of `ω` rad/s.
+///
+/// For a [`LinearSystem`] it is `K − ω²M + iωC`. Frequency-dependent supports (Novak's pile
+/// impedances evaluated at every harmonic) implement it directly. `at(0.0)` must be the static
+/// stiffness.
+pub trait DynamicStiffness {
+    /// Number of degrees of freedom.
+    fn n_dof(&self) -> usize;
+    /// `Z(ω)` at `omega_rad_s` ≥ 0.
+    fn at(&self, omega_rad_s: f64) -> DMatrix<Complex64>;
+}
+
+impl DynamicStiffness for LinearSystem {
+    fn n_dof(&self) -> usize {
+        self.dof_names.len()
+    }
+
+    fn at(&self, omega_rad_s: f64) -> DMatrix<Complex64> {
+        let w = omega_rad_s;
+        DMatrix::from_fn(self.n_dof(), self.n_dof(), |i, j| {
+            Complex64::new(
+                self.stiffness[(i, j)] - w * w * self.mass[(i, j)],
+                w * self.damping[(i, j)],
+            )
+        })
+    }
+}
