@@ -11,6 +11,20 @@
 //! Complex-amplitude convention used everywhere: a real signal `a cos ωt + b sin ωt` is
 //! `Re(X e^{iωt})` with `X = a − i b`.
 
+pub mod bessel;
+pub mod block;
+pub mod case;
+pub mod error;
+pub mod fourier;
+pub mod integrate;
 pub mod load;
+pub mod mass;
+pub mod novak;
+pub mod piles;
+pub mod plane_strain;
+pub mod presets;
 pub mod rigid;
+pub mod soil;
+pub mod stability;
+pub mod steady_state;
 pub mod system;

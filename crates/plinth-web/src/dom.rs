@@ -9,10 +9,18 @@ use web_sys::{HtmlCanvasElement, HtmlInputElement};
 pub fn mount() {
     let document = web_sys::window().unwrap().document().unwrap();
     let body = document.body().unwrap();
-    let input: HtmlInputElement = document.create_element("input").unwrap().dyn_into().unwrap();
+    let input: HtmlInputElement = document
+        .create_element("input")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
     input.set_id("freq");
     input.set_value("1");
-    let canvas: HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    let canvas: HtmlCanvasElement = document
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
     canvas.set_id("plot");
     canvas.set_width(800);
     canvas.set_height(400);
@@ -25,12 +33,16 @@ pub fn mount() {
         let f: f64 = i2.value().parse().unwrap_or(1.0);
         draw(&c2, f);
     });
-    input.add_event_listener_with_callback("input", cb.as_ref().unchecked_ref()).unwrap();
+    input
+        .add_event_listener_with_callback("input", cb.as_ref().unchecked_ref())
+        .unwrap();
     cb.forget();
 }
 
 fn draw(canvas: &HtmlCanvasElement, f: f64) {
-    let root = CanvasBackend::with_canvas_object(canvas.clone()).unwrap().into_drawing_area();
+    let root = CanvasBackend::with_canvas_object(canvas.clone())
+        .unwrap()
+        .into_drawing_area();
     root.fill(&WHITE).unwrap();
     let mut chart = ChartBuilder::on(&root)
         .margin(10)

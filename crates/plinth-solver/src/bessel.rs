@@ -1,0 +1,1 @@
+//! Bessel and Hankel functions of complex argument, as needed by the plane-strain soil reactions.

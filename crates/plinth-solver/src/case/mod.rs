@@ -1,0 +1,66 @@
+//! The versioned JSON case format shared by the CLI, the page and the tests, and its assembly.
+//!
+//! A case is one JSON object whose `kind` says which model it holds (`general`, `block`,
+//! `piles`). Units are SI throughout. Unknown fields are errors that name the field.
+//! Each kind lives in its own module and turns into an [`Assembled`] problem for the solver.
+
+pub mod block;
+pub mod general;
+pub mod piles;
+
+use crate::error::InputProblem;
+use crate::load::LoadComponent;
+use crate::system::{DynamicStiffness, LinearSystem};
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+/// Current version of the case format; written by every export and checked on import.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// A case of any kind, tagged by its `kind` field.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Case {
+    /// A general n-DOF system given by its matrices (seed Eq. 8, 14).
+    General(general::GeneralCase),
+    /// A rigid block on soil (seed Eqs. 1–5, Appendix 1).
+    Block(block::BlockCase),
+    /// A rigid block on piles (seed Eq. 6, Appendix 2).
+    Piles(piles::PileCase),
+}
+
+/// What a case becomes: matrices at the reference point, loads there, and output maps.
+pub struct Assembled {
+    /// M, C, K (at the combined C.G. for rigid bodies). For frequency-dependent supports these are
+    /// the matrices at the reference frequency, used for modes and stability.
+    pub system: LinearSystem,
+    /// When the supports are frequency dependent, `Z(ω)` to use at each harmonic instead of
+    /// `system`'s `K − ω²M + iωC`.
+    pub frequency_dependent: Option<Box<dyn DynamicStiffness>>,
+    /// The load components, already moved to the reference point.
+    pub loads: Vec<LoadComponent>,
+    /// Named output points: each maps the DOF vector to the point's 6 motions.
+    pub points: Vec<ResponsePoint>,
+}
+
+/// A named point whose motion is a linear map of the DOFs (seed Eq. 1 for a rigid body).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResponsePoint {
+    /// Name, e.g. `engine`, `block top corner (+x,+y)`, `bearing 1`.
+    pub name: String,
+    /// Position relative to the reference point (m).
+    pub position_m: [f64; 3],
+    /// `rows × n_dof` map: motion at the point = `map · X` (rows p, q, r, θx, θy, θz).
+    pub map: DMatrix<f64>,
+}
+
+/// Parse a case from JSON text, with errors that name the field.
+pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
+    let mut de = serde_json::Deserializer::from_str(json);
+    Case::deserialize(&mut de).map_err(|e| {
+        InputProblem::new(
+            format!("line {} column {}", e.line(), e.column()),
+            e.to_string(),
+        )
+    })
+}

@@ -1,0 +1,74 @@
+//! Typed errors: input problems that name their field, and numerical failures of a solve.
+
+use std::fmt;
+
+/// One thing wrong with the input, located by a dotted path into the case JSON.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct InputProblem {
+    /// Dotted path of the offending field, e.g. `soil.shear_modulus` or `units[2].mass`.
+    pub field: String,
+    /// What is wrong, in the engineer's words, e.g. "must be positive (got -3e6 Pa)".
+    pub message: String,
+}
+
+impl InputProblem {
+    /// A problem at `field`.
+    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for InputProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.message)
+    }
+}
+
+/// Why a solve could not produce a result.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum SolveError {
+    /// The input is not valid; every problem found is listed.
+    Invalid(Vec<InputProblem>),
+    /// `K` is singular while the mean load is not zero: there is no static equilibrium.
+    SingularStatic {
+        /// Human-readable cause (which DOF carries the mean load, the rank of K).
+        detail: String,
+    },
+    /// `K − ω²M + iωC` is singular at a load harmonic (undamped resonance).
+    SingularHarmonic {
+        /// The harmonic's circular frequency (rad/s).
+        omega_rad_s: f64,
+    },
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::Invalid(problems) => {
+                write!(f, "invalid input: ")?;
+                for (i, p) in problems.iter().enumerate() {
+                    if i > 0 {
+                        write!(f, "; ")?;
+                    }
+                    write!(f, "{p}")?;
+                }
+                Ok(())
+            }
+            SolveError::SingularStatic { detail } => write!(
+                f,
+                "the stiffness matrix K is singular but the mean load is not zero, so there is no static equilibrium ({detail})"
+            ),
+            SolveError::SingularHarmonic { omega_rad_s } => write!(
+                f,
+                "the dynamic stiffness K - w^2 M + i w C is singular at the load harmonic w = {omega_rad_s:.6} rad/s ({:.6} Hz): an undamped resonance",
+                omega_rad_s / std::f64::consts::TAU
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
