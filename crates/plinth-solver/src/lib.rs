@@ -28,3 +28,4 @@ pub mod soil;
 pub mod stability;
 pub mod steady_state;
 pub mod system;
+pub mod tolerance;
