@@ -64,3 +64,32 @@ pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
         )
     })
 }
+
+impl Case {
+    /// The case's name.
+    pub fn name(&self) -> &str {
+        match self {
+            Case::General(c) => &c.name,
+            Case::Block(c) => &c.name,
+            Case::Piles(c) => &c.name,
+        }
+    }
+
+    /// Build the problem the solver works on, or list every problem with the input.
+    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
+        match self {
+            Case::General(c) => c.assemble(),
+            Case::Block(c) => c.assemble(),
+            Case::Piles(c) => c.assemble(),
+        }
+    }
+
+    /// Kind-specific sections of `plinth report`.
+    pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
+        match self {
+            Case::General(c) => c.report_extras(),
+            Case::Block(c) => c.report_extras(),
+            Case::Piles(c) => c.report_extras(),
+        }
+    }
+}

@@ -9,3 +9,18 @@ pub struct PileCase {
     /// Case name.
     pub name: String,
 }
+
+impl PileCase {
+    /// Build M, C, K, the loads and the output points, or list every problem with the input.
+    pub fn assemble(&self) -> Result<super::Assembled, Vec<crate::error::InputProblem>> {
+        Err(vec![crate::error::InputProblem::new(
+            "kind",
+            "this kind of case cannot be assembled yet",
+        )])
+    }
+
+    /// Kind-specific report sections (e.g. mass properties, soil or pile constants).
+    pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
+        serde_json::Map::new()
+    }
+}
