@@ -1,0 +1,286 @@
+//! End-to-end tests: serve the built `dist/` on loopback under a sub-path and drive it in real
+//! headless Chromium through chromedriver (W3C WebDriver over HTTP).
+
+use crate::run::{root, step};
+use crate::setup::Toolchain;
+use serde_json::{json, Value};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// W3C WebDriver's key for element references.
+const ELEMENT_KEY: &str = "element-6066-11e4-a52f-4a0e6f47bc8f";
+
+/// Run every scenario against `dist/` (which `trunk build` must have produced).
+pub fn run_all(tc: &Toolchain) -> Result<(), String> {
+    step("end-to-end tests (dist/ on loopback, headless Chromium via chromedriver)");
+    let dist = root().join("dist");
+    if !dist.join("index.html").is_file() {
+        return Err("dist/index.html is missing: run `cargo xtask dist` first".into());
+    }
+    let artifacts = root().join("target").join("e2e");
+    std::fs::create_dir_all(&artifacts).map_err(|e| e.to_string())?;
+    // A sub-path proves the site uses relative URLs only.
+    let server = crate::static_server::start(&dist, 0, "/plinth/")?;
+    let driver = Driver::start(tc)?;
+    let scenarios: &[(&str, Scenario)] = &[
+        ("page loads and plots the engine case", loads_and_plots),
+        ("editing an input redraws the chart", edit_redraws),
+    ];
+    let mut failures = Vec::new();
+    for (name, scenario) in scenarios {
+        let start = Instant::now();
+        match scenario(&driver, &server.url) {
+            Ok(()) => println!("    ok   {name} ({:.1} s)", start.elapsed().as_secs_f64()),
+            Err(e) => {
+                println!("    FAIL {name}: {e}");
+                failures.push(format!("{name}: {e}"));
+            }
+        }
+    }
+    match driver.screenshot() {
+        Ok(png) => {
+            let file = artifacts.join("plinth.png");
+            std::fs::write(&file, png).map_err(|e| e.to_string())?;
+            println!("    screenshot: {}", file.display());
+        }
+        Err(e) => failures.push(format!("screenshot: {e}")),
+    }
+    driver.quit();
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("end-to-end failures:\n  {}", failures.join("\n  ")))
+    }
+}
+
+type Scenario = fn(&Driver, &str) -> Result<(), String>;
+
+/// Counts non-white pixels of a canvas and hashes its pixels, so "not blank" and "changed" are
+/// checked on what was really drawn.
+const CANVAS_PROBE: &str = "
+const c = document.querySelector(arguments[0]);
+if (!c) return null;
+const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+let ink = 0, h = 2166136261;
+for (let i = 0; i < d.length; i += 4) {
+  if (d[i] < 250 || d[i+1] < 250 || d[i+2] < 250) ink++;
+  h = Math.imul(h ^ (d[i] | (d[i+1] << 8) | (d[i+2] << 16)), 16777619) >>> 0;
+}
+return [ink, h];";
+
+fn loads_and_plots(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let (ink, _) = canvas(driver, "#chart-time")?;
+    if ink < 2000 {
+        return Err(format!(
+            "the time-history chart looks blank ({ink} drawn pixels)"
+        ));
+    }
+    let title = driver.exec("return document.title", json!([]))?;
+    if !title.as_str().unwrap_or("").contains("Plinth") {
+        return Err(format!("unexpected page title {title}"));
+    }
+    let foreign = driver.exec(
+        "return performance.getEntriesByType('resource').map(e => e.name).filter(n => !n.startsWith(location.origin))",
+        json!([]),
+    )?;
+    if foreign.as_array().is_some_and(|a| !a.is_empty()) {
+        return Err(format!(
+            "the page made requests to other origins: {foreign}"
+        ));
+    }
+    no_error_banner(driver)
+}
+
+fn edit_redraws(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let before = canvas(driver, "#chart-time")?;
+    let field = driver.find("#field-soil-shear_modulus")?;
+    driver.clear(&field)?;
+    driver.send_keys(&field, "20")?;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    loop {
+        let after = canvas(driver, "#chart-time")?;
+        if after.1 != before.1 && after.0 > 2000 {
+            break;
+        }
+        if Instant::now() > deadline {
+            return Err(format!("the chart did not change after typing a new G (before {before:?}, after {after:?})"));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    no_error_banner(driver)
+}
+
+fn wait_ready(driver: &Driver) -> Result<(), String> {
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let ready = driver.exec(
+            "const s = document.getElementById('status'); return s ? (s.dataset.solveMs || null) : null",
+            json!([]),
+        )?;
+        if !ready.is_null() {
+            return Ok(());
+        }
+        if Instant::now() > deadline {
+            let body = driver.exec("return document.body.innerText.slice(0, 500)", json!([]))?;
+            return Err(format!(
+                "the page never reported a first solve (body text: {body})"
+            ));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
+fn canvas(driver: &Driver, selector: &str) -> Result<(u64, u64), String> {
+    let v = driver.exec(CANVAS_PROBE, json!([selector]))?;
+    match (
+        v.get(0).and_then(Value::as_u64),
+        v.get(1).and_then(Value::as_u64),
+    ) {
+        (Some(ink), Some(hash)) => Ok((ink, hash)),
+        _ => Err(format!("no canvas `{selector}` on the page")),
+    }
+}
+
+fn no_error_banner(driver: &Driver) -> Result<(), String> {
+    let banner = driver.exec(
+        "const b = document.getElementById('panic-banner'); return b && !b.hidden ? b.innerText : null",
+        json!([]),
+    )?;
+    match banner.as_str() {
+        Some(text) => Err(format!("the page shows an error banner: {text}")),
+        None => Ok(()),
+    }
+}
+
+/// A chromedriver process and one browser session.
+pub struct Driver {
+    base: String,
+    child: std::cell::RefCell<Child>,
+}
+
+impl Driver {
+    fn start(tc: &Toolchain) -> Result<Driver, String> {
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .map_err(|e| format!("no free port for chromedriver: {e}"))?
+            .port();
+        let child = Command::new(&tc.chromedriver)
+            .arg(format!("--port={port}"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .map_err(|e| format!("cannot start {}: {e}", tc.chromedriver.display()))?;
+        let server = format!("http://127.0.0.1:{port}");
+        let deadline = Instant::now() + Duration::from_secs(30);
+        while ureq::get(&format!("{server}/status")).call().is_err() {
+            if Instant::now() > deadline {
+                return Err("chromedriver did not answer within 30 s".into());
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        let user_dir = root().join("target").join("e2e").join("profile");
+        let _ = std::fs::remove_dir_all(&user_dir);
+        let caps = json!({"capabilities": {"alwaysMatch": {
+            "browserName": "chrome",
+            "goog:chromeOptions": {
+                "binary": tc.chromium.to_string_lossy(),
+                "args": [
+                    "--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                    "--disable-quic", "--no-first-run", "--disable-background-networking",
+                    "--disable-component-update", "--disable-sync", "--window-size=1280,900",
+                    format!("--user-data-dir={}", user_dir.display()),
+                ]
+            }
+        }}});
+        let reply = post(&format!("{server}/session"), caps)?;
+        let session = reply["sessionId"]
+            .as_str()
+            .ok_or_else(|| format!("chromedriver gave no session: {reply}"))?;
+        Ok(Driver {
+            base: format!("{server}/session/{session}"),
+            child: std::cell::RefCell::new(child),
+        })
+    }
+
+    fn goto(&self, url: &str) -> Result<(), String> {
+        post(&format!("{}/url", self.base), json!({ "url": url })).map(|_| ())
+    }
+
+    fn exec(&self, script: &str, args: Value) -> Result<Value, String> {
+        post(
+            &format!("{}/execute/sync", self.base),
+            json!({ "script": script, "args": args }),
+        )
+    }
+
+    fn find(&self, css: &str) -> Result<String, String> {
+        let v = post(
+            &format!("{}/element", self.base),
+            json!({ "using": "css selector", "value": css }),
+        )
+        .map_err(|e| format!("no element `{css}`: {e}"))?;
+        v[ELEMENT_KEY]
+            .as_str()
+            .map(str::to_string)
+            .ok_or_else(|| format!("no element `{css}`"))
+    }
+
+    fn clear(&self, element: &str) -> Result<(), String> {
+        post(&format!("{}/element/{element}/clear", self.base), json!({})).map(|_| ())
+    }
+
+    /// Real key events, so the page sees `input` events as a user's typing.
+    fn send_keys(&self, element: &str, text: &str) -> Result<(), String> {
+        post(
+            &format!("{}/element/{element}/value", self.base),
+            json!({ "text": text }),
+        )
+        .map(|_| ())
+    }
+
+    fn screenshot(&self) -> Result<Vec<u8>, String> {
+        use base64::Engine as _;
+        let v = get(&format!("{}/screenshot", self.base))?;
+        let b64 = v.as_str().ok_or("the screenshot reply holds no image")?;
+        base64::engine::general_purpose::STANDARD
+            .decode(b64)
+            .map_err(|e| format!("screenshot is not base64: {e}"))
+    }
+
+    fn quit(&self) {
+        let _ = ureq::delete(&self.base).call();
+        let _ = self.child.borrow_mut().kill();
+        let _ = self.child.borrow_mut().wait();
+    }
+}
+
+fn post(url: &str, body: Value) -> Result<Value, String> {
+    reply(ureq::post(url).send_json(body))
+}
+
+fn get(url: &str) -> Result<Value, String> {
+    reply(ureq::get(url).call())
+}
+
+fn reply(result: Result<ureq::Response, ureq::Error>) -> Result<Value, String> {
+    match result {
+        Ok(resp) => {
+            let v: Value = resp
+                .into_json()
+                .map_err(|e| format!("bad WebDriver reply: {e}"))?;
+            Ok(v["value"].clone())
+        }
+        Err(ureq::Error::Status(code, resp)) => {
+            let v: Value = resp.into_json().unwrap_or(Value::Null);
+            Err(format!(
+                "WebDriver error {code}: {}",
+                v["value"]["message"].as_str().unwrap_or("(no message)")
+            ))
+        }
+        Err(e) => Err(format!("WebDriver request failed: {e}")),
+    }
+}
