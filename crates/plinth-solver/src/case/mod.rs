@@ -6,6 +6,7 @@
 
 pub mod block;
 pub mod general;
+pub mod law;
 pub mod piles;
 
 use crate::error::InputProblem;
