@@ -11,6 +11,7 @@
 //! Complex-amplitude convention used everywhere: a real signal `a cos ωt + b sin ωt` is
 //! `Re(X e^{iωt})` with `X = a − i b`.
 
+pub mod analysis;
 pub mod bessel;
 pub mod block;
 pub mod case;

@@ -1,25 +1,186 @@
 //! Case format of a general n-DOF system: M, C, K as row lists and loads per DOF.
+//!
+//! ```json
+//! {"kind": "general", "version": 1, "name": "paper-3dof",
+//!  "dof_names": ["x1", "x2", "x3"],
+//!  "mass": [[1, 2, 0], [1, 4, -2], [-1, 3, 5]],
+//!  "damping": [[...], [...], [...]],
+//!  "stiffness": [[...], [...], [...]],
+//!  "loads": [{"dof": "x1", "name": "mean", "law": {"constant": 10}}, ...]}
+//! ```
+//!
+//! `dof_names` is optional (default `x1 … xn`); matrices are SI (kg, N·s/m, N/m for translations)
+//! and need not be symmetric. Each load component acts on one named DOF with a time law
+//! ([`super::law::LawSpec`]).
 
+use super::law::{check_format_version, LawSpec};
+use super::Assembled;
+use crate::error::InputProblem;
+use crate::load::LoadComponent;
+use crate::system::LinearSystem;
+use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-/// A general system case (to be filled by the solver-core work, issue 3).
+/// A general system case (seed Eq. 8; the seed's Eq. 14 example is the `paper-3dof` preset).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GeneralCase {
+    /// Case format version; must equal [`super::FORMAT_VERSION`].
+    pub version: u32,
     /// Case name.
     pub name: String,
+    /// Optional description (free text).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// One name per DOF (default `x1 … xn`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dof_names: Option<Vec<String>>,
+    /// Mass matrix M as a list of rows (kg, kg·m, kg·m² by DOF kind).
+    pub mass: Vec<Vec<f64>>,
+    /// Damping matrix C as a list of rows (N·s/m, N·m·s/rad, …).
+    pub damping: Vec<Vec<f64>>,
+    /// Stiffness matrix K as a list of rows (N/m, N·m/rad, …).
+    pub stiffness: Vec<Vec<f64>>,
+    /// Load components.
+    pub loads: Vec<GeneralLoad>,
+}
+
+/// One load component of a general case.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneralLoad {
+    /// Name of the DOF the load acts on (one of the case's DOF names).
+    pub dof: String,
+    /// Optional label (default `F<i>`), used in messages.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Time law (N for a translation, N·m for a rotation).
+    pub law: LawSpec,
+}
+
+fn matrix(
+    rows: &[Vec<f64>],
+    n: usize,
+    field: &str,
+    problems: &mut Vec<InputProblem>,
+) -> DMatrix<f64> {
+    if rows.len() != n {
+        problems.push(InputProblem::new(
+            field,
+            format!("must have {n} rows (one per DOF), got {}", rows.len()),
+        ));
+    }
+    let mut m = DMatrix::zeros(n, n);
+    for (i, row) in rows.iter().enumerate() {
+        if row.len() != n {
+            problems.push(InputProblem::new(
+                format!("{field}[{i}]"),
+                format!("must have {n} entries (one per DOF), got {}", row.len()),
+            ));
+        }
+        for (j, v) in row.iter().enumerate() {
+            if !v.is_finite() {
+                problems.push(InputProblem::new(
+                    format!("{field}[{i}][{j}]"),
+                    format!("must be a finite number (got {v})"),
+                ));
+            } else if i < n && j < n {
+                m[(i, j)] = *v;
+            }
+        }
+    }
+    m
 }
 
 impl GeneralCase {
-    /// Build M, C, K, the loads and the output points, or list every problem with the input.
-    pub fn assemble(&self) -> Result<super::Assembled, Vec<crate::error::InputProblem>> {
-        Err(vec![crate::error::InputProblem::new(
-            "kind",
-            "this kind of case cannot be assembled yet",
-        )])
+    /// Number of DOFs: the length of `dof_names`, else the number of rows of `mass`.
+    pub fn n_dof(&self) -> usize {
+        self.dof_names
+            .as_ref()
+            .map(Vec::len)
+            .unwrap_or(self.mass.len())
     }
 
-    /// Kind-specific report sections (e.g. mass properties, soil or pile constants).
+    /// The DOF names (given, or `x1 … xn`).
+    pub fn names(&self) -> Vec<String> {
+        self.dof_names
+            .clone()
+            .unwrap_or_else(|| (1..=self.mass.len()).map(|i| format!("x{i}")).collect())
+    }
+
+    /// Build M, C, K, the loads and the output points, or list every problem with the input.
+    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
+        let mut problems = Vec::new();
+        check_format_version(self.version, "version", &mut problems);
+        let names = self.names();
+        let n = names.len();
+        if n == 0 {
+            problems.push(InputProblem::new(
+                "mass",
+                "the system needs at least one DOF",
+            ));
+        }
+        for (i, name) in names.iter().enumerate() {
+            if name.trim().is_empty() {
+                problems.push(InputProblem::new(
+                    format!("dof_names[{i}]"),
+                    "must not be empty",
+                ));
+            } else if names[..i].contains(name) {
+                problems.push(InputProblem::new(
+                    format!("dof_names[{i}]"),
+                    format!("`{name}` is used twice"),
+                ));
+            }
+        }
+        let mass = matrix(&self.mass, n, "mass", &mut problems);
+        let damping = matrix(&self.damping, n, "damping", &mut problems);
+        let stiffness = matrix(&self.stiffness, n, "stiffness", &mut problems);
+        let mut loads = Vec::with_capacity(self.loads.len());
+        for (i, load) in self.loads.iter().enumerate() {
+            let dof = names.iter().position(|d| *d == load.dof);
+            if dof.is_none() {
+                problems.push(InputProblem::new(
+                    format!("loads[{i}].dof"),
+                    format!(
+                        "`{}` is not a DOF of this case (DOFs: {})",
+                        load.dof,
+                        names.join(", ")
+                    ),
+                ));
+            }
+            match load.law.to_time_law(&format!("loads[{i}].law")) {
+                Ok(law) => {
+                    if let Some(d) = dof {
+                        let mut pattern = DVector::zeros(n);
+                        pattern[d] = 1.0;
+                        loads.push(LoadComponent {
+                            name: load.name.clone().unwrap_or_else(|| format!("F{}", i + 1)),
+                            pattern,
+                            law,
+                        });
+                    }
+                }
+                Err(p) => problems.extend(p),
+            }
+        }
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        Ok(Assembled {
+            system: LinearSystem {
+                dof_names: names,
+                mass,
+                damping,
+                stiffness,
+            },
+            frequency_dependent: None,
+            loads,
+            points: Vec::new(),
+        })
+    }
+
+    /// Kind-specific report sections: none for a general system (its matrices are reported anyway).
     pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
         serde_json::Map::new()
     }

@@ -1,0 +1,260 @@
+//! One call from a case to every result: matrices, stability, modes, warnings, steady state, amplitudes, points.
+//!
+//! The pipeline of the crate doc: [`Case::assemble`] → stability and undamped modes
+//! ([`crate::stability`]) → load spectrum ([`crate::fourier`]) → one solve per distinct harmonic
+//! ([`crate::steady_state`]) → amplitudes and the response at the case's points (seed Eq. 1).
+//! Everything optional can be skipped for fast parameter sweeps.
+
+use crate::case::{Assembled, Case};
+use crate::error::SolveError;
+use crate::fourier::load_spectrum;
+use crate::rigid::RIGID_DOF_NAMES;
+use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
+use crate::steady_state::{
+    solve_spectrum, AmplitudeStats, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
+};
+use crate::system::LinearSystem;
+use std::f64::consts::TAU;
+
+/// What to compute. There is no `Default`: [`AnalysisOptions::full`] and
+/// [`AnalysisOptions::sweep`] give documented sets.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnalysisOptions {
+    /// Options of the steady-state solve.
+    pub steady_state: SteadyStateOptions,
+    /// Compute first-order eigenvalues, undamped modes and resonance warnings.
+    pub eigen: bool,
+    /// Warn when a load harmonic lies within this relative band of an undamped natural frequency
+    /// (dimensionless; 0.2 is ±20 %).
+    pub resonance_band: f64,
+    /// Ignore load harmonics whose largest load component is below this fraction of the largest
+    /// harmonic load component in the resonance warnings (dimensionless; 0 keeps all).
+    pub resonance_min_load_fraction: f64,
+    /// Compute the amplitude statistics of every DOF and point.
+    pub amplitudes: bool,
+    /// Sample a time history of the DOFs on this many points over the period.
+    pub time_history_points: Option<usize>,
+    /// Compute the response at the case's output points.
+    pub points: bool,
+}
+
+impl AnalysisOptions {
+    /// Everything: standard steady state, eigen-analysis, ±20 % resonance band (all harmonics
+    /// above 1e-3 of the largest load), amplitudes, points, and a 1024-point time history.
+    pub fn full() -> Self {
+        Self {
+            steady_state: SteadyStateOptions::standard(),
+            eigen: true,
+            resonance_band: 0.2,
+            resonance_min_load_fraction: 1e-3,
+            amplitudes: true,
+            time_history_points: Some(1024),
+            points: true,
+        }
+    }
+
+    /// For parameter sweeps: amplitudes of the DOFs and points only (no eigen-analysis, no time
+    /// history, no conditioning estimate).
+    pub fn sweep() -> Self {
+        let mut steady_state = SteadyStateOptions::standard();
+        steady_state.check_conditioning = false;
+        Self {
+            steady_state,
+            eigen: false,
+            resonance_band: 0.2,
+            resonance_min_load_fraction: 1e-3,
+            amplitudes: true,
+            time_history_points: None,
+            points: true,
+        }
+    }
+}
+
+/// The response at one output point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PointResult {
+    /// Point name.
+    pub name: String,
+    /// Position relative to the reference point (m).
+    pub position_m: [f64; 3],
+    /// Its steady state (rows named `p`, `q`, `r`, `theta_x`, `theta_y`, `theta_z` for 6 rows).
+    pub steady_state: SteadyState,
+    /// Its amplitude statistics, when requested.
+    pub amplitudes: Option<Vec<AmplitudeStats>>,
+}
+
+/// Everything the analysis produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysis {
+    /// M, C, K and DOF names at the reference point (at the reference frequency for
+    /// frequency-dependent supports).
+    pub system: LinearSystem,
+    /// First-order stability, when requested and M is invertible.
+    pub stability: Option<Stability>,
+    /// Undamped modes, when requested and defined (M, K symmetric, M positive definite).
+    pub modes: Option<Vec<Mode>>,
+    /// The steady state of the DOFs.
+    pub steady_state: SteadyState,
+    /// Amplitude statistics per DOF, when requested.
+    pub amplitudes: Option<Vec<AmplitudeStats>>,
+    /// Time history of the DOFs, when requested.
+    pub time_history: Option<TimeHistory>,
+    /// Response at the case's points, when requested.
+    pub points: Vec<PointResult>,
+    /// Plain-language warnings.
+    pub warnings: Vec<String>,
+}
+
+impl Analysis {
+    /// Whether free vibrations decay (`None` when not computed).
+    pub fn stable(&self) -> Option<bool> {
+        self.stability.as_ref().map(Stability::is_stable)
+    }
+}
+
+/// Analyse a case: assemble it, then [`analyze_assembled`].
+pub fn analyze(case: &Case, options: &AnalysisOptions) -> Result<Analysis, SolveError> {
+    let assembled = case.assemble().map_err(SolveError::Invalid)?;
+    analyze_assembled(&assembled, options)
+}
+
+/// Names of the rows of a point's output map.
+fn point_row_names(rows: usize) -> Vec<String> {
+    if rows == RIGID_DOF_NAMES.len() {
+        RIGID_DOF_NAMES.iter().map(|s| s.to_string()).collect()
+    } else {
+        (1..=rows).map(|i| format!("row{i}")).collect()
+    }
+}
+
+/// Analyse an assembled problem.
+pub fn analyze_assembled(
+    assembled: &Assembled,
+    options: &AnalysisOptions,
+) -> Result<Analysis, SolveError> {
+    let system = &assembled.system;
+    let n = system.n_dof();
+    let mut warnings = Vec::new();
+    let spectrum = load_spectrum(
+        &assembled.loads,
+        n,
+        options.steady_state.max_table_harmonics,
+        options.steady_state.merge_rel_tol,
+    )?;
+
+    let (stab, modes) = if options.eigen {
+        let stab = match stability(system) {
+            Ok(s) => {
+                if !s.is_stable() {
+                    warnings.push(format!("the system is {}", s.describe()));
+                }
+                Some(s)
+            }
+            Err(StabilityError::SingularMass) => {
+                warnings.push(
+                    "the mass matrix M is singular, so stability (first-order eigenvalues) was not assessed"
+                        .to_string(),
+                );
+                None
+            }
+            Err(StabilityError::NoConvergence) => {
+                warnings.push(
+                    "the eigenvalue computation for stability did not converge; stability was not assessed"
+                        .to_string(),
+                );
+                None
+            }
+        };
+        let modes = match undamped_modes(system) {
+            Modes::Found {
+                modes,
+                non_positive,
+            } => {
+                if non_positive > 0 {
+                    warnings.push(format!(
+                        "{non_positive} undamped mode(s) have ω² ≤ 0: K is not positive definite, so the system is statically unstable in those directions"
+                    ));
+                }
+                Some(modes)
+            }
+            Modes::NotSymmetric => None,
+            Modes::MassNotPositiveDefinite => {
+                warnings.push(
+                    "M is symmetric but not positive definite, so undamped natural frequencies are not defined"
+                        .to_string(),
+                );
+                None
+            }
+        };
+        if let Some(modes) = &modes {
+            let largest = spectrum
+                .harmonics
+                .iter()
+                .flat_map(|h| h.force.iter().map(|f| f.norm()))
+                .fold(0.0, f64::max);
+            for mode in modes {
+                let near: Vec<f64> = spectrum
+                    .harmonics
+                    .iter()
+                    .filter(|h| {
+                        (h.omega_rad_s / mode.omega_rad_s - 1.0).abs() <= options.resonance_band
+                            && h.force.iter().map(|f| f.norm()).fold(0.0, f64::max)
+                                >= options.resonance_min_load_fraction * largest
+                    })
+                    .map(|h| h.omega_rad_s)
+                    .collect();
+                if let Some(closest) = near.iter().copied().min_by(|a, b| {
+                    (a / mode.omega_rad_s - 1.0)
+                        .abs()
+                        .total_cmp(&(b / mode.omega_rad_s - 1.0).abs())
+                }) {
+                    warnings.push(format!(
+                        "resonance: {} load harmonic(s) lie within ±{:.0} % of the undamped natural frequency {:.4} Hz (mode dominated by {}); the closest is {:.4} Hz ({:+.1} %)",
+                        near.len(),
+                        options.resonance_band * 100.0,
+                        mode.freq_hz,
+                        mode.dominant_dof,
+                        closest / TAU,
+                        (closest / mode.omega_rad_s - 1.0) * 100.0
+                    ));
+                }
+            }
+        }
+        (stab, modes)
+    } else {
+        (None, None)
+    };
+
+    let z = match &assembled.frequency_dependent {
+        Some(d) => Stiffness::Dynamic(d.as_ref()),
+        None => Stiffness::Linear(system),
+    };
+    let steady = solve_spectrum(z, &system.dof_names, &spectrum, &options.steady_state)?;
+    warnings.extend(steady.warnings.iter().cloned());
+
+    let amplitudes = options.amplitudes.then(|| steady.amplitudes());
+    let time_history = options.time_history_points.map(|p| steady.time_history(p));
+    let mut points = Vec::new();
+    if options.points {
+        for p in &assembled.points {
+            let mapped = steady.map(&p.map, point_row_names(p.map.nrows()))?;
+            let amps = options.amplitudes.then(|| mapped.amplitudes());
+            points.push(PointResult {
+                name: p.name.clone(),
+                position_m: p.position_m,
+                steady_state: mapped,
+                amplitudes: amps,
+            });
+        }
+    }
+    Ok(Analysis {
+        system: system.clone(),
+        stability: stab,
+        modes,
+        steady_state: steady,
+        amplitudes,
+        time_history,
+        points,
+        warnings,
+    })
+}
