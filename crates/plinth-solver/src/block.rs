@@ -1,1 +1,254 @@
-//! Rigid block on soil: assembly of M, C, K and loads at the combined C.G., response at points.
+//! Rigid block on soil (seed Eqs. 1–5, Appendix 1): M, C, K at the combined C.G., loads moved there.
+//!
+//! The machine units and the concrete block form one rigid body. Its mass matrix is taken about
+//! the combined C.G. ([`crate::mass`]); the soil acts at point A, the centre of the base contact
+//! area, as six uncoupled springs and dashpots ([`crate::soil`]), moved to the C.G. by
+//! `K = Tᵀ K_A T`, `C = Tᵀ C_A T` with `T` the rigid-body transform of seed Eq. 1
+//! ([`crate::rigid::point_transform`]; FORMULAS.md §1.8 lists the typos of the printed Eq. 5).
+//! A load at point P becomes `Tᵀ(P) · (unit force or moment)` at the C.G.: the same force and the
+//! moment `M + r × F`. The motion of any point P is `T(P) · X`.
+
+use crate::case::ResponsePoint;
+use crate::mass::{prism_inertia, MassProperties, Part};
+use crate::rigid::{point_transform, RIGID_DOF_NAMES};
+use crate::soil::{soil_constants, ModeConstants, Soil};
+use crate::system::LinearSystem;
+use nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+/// The concrete block: a rectangular prism with edges along the axes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockGeometry {
+    /// Plan dimension along x (m), > 0.
+    pub size_x_m: f64,
+    /// Plan dimension along y (m), > 0.
+    pub size_y_m: f64,
+    /// Depth along z (m), > 0.
+    pub depth_m: f64,
+    /// Position of the block's centre in the case coordinates (m), z up.
+    pub centre_m: Vector3<f64>,
+    /// Mass of the block (kg), > 0.
+    pub mass_kg: f64,
+}
+
+impl BlockGeometry {
+    /// Centre of the base contact area, point A of seed Eq. 2 (case coordinates, m).
+    pub fn base_centre_m(&self) -> Vector3<f64> {
+        self.centre_m - Vector3::new(0.0, 0.0, self.depth_m / 2.0)
+    }
+
+    /// The block as a rigid part with its centroidal prism inertia ([`prism_inertia`]).
+    pub fn part(&self) -> Part {
+        Part {
+            name: "block".into(),
+            mass_kg: self.mass_kg,
+            position_m: self.centre_m,
+            inertia_kg_m2: prism_inertia(
+                self.mass_kg,
+                [self.size_x_m, self.size_y_m, self.depth_m],
+            ),
+        }
+    }
+
+    /// The four top corners then the four base corners, each with its name (case coordinates, m).
+    pub fn corners_m(&self) -> Vec<(String, Vector3<f64>)> {
+        let (hx, hy, hz) = (self.size_x_m / 2.0, self.size_y_m / 2.0, self.depth_m / 2.0);
+        let mut out = Vec::with_capacity(8);
+        for (face, sz) in [("top", 1.0), ("base", -1.0)] {
+            for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)] {
+                let sign = |s: f64| if s > 0.0 { '+' } else { '-' };
+                out.push((
+                    format!("block {face} corner ({}x,{}y)", sign(sx), sign(sy)),
+                    self.centre_m + Vector3::new(sx * hx, sy * hy, sz * hz),
+                ));
+            }
+        }
+        out
+    }
+}
+
+/// Which axes the rocking and torsion mass ratios use (FORMULAS.md §1.2, "Which inertia is meant").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SoilInertiaAxes {
+    /// Axes through the combined C.G. (the seed's Appendix 1: "I_x, I_y, I_z … passing through the
+    /// combined center of gravity"). The default.
+    #[default]
+    CombinedCg,
+    /// Axes through the base centre A parallel to x, y, z (Richart, Hall & Woods 1970: the mass
+    /// moment about the axis of rotation at the base, `I_0 = I_cg + m d²`).
+    Base,
+}
+
+/// A rigid block with machine units on soil, in model form (SI, validated by the caller).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockModel {
+    /// Machine units (point masses or with their own inertia).
+    pub units: Vec<Part>,
+    /// The concrete block.
+    pub block: BlockGeometry,
+    /// The soil under the base.
+    pub soil: Soil,
+    /// Drop the products of inertia from the mass matrix (the seed's diagonal mass matrix).
+    pub neglect_products_of_inertia: bool,
+    /// Axes of the inertias in the rocking and torsion mass ratios.
+    pub soil_inertia_axes: SoilInertiaAxes,
+}
+
+/// The assembled block: properties shown to the engineer and the 6-DOF system at the C.G.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockAssembly {
+    /// Mass properties with the full inertia tensor (products kept, whatever the option).
+    pub mass_properties: MassProperties,
+    /// Whether the mass matrix dropped the products of inertia.
+    pub products_of_inertia_neglected: bool,
+    /// Point A, the base centre, relative to the combined C.G. (m).
+    pub base_from_cg_m: Vector3<f64>,
+    /// The soil constants of the six modes, DOF order.
+    pub soil_constants: [ModeConstants; 6],
+    /// Axes used for the inertias in `soil_constants`.
+    pub soil_inertia_axes: SoilInertiaAxes,
+    /// M, C, K at the combined C.G., DOFs `p q r theta_x theta_y theta_z`.
+    pub system: LinearSystem,
+}
+
+/// The direction of a load component at its point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LoadDirection {
+    /// Force along x (N).
+    Fx,
+    /// Force along y (N).
+    Fy,
+    /// Force along z (N), z up.
+    Fz,
+    /// Moment about x (N·m), right-hand rule.
+    Mx,
+    /// Moment about y (N·m).
+    My,
+    /// Moment about z (N·m).
+    Mz,
+}
+
+impl LoadDirection {
+    /// The unit 6-vector (force, moment) at the point.
+    pub fn unit_vector(self) -> Vector6<f64> {
+        let i = match self {
+            LoadDirection::Fx => 0,
+            LoadDirection::Fy => 1,
+            LoadDirection::Fz => 2,
+            LoadDirection::Mx => 3,
+            LoadDirection::My => 4,
+            LoadDirection::Mz => 5,
+        };
+        let mut v = Vector6::zeros();
+        v[i] = 1.0;
+        v
+    }
+}
+
+/// `Tᵀ K_A T`: a diagonal 6×6 support matrix at offset `a` from the C.G. moved to the C.G.
+/// (seed Eqs. 3–5 re-derived in FORMULAS.md §1.8).
+pub fn transfer_diagonal(diag: Vector6<f64>, a: Vector3<f64>) -> Matrix6<f64> {
+    let t = point_transform(a);
+    t.transpose() * Matrix6::from_diagonal(&diag) * t
+}
+
+fn to_dmatrix(m: &Matrix6<f64>) -> DMatrix<f64> {
+    DMatrix::from_fn(6, 6, |i, j| m[(i, j)])
+}
+
+impl BlockModel {
+    /// All rigid parts: the units then the block.
+    pub fn parts(&self) -> Vec<Part> {
+        let mut parts = self.units.clone();
+        parts.push(self.block.part());
+        parts
+    }
+
+    /// Assemble M, C, K at the combined C.G. Returns `None` only when the total mass is not
+    /// positive (the case validation rules that out).
+    pub fn assemble(&self) -> Option<BlockAssembly> {
+        let mp = MassProperties::of_parts(&self.parts())?;
+        let used = if self.neglect_products_of_inertia {
+            mp.without_products()
+        } else {
+            mp.clone()
+        };
+        let base = self.block.base_centre_m();
+        let a = base - mp.cg_m;
+        let inertias = match self.soil_inertia_axes {
+            SoilInertiaAxes::CombinedCg => {
+                let d = used.inertia_kg_m2.diagonal();
+                [d.x, d.y, d.z]
+            }
+            SoilInertiaAxes::Base => [
+                used.moment_about_axis(Vector3::x(), base),
+                used.moment_about_axis(Vector3::y(), base),
+                used.moment_about_axis(Vector3::z(), base),
+            ],
+        };
+        let constants = soil_constants(
+            &self.soil,
+            self.block.size_x_m,
+            self.block.size_y_m,
+            mp.total_mass_kg,
+            inertias,
+        );
+        let k_a = Vector6::from_fn(|i, _| constants[i].stiffness);
+        let c_a = Vector6::from_fn(|i, _| constants[i].dashpot);
+        let system = LinearSystem {
+            dof_names: RIGID_DOF_NAMES.iter().map(|s| s.to_string()).collect(),
+            mass: to_dmatrix(&used.mass_matrix()),
+            damping: to_dmatrix(&transfer_diagonal(c_a, a)),
+            stiffness: to_dmatrix(&transfer_diagonal(k_a, a)),
+        };
+        Some(BlockAssembly {
+            mass_properties: mp,
+            products_of_inertia_neglected: self.neglect_products_of_inertia,
+            base_from_cg_m: a,
+            soil_constants: constants,
+            soil_inertia_axes: self.soil_inertia_axes,
+            system,
+        })
+    }
+
+    /// The named output points: every unit's C.G., the block's C.G., the base centre A, the four
+    /// top and four base corners of the block (case coordinates, m).
+    pub fn named_points_m(&self) -> Vec<(String, Vector3<f64>)> {
+        let mut out: Vec<(String, Vector3<f64>)> = self
+            .units
+            .iter()
+            .map(|u| (u.name.clone(), u.position_m))
+            .collect();
+        out.push(("block C.G.".into(), self.block.centre_m));
+        out.push(("base centre A".into(), self.block.base_centre_m()));
+        out.extend(self.block.corners_m());
+        out
+    }
+}
+
+impl BlockAssembly {
+    /// The combined C.G. in the case coordinates (m).
+    pub fn cg_m(&self) -> Vector3<f64> {
+        self.mass_properties.cg_m
+    }
+
+    /// Load pattern at the C.G. of a unit force or moment at `point_m` (case coordinates):
+    /// `Tᵀ(P − C.G.) · e` (seed Eq. 4: the force itself and its moment `r × F` about the C.G.).
+    pub fn load_pattern(&self, point_m: Vector3<f64>, direction: LoadDirection) -> DVector<f64> {
+        let v = point_transform(point_m - self.cg_m()).transpose() * direction.unit_vector();
+        DVector::from_iterator(6, v.iter().copied())
+    }
+
+    /// The output map of the point at `point_m` (case coordinates): its 6 motions are
+    /// `T(P − C.G.) · X` (seed Eq. 1).
+    pub fn response_point(&self, name: impl Into<String>, point_m: Vector3<f64>) -> ResponsePoint {
+        let r = point_m - self.cg_m();
+        ResponsePoint {
+            name: name.into(),
+            position_m: [r.x, r.y, r.z],
+            map: to_dmatrix(&point_transform(r)),
+        }
+    }
+}

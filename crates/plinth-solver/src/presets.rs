@@ -4,7 +4,17 @@
 //! the solver stays free of I/O. Add a line to [`PRESETS`] to register one.
 
 /// `(name, JSON text)` of every built-in case, in the order `plinth presets` lists them.
-const PRESETS: &[(&str, &str)] = &[("paper-3dof", include_str!("../presets/paper-3dof.json"))];
+const PRESETS: &[(&str, &str)] = &[
+    ("paper-3dof", include_str!("../presets/paper-3dof.json")),
+    (
+        "paper-block-1.5m",
+        include_str!("../presets/paper-block-1.5m.json"),
+    ),
+    (
+        "paper-block-0.3m",
+        include_str!("../presets/paper-block-0.3m.json"),
+    ),
+];
 
 /// Names of the built-in cases.
 pub fn names() -> Vec<&'static str> {

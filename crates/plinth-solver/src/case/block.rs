@@ -1,26 +1,498 @@
 //! Case format of a rigid block on soil: machine units, block, soil, loads at points.
+//!
+//! JSON (SI throughout; unknown fields are errors), e.g.
+//!
+//! ```json
+//! {
+//!   "kind": "block", "version": 1, "name": "my block",
+//!   "units": [{"name": "engine", "mass": 3603, "position": [0, 0, 0]},
+//!             {"name": "rotor", "mass": 500, "position": [0, 1, 0.2],
+//!              "inertia": [[40, 0, 0], [0, 12, 0], [0, 0, 40]]}],
+//!   "block": {"size_x": 2, "size_y": 5.985, "depth": 1.5, "centre": [0, 0.425, -1.846]},
+//!   "soil": {"shear_modulus": 4.9e7, "poisson_ratio": 0.3, "density": 1700},
+//!   "neglect_products_of_inertia": false,
+//!   "loads": [{"name": "F_ex", "point": "engine", "direction": "fx",
+//!              "law": {"harmonics": [{"freq_hz": 66.7, "amplitude": 1000}]}}],
+//!   "points": [{"name": "bearing 1", "position": [0, 1.2, 0.1]}]
+//! }
+//! ```
+//!
+//! * `units[i]`: `name` (unique), `mass` (kg), `position` of its C.G. (m; x, y, z with z up), and
+//!   optionally `inertia`, its own inertia **tensor** about its C.G. (kg·m², symmetric, the
+//!   off-diagonal entries are `−∫ x y dm` etc.); without it the unit is a point mass.
+//! * `block`: plan sizes `size_x`, `size_y` and `depth` (m), `centre` (m), and at most one of
+//!   `mass` (kg) or `density` (kg/m³; default 2400). Its own inertia is that of a prism.
+//! * `soil`: `shear_modulus` G (Pa), `poisson_ratio` ν (0 ≤ ν < 0.5), `density` ρ (kg/m³; the
+//!   mass density, i.e. a unit weight in kgf/m³ read as kg/m³), and `inertia_axes`:
+//!   `"combined_cg"` (default, the seed) or `"base"` (Richart) for the rocking and torsion mass
+//!   ratios.
+//! * `neglect_products_of_inertia` (default `false`): drop the off-diagonal inertia terms from
+//!   the mass matrix, as the seed's Eq. 5 does.
+//! * `loads[i]`: `direction` (`fx`, `fy`, `fz` in N; `mx`, `my`, `mz` in N·m), `law` (see
+//!   [`super::law`]), optional `point` where it acts (a unit's name or `[x, y, z]` in m; default
+//!   the first unit's C.G., or the block centre when there are no units) and optional `name`.
+//! * `points[i]`: extra output points `name`, `position` (m).
+//!
+//! The soil acts at the centre of the block's base. Every result is at the combined C.G., whose
+//! position `plinth report` shows under `mass_properties`.
 
+use super::law::{check_format_version, LawSpec};
+use super::{Assembled, ResponsePoint};
+use crate::block::SoilInertiaAxes;
+use crate::block::{BlockAssembly, BlockGeometry, BlockModel, LoadDirection};
+use crate::error::InputProblem;
+use crate::load::LoadComponent;
+use crate::mass::{Part, DEFAULT_CONCRETE_DENSITY_KG_M3};
+use crate::soil::{Soil, SoilMode};
+use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
 
-/// A block-on-soil case (to be filled by the block work, issue 4).
+/// A block-on-soil case (seed Eqs. 1–5, Appendix 1); see the module doc for the JSON form.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BlockCase {
+    /// Case format version; must equal [`super::FORMAT_VERSION`].
+    pub version: u32,
     /// Case name.
     pub name: String,
+    /// Free text: where the data come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// Machine units on the block.
+    #[serde(default)]
+    pub units: Vec<UnitSpec>,
+    /// The concrete block.
+    pub block: BlockSpec,
+    /// The soil under the base.
+    pub soil: SoilSpec,
+    /// Drop the products of inertia from the mass matrix (seed Eq. 5's diagonal M).
+    #[serde(default)]
+    pub neglect_products_of_inertia: bool,
+    /// Load components, each at its point.
+    #[serde(default)]
+    pub loads: Vec<LoadSpec>,
+    /// Extra output points.
+    #[serde(default)]
+    pub points: Vec<PointSpec>,
+}
+
+/// A machine unit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitSpec {
+    /// Unique name (e.g. `engine`).
+    pub name: String,
+    /// Mass (kg), > 0.
+    pub mass: f64,
+    /// Position of its C.G. (m).
+    pub position: [f64; 3],
+    /// Its own inertia tensor about its C.G. (kg·m²); absent for a point mass.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inertia: Option<[[f64; 3]; 3]>,
+}
+
+/// The rectangular concrete block.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BlockSpec {
+    /// Plan dimension along x (m), > 0.
+    pub size_x: f64,
+    /// Plan dimension along y (m), > 0.
+    pub size_y: f64,
+    /// Depth (m), > 0.
+    pub depth: f64,
+    /// Position of its centre (m).
+    pub centre: [f64; 3],
+    /// Mass (kg), > 0; not with `density`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
+    /// Concrete density (kg/m³), > 0; not with `mass`. Default 2400 kg/m³.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
+}
+
+/// Soil properties.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SoilSpec {
+    /// Shear modulus G (Pa), > 0.
+    pub shear_modulus: f64,
+    /// Poisson's ratio ν (dimensionless), 0 ≤ ν < 0.5.
+    pub poisson_ratio: f64,
+    /// Mass density ρ (kg/m³), > 0.
+    pub density: f64,
+    /// Axes of the inertias in the rocking and torsion mass ratios (default `combined_cg`).
+    #[serde(default)]
+    pub inertia_axes: SoilInertiaAxes,
+}
+
+/// Where a load acts.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PointRef {
+    /// At the C.G. of the named unit.
+    Unit(String),
+    /// At these coordinates (m).
+    Coordinates([f64; 3]),
+}
+
+/// One load component.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadSpec {
+    /// Label (default `<direction> at <point>`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Where it acts (default the first unit's C.G.).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub point: Option<PointRef>,
+    /// Force along or moment about an axis.
+    pub direction: LoadDirection,
+    /// Its time law (N or N·m).
+    pub law: LawSpec,
+}
+
+/// An extra output point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointSpec {
+    /// Name (e.g. `bearing 1`).
+    pub name: String,
+    /// Position (m).
+    pub position: [f64; 3],
+}
+
+fn positive(v: f64, field: &str, unit: &str, problems: &mut Vec<InputProblem>) {
+    if !(v.is_finite() && v > 0.0) {
+        problems.push(InputProblem::new(
+            field,
+            format!("must be positive (got {v} {unit})"),
+        ));
+    }
+}
+
+fn finite3(v: &[f64; 3], field: &str, problems: &mut Vec<InputProblem>) {
+    if v.iter().any(|x| !x.is_finite()) {
+        problems.push(InputProblem::new(field, "coordinates must be finite (m)"));
+    }
+}
+
+/// Relative tolerance for the symmetry and physical-realisability checks of an inertia tensor
+/// (round-off of values typed with ~10 significant digits).
+const INERTIA_REL_TOL: f64 = 1e-9;
+
+fn check_inertia(j: &[[f64; 3]; 3], field: &str, problems: &mut Vec<InputProblem>) {
+    let m = Matrix3::from_fn(|r, c| j[r][c]);
+    if m.iter().any(|x| !x.is_finite()) {
+        problems.push(InputProblem::new(field, "entries must be finite (kg·m²)"));
+        return;
+    }
+    let scale = m.amax().max(f64::MIN_POSITIVE);
+    if (m - m.transpose()).amax() > INERTIA_REL_TOL * scale {
+        problems.push(InputProblem::new(
+            field,
+            "an inertia tensor must be symmetric (entry [i][j] equal to [j][i])",
+        ));
+        return;
+    }
+    // A physical tensor has principal moments ≥ 0 that obey the triangle inequality
+    // I_1 ≤ I_2 + I_3 (each is Σ m of a sum of two squares).
+    let e = m.symmetric_eigenvalues();
+    let tol = INERTIA_REL_TOL * scale;
+    let (a, b, c) = (e[0], e[1], e[2]);
+    if e.iter().any(|&v| v < -tol) || a > b + c + tol || b > a + c + tol || c > a + b + tol {
+        problems.push(InputProblem::new(
+            field,
+            format!(
+                "is not a physical inertia tensor: its principal moments ({a:.6e}, {b:.6e}, {c:.6e}) kg·m² must be ≥ 0 and each at most the sum of the other two"
+            ),
+        ));
+    }
+}
+
+/// A validated case: the model, its assembly, and the loads and points in case coordinates.
+struct Validated {
+    model: BlockModel,
+    assembly: BlockAssembly,
+    loads: Vec<LoadComponent>,
+    user_points: Vec<(String, Vector3<f64>)>,
 }
 
 impl BlockCase {
-    /// Build M, C, K, the loads and the output points, or list every problem with the input.
-    pub fn assemble(&self) -> Result<super::Assembled, Vec<crate::error::InputProblem>> {
-        Err(vec![crate::error::InputProblem::new(
-            "kind",
-            "this kind of case cannot be assembled yet",
-        )])
+    /// Validate every field and build the model (every problem at once).
+    fn validate(&self) -> Result<Validated, Vec<InputProblem>> {
+        let mut problems = Vec::new();
+        check_format_version(self.version, "version", &mut problems);
+
+        for (i, u) in self.units.iter().enumerate() {
+            let f = format!("units[{i}]");
+            if u.name.trim().is_empty() {
+                problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
+            } else if self.units[..i].iter().any(|o| o.name == u.name) {
+                problems.push(InputProblem::new(
+                    format!("{f}.name"),
+                    format!("the unit name {:?} is used twice", u.name),
+                ));
+            }
+            positive(u.mass, &format!("{f}.mass"), "kg", &mut problems);
+            finite3(&u.position, &format!("{f}.position"), &mut problems);
+            if let Some(j) = &u.inertia {
+                check_inertia(j, &format!("{f}.inertia"), &mut problems);
+            }
+        }
+
+        let b = &self.block;
+        positive(b.size_x, "block.size_x", "m", &mut problems);
+        positive(b.size_y, "block.size_y", "m", &mut problems);
+        positive(b.depth, "block.depth", "m", &mut problems);
+        finite3(&b.centre, "block.centre", &mut problems);
+        let block_mass = match (b.mass, b.density) {
+            (Some(_), Some(_)) => {
+                problems.push(InputProblem::new(
+                    "block.density",
+                    "give the block's mass or its density, not both",
+                ));
+                f64::NAN
+            }
+            (Some(m), None) => {
+                positive(m, "block.mass", "kg", &mut problems);
+                m
+            }
+            (None, d) => {
+                let d = d.unwrap_or(DEFAULT_CONCRETE_DENSITY_KG_M3);
+                positive(d, "block.density", "kg/m³", &mut problems);
+                d * b.size_x * b.size_y * b.depth
+            }
+        };
+
+        let s = &self.soil;
+        positive(s.shear_modulus, "soil.shear_modulus", "Pa", &mut problems);
+        positive(s.density, "soil.density", "kg/m³", &mut problems);
+        if !(s.poisson_ratio.is_finite() && (0.0..0.5).contains(&s.poisson_ratio)) {
+            problems.push(InputProblem::new(
+                "soil.poisson_ratio",
+                format!(
+                    "must be at least 0 and less than 0.5 (got {}); the formulas of seed Table A1.1 need 1 − ν > 0 and 7 − 8ν > 0",
+                    s.poisson_ratio
+                ),
+            ));
+        }
+
+        // Loads: points and laws.
+        let mut load_points = Vec::with_capacity(self.loads.len());
+        let mut laws = Vec::with_capacity(self.loads.len());
+        for (i, l) in self.loads.iter().enumerate() {
+            let f = format!("loads[{i}]");
+            let (label, point) = match &l.point {
+                None => match self.units.first() {
+                    Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
+                    None => ("block centre".to_string(), Some(Vector3::from(b.centre))),
+                },
+                Some(PointRef::Unit(name)) => match self.units.iter().find(|u| &u.name == name) {
+                    Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
+                    None => {
+                        let known: Vec<&str> = self.units.iter().map(|u| u.name.as_str()).collect();
+                        problems.push(InputProblem::new(
+                            format!("{f}.point"),
+                            format!("no unit is named {name:?} (units: {known:?})"),
+                        ));
+                        (name.clone(), None)
+                    }
+                },
+                Some(PointRef::Coordinates(c)) => {
+                    finite3(c, &format!("{f}.point"), &mut problems);
+                    (
+                        format!("({}, {}, {})", c[0], c[1], c[2]),
+                        Some(Vector3::from(*c)),
+                    )
+                }
+            };
+            let name = l.name.clone().unwrap_or_else(|| {
+                let d = serde_json::to_value(l.direction)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default();
+                format!("{d} at {label}")
+            });
+            load_points.push((name, point));
+            match l.law.to_time_law(&format!("{f}.law")) {
+                Ok(law) => laws.push(Some(law)),
+                Err(p) => {
+                    problems.extend(p);
+                    laws.push(None);
+                }
+            }
+        }
+
+        let mut user_points = Vec::with_capacity(self.points.len());
+        for (i, p) in self.points.iter().enumerate() {
+            let f = format!("points[{i}]");
+            if p.name.trim().is_empty() {
+                problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
+            }
+            finite3(&p.position, &format!("{f}.position"), &mut problems);
+            user_points.push((p.name.clone(), Vector3::from(p.position)));
+        }
+
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+
+        let model = BlockModel {
+            units: self
+                .units
+                .iter()
+                .map(|u| Part {
+                    name: u.name.clone(),
+                    mass_kg: u.mass,
+                    position_m: Vector3::from(u.position),
+                    inertia_kg_m2: u
+                        .inertia
+                        .map(|j| Matrix3::from_fn(|r, c| 0.5 * (j[r][c] + j[c][r])))
+                        .unwrap_or_else(Matrix3::zeros),
+                })
+                .collect(),
+            block: BlockGeometry {
+                size_x_m: b.size_x,
+                size_y_m: b.size_y,
+                depth_m: b.depth,
+                centre_m: Vector3::from(b.centre),
+                mass_kg: block_mass,
+            },
+            soil: Soil {
+                shear_modulus_pa: s.shear_modulus,
+                poisson_ratio: s.poisson_ratio,
+                density_kg_m3: s.density,
+            },
+            neglect_products_of_inertia: self.neglect_products_of_inertia,
+            soil_inertia_axes: s.inertia_axes,
+        };
+        let Some(assembly) = model.assemble() else {
+            return Err(vec![InputProblem::new(
+                "block.mass",
+                "the total mass must be positive",
+            )]);
+        };
+        let loads = self
+            .loads
+            .iter()
+            .zip(load_points)
+            .zip(laws)
+            .filter_map(|((l, (name, point)), law)| {
+                Some(LoadComponent {
+                    name,
+                    pattern: assembly.load_pattern(point?, l.direction),
+                    law: law?,
+                })
+            })
+            .collect();
+        Ok(Validated {
+            model,
+            assembly,
+            loads,
+            user_points,
+        })
     }
 
-    /// Kind-specific report sections (e.g. mass properties, soil or pile constants).
+    /// Build M, C, K, the loads and the output points, or list every problem with the input.
+    ///
+    /// Output points: `combined C.G.`, each unit by name, `block C.G.`, `base centre A`, the
+    /// block's top and base corners, then the case's `points`.
+    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
+        let v = self.validate()?;
+        let mut points: Vec<ResponsePoint> = vec![v
+            .assembly
+            .response_point("combined C.G.", v.assembly.cg_m())];
+        for (name, p) in v.model.named_points_m().into_iter().chain(v.user_points) {
+            points.push(v.assembly.response_point(name, p));
+        }
+        Ok(Assembled {
+            system: v.assembly.system,
+            frequency_dependent: None,
+            loads: v.loads,
+            points,
+        })
+    }
+
+    /// The model in solver form (validated), for callers that want the mass properties and the
+    /// soil constants as numbers rather than JSON.
+    pub fn block_assembly(&self) -> Result<BlockAssembly, Vec<InputProblem>> {
+        self.validate().map(|v| v.assembly)
+    }
+
+    /// Kind-specific report sections: `mass_properties` (mass, C.G., inertia tensor),
+    /// `soil_constants` (per mode: equivalent radius, k, mass ratio, damping ratio, c).
+    /// Empty when the case does not validate (the report then carries the problems).
     pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
-        serde_json::Map::new()
+        let mut out = serde_json::Map::new();
+        let Ok(v) = self.validate() else {
+            return out;
+        };
+        let a = &v.assembly;
+        let mp = &a.mass_properties;
+        let rows3 = |m: &Matrix3<f64>| -> Value {
+            (0..3)
+                .map(|r| (0..3).map(|c| m[(r, c)]).collect::<Vec<f64>>())
+                .collect::<Vec<_>>()
+                .into()
+        };
+        let used = if a.products_of_inertia_neglected {
+            Matrix3::from_diagonal(&mp.inertia_kg_m2.diagonal())
+        } else {
+            mp.inertia_kg_m2
+        };
+        let parts: Vec<Value> = v
+            .model
+            .parts()
+            .iter()
+            .map(|p| {
+                json!({
+                    "name": p.name,
+                    "mass_kg": p.mass_kg,
+                    "position_m": [p.position_m.x, p.position_m.y, p.position_m.z],
+                })
+            })
+            .collect();
+        out.insert(
+            "mass_properties".into(),
+            json!({
+                "total_mass_kg": mp.total_mass_kg,
+                "cg_m": [mp.cg_m.x, mp.cg_m.y, mp.cg_m.z],
+                "inertia_tensor_kg_m2": rows3(&mp.inertia_kg_m2),
+                "products_of_inertia": if a.products_of_inertia_neglected { "neglected" } else { "kept" },
+                "mass_matrix_inertia_kg_m2": rows3(&used),
+                "base_centre_from_cg_m": [a.base_from_cg_m.x, a.base_from_cg_m.y, a.base_from_cg_m.z],
+                "parts": parts,
+            }),
+        );
+        let modes: Vec<Value> = a
+            .soil_constants
+            .iter()
+            .map(|c| {
+                let translation = matches!(
+                    c.mode,
+                    SoilMode::HorizontalX | SoilMode::HorizontalY | SoilMode::Vertical
+                );
+                json!({
+                    "mode": c.mode,
+                    "equivalent_radius_m": c.equivalent_radius_m,
+                    "inertia": c.inertia,
+                    "inertia_unit": if translation { "kg" } else { "kg·m²" },
+                    "stiffness": c.stiffness,
+                    "stiffness_unit": if translation { "N/m" } else { "N·m/rad" },
+                    "mass_ratio": c.mass_ratio,
+                    "damping_ratio": c.damping_ratio,
+                    "dashpot": c.dashpot,
+                    "dashpot_unit": if translation { "N·s/m" } else { "N·m·s/rad" },
+                })
+            })
+            .collect();
+        out.insert("soil_constants".into(), Value::Array(modes));
+        out.insert(
+            "soil_inertia_axes".into(),
+            serde_json::to_value(a.soil_inertia_axes).unwrap_or(Value::Null),
+        );
+        out
     }
 }
