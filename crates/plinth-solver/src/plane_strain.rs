@@ -138,6 +138,52 @@ pub fn horizontal(
     Ok(complex_modulus(damping_ratio) * PI * a * a * num / den)
 }
 
+/// The three reactions at one depth, sharing their Hankel evaluations (dimensionless).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reactions {
+    /// Vertical reaction `S_w` (force per length per displacement, in units of G).
+    pub vertical: Complex64,
+    /// Horizontal reaction `S_u` (force per length per displacement, in units of G).
+    pub horizontal: Complex64,
+    /// Torsional reaction `S_t` (moment per length per rotation, in units of G r0²).
+    pub torsion: Complex64,
+}
+
+/// `S_w`, `S_u` and `S_t` at once (same formulas as [`vertical`], [`horizontal`], [`torsion`]),
+/// with two Hankel evaluations instead of four.
+pub fn reactions(
+    a0: f64,
+    poisson_ratio: f64,
+    damping_ratio: f64,
+) -> Result<Reactions, ReactionError> {
+    check_common(a0, damping_ratio)?;
+    if !(poisson_ratio.is_finite() && (0.0..0.5).contains(&poisson_ratio)) {
+        return Err(ReactionError::InvalidInput(format!(
+            "soil Poisson's ratio must be in [0, 0.5) for the plane-strain reaction (got {poisson_ratio})"
+        )));
+    }
+    let g = complex_modulus(damping_ratio);
+    if a0 == 0.0 {
+        let zero = Complex64::new(0.0, 0.0);
+        return Ok(Reactions {
+            vertical: zero,
+            horizontal: zero,
+            torsion: g * 4.0 * PI,
+        });
+    }
+    let a = damped_argument(a0, damping_ratio);
+    let b = a / wave_speed_ratio(poisson_ratio);
+    let ha = bessel::hankel2_012_scaled(a)?;
+    let hb = bessel::hankel2_012_scaled(b)?;
+    let num = 4.0 * hb[1] * ha[1] - a * ha[0] * hb[1] - b * hb[0] * ha[1];
+    let den = a * ha[0] * hb[1] + b * hb[0] * ha[1] - a * b * ha[0] * hb[0];
+    Ok(Reactions {
+        vertical: g * 2.0 * PI * a * ha[1] / ha[0],
+        horizontal: g * PI * a * a * num / den,
+        torsion: g * 2.0 * PI * a * ha[2] / ha[1],
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -209,6 +255,16 @@ mod tests {
         let expected = g * (Complex64::new(0.0, 2.0 * PI) * damped_argument(a0, d) + PI);
         assert_close("Re S_w", s.re, expected.re, Tol::abs(1e-3));
         assert_close("Im S_w", s.im, expected.im, Tol::abs(1e-3));
+    }
+
+    #[test]
+    fn combined_evaluation_equals_the_single_ones() {
+        for (a0, nu, d) in [(0.3, 0.3, 0.0), (1.7, 0.45, 0.05), (12.0, 0.1, 0.2)] {
+            let r = reactions(a0, nu, d).unwrap();
+            assert_eq!(r.vertical, vertical(a0, d).unwrap());
+            assert_eq!(r.horizontal, horizontal(a0, nu, d).unwrap());
+            assert_eq!(r.torsion, torsion(a0, d).unwrap());
+        }
     }
 
     #[test]

@@ -1,0 +1,245 @@
+//! Novak's single-pile constants against the reference tables in `tests/data/piles/`.
+//!
+//! * `COMPUTED` rows (FORMULAS.md §2.5.2, [C]): an independent finite-element computation of the
+//!   same theory (0.05 r0 elements), printed to 4 decimals. They must agree closely; see
+//!   [`COMPUTED_TOL`].
+//! * `RECALLED_UNVERIFIED` rows (FORMULAS.md §2.5.1, [U]): Novak & El Sharnouby (1983) Table 2 as
+//!   recalled from textbook reproductions, never checked against a scan. As FORMULAS.md asks,
+//!   they are a soft check only: 10 % on the stiffness constants f_{i,1} and 25 % on the damping
+//!   constants f_{i,2}.
+//!
+//! All rows are at a0 = 0.3, elastic soil (D = 0) and ρ/ρ_p = 0.7.
+
+use plinth_solver::novak::{self, AxialTip, BendingTip, PileConstants, PileSoil, SoilProfile};
+use plinth_solver::tolerance::{assert_close, Tol};
+use std::collections::HashMap;
+
+const HORIZONTAL: &str = include_str!("../data/piles/novak_f_constants_horizontal.csv");
+const VERTICAL: &str = include_str!("../data/piles/novak_f_constants_vertical.csv");
+const TORSION: &str = include_str!("../data/piles/novak_f_constants_torsion.csv");
+
+/// The tables print 4 decimals (rounding 5e-5) and their FE model "reproduces the closed forms to
+/// 4 digits" (FORMULAS.md §2.3). So: 1e-4 absolute (two units of rounding) plus 1e-3 relative
+/// (its discretisation, which matters only for the larger constants). Errors of the model itself
+/// (a wrong tip condition, sign or normalisation) change the constants by several percent.
+const COMPUTED_TOL: Tol = Tol {
+    rel: 1e-3,
+    abs: 1e-4,
+};
+
+/// FORMULAS.md §2.5.1: 10 % on stiffness constants of the recalled (unverified) table.
+const RECALLED_STIFFNESS_TOL: Tol = Tol::rel(0.10);
+/// FORMULAS.md §2.5.1: 25 % on damping constants of the recalled (unverified) table.
+const RECALLED_DAMPING_TOL: Tol = Tol::rel(0.25);
+
+/// Novak's usual density ratio ρ/ρ_p = 0.7 (FORMULAS.md §2.3).
+const DENSITY_RATIO: f64 = 1.0 / 0.7;
+
+struct Table {
+    rows: Vec<HashMap<String, String>>,
+}
+
+impl Table {
+    fn parse(text: &str) -> Self {
+        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+        let header: Vec<String> = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let rows = lines
+            .map(|l| {
+                let cells: Vec<&str> = l.split(',').collect();
+                assert_eq!(cells.len(), header.len(), "row {l}");
+                header
+                    .iter()
+                    .cloned()
+                    .zip(cells.iter().map(|c| c.trim().to_owned()))
+                    .collect()
+            })
+            .collect();
+        Table { rows }
+    }
+}
+
+fn num(row: &HashMap<String, String>, key: &str) -> f64 {
+    row[key]
+        .parse()
+        .unwrap_or_else(|_| panic!("{key} = {:?} is not a number", row[key]))
+}
+
+fn profile(row: &HashMap<String, String>) -> SoilProfile {
+    match row["soil_profile"].as_str() {
+        "homogeneous" => SoilProfile::Homogeneous,
+        "parabolic" => SoilProfile::Parabolic,
+        other => panic!("unknown profile {other}"),
+    }
+}
+
+fn pile(profile: SoilProfile, nu: f64, ep_g: f64, gp_g: f64, slenderness: f64) -> PileSoil {
+    PileSoil {
+        modulus_ratio: ep_g,
+        shear_modulus_ratio: gp_g,
+        slenderness,
+        density_ratio: DENSITY_RATIO,
+        soil_poisson_ratio: nu,
+        soil_damping_ratio: 0.0,
+        profile,
+        bending_tip: BendingTip::Hinged,
+        axial_tip: AxialTip::EndBearing,
+        pile_inertia: true,
+    }
+}
+
+#[track_caller]
+fn check(what: &str, got: f64, expected: f64, tol: Tol) {
+    assert_close(what, got, expected, tol);
+}
+
+fn lateral_columns(c: &PileConstants) -> [(&'static str, f64, bool); 6] {
+    // (column, value, is a damping constant)
+    [
+        ("f7_1", c.f7_1, false),
+        ("f7_2", c.f7_2, true),
+        ("f9_1", c.f9_1, false),
+        ("f9_2", c.f9_2, true),
+        ("f11_1", c.f11_1, false),
+        ("f11_2", c.f11_2, true),
+    ]
+}
+
+#[test]
+fn horizontal_constants_match_the_computed_table() {
+    let table = Table::parse(HORIZONTAL);
+    let mut checked = 0;
+    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
+        assert_eq!(num(row, "a0_used"), 0.3);
+        let mut p = pile(
+            profile(row),
+            num(row, "nu"),
+            num(row, "Ep_over_Gs"),
+            num(row, "Ep_over_Gs") / 2.5,
+            num(row, "L_over_R"),
+        );
+        p.bending_tip = match row["tip_condition"].as_str() {
+            "pinned" => BendingTip::Hinged,
+            "fixed" => BendingTip::Fixed,
+            "free" => BendingTip::Free,
+            other => panic!("unknown tip {other}"),
+        };
+        let c = novak::constants(&p, 0.3).unwrap();
+        for (col, got, _) in lateral_columns(&c) {
+            let what = format!(
+                "{col} ({} nu={} Ep/G={} L/R={} {})",
+                row["soil_profile"],
+                row["nu"],
+                row["Ep_over_Gs"],
+                row["L_over_R"],
+                row["tip_condition"]
+            );
+            check(&what, got, num(row, col), COMPUTED_TOL);
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 270, "27 rows × 10 (profile, L/R, tip) groups");
+}
+
+#[test]
+fn vertical_constants_match_the_computed_table() {
+    let table = Table::parse(VERTICAL);
+    let mut checked = 0;
+    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
+        assert_eq!(num(row, "a0_used"), 0.3);
+        let ep_g = num(row, "Ep_over_Gs");
+        let mut p = pile(
+            profile(row),
+            num(row, "nu"),
+            ep_g,
+            ep_g / 2.5,
+            num(row, "L_over_R"),
+        );
+        p.axial_tip = match row["tip"].as_str() {
+            "floating" => AxialTip::Floating,
+            "end_bearing" => AxialTip::EndBearing,
+            other => panic!("unknown tip {other}"),
+        };
+        let c = novak::constants(&p, 0.3).unwrap();
+        let what = |col: &str| {
+            format!(
+                "{col} ({} {} nu={} Ep/G={} L/R={})",
+                row["soil_profile"], row["tip"], row["nu"], row["Ep_over_Gs"], row["L_over_R"]
+            )
+        };
+        check(&what("f18_1"), c.f18_1, num(row, "f18_1"), COMPUTED_TOL);
+        check(&what("f18_2"), c.f18_2, num(row, "f18_2"), COMPUTED_TOL);
+        checked += 1;
+    }
+    assert_eq!(checked, 972);
+}
+
+#[test]
+fn torsion_constants_match_the_computed_table() {
+    let table = Table::parse(TORSION);
+    let mut checked = 0;
+    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
+        assert_eq!(num(row, "a0_used"), 0.3);
+        let gp_g = num(row, "Gp_over_Gs");
+        // ν does not enter torsion; E_p/G only matters for the other modes.
+        let mut p = pile(profile(row), 0.3, 2.5 * gp_g, gp_g, num(row, "L_over_R"));
+        p.axial_tip = match row["tip"].as_str() {
+            "floating" => AxialTip::Floating,
+            "end_bearing" => AxialTip::EndBearing,
+            other => panic!("unknown tip {other}"),
+        };
+        let c = novak::constants(&p, 0.3).unwrap();
+        let what = |col: &str| {
+            format!(
+                "{col} ({} {} Gp/G={} L/R={})",
+                row["soil_profile"], row["tip"], row["Gp_over_Gs"], row["L_over_R"]
+            )
+        };
+        check(&what("fT_1"), c.ft_1, num(row, "fT_1"), COMPUTED_TOL);
+        check(&what("fT_2"), c.ft_2, num(row, "fT_2"), COMPUTED_TOL);
+        checked += 1;
+    }
+    assert_eq!(checked, 324);
+}
+
+#[test]
+fn horizontal_constants_are_near_the_recalled_novak_el_sharnouby_table() {
+    // RECALLED_UNVERIFIED (FORMULAS.md §2.5.1): 10 % on stiffness, 25 % on damping. "Long pile":
+    // homogeneous rows against a pile long enough to be semi-infinite (L/R = 1e4), parabolic rows
+    // at L/R = 50, as in FORMULAS.md's cross-check (the parabolic constants still drift ~7 %
+    // between L/R = 30 and 100).
+    let table = Table::parse(HORIZONTAL);
+    let mut checked = 0;
+    for row in table
+        .rows
+        .iter()
+        .filter(|r| r["status"] == "RECALLED_UNVERIFIED")
+    {
+        let prof = profile(row);
+        let slenderness = match prof {
+            SoilProfile::Homogeneous => 1e4,
+            SoilProfile::Parabolic => 50.0,
+        };
+        let ep_g = num(row, "Ep_over_Gs");
+        let p = pile(prof, num(row, "nu"), ep_g, ep_g / 2.5, slenderness);
+        let c = novak::constants(&p, 0.3).unwrap();
+        for (col, got, damping) in lateral_columns(&c) {
+            let tol = if damping {
+                RECALLED_DAMPING_TOL
+            } else {
+                RECALLED_STIFFNESS_TOL
+            };
+            let what = format!(
+                "recalled (unverified) {col} ({} nu={} Ep/G={})",
+                row["soil_profile"], row["nu"], row["Ep_over_Gs"]
+            );
+            check(&what, got, num(row, col), tol);
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 20);
+}
