@@ -1,5 +1,533 @@
 //! `plinth`: the command-line front end over `plinth-solver` and its case files.
+//!
+//! Commands (CSV and JSON on stdout, messages on stderr, non-zero exit on any error):
+//!
+//! ```text
+//! plinth presets                         built-in case names, one per line
+//! plinth preset NAME                     that case as JSON
+//! plinth solve CASE.json [--points N] [--verify]
+//!                                        time history over the period: t,<dof names>
+//! plinth amplitudes CASE.json [--verify] dof,mean,min,max,max_abs,half_peak_to_peak,rms
+//! plinth sweep CASE.json --param PATH --values V1,V2,...
+//!                                        value,dof,mean,min,max,max_abs,half_peak_to_peak,rms
+//! plinth report CASE.json [--verify]     JSON report (stability, modes, warnings, amplitudes, ...)
+//! ```
+//!
+//! `CASE.json` may be `-` for standard input. Units are SI (m, rad, s).
 
-fn main() {
-    println!("plinth {}", env!("CARGO_PKG_VERSION"));
+use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
+use plinth_solver::case::{parse_case, Assembled, Case};
+use plinth_solver::error::{InputProblem, SolveError};
+use plinth_solver::integrate::{verify, IntegratorOptions, VerificationMethod};
+use plinth_solver::presets;
+use plinth_solver::steady_state::AmplitudeStats;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+use std::io::{Read, Write};
+use std::process::ExitCode;
+
+const USAGE: &str = "usage:
+  plinth presets
+  plinth preset NAME
+  plinth solve CASE.json [--points N] [--verify]
+  plinth amplitudes CASE.json [--verify]
+  plinth sweep CASE.json --param PATH --values V1,V2,...
+  plinth report CASE.json [--verify]
+CASE.json may be - for standard input.";
+
+/// Default number of time-history points of `plinth solve`.
+const DEFAULT_POINTS: usize = 1024;
+
+/// What went wrong, for the exit code and the message.
+enum Failure {
+    /// Wrong command line (exit 2).
+    Usage(String),
+    /// The case or the solve failed (exit 1).
+    Case(String),
+}
+
+impl From<SolveError> for Failure {
+    fn from(e: SolveError) -> Self {
+        match e {
+            SolveError::Invalid(problems) => Failure::Case(problem_lines(&problems)),
+            other => Failure::Case(format!("error: {other}")),
+        }
+    }
+}
+
+fn problem_lines(problems: &[InputProblem]) -> String {
+    let mut s = String::new();
+    for p in problems {
+        let _ = writeln!(s, "error: {}: {}", p.field, p.message);
+    }
+    s.trim_end().to_string()
+}
+
+/// Parsed options after the command and its positional argument.
+struct Flags {
+    verify: bool,
+    points: Option<usize>,
+    param: Option<String>,
+    values: Option<Vec<f64>>,
+}
+
+fn parse_flags(args: &[String], allowed: &[&str]) -> Result<Flags, Failure> {
+    let mut f = Flags {
+        verify: false,
+        points: None,
+        param: None,
+        values: None,
+    };
+    let mut i = 0;
+    while i < args.len() {
+        let a = args[i].as_str();
+        if !allowed.contains(&a) {
+            return Err(Failure::Usage(format!(
+                "unknown or misplaced argument `{a}`"
+            )));
+        }
+        let mut value = || {
+            i += 1;
+            args.get(i)
+                .cloned()
+                .ok_or_else(|| Failure::Usage(format!("`{a}` needs a value")))
+        };
+        match a {
+            "--verify" => f.verify = true,
+            "--points" => {
+                let v = value()?;
+                let n: usize = v.parse().ok().filter(|n| *n >= 1).ok_or_else(|| {
+                    Failure::Usage(format!("--points: `{v}` is not a positive integer"))
+                })?;
+                f.points = Some(n);
+            }
+            "--param" => f.param = Some(value()?),
+            "--values" => {
+                let v = value()?;
+                let mut vals = Vec::new();
+                for (k, s) in v.split(',').enumerate() {
+                    let x: f64 = s
+                        .trim()
+                        .parse()
+                        .ok()
+                        .filter(|x: &f64| x.is_finite())
+                        .ok_or_else(|| {
+                            Failure::Usage(format!(
+                                "--values: item {} `{s}` is not a finite number",
+                                k + 1
+                            ))
+                        })?;
+                    vals.push(x);
+                }
+                f.values = Some(vals);
+            }
+            _ => unreachable!("checked against `allowed`"),
+        }
+        i += 1;
+    }
+    Ok(f)
+}
+
+fn read_case_text(path: &str) -> Result<String, Failure> {
+    if path == "-" {
+        let mut s = String::new();
+        std::io::stdin()
+            .read_to_string(&mut s)
+            .map_err(|e| Failure::Case(format!("error: cannot read standard input: {e}")))?;
+        Ok(s)
+    } else {
+        std::fs::read_to_string(path)
+            .map_err(|e| Failure::Case(format!("error: cannot read `{path}`: {e}")))
+    }
+}
+
+fn parse(text: &str) -> Result<Case, Failure> {
+    parse_case(text).map_err(|p| Failure::Case(problem_lines(&[p])))
+}
+
+fn assemble(case: &Case) -> Result<Assembled, Failure> {
+    case.assemble()
+        .map_err(|p| Failure::Case(problem_lines(&p)))
+}
+
+/// Shortest round-trip decimal form of a number.
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+fn amplitude_row(a: &AmplitudeStats) -> String {
+    format!(
+        "{},{},{},{},{},{},{}",
+        csv_field(&a.dof),
+        num(a.mean),
+        num(a.min),
+        num(a.max),
+        num(a.max_abs),
+        num(a.half_peak_to_peak),
+        num(a.rms)
+    )
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Run the time integrator and describe the agreement on stderr.
+fn run_verify(assembled: &Assembled, analysis: &Analysis) -> Option<Value> {
+    if assembled.frequency_dependent.is_some() {
+        eprintln!("verify: not available: the supports are frequency dependent, which the time integrator does not model");
+        return None;
+    }
+    let mut opts = IntegratorOptions::standard();
+    opts.max_table_harmonics = AnalysisOptions::full().steady_state.max_table_harmonics;
+    match verify(
+        &assembled.system,
+        &assembled.loads,
+        &analysis.steady_state,
+        &opts,
+    ) {
+        Ok(v) => {
+            let method = match v.method {
+                VerificationMethod::FromRest => "from rest",
+                VerificationMethod::Shooting => "shooting",
+            };
+            eprintln!(
+                "verify: time integration ({method}, DOPRI5, {} steps) differs from the Fourier result by at most {:.3e} (absolute, m or rad), {:.3e} relative to each DOF's max |x|",
+                v.steps, v.max_abs_difference, v.max_rel_difference
+            );
+            Some(json!({
+                "method": method,
+                "max_abs_difference": v.max_abs_difference,
+                "max_rel_difference": v.max_rel_difference,
+                "steps": v.steps,
+            }))
+        }
+        Err(e) => {
+            eprintln!("verify: not available: {e}");
+            None
+        }
+    }
+}
+
+fn matrix_rows(m: &nalgebra::DMatrix<f64>) -> Value {
+    Value::Array(
+        (0..m.nrows())
+            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
+            .collect(),
+    )
+}
+
+fn report(case: &Case, a: &Analysis, verification: Option<Value>) -> Value {
+    let st = a.stability.as_ref();
+    let mut out = serde_json::Map::new();
+    out.insert("name".into(), json!(case.name()));
+    out.insert(
+        "format_version".into(),
+        json!(plinth_solver::case::FORMAT_VERSION),
+    );
+    out.insert("dof_names".into(), json!(a.system.dof_names));
+    out.insert("stable".into(), json!(st.map(|s| s.is_stable())));
+    out.insert("stability".into(), json!(st.map(|s| s.describe())));
+    out.insert(
+        "growth_rate_per_s".into(),
+        json!(st.map(|s| s.growth_rate_per_s)),
+    );
+    out.insert(
+        "eigenvalues".into(),
+        Value::Array(
+            st.map(|s| s.eigenvalues.iter().map(|l| json!([l.re, l.im])).collect())
+                .unwrap_or_default(),
+        ),
+    );
+    let modes = a.modes.clone().unwrap_or_default();
+    out.insert(
+        "natural_frequencies_hz".into(),
+        json!(modes.iter().map(|m| m.freq_hz).collect::<Vec<_>>()),
+    );
+    out.insert("modes".into(), json!(modes));
+    out.insert("warnings".into(), json!(a.warnings));
+    out.insert("period".into(), json!(a.steady_state.period));
+    out.insert(
+        "static_response".into(),
+        json!(a.steady_state.static_response.iter().collect::<Vec<_>>()),
+    );
+    out.insert("amplitudes".into(), json!(a.amplitudes));
+    out.insert(
+        "points".into(),
+        Value::Array(
+            a.points
+                .iter()
+                .map(|p| {
+                    json!({
+                        "name": p.name,
+                        "position_m": p.position_m,
+                        "amplitudes": p.amplitudes,
+                    })
+                })
+                .collect(),
+        ),
+    );
+    out.insert(
+        "harmonics".into(),
+        Value::Array(
+            a.steady_state
+                .harmonics
+                .iter()
+                .map(|h| {
+                    json!({
+                        "omega_rad_s": h.omega_rad_s,
+                        "freq_hz": h.omega_rad_s / std::f64::consts::TAU,
+                        "multiple": h.multiple,
+                        "rcond": h.rcond,
+                    })
+                })
+                .collect(),
+        ),
+    );
+    out.insert(
+        "matrices".into(),
+        json!({
+            "mass": matrix_rows(&a.system.mass),
+            "damping": matrix_rows(&a.system.damping),
+            "stiffness": matrix_rows(&a.system.stiffness),
+        }),
+    );
+    if let Some(v) = verification {
+        out.insert("verification".into(), v);
+    }
+    for (k, v) in case.report_extras() {
+        out.insert(k, v);
+    }
+    Value::Object(out)
+}
+
+/// Set the number at a dotted path (`soil.shear_modulus`, `stiffness[0][1]`, `units.2.mass`).
+fn set_path(root: &mut Value, path: &str, x: f64) -> Result<(), Failure> {
+    let mut keys: Vec<String> = Vec::new();
+    for part in path.split('.') {
+        let mut rest = part;
+        let name_end = rest.find('[').unwrap_or(rest.len());
+        if name_end > 0 {
+            keys.push(rest[..name_end].to_string());
+        }
+        rest = &rest[name_end..];
+        while let Some(stripped) = rest.strip_prefix('[') {
+            let close = stripped
+                .find(']')
+                .ok_or_else(|| Failure::Usage(format!("--param `{path}`: unclosed `[`")))?;
+            keys.push(stripped[..close].to_string());
+            rest = &stripped[close + 1..];
+        }
+        if !rest.is_empty() {
+            return Err(Failure::Usage(format!(
+                "--param `{path}`: cannot read `{part}`"
+            )));
+        }
+    }
+    if keys.is_empty() {
+        return Err(Failure::Usage("--param needs a path".into()));
+    }
+    let mut cur = root;
+    for (depth, key) in keys.iter().enumerate() {
+        let so_far = keys[..=depth].join(".");
+        cur = match cur {
+            Value::Object(map) => map.get_mut(key),
+            Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
+            _ => None,
+        }
+        .ok_or_else(|| Failure::Case(format!("error: {path}: the case has no field `{so_far}`")))?;
+    }
+    if !cur.is_number() {
+        return Err(Failure::Case(format!(
+            "error: {path}: is not a number in this case (it is {cur}), so it cannot be swept"
+        )));
+    }
+    *cur = json!(x);
+    Ok(())
+}
+
+fn run(args: &[String]) -> Result<String, Failure> {
+    let Some(cmd) = args.first() else {
+        return Err(Failure::Usage("no command given".into()));
+    };
+    let rest = &args[1..];
+    let mut out = String::new();
+    match cmd.as_str() {
+        "presets" => {
+            parse_flags(rest, &[])?;
+            for n in presets::names() {
+                let _ = writeln!(out, "{n}");
+            }
+        }
+        "preset" => {
+            let name = rest
+                .first()
+                .ok_or_else(|| Failure::Usage("`preset` needs a NAME".into()))?;
+            parse_flags(&rest[1..], &[])?;
+            let json = presets::get(name).ok_or_else(|| {
+                Failure::Case(format!(
+                    "error: no built-in case `{name}`; `plinth presets` lists them: {}",
+                    presets::names().join(", ")
+                ))
+            })?;
+            out.push_str(json);
+            if !json.ends_with('\n') {
+                out.push('\n');
+            }
+        }
+        "solve" | "amplitudes" | "report" | "sweep" => {
+            let path = rest
+                .first()
+                .ok_or_else(|| Failure::Usage(format!("`{cmd}` needs a CASE.json")))?;
+            let allowed: &[&str] = match cmd.as_str() {
+                "solve" => &["--points", "--verify"],
+                "sweep" => &["--param", "--values"],
+                _ => &["--verify"],
+            };
+            let flags = parse_flags(&rest[1..], allowed)?;
+            let text = read_case_text(path)?;
+            if cmd == "sweep" {
+                return sweep(&text, &flags);
+            }
+            let case = parse(&text)?;
+            let assembled = assemble(&case)?;
+            let mut opts = AnalysisOptions::full();
+            opts.time_history_points =
+                (cmd == "solve").then_some(flags.points.unwrap_or(DEFAULT_POINTS));
+            let analysis = analyze_assembled(&assembled, &opts)?;
+            for w in &analysis.warnings {
+                eprintln!("warning: {w}");
+            }
+            let verification = if flags.verify {
+                run_verify(&assembled, &analysis)
+            } else {
+                None
+            };
+            match cmd.as_str() {
+                "solve" => {
+                    let th = analysis
+                        .time_history
+                        .as_ref()
+                        .ok_or_else(|| Failure::Case("error: no time history".into()))?;
+                    let _ = write!(out, "t");
+                    for n in &th.dof_names {
+                        let _ = write!(out, ",{}", csv_field(n));
+                    }
+                    out.push('\n');
+                    for (j, t) in th.t_s.iter().enumerate() {
+                        out.push_str(&num(*t));
+                        for series in &th.values {
+                            out.push(',');
+                            out.push_str(&num(series[j]));
+                        }
+                        out.push('\n');
+                    }
+                }
+                "amplitudes" => {
+                    out.push_str("dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
+                    for a in analysis.amplitudes.iter().flatten() {
+                        out.push_str(&amplitude_row(a));
+                        out.push('\n');
+                    }
+                }
+                _ => {
+                    let v = report(&case, &analysis, verification);
+                    out = serde_json::to_string_pretty(&v).map_err(|e| {
+                        Failure::Case(format!("error: cannot write the report: {e}"))
+                    })?;
+                    out.push('\n');
+                }
+            }
+        }
+        "help" | "--help" | "-h" => {
+            out.push_str(USAGE);
+            out.push('\n');
+        }
+        "--version" | "version" => {
+            let _ = writeln!(out, "plinth {}", env!("CARGO_PKG_VERSION"));
+        }
+        other => return Err(Failure::Usage(format!("unknown command `{other}`"))),
+    }
+    Ok(out)
+}
+
+fn sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
+    let param = flags
+        .param
+        .as_deref()
+        .ok_or_else(|| Failure::Usage("`sweep` needs --param PATH".into()))?;
+    let values = flags
+        .values
+        .as_ref()
+        .ok_or_else(|| Failure::Usage("`sweep` needs --values V1,V2,...".into()))?;
+    let base: Value = serde_json::from_str(text).map_err(|e| {
+        Failure::Case(format!(
+            "error: line {} column {}: {e}",
+            e.line(),
+            e.column()
+        ))
+    })?;
+    // Validate the unmodified case first, so its own problems are reported as such.
+    parse(text)?;
+    let opts = AnalysisOptions::sweep();
+    let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
+    let mut warned = std::collections::BTreeSet::new();
+    for &x in values {
+        let mut v = base.clone();
+        set_path(&mut v, param, x)?;
+        let case_text = v.to_string();
+        let case = parse(&case_text).map_err(|f| match f {
+            Failure::Case(m) => Failure::Case(format!("{m}\n(with {param} = {x})")),
+            u => u,
+        })?;
+        let assembled = case
+            .assemble()
+            .map_err(|p| Failure::Case(format!("{}\n(with {param} = {x})", problem_lines(&p))))?;
+        let analysis =
+            analyze_assembled(&assembled, &opts).map_err(|e| match Failure::from(e) {
+                Failure::Case(m) => Failure::Case(format!("{m}\n(with {param} = {x})")),
+                u => u,
+            })?;
+        for w in &analysis.warnings {
+            if warned.insert(w.clone()) {
+                eprintln!("warning ({param} = {x}): {w}");
+            }
+        }
+        for a in analysis.amplitudes.iter().flatten() {
+            let _ = writeln!(out, "{},{}", num(x), amplitude_row(a));
+        }
+    }
+    Ok(out)
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(out) => {
+            let mut stdout = std::io::stdout().lock();
+            match stdout
+                .write_all(out.as_bytes())
+                .and_then(|_| stdout.flush())
+            {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: cannot write the output: {e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
+        Err(Failure::Usage(m)) => {
+            eprintln!("error: {m}\n{USAGE}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Case(m)) => {
+            eprintln!("{m}");
+            ExitCode::from(1)
+        }
+    }
 }

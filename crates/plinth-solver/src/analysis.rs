@@ -24,7 +24,8 @@ pub struct AnalysisOptions {
     pub steady_state: SteadyStateOptions,
     /// Compute first-order eigenvalues, undamped modes and resonance warnings.
     pub eigen: bool,
-    /// Warn when a load harmonic lies within this relative band of an undamped natural frequency
+    /// Warn when a load harmonic that does work on a mode (its load is not orthogonal to the mode
+    /// shape) lies within this relative band of that mode's undamped natural frequency
     /// (dimensionless; 0.2 is ±20 %).
     pub resonance_band: f64,
     /// Ignore load harmonics whose largest load component is below this fraction of the largest
@@ -110,6 +111,15 @@ impl Analysis {
     pub fn stable(&self) -> Option<bool> {
         self.stability.as_ref().map(Stability::is_stable)
     }
+}
+
+/// Whether a harmonic load does work on a mode: `|φᵀF| > 1e-8 ‖φ‖ ‖F‖`. The test is meant to
+/// tell "orthogonal" (a load on `p` and a pure rocking mode of a symmetric block, where the
+/// projection is round-off, ~1e-16 of the norms) from "excited"; 1e-8 sits far from both.
+fn excites(shape: &[f64], force: &nalgebra::DVector<num_complex::Complex64>) -> bool {
+    let proj: num_complex::Complex64 = shape.iter().zip(force.iter()).map(|(p, f)| f * *p).sum();
+    let norm_phi = shape.iter().map(|p| p * p).sum::<f64>().sqrt();
+    proj.norm() > 1e-8 * norm_phi * force.norm()
 }
 
 /// Analyse a case: assemble it, then [`analyze_assembled`].
@@ -200,6 +210,7 @@ pub fn analyze_assembled(
                         (h.omega_rad_s / mode.omega_rad_s - 1.0).abs() <= options.resonance_band
                             && h.force.iter().map(|f| f.norm()).fold(0.0, f64::max)
                                 >= options.resonance_min_load_fraction * largest
+                            && excites(&mode.shape, &h.force)
                     })
                     .map(|h| h.omega_rad_s)
                     .collect();
