@@ -56,14 +56,59 @@ pub struct ResponsePoint {
 }
 
 /// Parse a case from JSON text, with errors that name the field.
+///
+/// JSON syntax errors give their line and column. Everything else names the dotted path of the
+/// offending field (e.g. `stiffness[2][1]`, `loads[0].law.table.period_s`): the `kind` tag is read
+/// first and the kind's own struct is then deserialized with `serde_path_to_error`, because an
+/// internally tagged enum buffers its content and would lose both the position and the path.
 pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
-    let mut de = serde_json::Deserializer::from_str(json);
-    Case::deserialize(&mut de).map_err(|e| {
+    use serde_json::Value;
+    let value: Value = serde_json::from_str(json).map_err(|e| {
         InputProblem::new(
             format!("line {} column {}", e.line(), e.column()),
             e.to_string(),
         )
-    })
+    })?;
+    let Value::Object(mut map) = value else {
+        return Err(InputProblem::new("(case)", "a case must be a JSON object"));
+    };
+    let kind = match map.remove("kind") {
+        Some(Value::String(k)) => k,
+        Some(other) => {
+            return Err(InputProblem::new(
+                "kind",
+                format!("must be a string: general, block or piles (got {other})"),
+            ))
+        }
+        None => {
+            return Err(InputProblem::new(
+                "kind",
+                "is missing: every case says its kind (general, block or piles)",
+            ))
+        }
+    };
+    fn typed<T: serde::de::DeserializeOwned>(
+        map: serde_json::Map<String, Value>,
+    ) -> Result<T, InputProblem> {
+        serde_path_to_error::deserialize(Value::Object(map)).map_err(|e| {
+            let path = e.path().to_string();
+            let field = if path == "." {
+                "(case)".to_string()
+            } else {
+                path
+            };
+            InputProblem::new(field, e.inner().to_string())
+        })
+    }
+    match kind.as_str() {
+        "general" => typed(map).map(Case::General),
+        "block" => typed(map).map(Case::Block),
+        "piles" => typed(map).map(Case::Piles),
+        other => Err(InputProblem::new(
+            "kind",
+            format!("unknown kind `{other}`: expected general, block or piles"),
+        )),
+    }
 }
 
 impl Case {
