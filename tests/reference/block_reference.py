@@ -14,7 +14,9 @@ Rust test `tests/tests/block_reference.rs` can compare the two within 0.5 %:
 * one dense complex solve per harmonic with numpy, and the time history summed on a fine grid.
 
 Inputs: the seed's tables as printed, `tests/data/block/seed_table_a3_2.csv` and `..._a3_3.csv`.
-Output: `tests/data/block/reference_amplitudes.csv`.
+Outputs: `tests/data/block/reference_amplitudes.csv` (amplitudes at the C.G. for several G, with
+and without products of inertia) and `tests/data/block/reference_constants.csv` (mass properties
+and soil constants of both presets at the default G = 0.5e7 kgf/m^2).
 
 Regenerate (numpy >= 1.20; `pip install numpy`), from the repository root:
 
@@ -207,6 +209,30 @@ def main():
                     for i, name in enumerate(names):
                         w.writerow([preset, f"{g:g}", "kept" if keep else "neglected", name,
                                     f"{peak[i]:.9e}", f"{half[i]:.9e}", f"{mean[i]:.9e}"])
+    print("wrote", out)
+
+    out = os.path.join(DATA, "reference_constants.csv")
+    with open(out, "w", newline="") as f:
+        f.write("# Mass properties and soil constants of the seed's block presets at G = 0.5e7 kgf/m^2,\n")
+        f.write("# computed by tests/reference/block_reference.py. SI: kg, m, kg m^2, N/m, N m/rad, N s/m, N m s/rad.\n")
+        f.write("# quantity names: total_mass, cg_x|y|z (engine-C.G. coordinates), J_ab (inertia tensor about the\n")
+        f.write("# combined C.G., J_yz = -sum m y z), and per soil mode x|y|z|rx|ry|rz: r0, k, B, D, c.\n")
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["preset", "quantity", "value"])
+        for preset in PRESETS:
+            block_mass, block_centre, depth = PRESETS[preset]
+            m_tot, cg, rot = mass_properties(block_mass, block_centre, depth, True)
+            rows = [("total_mass", m_tot), ("cg_x", cg[0]), ("cg_y", cg[1]), ("cg_z", cg[2])]
+            axes = "xyz"
+            for a in range(3):
+                for b in range(a, 3):
+                    rows.append((f"J_{axes[a]}{axes[b]}", rot[a, b]))
+            soil = soil_constants(0.5e7 * KGF, m_tot, rot[0, 0], rot[1, 1], rot[2, 2])
+            for mode in ["x", "y", "z", "rx", "ry", "rz"]:
+                for q, v in zip(["r0", "k", "B", "D", "c"], soil[mode]):
+                    rows.append((f"{mode}_{q}", v))
+            for q, v in rows:
+                w.writerow([preset, q, f"{v:.12e}"])
     print("wrote", out)
 
 

@@ -252,3 +252,111 @@ impl BlockAssembly {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tolerance::{assert_close, Tol};
+
+    /// Round-off of a few products of O(1e8) numbers.
+    const EXACT: Tol = Tol {
+        rel: 1e-12,
+        abs: 1e-3,
+    };
+
+    /// Distinct springs and an off-centre point A, so every entry of Eq. 5 is exercised.
+    fn springs() -> (Vector6<f64>, Vector3<f64>) {
+        (
+            Vector6::new(3.1e8, 2.9e8, 4.7e8, 6.3e8, 2.2e8, 5.9e8),
+            Vector3::new(0.37, -0.52, -1.31),
+        )
+    }
+
+    #[test]
+    fn stiffness_matches_the_printed_eq_5() {
+        // Seed Eq. 5, stiffness matrix, typed as printed. Its last row lacks the (θz, θz) entry,
+        // which is taken from FORMULAS.md §1.8: s_z + k_x y_A² + k_y x_A².
+        let (k, a) = springs();
+        let (kx, ky, kz, sx, sy, sz) = (k[0], k[1], k[2], k[3], k[4], k[5]);
+        let (x, y, z) = (a.x, a.y, a.z);
+        #[rustfmt::skip]
+        let printed = Matrix6::new(
+            kx, 0.0, 0.0, 0.0, kx * z, -kx * y,
+            0.0, ky, 0.0, -ky * z, 0.0, ky * x,
+            0.0, 0.0, kz, kz * y, -kz * x, 0.0,
+            0.0, -ky * z, kz * y, sx + ky * z * z + kz * y * y, -kz * x * y, -ky * x * z,
+            kx * z, 0.0, -kz * x, -kz * x * y, sy + kz * x * x + kx * z * z, -kx * y * z,
+            -kx * y, ky * x, 0.0, -ky * x * z, -kx * y * z, sz + kx * y * y + ky * x * x,
+        );
+        let ours = transfer_diagonal(k, a);
+        for i in 0..6 {
+            for j in 0..6 {
+                assert_close(&format!("K[{i}][{j}]"), ours[(i, j)], printed[(i, j)], EXACT);
+            }
+        }
+    }
+
+    #[test]
+    fn damping_matches_the_printed_eq_5_with_its_typo_corrected() {
+        // Seed Eq. 5, damping matrix: only rows 1–4 are printed. Row 4 prints −c_y x_A in
+        // column 2; FORMULAS.md §1.8 lists it as a typo for −c_y z_A (symmetry with row 2).
+        let (c, a) = springs();
+        let (cx, cy, cz, hx) = (c[0], c[1], c[2], c[3]);
+        let (x, y, z) = (a.x, a.y, a.z);
+        let printed: [[f64; 6]; 4] = [
+            [cx, 0.0, 0.0, 0.0, cx * z, -cx * y],
+            [0.0, cy, 0.0, -cy * z, 0.0, cy * x],
+            [0.0, 0.0, cz, cz * y, -cz * x, 0.0],
+            [
+                0.0,
+                -cy * z, // printed: −c_y x_A
+                cz * y,
+                hx + cy * z * z + cz * y * y,
+                -cz * x * y,
+                -cy * x * z,
+            ],
+        ];
+        let ours = transfer_diagonal(c, a);
+        for (i, row) in printed.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                assert_close(&format!("C[{i}][{j}]"), ours[(i, j)], *v, EXACT);
+            }
+        }
+        // and the printed value is indeed different from ours
+        assert!((ours[(3, 1)] - (-cy * x)).abs() > 1e3);
+    }
+
+    #[test]
+    fn load_at_a_point_is_force_plus_lever_moment() {
+        // A unit force along x at r = (rx, ry, rz) from the C.G. gives M = r × F = (0, rz, −ry).
+        let model = BlockModel {
+            units: vec![Part::point("engine", 1000.0, Vector3::new(0.0, 0.0, 0.0))],
+            block: BlockGeometry {
+                size_x_m: 2.0,
+                size_y_m: 3.0,
+                depth_m: 1.0,
+                centre_m: Vector3::new(0.2, 0.4, -1.0),
+                mass_kg: 9000.0,
+            },
+            soil: Soil {
+                shear_modulus_pa: 5e7,
+                poisson_ratio: 0.3,
+                density_kg_m3: 1700.0,
+            },
+            neglect_products_of_inertia: false,
+            soil_inertia_axes: SoilInertiaAxes::CombinedCg,
+        };
+        let asm = model.assemble().unwrap();
+        let cg = asm.cg_m();
+        assert_close("cg x", cg.x, 0.18, EXACT);
+        let r = Vector3::new(1.0, 2.0, 3.0) - cg;
+        let fx = asm.load_pattern(Vector3::new(1.0, 2.0, 3.0), LoadDirection::Fx);
+        let expected = [1.0, 0.0, 0.0, 0.0, r.z, -r.y];
+        for (i, e) in expected.iter().enumerate() {
+            assert_close(&format!("pattern[{i}]"), fx[i], *e, EXACT);
+        }
+        // a moment is the same anywhere on a rigid body
+        let mz = asm.load_pattern(Vector3::new(5.0, -3.0, 1.0), LoadDirection::Mz);
+        assert_eq!(mz.as_slice(), &[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+    }
+}
