@@ -14,6 +14,7 @@ const PRESETS: &[(&str, &str)] = &[
         "paper-block-0.3m",
         include_str!("../presets/paper-block-0.3m.json"),
     ),
+    ("paper-piles", include_str!("../presets/paper-piles.json")),
 ];
 
 /// Names of the built-in cases.

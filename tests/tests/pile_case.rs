@@ -1,0 +1,360 @@
+//! The pile case (`kind: piles`) and the seed's preset `paper-piles`: report sections, validation,
+//! layouts, impedance modes, pile-head forces, and the steady state against the time integrator.
+
+use nalgebra::{DVector, Matrix6, Vector6};
+use num_complex::Complex64;
+use plinth_solver::analysis::{analyze, analyze_assembled, AnalysisOptions};
+use plinth_solver::case::piles::PileCase;
+use plinth_solver::case::{parse_case, Case};
+use plinth_solver::integrate::{verify, IntegratorOptions};
+use plinth_solver::novak;
+use plinth_solver::piles::ImpedanceMode;
+use plinth_solver::presets;
+use plinth_solver::tolerance::{assert_close, Tol};
+use serde_json::Value;
+
+/// 1 kgf = 9.80665 N (standard gravity, the seed's kgf).
+const KGF_N: f64 = 9.80665;
+
+fn preset() -> PileCase {
+    match parse_case(presets::get("paper-piles").unwrap()).unwrap() {
+        Case::Piles(p) => p,
+        _ => panic!("paper-piles is not a pile case"),
+    }
+}
+
+fn preset_json() -> Value {
+    serde_json::from_str(presets::get("paper-piles").unwrap()).unwrap()
+}
+
+fn case_from(v: &Value) -> PileCase {
+    match parse_case(&v.to_string()).unwrap() {
+        Case::Piles(p) => p,
+        _ => panic!("not a pile case"),
+    }
+}
+
+#[test]
+fn preset_states_the_seed_data() {
+    let p = preset();
+    // Seed text: G = 0.5e7 kgf/m² default, E_p = 0.14e10 kgf/m², ν_p = 0.25, r = 0.2 m, L = 6 m.
+    assert_close("G", p.soil.shear_modulus, 0.5e7 * KGF_N, Tol::rel(1e-12));
+    let d = &p.piles.properties;
+    assert_close(
+        "E_p",
+        d.youngs_modulus.unwrap(),
+        0.14e10 * KGF_N,
+        Tol::rel(1e-12),
+    );
+    assert_eq!(d.poisson_ratio, Some(0.25));
+    assert_eq!((d.radius, d.length), (Some(0.2), Some(6.0)));
+    assert_eq!(d.density, Some(2400.0));
+    assert_eq!(p.block.depth, 1.5);
+    // Four piles at ±0.65 m (x), ±2.6425 m (y) about the combined C.G.
+    let g = p.pile_group().unwrap();
+    assert_eq!(g.piles().len(), 4);
+    for (pile, h) in g.piles().iter().zip(g.heads()) {
+        let r = pile.head_m - g.cg_m();
+        assert_close("|x|", r.x.abs(), 0.65, Tol::abs(1e-12));
+        assert_close("|y|", r.y.abs(), 2.6425, Tol::abs(1e-12));
+        // Heads at the base: z = block centre − depth/2.
+        assert_close("z", pile.head_m.z, -1.846 - 0.75, Tol::abs(1e-12));
+        assert!(h.constants.f9_1 < 0.0 && h.constants.f9_2 < 0.0);
+    }
+}
+
+#[test]
+fn report_lists_pile_constants_as_the_issue_asks() {
+    let p = preset();
+    let extras = p.report_extras();
+    let list = extras["pile_constants"].as_array().unwrap();
+    assert_eq!(list.len(), 4);
+    // Independent path: Novak's constants straight from the dimensionless parameters.
+    let soil_g = p.soil.shear_modulus;
+    let e = p.piles.properties.youngs_modulus.unwrap();
+    let expect = novak::constants(
+        &novak::PileSoil {
+            modulus_ratio: e / soil_g,
+            shear_modulus_ratio: e / 2.5 / soil_g,
+            slenderness: 30.0,
+            density_ratio: 2400.0 / 1700.0,
+            soil_poisson_ratio: 0.3,
+            soil_damping_ratio: 0.0,
+            profile: novak::SoilProfile::Homogeneous,
+            bending_tip: novak::BendingTip::Hinged,
+            axial_tip: novak::AxialTip::Floating,
+            pile_inertia: true,
+        },
+        0.3,
+    )
+    .unwrap();
+    let keys = [
+        ("f7_1", expect.f7_1),
+        ("f7_2", expect.f7_2),
+        ("f9_1", expect.f9_1),
+        ("f9_2", expect.f9_2),
+        ("f11_1", expect.f11_1),
+        ("f11_2", expect.f11_2),
+        ("f18_1", expect.f18_1),
+        ("f18_2", expect.f18_2),
+        ("fT_1", expect.ft_1),
+        ("fT_2", expect.ft_2),
+    ];
+    for pile in list {
+        assert_eq!(pile["a0"].as_f64(), Some(0.3));
+        for (k, v) in keys {
+            assert_close(k, pile[k].as_f64().unwrap(), v, Tol::rel(1e-14));
+        }
+        assert!(
+            pile["f9_1"].as_f64().unwrap() < 0.0,
+            "Novak's sign convention"
+        );
+        // Head stiffness k_x = E_p I f11,1 / r0³ (seed Table A2.1).
+        let i = std::f64::consts::PI * 0.2f64.powi(4) / 4.0;
+        assert_close(
+            "k_x",
+            pile["head_stiffness"]["k_x_n_m"].as_f64().unwrap(),
+            e * i * expect.f11_1 / 0.2f64.powi(3),
+            Tol::rel(1e-14),
+        );
+        assert!(pile["head_damping"]["c_z_ns_m"].as_f64().unwrap() > 0.0);
+    }
+    assert!(extras.contains_key("mass_properties"));
+    assert!(
+        !extras.contains_key("soil_constants"),
+        "no base soil in the preset"
+    );
+    let forces = extras["pile_head_forces"]["piles"].as_array().unwrap();
+    assert_eq!(forces.len(), 4);
+}
+
+#[test]
+fn symmetric_layout_leaves_q_r_theta_x_at_rest() {
+    // The loads (F_x, M_y, M_z at the engine, x = 0) and the layout are symmetric about the
+    // x–z plane through the C.G.'s x; with the piles symmetric about the C.G. the support matrix
+    // has no q–p, r–p or θx–θy coupling (FORMULAS.md §3.1), and the units sit at x = 0, so
+    // q, r and θx are not excited at all.
+    let a = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
+    let amps = a.amplitudes.unwrap();
+    let p_amp = amps[0].max_abs;
+    for i in [1, 2, 3] {
+        assert_close(&amps[i].dof, amps[i].max_abs, 0.0, Tol::abs(1e-12 * p_amp));
+    }
+}
+
+#[test]
+fn steady_state_matches_the_time_integrator_in_constant_impedance_mode() {
+    // Independent check of the whole pile pipeline (assembly, loads, Fourier solve): DOPRI5 in
+    // time on the same M, C, K. Tables are cut to their first 6 harmonics in both, to keep the
+    // integration short. With rel_tol 1e-10 the two agree to ~1e-11 of each DOF's amplitude
+    // (measured 8.5e-12); 1e-8 leaves a margin for other platforms' rounding.
+    let p = preset();
+    let assembled = p.assemble().unwrap();
+    assert!(assembled.frequency_dependent.is_none());
+    let mut options = AnalysisOptions::sweep();
+    options.steady_state.max_table_harmonics = Some(6);
+    let a = analyze_assembled(&assembled, &options).unwrap();
+    let mut io = IntegratorOptions::standard();
+    io.max_table_harmonics = Some(6);
+    io.rel_tol = 1e-10;
+    let v = verify(&assembled.system, &assembled.loads, &a.steady_state, &io).unwrap();
+    assert!(v.max_rel_difference < 1e-8, "integrator vs Fourier: {v:?}");
+}
+
+#[test]
+fn frequency_dependent_mode_equals_constant_mode_at_the_reference_frequency() {
+    // One harmonic force at the frequency where every pile's a0 equals the reference 0.3: the
+    // frequency-dependent impedance then equals the constant spring and dashpot exactly, so the
+    // two modes must give the same response (to rounding).
+    let mut v = preset_json();
+    let vs = (v["soil"]["shear_modulus"].as_f64().unwrap() / 1700.0).sqrt();
+    let freq_hz = 0.3 * vs / 0.2 / std::f64::consts::TAU;
+    v["loads"] = serde_json::json!([{
+        "name": "F", "point": "engine", "direction": "fx",
+        "law": {"harmonics": [{"freq_hz": freq_hz, "amplitude": 1000.0}]}
+    }]);
+    let constant = case_from(&v);
+    v["piles"]["impedance"] = "frequency_dependent".into();
+    let dependent = case_from(&v);
+    assert_eq!(dependent.piles.impedance, ImpedanceMode::FrequencyDependent);
+    let assembled = dependent.assemble().unwrap();
+    assert!(assembled.frequency_dependent.is_some());
+    let a = analyze(&Case::Piles(constant), &AnalysisOptions::sweep()).unwrap();
+    let b = analyze_assembled(&assembled, &AnalysisOptions::sweep()).unwrap();
+    let (xa, xb) = (&a.steady_state.harmonics[0], &b.steady_state.harmonics[0]);
+    let scale = xa.response.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    for i in 0..6 {
+        let tol = Tol::abs(1e-10 * scale);
+        assert_close("Re", xb.response[i].re, xa.response[i].re, tol);
+        assert_close("Im", xb.response[i].im, xa.response[i].im, tol);
+    }
+}
+
+#[test]
+fn frequency_dependent_preset_solves_and_differs_from_constant_mode() {
+    // The seed's loads carry harmonics up to tens of times the reference frequency, where
+    // Novak's impedances differ from k + iωc; both modes must solve and the static part (same
+    // K at ω = 0 by definition) must agree exactly.
+    let mut v = preset_json();
+    v["piles"]["impedance"] = "frequency_dependent".into();
+    let fd = analyze(&Case::Piles(case_from(&v)), &AnalysisOptions::sweep()).unwrap();
+    let c = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
+    for i in 0..6 {
+        assert_close(
+            "static",
+            fd.steady_state.static_response[i],
+            c.steady_state.static_response[i],
+            Tol::rel(1e-12),
+        );
+    }
+    let (a, b) = (
+        fd.amplitudes.unwrap()[4].half_peak_to_peak,
+        c.amplitudes.unwrap()[4].half_peak_to_peak,
+    );
+    assert!(
+        a > 0.0 && b > 0.0 && (a / b - 1.0).abs() > 1e-3,
+        "{a} vs {b}"
+    );
+}
+
+#[test]
+fn pile_head_forces_balance_the_block_per_harmonic() {
+    // Dynamic equilibrium of the rigid cap: the loads equal inertia plus the pile reactions,
+    // F(ω) = −ω² M X + Σ Tᵢᵀ F_head,i, and at ω = 0: F̄ = Σ Tᵢᵀ F̄_head,i. The head forces come
+    // from Z_head Tᵢ X pile by pile; the balance is checked against the load spectrum, an
+    // independent path through the solver.
+    let p = preset();
+    let assembled = p.assemble().unwrap();
+    let a = analyze_assembled(&assembled, &AnalysisOptions::sweep()).unwrap();
+    let forces = p.pile_head_forces(&a.steady_state).unwrap();
+    let group = p.pile_group().unwrap();
+    let m = Matrix6::from_fn(|i, j| assembled.system.mass[(i, j)]);
+    let spectrum = plinth_solver::fourier::load_spectrum(&assembled.loads, 6, None, 1e-9).unwrap();
+    // Static part.
+    let mut total = Vector6::zeros();
+    for ((_, f), h) in forces.iter().zip(group.heads()) {
+        total +=
+            h.transform.transpose() * Vector6::from_iterator(f.static_response.iter().copied());
+    }
+    let f0 = Vector6::from_iterator(spectrum.mean.iter().copied());
+    for i in 0..6 {
+        assert_close(
+            "static balance",
+            total[i],
+            f0[i],
+            Tol::abs(1e-9 * f0.amax()),
+        );
+    }
+    // Harmonics.
+    for (k, h) in a.steady_state.harmonics.iter().enumerate() {
+        let w = h.omega_rad_s;
+        let x = nalgebra::Vector6::from_iterator(h.response.iter().copied());
+        let mut sum = -(m.map(|v| Complex64::new(w * w * v, 0.0))) * x;
+        for ((_, f), head) in forces.iter().zip(group.heads()) {
+            let t = head.transform.map(|v| Complex64::new(v, 0.0));
+            sum += t.transpose()
+                * nalgebra::Vector6::from_iterator(f.harmonics[k].response.iter().copied());
+        }
+        let load = spectrum
+            .harmonics
+            .iter()
+            .find(|l| (l.omega_rad_s / w - 1.0).abs() < 1e-12)
+            .expect("the harmonic is in the load spectrum");
+        let scale = load.force.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for i in 0..6 {
+            let tol = Tol::abs(1e-8 * scale);
+            assert_close("Re balance", sum[i].re, load.force[i].re, tol);
+            assert_close("Im balance", sum[i].im, load.force[i].im, tol);
+        }
+    }
+    // Time history: the same signal as its harmonics summed directly.
+    let th = forces[0].1.time_history(64);
+    let t = th.t_s[5];
+    let direct: DVector<f64> = forces[0].1.displacement(t);
+    assert_close(
+        "Fx(t)",
+        th.values[0][5],
+        direct[0],
+        Tol::abs(1e-9 * direct.amax()),
+    );
+}
+
+#[test]
+fn grid_generator_equals_the_explicit_layout() {
+    let mut v = preset_json();
+    v["piles"]["layout"] = Value::Array(vec![]);
+    v["piles"]["grid"] =
+        serde_json::json!({"rows": 2, "columns": 2, "spacing_x": 1.3, "spacing_y": 5.285});
+    let grid = case_from(&v).assemble().unwrap();
+    let explicit = preset().assemble().unwrap();
+    let (a, b) = (&grid.system.stiffness, &explicit.system.stiffness);
+    for i in 0..6 {
+        for j in 0..6 {
+            assert_close("K", a[(i, j)], b[(i, j)], Tol::abs(1e-9 * b.amax()));
+        }
+    }
+}
+
+#[test]
+fn base_soil_adds_the_block_case_springs() {
+    let mut v = preset_json();
+    v["piles"]["base_soil"] = true.into();
+    let with = case_from(&v);
+    let piles_only = preset().assemble().unwrap();
+    let block = with.block_case().assemble().unwrap();
+    let both = with.assemble().unwrap();
+    for i in 0..6 {
+        for j in 0..6 {
+            let sum = piles_only.system.stiffness[(i, j)] + block.system.stiffness[(i, j)];
+            let tol = Tol::abs(1e-12 * both.system.stiffness.amax());
+            assert_close("K", both.system.stiffness[(i, j)], sum, tol);
+        }
+    }
+    assert!(with.report_extras().contains_key("soil_constants"));
+}
+
+#[test]
+fn every_input_problem_is_reported_with_its_field() {
+    let mut v = preset_json();
+    v["soil"]["shear_modulus"] = (-1.0).into();
+    v["piles"]["properties"]["radius"] = 0.0.into();
+    v["piles"]["layout"][1]["youngs_modulus"] = (-5.0).into();
+    v["piles"]["layout"][2]["position"] = serde_json::json!([40.0, 0.0]);
+    v["piles"]["reference_a0"] = 0.0.into();
+    v["piles"]["grid"] = serde_json::json!({"rows": 0, "columns": 2, "spacing_x": 1.0});
+    let problems = case_from(&v).assemble().err().unwrap();
+    let fields: Vec<&str> = problems.iter().map(|p| p.field.as_str()).collect();
+    for f in [
+        "soil.shear_modulus",
+        "piles.properties.radius",
+        "piles.layout[1].youngs_modulus",
+        "piles.layout[2].position",
+        "piles.reference_a0",
+        "piles.grid.rows",
+    ] {
+        assert!(fields.contains(&f), "{f} missing from {fields:?}");
+    }
+    // Unknown fields are errors too.
+    let mut w = preset_json();
+    w["piles"]["properties"]["diameter"] = 0.4.into();
+    assert!(parse_case(&w.to_string()).is_err());
+}
+
+#[test]
+fn shear_modulus_sweep_of_the_seed_runs_through_the_json_path() {
+    // The seed's Fig. 6 range, G = 0.05e7 … 2e7 kgf/m², edited at `soil.shear_modulus` as the
+    // CLI's sweep does. Softer soil must give the larger torsional response: θz is dominated
+    // by the pile group's torsional stiffness, which grows with G (seed Fig. 6c falls with G).
+    let mut last = f64::INFINITY;
+    for g_kgf in [0.05e7, 0.2e7, 0.5e7, 1e7, 2e7] {
+        let mut v = preset_json();
+        v["soil"]["shear_modulus"] = (g_kgf * KGF_N).into();
+        let a = analyze(&Case::Piles(case_from(&v)), &AnalysisOptions::sweep()).unwrap();
+        let theta_z = a.amplitudes.unwrap()[5].half_peak_to_peak;
+        assert!(
+            theta_z < last,
+            "θz amplitude should fall with G: {theta_z} at {g_kgf}"
+        );
+        last = theta_z;
+    }
+}
