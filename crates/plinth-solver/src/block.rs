@@ -291,7 +291,12 @@ mod tests {
         let ours = transfer_diagonal(k, a);
         for i in 0..6 {
             for j in 0..6 {
-                assert_close(&format!("K[{i}][{j}]"), ours[(i, j)], printed[(i, j)], EXACT);
+                assert_close(
+                    &format!("K[{i}][{j}]"),
+                    ours[(i, j)],
+                    printed[(i, j)],
+                    EXACT,
+                );
             }
         }
     }
