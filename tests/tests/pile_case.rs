@@ -358,3 +358,23 @@ fn shear_modulus_sweep_of_the_seed_runs_through_the_json_path() {
         last = theta_z;
     }
 }
+
+#[test]
+fn profile_and_tip_options_reach_the_pile_constants() {
+    // Parabolic soil with the same modulus at the tip is softer everywhere above it, so every
+    // head stiffness falls; the seed's "static" column drops the pile inertia, which softens the
+    // head at a0 > 0, so its stiffnesses rise (both are checked in detail in pile_novak.rs and
+    // novak.rs; here only that the case fields reach the model).
+    let base = preset().pile_group().unwrap().heads()[0].stiffness;
+    let mut v = preset_json();
+    v["piles"]["soil_profile"] = "parabolic".into();
+    let parabolic = case_from(&v).pile_group().unwrap().heads()[0].stiffness;
+    let mut w = preset_json();
+    w["piles"]["properties"]["tip"] = "static".into();
+    let static_tip = case_from(&w).pile_group().unwrap().heads()[0].stiffness;
+    for i in 0..6 {
+        assert!(parabolic[(i, i)] < base[(i, i)], "parabolic K[{i},{i}]");
+        assert!(static_tip[(i, i)] >= base[(i, i)], "static K[{i},{i}]");
+    }
+    assert!(static_tip[(0, 0)] > base[(0, 0)]);
+}
