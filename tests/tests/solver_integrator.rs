@@ -25,8 +25,8 @@ impl Rng {
     }
 }
 
-/// A random stable system: M, K symmetric positive definite, C = (symmetric positive definite)
-/// + (skew, gyroscopic). Energy `½ẋᵀMẋ + ½xᵀKx` then decays at rate `ẋᵀ C_sym ẋ > 0`, so every
+/// A random stable system: M, K symmetric positive definite, C a symmetric positive definite
+/// part plus a skew (gyroscopic) part. Energy `½ẋᵀMẋ + ½xᵀKx` then decays at rate `ẋᵀ C_sym ẋ > 0`, so every
 /// first-order eigenvalue has a negative real part (Meirovitch 1997, §4.10).
 fn random_stable(rng: &mut Rng, n: usize) -> LinearSystem {
     let spd = |rng: &mut Rng, scale: f64| {
