@@ -1,0 +1,170 @@
+//! End-to-end tests of the `plinth` binary: outputs, headers, exit codes and error messages.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn plinth(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_plinth"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the plinth binary runs");
+    {
+        let mut input = child.stdin.take().unwrap();
+        if let Some(s) = stdin {
+            input.write_all(s.as_bytes()).unwrap();
+        }
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn paper() -> String {
+    let o = plinth(&["preset", "paper-3dof"], None);
+    assert!(o.status.success());
+    stdout(&o)
+}
+
+#[test]
+fn presets_lists_names_and_preset_prints_json() {
+    let o = plinth(&["presets"], None);
+    assert!(o.status.success());
+    let names: Vec<String> = stdout(&o).lines().map(String::from).collect();
+    assert!(names.contains(&"paper-3dof".to_string()));
+    for n in &names {
+        let o = plinth(&["preset", n], None);
+        assert!(o.status.success(), "{n}");
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert_eq!(v["name"], n.as_str());
+    }
+    let o = plinth(&["preset", "nope"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("nope"));
+}
+
+#[test]
+fn solve_prints_a_time_history_with_dof_names() {
+    let o = plinth(&["solve", "-", "--points", "16"], Some(&paper()));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "t,x1,x2,x3");
+    assert_eq!(lines.len(), 17);
+    // The instability is reported on stderr.
+    assert!(stderr(&o).contains("unstable"));
+}
+
+#[test]
+fn amplitudes_header_is_exact_and_verify_reports_the_difference() {
+    let o = plinth(&["amplitudes", "-", "--verify"], Some(&paper()));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[0], "dof,mean,min,max,max_abs,half_peak_to_peak,rms");
+    assert_eq!(lines.len(), 4);
+    assert!(lines[1].starts_with("x1,"));
+    let err = stderr(&o);
+    assert!(err.contains("verify:") && err.contains("shooting"), "{err}");
+}
+
+#[test]
+fn sweep_gives_one_row_per_value_and_dof() {
+    let o = plinth(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "stiffness[0][0]",
+            "--values",
+            "4000,5000,6000",
+        ],
+        Some(&paper()),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        lines[0],
+        "value,dof,mean,min,max,max_abs,half_peak_to_peak,rms"
+    );
+    assert_eq!(lines.len(), 1 + 3 * 3);
+    assert!(lines[4].starts_with("5000,x1,"));
+    // The 5000 row is the unmodified case: same as `amplitudes`.
+    let a = plinth(&["amplitudes", "-"], Some(&paper()));
+    let row = stdout(&a).lines().nth(1).unwrap().to_string();
+    assert_eq!(lines[4], format!("5000,{row}"));
+    // A path that is not in the case is named.
+    let o = plinth(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "soil.shear_modulus",
+            "--values",
+            "1",
+        ],
+        Some(&paper()),
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("soil"), "{}", stderr(&o));
+}
+
+#[test]
+fn report_has_the_required_fields() {
+    let o = plinth(&["report", "-"], Some(&paper()));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["stable"], false);
+    let eig = r["eigenvalues"].as_array().unwrap();
+    assert_eq!(eig.len(), 6);
+    assert!(eig.iter().all(|e| e.as_array().unwrap().len() == 2));
+    assert!(r["natural_frequencies_hz"].is_array());
+    assert!(!r["warnings"].as_array().unwrap().is_empty());
+    assert_eq!(r["amplitudes"].as_array().unwrap().len(), 3);
+    for f in [
+        "dof",
+        "mean",
+        "min",
+        "max",
+        "max_abs",
+        "half_peak_to_peak",
+        "rms",
+    ] {
+        assert!(r["amplitudes"][0].get(f).is_some(), "{f}");
+    }
+    assert_eq!(r["harmonics"].as_array().unwrap().len(), 3);
+    assert_eq!(r["matrices"]["mass"][1][2], -2.0);
+    assert_eq!(r["matrices"]["stiffness"][0][0], 5000.0);
+}
+
+#[test]
+fn errors_name_the_field_and_exit_non_zero() {
+    let bad = paper().replace("\"damping\"", "\"dampign\"");
+    let o = plinth(&["amplitudes", "-"], Some(&bad));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("dampign"), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty());
+    let bad = paper().replace("[0, 500, 2000]", "[0, 500]");
+    let o = plinth(&["solve", "-"], Some(&bad));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("stiffness[2]"), "{}", stderr(&o));
+    let o = plinth(&["solve", "/no/such/file.json"], None);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("/no/such/file.json"));
+    let o = plinth(&["frobnicate"], None);
+    assert_eq!(o.status.code(), Some(2));
+    let o = plinth(&["solve", "-", "--points", "zero"], Some(&paper()));
+    assert_eq!(o.status.code(), Some(2));
+    let o = plinth(&["report", "-"], Some("{ not json"));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("line 1"), "{}", stderr(&o));
+}
