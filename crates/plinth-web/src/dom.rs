@@ -1,64 +1,944 @@
-//! The only module that touches the DOM: builds the page and wires events to the state.
+//! The only module that touches the DOM: builds the page, delegates events to `state::update`,
+//! renders the form, the charts (plotters on canvas) and the tables. No `innerHTML` anywhere:
+//! user text only ever reaches the page as text nodes and input values.
 
-use plotters::prelude::*;
+use crate::form::{self, Field, FieldKind, Node, SHEAR_MODULUS_PATH};
+use crate::json_path::dom_id;
+use crate::state::{self, App, Measure, Msg};
+use crate::units::{Quantity, UnitSystem};
+use crate::views::{self, Table};
+use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
+use std::cell::RefCell;
+use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast;
-use web_sys::{HtmlCanvasElement, HtmlInputElement};
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{
+    Document, Element, HtmlCanvasElement, HtmlElement, HtmlInputElement, HtmlSelectElement,
+};
 
-pub fn mount() {
-    let document = web_sys::window().unwrap().document().unwrap();
-    let body = document.body().unwrap();
-    let input: HtmlInputElement = document
-        .create_element("input")
-        .unwrap()
-        .dyn_into()
-        .unwrap();
-    input.set_id("freq");
-    input.set_value("1");
-    let canvas: HtmlCanvasElement = document
-        .create_element("canvas")
-        .unwrap()
-        .dyn_into()
-        .unwrap();
-    canvas.set_id("plot");
-    canvas.set_width(800);
-    canvas.set_height(400);
-    body.append_child(&input).unwrap();
-    body.append_child(&canvas).unwrap();
-    draw(&canvas, 1.0);
-    let c2 = canvas.clone();
-    let i2 = input.clone();
-    let cb = Closure::<dyn FnMut()>::new(move || {
-        let f: f64 = i2.value().parse().unwrap_or(1.0);
-        draw(&c2, f);
-    });
-    input
-        .add_event_listener_with_callback("input", cb.as_ref().unchecked_ref())
-        .unwrap();
-    cb.forget();
+/// The preset the page opens with: the seed's Kirloskar engine case on the 1.5 m block.
+pub const DEFAULT_PRESET: &str = "paper-block-1.5m";
+const STORAGE_KEY: &str = "plinth-case-v1";
+
+thread_local! {
+    static APP: RefCell<Option<Rc<RefCell<App>>>> = const { RefCell::new(None) };
 }
 
-fn draw(canvas: &HtmlCanvasElement, f: f64) {
-    let root = CanvasBackend::with_canvas_object(canvas.clone())
-        .unwrap()
-        .into_drawing_area();
-    root.fill(&WHITE).unwrap();
-    let mut chart = ChartBuilder::on(&root)
-        .margin(10)
-        .x_label_area_size(30)
-        .y_label_area_size(40)
-        .build_cartesian_2d(0.0..1.0, -1.2..1.2)
-        .unwrap();
-    chart.configure_mesh().draw().unwrap();
-    chart
-        .draw_series(LineSeries::new(
-            (0..=200).map(|i| {
-                let t = i as f64 / 200.0;
-                (t, (std::f64::consts::TAU * f * t).sin())
-            }),
-            &RED,
-        ))
-        .unwrap();
-    root.present().unwrap();
+fn document() -> Document {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a browser document")
+}
+
+fn el(doc: &Document, tag: &str, class: &str) -> Element {
+    let e = doc.create_element(tag).expect("valid tag");
+    if !class.is_empty() {
+        e.set_class_name(class);
+    }
+    e
+}
+
+fn text(doc: &Document, tag: &str, class: &str, content: &str) -> Element {
+    let e = el(doc, tag, class);
+    e.set_text_content(Some(content));
+    e
+}
+
+fn by_id(id: &str) -> Option<Element> {
+    document().get_element_by_id(id)
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map(|p| p.now())
+        .unwrap_or(0.0)
+}
+
+/// Build the page, restore or load the case, solve and draw.
+pub fn mount() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info.to_string();
+        web_sys::console::error_1(&JsValue::from_str(&message));
+        if let Some(banner) = by_id("panic-banner") {
+            banner.set_text_content(Some(&format!(
+                "Plinth hit an internal error (a bug; your case is kept in this browser's storage). Reload the page to continue. Details: {message}"
+            )));
+            let _ = banner.remove_attribute("hidden");
+        }
+    }));
+    let doc = document();
+    let body = doc.body().expect("a body");
+    build_skeleton(&doc, &body);
+    let app = initial_app();
+    let app = Rc::new(RefCell::new(app));
+    APP.with(|a| *a.borrow_mut() = Some(app.clone()));
+    install_listeners(&doc);
+    let t0 = now_ms();
+    render_form(&app.borrow());
+    render_outputs(&app.borrow());
+    set_status(&app.borrow(), 0.0, now_ms() - t0);
+}
+
+/// From a share link (`#case=`), else the autosaved case, else the default preset.
+fn initial_app() -> App {
+    let window = web_sys::window().expect("a window");
+    let mut app = App::new(DEFAULT_PRESET);
+    let from_hash = window
+        .location()
+        .hash()
+        .ok()
+        .and_then(|h| h.strip_prefix("#case=").map(str::to_string))
+        .and_then(|enc| js_sys::decode_uri_component(&enc).ok())
+        .and_then(|s| s.as_string());
+    let saved = || {
+        window
+            .local_storage()
+            .ok()
+            .flatten()
+            .and_then(|s| s.get_item(STORAGE_KEY).ok().flatten())
+    };
+    if let Some(json) = from_hash.or_else(saved) {
+        state::update(&mut app, Msg::Import(json));
+    }
+    app
+}
+
+fn build_skeleton(doc: &Document, body: &HtmlElement) {
+    let banner = el(doc, "div", "banner");
+    banner.set_id("panic-banner");
+    let _ = banner.set_attribute("hidden", "");
+    let _ = banner.set_attribute("role", "alert");
+    let _ = body.append_child(&banner);
+
+    let header = el(doc, "header", "top");
+    let _ = header.append_child(&text(doc, "h1", "", "Plinth"));
+    let _ = header.append_child(&text(
+        doc,
+        "span",
+        "tagline",
+        "steady-state vibration of machine foundations (Fourier method)",
+    ));
+    let controls = el(doc, "div", "controls");
+    let preset = select(doc, "preset", "Case");
+    for name in plinth_solver::presets::names() {
+        add_option(doc, &preset.1, name, name);
+    }
+    let _ = controls.append_child(&preset.0);
+    let units = select(doc, "units", "Units");
+    add_option(doc, &units.1, "si", "SI (N, kN, Pa, MPa, kg, m)");
+    add_option(doc, &units.1, "kgf", "seed (kgf, kgf·m, kgf/m²)");
+    let _ = controls.append_child(&units.0);
+    for (id, label) in [
+        ("share", "Share link"),
+        ("export-json", "Export case JSON"),
+        ("export-csv", "Export results CSV"),
+    ] {
+        let b = text(doc, "button", "", label);
+        b.set_id(id);
+        let _ = b.set_attribute("type", "button");
+        let _ = controls.append_child(&b);
+    }
+    let import_label = text(doc, "label", "button-like", "Import case JSON");
+    let import: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+    import.set_type("file");
+    import.set_id("import");
+    import.set_accept("application/json,.json");
+    let _ = import_label.append_child(&import);
+    let _ = controls.append_child(&import_label);
+    let _ = header.append_child(&controls);
+    let _ = body.append_child(&header);
+
+    let status = el(doc, "div", "status");
+    status.set_id("status");
+    let _ = status.set_attribute("role", "status");
+    let _ = body.append_child(&status);
+
+    let main = el(doc, "main", "layout");
+    let inputs = el(doc, "section", "inputs");
+    let _ = inputs.set_attribute("aria-label", "Inputs");
+    let form_box = el(doc, "div", "");
+    form_box.set_id("form");
+    let _ = inputs.append_child(&form_box);
+    let outputs = el(doc, "section", "outputs");
+    let _ = outputs.set_attribute("aria-label", "Results");
+    let messages = el(doc, "ul", "messages");
+    messages.set_id("messages");
+    let _ = outputs.append_child(&messages);
+    let view = el(doc, "div", "view-controls");
+    let measure = select(doc, "measure", "Amplitude measure");
+    add_option(doc, &measure.1, "hpp", Measure::HalfPeakToPeak.label());
+    add_option(doc, &measure.1, "max", Measure::MaxAbs.label());
+    let _ = view.append_child(&measure.0);
+    let point = select(doc, "point", "Response at");
+    let _ = view.append_child(&point.0);
+    let series = el(doc, "div", "series");
+    series.set_id("series");
+    let _ = view.append_child(&series);
+    let _ = outputs.append_child(&view);
+    for (id, title, height) in [
+        ("chart-time", "Response vs time", 360),
+        ("chart-sweep", "Amplitude vs soil G", 320),
+        ("chart-resonance", "Resonance picture", 260),
+        ("chart-load", "Load component and its Fourier series", 240),
+        ("chart-plan", "Plan view", 420),
+    ] {
+        let figure = el(doc, "figure", "chart");
+        figure.set_id(&format!("{id}-figure"));
+        let canvas: HtmlCanvasElement = el(doc, "canvas", "").dyn_into().expect("canvas");
+        canvas.set_id(id);
+        canvas.set_width(if id == "chart-plan" { 420 } else { 760 });
+        canvas.set_height(height);
+        let _ = canvas.set_attribute("role", "img");
+        let _ = canvas.set_attribute("aria-label", title);
+        let _ = figure.append_child(&canvas);
+        let caption = el(doc, "figcaption", "");
+        if id == "chart-load" {
+            let load = select(doc, "load", "Load component");
+            let _ = caption.append_child(&load.0);
+        }
+        let png = text(doc, "button", "small", "PNG");
+        let _ = png.set_attribute("type", "button");
+        let _ = png.set_attribute("data-png", id);
+        let _ = png.set_attribute("aria-label", &format!("Export {title} as PNG"));
+        let _ = caption.append_child(&png);
+        let _ = figure.append_child(&caption);
+        let _ = outputs.append_child(&figure);
+    }
+    let tables = el(doc, "div", "tables");
+    tables.set_id("tables");
+    let _ = outputs.append_child(&tables);
+    let _ = main.append_child(&inputs);
+    let _ = main.append_child(&outputs);
+    let _ = body.append_child(&main);
+}
+
+fn select(doc: &Document, id: &str, label: &str) -> (Element, HtmlSelectElement) {
+    let wrap = el(doc, "label", "inline");
+    let _ = wrap.append_child(&text(doc, "span", "", label));
+    let s: HtmlSelectElement = el(doc, "select", "").dyn_into().expect("select");
+    s.set_id(id);
+    let _ = wrap.append_child(&s);
+    (wrap, s)
+}
+
+fn add_option(doc: &Document, s: &HtmlSelectElement, value: &str, label: &str) {
+    let o = text(doc, "option", "", label);
+    let _ = o.set_attribute("value", value);
+    let _ = s.append_child(&o);
+}
+
+/// Apply a message and redraw what it needs; timings go to the status line.
+fn dispatch(msg: Msg) {
+    let Some(app) = APP.with(|a| a.borrow().clone()) else {
+        return;
+    };
+    let t0 = now_ms();
+    let redraw = state::update(&mut app.borrow_mut(), msg);
+    let t1 = now_ms();
+    let app = app.borrow();
+    if redraw.form {
+        render_form(&app);
+    }
+    render_problems(&app);
+    if redraw.outputs {
+        render_outputs(&app);
+    }
+    let t2 = now_ms();
+    set_status(&app, t1 - t0, t2 - t1);
+    if let Some(storage) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
+        let _ = storage.set_item(STORAGE_KEY, &app.case_json());
+    }
+}
+
+fn set_status(app: &App, solve_ms: f64, draw_ms: f64) {
+    let Some(status) = by_id("status") else {
+        return;
+    };
+    let state = if app.stale {
+        "stale: showing the last valid result"
+    } else {
+        "up to date"
+    };
+    status.set_text_content(Some(&format!(
+        "{} — {state}. Last edit: solve {solve_ms:.1} ms, draw {draw_ms:.1} ms.",
+        app.preset
+    )));
+    let _ = status.set_attribute("data-solve-ms", &format!("{solve_ms:.3}"));
+    let _ = status.set_attribute("data-draw-ms", &format!("{draw_ms:.3}"));
+    let _ = status.set_attribute("data-stale", if app.stale { "1" } else { "0" });
+}
+
+fn install_listeners(doc: &Document) {
+    let on = |target: &Element, event: &str, f: Box<dyn FnMut(web_sys::Event)>| {
+        let cb = Closure::wrap(f);
+        let _ = target.add_event_listener_with_callback(event, cb.as_ref().unchecked_ref());
+        cb.forget();
+    };
+    let form_box = by_id("form").expect("form");
+    on(&form_box, "input", Box::new(|e| form_event(&e, false)));
+    on(&form_box, "change", Box::new(|e| form_event(&e, true)));
+    on(&form_box, "click", Box::new(|e| form_click(&e)));
+    let body: Element = doc.body().expect("body").into();
+    on(
+        &body,
+        "click",
+        Box::new(|e| {
+            let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+                return;
+            };
+            if let Some(id) = target.get_attribute("data-png") {
+                export_png(&id);
+                return;
+            }
+            match target.id().as_str() {
+                "share" => share_link(),
+                "export-json" => with_app(|app| {
+                    download("plinth-case.json", "application/json", &app.case_json())
+                }),
+                "export-csv" => with_app(|app| {
+                    if let Some(csv) = views::results_csv(app) {
+                        download("plinth-results.csv", "text/csv", &csv);
+                    }
+                }),
+                _ => {}
+            }
+        }),
+    );
+    on(
+        &body,
+        "change",
+        Box::new(|e| {
+            let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+                return;
+            };
+            let value = target.dyn_ref::<HtmlSelectElement>().map(|s| s.value());
+            match (target.id().as_str(), value) {
+                ("preset", Some(v)) => dispatch(Msg::LoadPreset(v)),
+                ("units", Some(v)) => dispatch(Msg::SetUnits(if v == "kgf" {
+                    UnitSystem::Kgf
+                } else {
+                    UnitSystem::Si
+                })),
+                ("measure", Some(v)) => dispatch(Msg::SetMeasure(if v == "max" {
+                    Measure::MaxAbs
+                } else {
+                    Measure::HalfPeakToPeak
+                })),
+                ("point", Some(v)) => dispatch(Msg::SelectPoint((!v.is_empty()).then_some(v))),
+                ("load", Some(v)) => dispatch(Msg::SelectLoad(v.parse().unwrap_or(0))),
+                ("import", _) => import_file(&target),
+                _ => {
+                    if let Some(name) = target.get_attribute("data-series") {
+                        dispatch(Msg::ToggleSeries(name));
+                    }
+                }
+            }
+        }),
+    );
+}
+
+fn with_app(f: impl FnOnce(&App)) {
+    if let Some(app) = APP.with(|a| a.borrow().clone()) {
+        f(&app.borrow());
+    }
+}
+
+/// Form inputs carry `data-path` and `data-action`; one delegated listener serves them all.
+fn form_event(e: &web_sys::Event, is_change: bool) {
+    let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+        return;
+    };
+    let (Some(path), Some(action)) = (
+        target.get_attribute("data-path"),
+        target.get_attribute("data-action"),
+    ) else {
+        return;
+    };
+    let value = if let Some(i) = target.dyn_ref::<HtmlInputElement>() {
+        if action == "bool" {
+            i.checked().to_string()
+        } else {
+            i.value()
+        }
+    } else if let Some(t) = target.dyn_ref::<web_sys::HtmlTextAreaElement>() {
+        t.value()
+    } else if let Some(s) = target.dyn_ref::<HtmlSelectElement>() {
+        s.value()
+    } else {
+        return;
+    };
+    let msg = match (action.as_str(), is_change) {
+        ("edit", false) => Msg::Edit { path, text: value },
+        ("table", false) => Msg::EditTable { path, text: value },
+        ("slide", false) => match value.parse::<f64>() {
+            Ok(si) => {
+                // Keep the number field in step with the slider.
+                with_app(|app| {
+                    if let Some(field) =
+                        by_id(&dom_id(&path)).and_then(|f| f.dyn_into::<HtmlInputElement>().ok())
+                    {
+                        field.set_value(&Quantity::Modulus.format(si, app.units));
+                    }
+                });
+                Msg::Slide { path, si }
+            }
+            Err(_) => return,
+        },
+        ("bool", true) => Msg::SetBool {
+            path,
+            value: value == "true",
+        },
+        ("choice", true) => Msg::SetChoice { path, value },
+        _ => return,
+    };
+    dispatch(msg);
+}
+
+fn form_click(e: &web_sys::Event) {
+    let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+        return;
+    };
+    let (Some(path), Some(action)) = (
+        target.get_attribute("data-list"),
+        target.get_attribute("data-row-action"),
+    ) else {
+        return;
+    };
+    let index = target
+        .get_attribute("data-index")
+        .and_then(|i| i.parse().ok())
+        .unwrap_or(0);
+    dispatch(match action.as_str() {
+        "add" => Msg::AddRow { path },
+        "remove" => Msg::RemoveRow { path, index },
+        "up" => Msg::MoveRow {
+            path,
+            index,
+            up: true,
+        },
+        "down" => Msg::MoveRow {
+            path,
+            index,
+            up: false,
+        },
+        _ => return,
+    });
+}
+
+fn render_form(app: &App) {
+    let doc = document();
+    let Some(form_box) = by_id("form") else {
+        return;
+    };
+    form_box.set_text_content(None);
+    let root = form::build(&app.doc);
+    let _ = form_box.append_child(&render_node(&doc, app, &root, 0));
+    if let Some(s) = by_id("preset").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_value(&app.preset);
+    }
+    if let Some(s) = by_id("units").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_value(if app.units == UnitSystem::Kgf {
+            "kgf"
+        } else {
+            "si"
+        });
+    }
+    render_problems(app);
+}
+
+fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element {
+    match node {
+        Node::Group {
+            title,
+            help,
+            children,
+            ..
+        } => {
+            let fs = el(doc, if depth == 0 { "div" } else { "fieldset" }, "group");
+            if depth > 0 {
+                let _ = fs.append_child(&text(doc, "legend", "", title));
+            }
+            if let Some(help) = help {
+                let _ = fs.append_child(&text(doc, "p", "help", help));
+            }
+            for child in children {
+                let _ = fs.append_child(&render_node(doc, app, child, depth + 1));
+            }
+            fs
+        }
+        Node::Field(field) => render_field(doc, app, field),
+        Node::Rows {
+            path,
+            title,
+            help,
+            columns,
+            n_rows,
+        } => {
+            let fs = el(doc, "fieldset", "group");
+            let _ = fs.append_child(&text(doc, "legend", "", title));
+            if let Some(help) = help {
+                let _ = fs.append_child(&text(doc, "p", "help", help));
+            }
+            let wrap = el(doc, "div", "table-wrap");
+            let table = el(doc, "table", "rows");
+            let head = el(doc, "tr", "");
+            for (key, label, kind) in columns {
+                let f = Field {
+                    path: format!("{path}[0].{key}"),
+                    label: label.clone(),
+                    kind: *kind,
+                };
+                let unit = f.unit(app.units);
+                let _ = head.append_child(&text(
+                    doc,
+                    "th",
+                    "",
+                    &if unit.is_empty() {
+                        label.clone()
+                    } else {
+                        format!("{label} ({unit})")
+                    },
+                ));
+                let _ = key;
+            }
+            let _ = head.append_child(&text(doc, "th", "", ""));
+            let _ = table.append_child(&head);
+            for i in 0..*n_rows {
+                let tr = el(doc, "tr", "");
+                for (key, label, kind) in columns {
+                    let td = el(doc, "td", "");
+                    let f = Field {
+                        path: format!("{path}[{i}].{key}"),
+                        label: format!("{label}, row {}", i + 1),
+                        kind: *kind,
+                    };
+                    let _ = td.append_child(&input_for(doc, app, &f));
+                    let _ = td.append_child(&problem_span(doc, &f.path));
+                    let _ = tr.append_child(&td);
+                }
+                let td = el(doc, "td", "row-buttons");
+                for (action, label, aria) in [
+                    ("up", "↑", "Move up"),
+                    ("down", "↓", "Move down"),
+                    ("remove", "✕", "Remove"),
+                ] {
+                    let _ = td.append_child(&row_button(
+                        doc,
+                        path,
+                        action,
+                        i,
+                        label,
+                        &format!("{aria} row {}", i + 1),
+                    ));
+                }
+                let _ = tr.append_child(&td);
+                let _ = table.append_child(&tr);
+            }
+            let _ = wrap.append_child(&table);
+            let _ = fs.append_child(&wrap);
+            let _ = fs.append_child(&row_button(doc, path, "add", 0, "+ Add row", "Add a row"));
+            fs
+        }
+        Node::Items {
+            path,
+            title,
+            help,
+            items,
+        } => {
+            let fs = el(doc, "fieldset", "group");
+            let _ = fs.append_child(&text(doc, "legend", "", title));
+            if let Some(help) = help {
+                let _ = fs.append_child(&text(doc, "p", "help", help));
+            }
+            for (i, item) in items.iter().enumerate() {
+                let sub = render_node(doc, app, item, depth + 1);
+                let buttons = el(doc, "div", "row-buttons");
+                for (action, label, aria) in [
+                    ("up", "↑", "Move up"),
+                    ("down", "↓", "Move down"),
+                    ("remove", "✕ Remove", "Remove"),
+                ] {
+                    let _ = buttons.append_child(&row_button(
+                        doc,
+                        path,
+                        action,
+                        i,
+                        label,
+                        &format!("{aria} item {}", i + 1),
+                    ));
+                }
+                let _ = sub.append_child(&buttons);
+                let _ = fs.append_child(&sub);
+            }
+            let _ = fs.append_child(&row_button(doc, path, "add", 0, "+ Add", "Add an item"));
+            fs
+        }
+        Node::Matrix { path, title, shape } => {
+            let fs = el(doc, "fieldset", "group");
+            let _ = fs.append_child(&text(doc, "legend", "", title));
+            let wrap = el(doc, "div", "table-wrap");
+            let table = el(doc, "table", "matrix");
+            for i in 0..shape.0 {
+                let tr = el(doc, "tr", "");
+                for j in 0..shape.1 {
+                    let td = el(doc, "td", "");
+                    let f = Field {
+                        path: format!("{path}[{i}][{j}]"),
+                        label: format!("{title} row {} column {}", i + 1, j + 1),
+                        kind: FieldKind::Number(Quantity::Plain),
+                    };
+                    let _ = td.append_child(&input_for(doc, app, &f));
+                    let _ = tr.append_child(&td);
+                }
+                let _ = table.append_child(&tr);
+            }
+            let _ = wrap.append_child(&table);
+            let _ = fs.append_child(&wrap);
+            let _ = fs.append_child(&problem_span(doc, path));
+            fs
+        }
+    }
+}
+
+fn row_button(
+    doc: &Document,
+    list: &str,
+    action: &str,
+    index: usize,
+    label: &str,
+    aria: &str,
+) -> Element {
+    let b = text(doc, "button", "small", label);
+    let _ = b.set_attribute("type", "button");
+    let _ = b.set_attribute("data-list", list);
+    let _ = b.set_attribute("data-row-action", action);
+    let _ = b.set_attribute("data-index", &index.to_string());
+    let _ = b.set_attribute("aria-label", aria);
+    b
+}
+
+fn problem_span(doc: &Document, path: &str) -> Element {
+    let span = el(doc, "span", "problem");
+    span.set_id(&format!("{}-problem", dom_id(path)));
+    let _ = span.set_attribute("aria-live", "polite");
+    span
+}
+
+fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
+    let row = el(doc, "div", "field");
+    let label = el(doc, "label", "");
+    let _ = label.set_attribute("for", &dom_id(&field.path));
+    let unit = field.unit(app.units);
+    label.set_text_content(Some(&if unit.is_empty() || unit == "–" {
+        field.label.clone()
+    } else {
+        format!("{} ({unit})", field.label)
+    }));
+    let _ = row.append_child(&label);
+    let _ = row.append_child(&input_for(doc, app, field));
+    if field.path == SHEAR_MODULUS_PATH {
+        let slider: HtmlInputElement = el(doc, "input", "slider").dyn_into().expect("input");
+        slider.set_type("range");
+        slider.set_id("g-slider");
+        let (lo, hi) = app.view.sweep_range_pa;
+        slider.set_min(&lo.to_string());
+        slider.set_max(&hi.to_string());
+        slider.set_step(&((hi - lo) / 400.0).to_string());
+        slider.set_value(&app.shear_modulus_pa().unwrap_or(lo).to_string());
+        let _ = slider.set_attribute("data-path", &field.path);
+        let _ = slider.set_attribute("data-action", "slide");
+        let _ = slider.set_attribute("aria-label", "Soil shear modulus G (slider)");
+        let _ = row.append_child(&slider);
+    }
+    let _ = row.append_child(&problem_span(doc, &field.path));
+    row
+}
+
+fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
+    let id = dom_id(&field.path);
+    let value = app.field_text(&field.path, field.kind);
+    let e: Element = match field.kind {
+        FieldKind::Table => {
+            let t = el(doc, "textarea", "table-input");
+            let _ = t.set_attribute("rows", "8");
+            let _ = t.set_attribute("data-action", "table");
+            let _ = t.set_attribute("spellcheck", "false");
+            t.set_text_content(Some(&value));
+            t
+        }
+        FieldKind::Choice(options) => {
+            let s: HtmlSelectElement = el(doc, "select", "").dyn_into().expect("select");
+            for o in options {
+                add_option(doc, &s, o, o);
+            }
+            s.set_value(&value);
+            let _ = s.set_attribute("data-action", "choice");
+            s.into()
+        }
+        FieldKind::Bool => {
+            let i: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+            i.set_type("checkbox");
+            i.set_checked(value == "true");
+            let _ = i.set_attribute("data-action", "bool");
+            i.into()
+        }
+        FieldKind::Number(_) | FieldKind::Text => {
+            let i: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+            i.set_type("text");
+            if matches!(field.kind, FieldKind::Number(_)) {
+                let _ = i.set_attribute("inputmode", "decimal");
+            }
+            i.set_value(&value);
+            let _ = i.set_attribute("data-action", "edit");
+            i.into()
+        }
+    };
+    e.set_id(&id);
+    let _ = e.set_attribute("data-path", &field.path);
+    let _ = e.set_attribute("aria-label", &field.label);
+    e
+}
+
+fn render_problems(app: &App) {
+    let doc = document();
+    if let Ok(spans) = doc.query_selector_all(".problem") {
+        for i in 0..spans.length() {
+            if let Some(node) = spans.item(i) {
+                node.set_text_content(None);
+            }
+        }
+    }
+    if let Ok(invalid) = doc.query_selector_all("[aria-invalid]") {
+        for i in 0..invalid.length() {
+            if let Some(e) = invalid.item(i).and_then(|n| n.dyn_into::<Element>().ok()) {
+                let _ = e.remove_attribute("aria-invalid");
+            }
+        }
+    }
+    for (path, message) in &app.field_problems {
+        let id = dom_id(path);
+        if let Some(span) = by_id(&format!("{id}-problem")) {
+            span.set_text_content(Some(message));
+        }
+        if let Some(input) = by_id(&id) {
+            let _ = input.set_attribute("aria-invalid", "true");
+        }
+    }
+}
+
+fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
+    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
+        return;
+    };
+    let figure = by_id(&format!("{id}-figure"));
+    let Some(spec) = spec else {
+        if let Some(f) = figure {
+            let _ = f.set_attribute("hidden", "");
+        }
+        return;
+    };
+    if let Some(f) = figure {
+        let _ = f.remove_attribute("hidden");
+    }
+    let Some(backend) = CanvasBackend::with_canvas_object(canvas) else {
+        return;
+    };
+    let root = backend.into_drawing_area();
+    if let Err(e) = crate::chart::draw(&root, spec) {
+        web_sys::console::warn_1(&JsValue::from_str(&e));
+    }
+    let _ = root.present();
+}
+
+fn render_outputs(app: &App) {
+    let doc = document();
+    if let Some(list) = by_id("messages") {
+        list.set_text_content(None);
+        for (warn, message) in views::messages(app) {
+            let _ = list.append_child(&text(
+                &doc,
+                "li",
+                if warn { "warn" } else { "ok" },
+                &message,
+            ));
+        }
+    }
+    render_view_controls(&doc, app);
+    draw_chart("chart-time", Some(&views::time_chart(app)));
+    draw_chart("chart-sweep", views::sweep_chart(app).as_ref());
+    draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
+    draw_chart("chart-load", views::load_chart(app).as_ref());
+    draw_chart("chart-plan", views::plan_chart(app).as_ref());
+    if let Some(tables) = by_id("tables") {
+        tables.set_text_content(None);
+        let mut all = Vec::new();
+        all.extend(views::amplitude_table(app));
+        all.extend(views::modes_table(app));
+        all.extend(views::extra_tables(app));
+        all.extend(views::matrix_tables(app));
+        for t in &all {
+            let _ = tables.append_child(&render_table(&doc, t));
+        }
+    }
+}
+
+fn render_view_controls(doc: &Document, app: &App) {
+    if let Some(s) = by_id("measure").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_value(if app.view.measure == Measure::MaxAbs {
+            "max"
+        } else {
+            "hpp"
+        });
+    }
+    if let Some(s) = by_id("point").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_text_content(None);
+        let centre = if app
+            .results
+            .as_ref()
+            .is_some_and(|r| r.analysis.system.n_dof() == 6)
+        {
+            "combined C.G. (DOFs)"
+        } else {
+            "DOFs"
+        };
+        add_option(doc, &s, "", centre);
+        if let Some(r) = &app.results {
+            for p in &r.analysis.points {
+                add_option(doc, &s, &p.name, &p.name);
+            }
+        }
+        s.set_value(app.view.point.as_deref().unwrap_or(""));
+    }
+    if let Some(s) = by_id("load").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_text_content(None);
+        if let Some(loads) = app.doc.get("loads").and_then(|l| l.as_array()) {
+            for (i, l) in loads.iter().enumerate() {
+                let name = l
+                    .get("name")
+                    .and_then(|n| n.as_str())
+                    .map(str::to_string)
+                    .unwrap_or(format!("load {}", i + 1));
+                add_option(doc, &s, &i.to_string(), &name);
+            }
+        }
+        s.set_value(&app.view.load_index.to_string());
+    }
+    if let Some(series) = by_id("series") {
+        series.set_text_content(None);
+        let names: Vec<String> = app
+            .results
+            .as_ref()
+            .map(|r| match &app.view.point {
+                Some(p) => r
+                    .analysis
+                    .points
+                    .iter()
+                    .find(|x| &x.name == p)
+                    .map(|x| x.steady_state.dof_names.clone())
+                    .unwrap_or_default(),
+                None => r.analysis.steady_state.dof_names.clone(),
+            })
+            .unwrap_or_default();
+        for name in names {
+            let label = el(doc, "label", "inline");
+            let cb: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+            cb.set_type("checkbox");
+            cb.set_checked(!app.view.hidden.contains(&name));
+            let _ = cb.set_attribute("data-series", &name);
+            let _ = label.append_child(&cb);
+            let _ = label.append_child(&text(doc, "span", "", &name));
+            let _ = series.append_child(&label);
+        }
+    }
+}
+
+fn render_table(doc: &Document, t: &Table) -> Element {
+    let wrap = el(doc, "div", "table-wrap");
+    let table = el(doc, "table", "out");
+    let _ = table.append_child(&text(doc, "caption", "", &t.title));
+    let head = el(doc, "tr", "");
+    for h in &t.header {
+        let _ = head.append_child(&text(doc, "th", "", h));
+    }
+    let _ = table.append_child(&head);
+    for row in &t.rows {
+        let tr = el(doc, "tr", "");
+        for c in row {
+            let _ = tr.append_child(&text(doc, "td", "", c));
+        }
+        let _ = table.append_child(&tr);
+    }
+    let _ = wrap.append_child(&table);
+    wrap
+}
+
+fn share_link() {
+    with_app(|app| {
+        let compact = app.doc.to_string();
+        let encoded: String = js_sys::encode_uri_component(&compact).into();
+        if let Some(w) = web_sys::window() {
+            let _ = w.location().set_hash(&format!("case={encoded}"));
+        }
+        if let Some(status) = by_id("status") {
+            status.set_text_content(Some(
+                "Share link: the address bar now holds the whole case; copy it.",
+            ));
+        }
+    });
+}
+
+fn download(filename: &str, mime: &str, content: &str) {
+    let parts = js_sys::Array::of1(&JsValue::from_str(content));
+    let bag = web_sys::BlobPropertyBag::new();
+    bag.set_type(mime);
+    let Ok(blob) = web_sys::Blob::new_with_str_sequence_and_options(&parts, &bag) else {
+        return;
+    };
+    let Ok(url) = web_sys::Url::create_object_url_with_blob(&blob) else {
+        return;
+    };
+    click_link(&url, filename);
+    let _ = web_sys::Url::revoke_object_url(&url);
+}
+
+fn click_link(href: &str, filename: &str) {
+    let doc = document();
+    if let Ok(a) = doc
+        .create_element("a")
+        .map(|a| a.unchecked_into::<web_sys::HtmlAnchorElement>())
+    {
+        a.set_href(href);
+        a.set_download(filename);
+        a.click();
+    }
+}
+
+fn export_png(id: &str) {
+    if let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) {
+        if let Ok(url) = canvas.to_data_url() {
+            click_link(&url, &format!("plinth-{id}.png"));
+        }
+    }
+}
+
+fn import_file(target: &Element) {
+    let Some(input) = target.dyn_ref::<HtmlInputElement>() else {
+        return;
+    };
+    let Some(file) = input.files().and_then(|f| f.get(0)) else {
+        return;
+    };
+    let Ok(reader) = web_sys::FileReader::new() else {
+        return;
+    };
+    let r2 = reader.clone();
+    let onload = Closure::once_into_js(move || {
+        if let Some(text) = r2.result().ok().and_then(|v| v.as_string()) {
+            dispatch(Msg::Import(text));
+        }
+    });
+    reader.set_onload(Some(onload.unchecked_ref()));
+    let _ = reader.read_as_text(&file);
 }

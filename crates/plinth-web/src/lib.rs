@@ -1,4 +1,13 @@
 //! Plinth's browser front end: builds the page from Rust, keeps the state, draws the charts.
+//!
+//! Pure modules (`units`, `json_path`, `chart`) are tested natively; only `dom` touches web-sys.
+
+pub mod chart;
+pub mod form;
+pub mod json_path;
+pub mod state;
+pub mod units;
+pub mod views;
 
 #[cfg(target_arch = "wasm32")]
 mod dom;

@@ -8,7 +8,7 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// W3C WebDriver's key for element references.
-const ELEMENT_KEY: &str = "element-6066-11e4-a52f-4a0e6f47bc8f";
+const ELEMENT_KEY: &str = "element-6066-11e4-a52e-4f735466cecf";
 
 /// Run every scenario against `dist/` (which `trunk build` must have produced).
 pub fn run_all(tc: &Toolchain) -> Result<(), String> {
@@ -226,7 +226,7 @@ impl Driver {
         v[ELEMENT_KEY]
             .as_str()
             .map(str::to_string)
-            .ok_or_else(|| format!("no element `{css}`"))
+            .ok_or_else(|| format!("no element `{css}` (WebDriver said {v})"))
     }
 
     fn clear(&self, element: &str) -> Result<(), String> {

@@ -1,0 +1,312 @@
+//! Chart specifications built from results, and drawing them on any plotters backend.
+//!
+//! Pure: the page draws on a canvas, the native tests draw into an SVG string.
+
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Okabe–Ito colour-blind-safe palette (Okabe & Ito 2008, "Color Universal Design").
+pub const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),   // blue
+    RGBColor(213, 94, 0),    // vermillion
+    RGBColor(0, 158, 115),   // bluish green
+    RGBColor(204, 121, 167), // reddish purple
+    RGBColor(230, 159, 0),   // orange
+    RGBColor(86, 180, 233),  // sky blue
+    RGBColor(0, 0, 0),       // black
+];
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// A solid line.
+    Line,
+    /// A dashed line (reconstructions, cross-checks).
+    Dashed,
+    /// Dots only (samples).
+    Dots,
+    /// Vertical stems from zero (spectra).
+    Stems,
+}
+
+/// One curve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// Points in chart units.
+    pub points: Vec<(f64, f64)>,
+    /// Index into [`PALETTE`].
+    pub color: usize,
+    /// Drawing style.
+    pub style: Style,
+}
+
+/// Everything needed to draw one chart.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartSpec {
+    /// Caption above the plot.
+    pub title: String,
+    /// X axis label with unit.
+    pub x_label: String,
+    /// Y axis label with unit.
+    pub y_label: String,
+    /// The curves.
+    pub series: Vec<Series>,
+    /// Vertical marker lines `(x, label)`, e.g. the current soil G.
+    pub markers: Vec<(f64, String)>,
+    /// Logarithmic x axis.
+    pub log_x: bool,
+    /// Results are from the last valid input, not the current one.
+    pub stale: bool,
+    /// Axis ranges to use instead of the data bounds (e.g. an equal-scale plan view).
+    pub fixed_bounds: Option<((f64, f64), (f64, f64))>,
+}
+
+impl ChartSpec {
+    /// An empty chart with a title and axis labels.
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+    ) -> Self {
+        Self {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series: Vec::new(),
+            markers: Vec::new(),
+            log_x: false,
+            stale: false,
+            fixed_bounds: None,
+        }
+    }
+
+    /// Data bounds over all series and markers, padded; never empty or degenerate.
+    pub fn bounds(&self) -> ((f64, f64), (f64, f64)) {
+        if let Some(fixed) = self.fixed_bounds {
+            return fixed;
+        }
+        let mut x = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut y = (f64::INFINITY, f64::NEG_INFINITY);
+        for s in &self.series {
+            for &(px, py) in &s.points {
+                if px.is_finite() && py.is_finite() {
+                    x = (x.0.min(px), x.1.max(px));
+                    y = (y.0.min(py), y.1.max(py));
+                }
+            }
+            if s.style == Style::Stems {
+                y = (y.0.min(0.0), y.1.max(0.0));
+            }
+        }
+        for &(mx, _) in &self.markers {
+            if mx.is_finite() {
+                x = (x.0.min(mx), x.1.max(mx));
+            }
+        }
+        if !x.0.is_finite() {
+            x = (0.0, 1.0);
+        }
+        if !y.0.is_finite() {
+            y = (-1.0, 1.0);
+        }
+        let pad = |(lo, hi): (f64, f64), frac: f64| {
+            let span = hi - lo;
+            if span <= f64::EPSILON * (lo.abs() + hi.abs()).max(f64::MIN_POSITIVE) {
+                let d = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+                (lo - d, hi + d)
+            } else {
+                (lo - span * frac, hi + span * frac)
+            }
+        };
+        (if self.log_x { x } else { pad(x, 0.0) }, pad(y, 0.06))
+    }
+}
+
+/// Draw `spec` filling `area`.
+pub fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    spec: &ChartSpec,
+) -> Result<(), String> {
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("chart `{}`: {e}", spec.title);
+    area.fill(&WHITE).map_err(err)?;
+    let ((x0, x1), (y0, y1)) = spec.bounds();
+    let title = if spec.stale {
+        format!("{} (stale: last valid input)", spec.title)
+    } else {
+        spec.title.clone()
+    };
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .caption(title, ("sans-serif", 15))
+        .margin(8)
+        .x_label_area_size(34)
+        .y_label_area_size(62);
+    if spec.log_x && x0 > 0.0 && x1 > x0 {
+        let mut chart = builder
+            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+            .map_err(err)?;
+        mesh_and_series(&mut chart, spec).map_err(err)
+    } else {
+        let mut chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
+        mesh_and_series(&mut chart, spec).map_err(err)
+    }
+}
+
+fn mesh_and_series<'a, DB, X>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<X, plotters::coord::types::RangedCoordf64>>,
+    spec: &ChartSpec,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    chart
+        .configure_mesh()
+        .x_desc(spec.x_label.as_str())
+        .y_desc(spec.y_label.as_str())
+        .x_labels(7)
+        .y_labels(6)
+        .y_label_formatter(&|v| short(*v))
+        .x_label_formatter(&|v| short(*v))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    let (_, (y0, y1)) = spec.bounds();
+    for (x, label) in &spec.markers {
+        let grey = RGBColor(90, 90, 90);
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(*x, y0), (*x, y1)],
+                4,
+                3,
+                grey.stroke_width(1),
+            ))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], grey));
+    }
+    for s in &spec.series {
+        let color = PALETTE[s.color % PALETTE.len()];
+        let legend = move |(x, y): (i32, i32)| {
+            PathElement::new([(x, y), (x + 16, y)], color.stroke_width(2))
+        };
+        match s.style {
+            Style::Line => chart
+                .draw_series(LineSeries::new(
+                    s.points.iter().copied(),
+                    color.stroke_width(2),
+                ))?
+                .label(s.label.as_str())
+                .legend(legend),
+            Style::Dashed => chart
+                .draw_series(DashedLineSeries::new(
+                    s.points.iter().copied(),
+                    6,
+                    4,
+                    color.stroke_width(2),
+                ))?
+                .label(s.label.as_str())
+                .legend(legend),
+            Style::Dots => chart
+                .draw_series(s.points.iter().map(|&p| Circle::new(p, 2, color.filled())))?
+                .label(s.label.as_str())
+                .legend(legend),
+            Style::Stems => {
+                chart
+                    .draw_series(s.points.iter().map(|&(x, y)| {
+                        PathElement::new([(x, 0.0), (x, y)], color.stroke_width(2))
+                    }))?
+                    .label(s.label.as_str())
+                    .legend(legend)
+            }
+        };
+    }
+    if !spec.series.is_empty() {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(200, 200, 200))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()?;
+    }
+    Ok(())
+}
+
+/// Axis numbers: 3 significant digits, exponent form outside 1e-3..1e5.
+pub fn short(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e5).contains(&a) {
+        format!("{v:.2e}")
+    } else {
+        let digits = (2 - a.log10().floor() as i32).clamp(0, 6) as usize;
+        format!("{v:.digits$}")
+    }
+}
+
+/// Render `spec` into an SVG string (native tests and chart export).
+pub fn to_svg(spec: &ChartSpec, width: u32, height: u32) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
+        draw(&root, spec)?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sine_spec() -> ChartSpec {
+        let mut spec = ChartSpec::new("p_o at the C.G.", "t (s)", "p (µm)");
+        spec.series.push(Series {
+            label: "p".into(),
+            points: (0..100)
+                .map(|i| (i as f64 * 0.01, (i as f64 * 0.2).sin()))
+                .collect(),
+            color: 0,
+            style: Style::Line,
+        });
+        spec.markers.push((0.5, "G now".into()));
+        spec
+    }
+
+    #[test]
+    fn svg_has_title_axes_and_the_curve() {
+        let svg = to_svg(&sine_spec(), 640, 360).unwrap();
+        assert!(svg.contains("p_o at the C.G."));
+        assert!(svg.contains("t (s)"));
+        assert!(
+            svg.contains("<polyline"),
+            "the curve is drawn as a polyline"
+        );
+        assert!(svg.contains("rgb(0,114,178)") || svg.contains("#0072B2"));
+    }
+
+    #[test]
+    fn empty_and_degenerate_charts_still_draw() {
+        let spec = ChartSpec::new("nothing", "x", "y");
+        assert!(to_svg(&spec, 300, 200).is_ok());
+        let mut flat = ChartSpec::new("flat", "x", "y");
+        flat.series.push(Series {
+            label: "c".into(),
+            points: vec![(1.0, 3.0), (1.0, 3.0)],
+            color: 1,
+            style: Style::Dots,
+        });
+        let ((x0, x1), (y0, y1)) = flat.bounds();
+        assert!(x1 > x0 && y1 > y0);
+        assert!(to_svg(&flat, 300, 200).is_ok());
+    }
+
+    #[test]
+    fn stale_charts_say_so() {
+        let mut spec = sine_spec();
+        spec.stale = true;
+        assert!(to_svg(&spec, 300, 200).unwrap().contains("stale"));
+    }
+}

@@ -1,0 +1,542 @@
+//! The form: which fields a case has, their labels, units, help, and parsing/formatting (pure).
+//!
+//! The form is derived from the case JSON itself, so every field of every case kind is editable:
+//! objects become groups, lists of flat records become tables with add/remove/move, lists of
+//! numbers become pasteable tables, lists of lists become matrices. Labels, units and help come
+//! from the key names via the tables below.
+
+use crate::json_path;
+use crate::units::{format_number, parse_number, Quantity, UnitSystem};
+use serde_json::Value;
+
+/// Path of the soil shear modulus (Pa): the slider's field and the sweep's parameter.
+pub const SHEAR_MODULUS_PATH: &str = "soil.shear_modulus";
+
+/// How a field is edited.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FieldKind {
+    /// A number with a physical quantity.
+    Number(Quantity),
+    /// Free text.
+    Text,
+    /// A check box.
+    Bool,
+    /// One of fixed JSON string values.
+    Choice(&'static [&'static str]),
+    /// A list of numbers, edited as lines (paste CSV or spreadsheet columns).
+    Table,
+}
+
+/// One node of the form.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Node {
+    /// A titled group of nodes.
+    Group {
+        /// Path of the object (`""` for the root).
+        path: String,
+        /// Title.
+        title: String,
+        /// Short help: what it is and where its formula comes from.
+        help: Option<&'static str>,
+        /// Children.
+        children: Vec<Node>,
+    },
+    /// One input.
+    Field(Field),
+    /// A list of flat records shown as a table.
+    Rows {
+        /// Path of the list.
+        path: String,
+        /// Title.
+        title: String,
+        /// Help text.
+        help: Option<&'static str>,
+        /// Column keys (a `[x, y, z]` entry expands to three columns `key[0..3]`).
+        columns: Vec<(String, String, FieldKind)>,
+        /// Number of rows.
+        n_rows: usize,
+    },
+    /// A list of records too rich for a table: one sub-group per item.
+    Items {
+        /// Path of the list.
+        path: String,
+        /// Title.
+        title: String,
+        /// Help text.
+        help: Option<&'static str>,
+        /// One group per item.
+        items: Vec<Node>,
+    },
+    /// A square (or rectangular) matrix of numbers.
+    Matrix {
+        /// Path of the list of rows.
+        path: String,
+        /// Title.
+        title: String,
+        /// Rows × columns.
+        shape: (usize, usize),
+    },
+}
+
+/// One input field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Field {
+    /// Dotted path in the case JSON.
+    pub path: String,
+    /// Label (without unit).
+    pub label: String,
+    /// How it is edited.
+    pub kind: FieldKind,
+}
+
+impl Field {
+    /// The unit label in `system` (empty for dimensionless text).
+    pub fn unit(&self, system: UnitSystem) -> &'static str {
+        match self.kind {
+            FieldKind::Number(q) => q.unit(system).0,
+            _ => "",
+        }
+    }
+}
+
+/// Keys never shown as fields (structure, not data).
+const HIDDEN_KEYS: &[&str] = &["kind", "format_version", "version"];
+
+/// `(key, label, help)` for groups and lists.
+const GROUP_HELP: &[(&str, &str, &str)] = &[
+    ("block", "Foundation block", "Rigid rectangular concrete block. Its own inertia follows from its dimensions (solid prism); the combined C.G. and the full inertia tensor of units + block are derived (seed Eq. 4)."),
+    ("units", "Machine units", "Each unit's mass and the position of its C.G. (m, z up, any origin). Point masses unless an own inertia is given. Seed Appendix 3."),
+    ("soil", "Soil", "Elastic half-space under the base: springs, dashpots and damping ratios of the six modes from the equivalent-radius formulas of seed Table A1.1 (Richart, Lysmer, Hall)."),
+    ("piles", "Piles", "Pile heads in plan and pile properties; each pile's head stiffness and damping from Novak's constants (seed Table A2.1), moved to the C.G. by TᵀKT and summed."),
+    ("loads", "Loads", "Load components at their points of application, each with its own period: constants, harmonic terms, or tables sampled over one period (crank angle at a speed). Moved to the C.G. by M += r × F."),
+    ("points", "Output points", "Named points whose motion is computed from the C.G. motion by seed Eq. 1."),
+    ("options", "Model options", "Choices of the model (products of inertia, inertia convention, impedance mode)."),
+    ("analysis", "Analysis options", "Harmonics kept, time-history points, resonance band."),
+    ("law", "Time law", "Constant, harmonic terms, or a table of values over one period. Table values are one per line; paste CSV or spreadsheet columns (the last column is used)."),
+];
+
+/// `(key, label)` for fields.
+const FIELD_LABELS: &[(&str, &str)] = &[
+    ("shear_modulus", "Shear modulus G"),
+    ("poisson_ratio", "Poisson's ratio ν"),
+    ("density", "Density ρ"),
+    ("mass", "Mass"),
+    ("length_x", "Length along x"),
+    ("width_y", "Width along y"),
+    ("depth", "Depth"),
+    ("speed_rpm", "Speed"),
+    ("period_deg", "Period (crank angle)"),
+    ("period_s", "Period"),
+    ("step_deg", "Step (crank angle)"),
+    ("step_s", "Step"),
+    ("omega_rad_s", "ω"),
+    ("freq_hz", "Frequency"),
+    ("radius", "Radius r₀"),
+    ("length", "Length L"),
+    ("youngs_modulus", "Young's modulus Eₚ"),
+];
+
+/// Fixed choices by key.
+const CHOICES: &[(&str, &[&str])] = &[
+    ("direction", &["fx", "fy", "fz", "mx", "my", "mz"]),
+    ("unit", &["SI", "kgf"]),
+];
+
+/// The quantity of a numeric field, from its key (and its parent's key for `[x, y, z]` lists).
+pub fn quantity_of(path: &str) -> Quantity {
+    let steps = json_path::parse(path).unwrap_or_default();
+    let keys: Vec<&str> = steps
+        .iter()
+        .filter_map(|s| match s {
+            json_path::Step::Key(k) => Some(k.as_str()),
+            json_path::Step::Index(_) => None,
+        })
+        .collect();
+    let key = keys.last().copied().unwrap_or("");
+    if keys
+        .iter()
+        .any(|k| matches!(*k, "mass" | "damping" | "stiffness"))
+        && keys.len() == 1
+    {
+        return Quantity::Plain; // general system matrices: model units
+    }
+    if keys.contains(&"values")
+        || keys.contains(&"harmonics") && matches!(key, "cos" | "sin" | "amplitude")
+    {
+        return Quantity::Plain; // load values: the law's own `unit`
+    }
+    if keys.contains(&"constant") {
+        return Quantity::Plain;
+    }
+    match key {
+        "speed_rpm" => Quantity::SpeedRpm,
+        "period_deg" | "step_deg" => Quantity::AngleDeg,
+        "period_s" | "step_s" | "window_s" => Quantity::Time,
+        "omega_rad_s" => Quantity::OmegaRadS,
+        "freq_hz" => Quantity::Hz,
+        "phase_rad" => Quantity::Plain,
+        k if k.contains("poisson") || k.contains("ratio") || k == "nu" || k.starts_with("a0") => {
+            Quantity::Ratio
+        }
+        k if k.contains("modulus") || k.ends_with("_pa") => Quantity::Modulus,
+        k if k.contains("density") => Quantity::Density,
+        k if k.contains("inertia") || k.starts_with('i') && k.len() <= 3 => Quantity::Inertia,
+        k if k == "mass" || k.ends_with("_kg") => Quantity::Mass,
+        k if k.contains("count")
+            || k.starts_with("n_")
+            || k.starts_with("max_")
+            || k == "rows"
+            || k == "columns" =>
+        {
+            Quantity::Count
+        }
+        _ => Quantity::Length,
+    }
+}
+
+/// How the field at `path` is edited, from its current value.
+pub fn kind_of(doc: &Value, path: &str) -> FieldKind {
+    let key = last_key(path);
+    if let Some((_, options)) = CHOICES.iter().find(|(k, _)| *k == key) {
+        return FieldKind::Choice(options);
+    }
+    match json_path::get(doc, path) {
+        Some(Value::Bool(_)) => FieldKind::Bool,
+        Some(Value::String(_)) => FieldKind::Text,
+        Some(Value::Array(_)) => FieldKind::Table,
+        _ => FieldKind::Number(quantity_of(path)),
+    }
+}
+
+fn last_key(path: &str) -> &str {
+    path.rsplit('.')
+        .next()
+        .unwrap_or(path)
+        .split('[')
+        .next()
+        .unwrap_or("")
+}
+
+/// Parse typed text for a field of `kind` into its JSON value (SI), or say what is wrong.
+pub fn parse_value(text: &str, kind: FieldKind, units: UnitSystem) -> Result<Value, String> {
+    match kind {
+        FieldKind::Number(q) => {
+            let v = q.parse(text, units)?;
+            Ok(if q == Quantity::Count {
+                Value::from(v as u64)
+            } else {
+                Value::from(v)
+            })
+        }
+        FieldKind::Text | FieldKind::Choice(_) => Ok(Value::String(text.to_string())),
+        FieldKind::Bool => Ok(Value::Bool(matches!(
+            text.trim(),
+            "true" | "1" | "on" | "yes"
+        ))),
+        FieldKind::Table => parse_table(text).map(Value::from),
+    }
+}
+
+/// The text a field shows for its JSON value.
+pub fn format_value(value: Option<&Value>, kind: FieldKind, units: UnitSystem) -> String {
+    match (value, kind) {
+        (Some(Value::Number(n)), FieldKind::Number(q)) => {
+            q.format(n.as_f64().unwrap_or(0.0), units)
+        }
+        (Some(Value::Array(values)), FieldKind::Table) => values
+            .iter()
+            .map(|v| v.as_f64().map(format_number).unwrap_or_default())
+            .collect::<Vec<_>>()
+            .join("\n"),
+        (Some(Value::String(s)), _) => s.clone(),
+        (Some(Value::Bool(b)), _) => b.to_string(),
+        (Some(Value::Number(n)), _) => n.to_string(),
+        _ => String::new(),
+    }
+}
+
+/// Parse a pasted or typed table: one row per line, cells separated by tabs, semicolons, commas or
+/// spaces; a header line of text is skipped; the last column is the
+/// value. Tabs or semicolons separate cells when present (a comma is then a decimal comma), else
+/// commas do. Every bad line is named.
+pub fn parse_table(text: &str) -> Result<Vec<f64>, String> {
+    let mut values = Vec::new();
+    let mut bad = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() {
+            continue;
+        }
+        // Tabs or semicolons separate cells (a comma is then a decimal comma); else commas do.
+        let cells: Vec<&str> = if line.contains('\t') {
+            line.split('\t').collect()
+        } else if line.contains(';') {
+            line.split(';').collect()
+        } else if line.contains(',') {
+            line.split(',').collect()
+        } else {
+            line.split_whitespace().collect()
+        };
+        let cells: Vec<&str> = cells
+            .iter()
+            .map(|c| c.trim())
+            .filter(|c| !c.is_empty())
+            .collect();
+        let Some(last) = cells.last() else { continue };
+        match parse_number(last) {
+            Ok(v) => values.push(v),
+            Err(_)
+                if values.is_empty()
+                    && bad.is_empty()
+                    && cells.iter().any(|c| parse_number(c).is_err()) =>
+            {
+                // A header line such as "angle, F_ex": skipped.
+            }
+            Err(e) => bad.push(format!("line {}: {e}", i + 1)),
+        }
+    }
+    if !bad.is_empty() {
+        let more = if bad.len() > 3 {
+            format!(" (and {} more)", bad.len() - 3)
+        } else {
+            String::new()
+        };
+        return Err(format!(
+            "{}{more}",
+            bad.into_iter().take(3).collect::<Vec<_>>().join("; ")
+        ));
+    }
+    if values.len() < 2 {
+        return Err(format!(
+            "a table needs at least 2 values over the period (got {})",
+            values.len()
+        ));
+    }
+    Ok(values)
+}
+
+/// Build the form of a case document.
+pub fn build(doc: &Value) -> Node {
+    let mut children = Vec::new();
+    if let Some(map) = doc.as_object() {
+        for (key, value) in map {
+            if HIDDEN_KEYS.contains(&key.as_str()) {
+                continue;
+            }
+            children.push(node(key, key, value, doc));
+        }
+    }
+    Node::Group {
+        path: String::new(),
+        title: "Case".into(),
+        help: None,
+        children,
+    }
+}
+
+fn title_and_help(key: &str) -> (String, Option<&'static str>) {
+    match GROUP_HELP.iter().find(|(k, _, _)| *k == key) {
+        Some((_, title, help)) => (title.to_string(), Some(*help)),
+        None => (humanize(key), None),
+    }
+}
+
+fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
+    match value {
+        Value::Object(map) => {
+            let (title, help) = title_and_help(key);
+            let children = map
+                .iter()
+                .filter(|(k, _)| !HIDDEN_KEYS.contains(&k.as_str()))
+                .map(|(k, v)| node(&format!("{path}.{k}"), k, v, doc))
+                .collect();
+            Node::Group {
+                path: path.to_string(),
+                title,
+                help,
+                children,
+            }
+        }
+        Value::Array(items) if items.iter().all(Value::is_number) && is_point(key, items) => {
+            Node::Group {
+                path: path.to_string(),
+                title: humanize(key),
+                help: None,
+                children: ["x", "y", "z"]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, axis)| {
+                        Node::Field(Field {
+                            path: format!("{path}[{i}]"),
+                            label: axis.to_string(),
+                            kind: FieldKind::Number(Quantity::Length),
+                        })
+                    })
+                    .collect(),
+            }
+        }
+        Value::Array(items) if !items.is_empty() && items.iter().all(Value::is_array) => {
+            Node::Matrix {
+                path: path.to_string(),
+                title: humanize(key),
+                shape: (
+                    items.len(),
+                    items
+                        .iter()
+                        .map(|r| r.as_array().map_or(0, Vec::len))
+                        .max()
+                        .unwrap_or(0),
+                ),
+            }
+        }
+        Value::Array(items) if !items.is_empty() && items.iter().all(Value::is_object) => {
+            let (title, help) = title_and_help(key);
+            if let Some(columns) = flat_columns(path, items, doc) {
+                Node::Rows {
+                    path: path.to_string(),
+                    title,
+                    help,
+                    columns,
+                    n_rows: items.len(),
+                }
+            } else {
+                let items = items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, item)| {
+                        let name = item.get("name").and_then(Value::as_str).map(str::to_string);
+                        let mut n = node(&format!("{path}[{i}]"), key, item, doc);
+                        if let Node::Group { title, .. } = &mut n {
+                            *title = name.unwrap_or_else(|| format!("{} {}", humanize(key), i + 1));
+                        }
+                        n
+                    })
+                    .collect();
+                Node::Items {
+                    path: path.to_string(),
+                    title,
+                    help,
+                    items,
+                }
+            }
+        }
+        _ => Node::Field(Field {
+            path: path.to_string(),
+            label: FIELD_LABELS
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, l)| l.to_string())
+                .unwrap_or_else(|| humanize(key)),
+            kind: kind_of(doc, path),
+        }),
+    }
+}
+
+fn is_point(key: &str, items: &[Value]) -> bool {
+    items.len() == 3
+        && (key.contains("position")
+            || key.contains("point")
+            || key.contains("centre")
+            || key.contains("center")
+            || key.ends_with("_m"))
+}
+
+/// Columns of a list of flat records (scalars and `[x, y, z]` points only), or `None`.
+fn flat_columns(
+    path: &str,
+    items: &[Value],
+    doc: &Value,
+) -> Option<Vec<(String, String, FieldKind)>> {
+    let first = items[0].as_object()?;
+    let mut columns = Vec::new();
+    for (k, v) in first {
+        match v {
+            Value::Array(xs) if xs.iter().all(Value::is_number) && is_point(k, xs) => {
+                for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+                    columns.push((
+                        format!("{k}[{i}]"),
+                        format!("{} {axis}", humanize(k)),
+                        FieldKind::Number(Quantity::Length),
+                    ));
+                }
+            }
+            Value::Object(_) | Value::Array(_) => return None,
+            _ => columns.push((
+                k.clone(),
+                humanize(k),
+                kind_of(doc, &format!("{path}[0].{k}")),
+            )),
+        }
+    }
+    // Every row must have the same keys for a table.
+    items
+        .iter()
+        .all(|it| {
+            it.as_object()
+                .is_some_and(|o| o.len() == first.len() && first.keys().all(|k| o.contains_key(k)))
+        })
+        .then_some(columns)
+}
+
+/// `shear_modulus` → `Shear modulus`.
+pub fn humanize(key: &str) -> String {
+    let mut s = key.replace('_', " ");
+    if let Some(first) = s.get(0..1) {
+        let upper = first.to_uppercase();
+        s.replace_range(0..1, &upper);
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn pasted_spreadsheet_columns_use_the_last_column_and_skip_a_header() {
+        let text = "angle\tF_ex\n0\t-375\n5\t-685\n10\t-1031\n";
+        assert_eq!(parse_table(text).unwrap(), vec![-375.0, -685.0, -1031.0]);
+        let csv = "0, -28.3\n5, -81.2\n";
+        assert_eq!(parse_table(csv).unwrap(), vec![-28.3, -81.2]);
+        assert_eq!(parse_table("1\n2\n3").unwrap(), vec![1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn malformed_tables_name_the_line() {
+        let err = parse_table("1\n2\nabc\n4").unwrap_err();
+        assert!(err.contains("line 3"), "{err}");
+        assert!(parse_table("7").unwrap_err().contains("at least 2"));
+    }
+
+    #[test]
+    fn form_covers_objects_points_rows_and_matrices() {
+        let doc = json!({
+            "kind": "block", "name": "x",
+            "soil": {"shear_modulus": 4.9e7, "poisson_ratio": 0.3},
+            "units": [{"name": "engine", "mass": 3603.0, "position_m": [0.0, 0.0, 0.0]}],
+            "stiffness": [[1.0, 2.0], [3.0, 4.0]]
+        });
+        let Node::Group { children, .. } = build(&doc) else {
+            panic!("root is a group")
+        };
+        assert!(children
+            .iter()
+            .any(|n| matches!(n, Node::Rows { columns, n_rows: 1, .. } if columns.len() == 5)));
+        assert!(children
+            .iter()
+            .any(|n| matches!(n, Node::Matrix { shape: (2, 2), .. })));
+        assert_eq!(
+            kind_of(&doc, SHEAR_MODULUS_PATH),
+            FieldKind::Number(Quantity::Modulus)
+        );
+        assert_eq!(
+            kind_of(&doc, "units[0].mass"),
+            FieldKind::Number(Quantity::Mass)
+        );
+        assert_eq!(
+            kind_of(&doc, "stiffness[0][1]"),
+            FieldKind::Number(Quantity::Plain)
+        );
+    }
+}

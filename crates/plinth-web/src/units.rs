@@ -1,0 +1,169 @@
+//! Display units: the SI set and the seed paper's kgf-based set, converted at the edge only.
+//!
+//! The model is always SI; a field shows `si_value / factor` in the chosen system and a typed
+//! value becomes `typed * factor`. 1 kgf = 9.80665 N exactly (standard gravity, 3rd CGPM 1901).
+
+use plinth_solver::case::law::KGF_N;
+use serde::{Deserialize, Serialize};
+
+/// Which set of units the page shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum UnitSystem {
+    /// N, kN, Pa, MPa, kg, m.
+    Si,
+    /// The seed paper's units: kgf, kgf·m, kgf/m², unit weight in kgf/m³.
+    Kgf,
+}
+
+/// What physical quantity a field holds (decides its unit label and conversion).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// Length or coordinate (m).
+    Length,
+    /// Mass (kg).
+    Mass,
+    /// Mass moment of inertia (kg·m²).
+    Inertia,
+    /// Soil shear modulus or pile Young's modulus (Pa).
+    Modulus,
+    /// Mass density (kg/m³); in the kgf system shown as unit weight (kgf/m³, numerically equal).
+    Density,
+    /// Force (N).
+    Force,
+    /// Moment (N·m).
+    Moment,
+    /// A dimensionless number (Poisson's ratio, damping ratio, a0).
+    Ratio,
+    /// Crank angle (degrees).
+    AngleDeg,
+    /// Machine speed (rpm).
+    SpeedRpm,
+    /// Time or period (s).
+    Time,
+    /// Circular frequency (rad/s).
+    OmegaRadS,
+    /// Frequency (Hz).
+    Hz,
+    /// A whole count (rows, harmonics).
+    Count,
+    /// A matrix entry of a general system (model units).
+    Plain,
+}
+
+impl Quantity {
+    /// `(label, factor)`: the unit label and the factor from a shown value to SI.
+    pub fn unit(self, system: UnitSystem) -> (&'static str, f64) {
+        use Quantity::*;
+        match (self, system) {
+            (Length, _) => ("m", 1.0),
+            (Mass, _) => ("kg", 1.0),
+            (Inertia, _) => ("kg·m²", 1.0),
+            (Modulus, UnitSystem::Si) => ("MPa", 1e6),
+            (Modulus, UnitSystem::Kgf) => ("kgf/m²", KGF_N),
+            (Density, UnitSystem::Si) => ("kg/m³", 1.0),
+            (Density, UnitSystem::Kgf) => ("kgf/m³ (unit weight)", 1.0),
+            (Force, UnitSystem::Si) => ("kN", 1e3),
+            (Force, UnitSystem::Kgf) => ("kgf", KGF_N),
+            (Moment, UnitSystem::Si) => ("kN·m", 1e3),
+            (Moment, UnitSystem::Kgf) => ("kgf·m", KGF_N),
+            (Ratio, _) => ("–", 1.0),
+            (AngleDeg, _) => ("°", 1.0),
+            (SpeedRpm, _) => ("rpm", 1.0),
+            (Time, _) => ("s", 1.0),
+            (OmegaRadS, _) => ("rad/s", 1.0),
+            (Hz, _) => ("Hz", 1.0),
+            (Count, _) => ("", 1.0),
+            (Plain, _) => ("", 1.0),
+        }
+    }
+
+    /// Text for an SI value in `system`, with enough digits to round-trip what a user typed.
+    pub fn format(self, si: f64, system: UnitSystem) -> String {
+        let (_, factor) = self.unit(system);
+        format_number(si / factor)
+    }
+
+    /// Parse typed text in `system` into SI, or say what is wrong.
+    pub fn parse(self, text: &str, system: UnitSystem) -> Result<f64, String> {
+        let (label, factor) = self.unit(system);
+        let value = parse_number(text)?;
+        if self == Quantity::Count && (value.fract() != 0.0 || value < 0.0) {
+            return Err(format!("must be a whole number (got {text})"));
+        }
+        let _ = label;
+        Ok(value * factor)
+    }
+}
+
+/// Parse a decimal number as engineers type it: `1.5`, `-2e7`, `0,5` (decimal comma), spaces.
+pub fn parse_number(text: &str) -> Result<f64, String> {
+    let cleaned: String = text
+        .trim()
+        .chars()
+        .filter(|c| !c.is_whitespace() && *c != '_')
+        .map(|c| if c == ',' { '.' } else { c })
+        .collect();
+    if cleaned.is_empty() {
+        return Err("is empty: type a number".into());
+    }
+    match cleaned.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(format!("`{}` is not a number", text.trim())),
+    }
+}
+
+/// Up to 6 significant digits, no trailing zeros, exponent for very large or small values.
+pub fn format_number(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-4..1e7).contains(&a) {
+        let s = format!("{v:.5e}");
+        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = trim_zeros(mantissa);
+        return format!("{mantissa}e{exp}");
+    }
+    let digits = (5 - a.log10().floor() as i32).clamp(0, 10) as usize;
+    trim_zeros(&format!("{v:.digits$}")).to_string()
+}
+
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seed_modulus_round_trips_through_kgf() {
+        // Seed: G = 0.5e7 kgf/m² = 4.903325e7 Pa.
+        let si = Quantity::Modulus.parse("0.5e7", UnitSystem::Kgf).unwrap();
+        assert!((si - 4.903325e7).abs() < 1e-3);
+        assert_eq!(Quantity::Modulus.format(si, UnitSystem::Kgf), "5000000");
+        assert_eq!(Quantity::Modulus.format(si, UnitSystem::Si), "49.0333");
+    }
+
+    #[test]
+    fn parse_accepts_what_engineers_type_and_names_garbage() {
+        assert_eq!(parse_number(" 1 500,5 ").unwrap(), 1500.5);
+        assert_eq!(parse_number("-2e-3").unwrap(), -2e-3);
+        assert!(parse_number("abc").unwrap_err().contains("abc"));
+        assert!(parse_number("").is_err());
+        assert!(parse_number("inf").is_err());
+        assert!(Quantity::Count.parse("2.5", UnitSystem::Si).is_err());
+    }
+
+    #[test]
+    fn format_is_short_and_exact_enough() {
+        assert_eq!(format_number(2.545), "2.545");
+        assert_eq!(format_number(43092.0), "43092");
+        assert_eq!(format_number(1.5e-6), "1.5e-6");
+        assert_eq!(format_number(-0.721), "-0.721");
+    }
+}

@@ -1,0 +1,573 @@
+//! What the page shows, computed from the state: chart specs and tables (pure, no web-sys).
+
+use crate::chart::{ChartSpec, Series, Style};
+use crate::json_path;
+use crate::state::App;
+use crate::units::{format_number, Quantity};
+use plinth_solver::case::law::LawSpec;
+use plinth_solver::fourier::table_spectrum;
+use plinth_solver::load::TimeLaw;
+use plinth_solver::steady_state::{AmplitudeStats, SteadyState};
+use serde_json::Value;
+
+/// Points of the time-history chart over one period.
+pub const TIME_POINTS: usize = 512;
+
+/// A table for the page: title, header, rows of text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    /// Caption.
+    pub title: String,
+    /// Column headers.
+    pub header: Vec<String>,
+    /// Rows of cells.
+    pub rows: Vec<Vec<String>>,
+}
+
+/// Scale and unit of one response quantity: rigid-body translations in µm, rotations in µrad,
+/// general DOFs in the model's own units.
+pub fn response_scale(dof: &str) -> (f64, &'static str) {
+    match dof {
+        "p" | "q" | "r" => (1e6, "µm"),
+        d if d.starts_with("theta") => (1e6, "µrad"),
+        _ => (1.0, ""),
+    }
+}
+
+fn axis_label(dofs: &[String]) -> String {
+    let has_t = dofs.iter().any(|d| response_scale(d).1 == "µm");
+    let has_r = dofs.iter().any(|d| response_scale(d).1 == "µrad");
+    match (has_t, has_r) {
+        (true, true) => "displacement (µm) / rotation (µrad)".into(),
+        (true, false) => "displacement (µm)".into(),
+        (false, true) => "rotation (µrad)".into(),
+        _ => "response (model units)".into(),
+    }
+}
+
+/// The steady state shown in the time chart: the C.G. DOFs or the selected point's.
+fn shown_state(app: &App) -> Option<(String, &SteadyState)> {
+    let results = app.results.as_ref()?;
+    if let Some(name) = &app.view.point {
+        if let Some(p) = results.analysis.points.iter().find(|p| &p.name == name) {
+            return Some((format!("at {}", p.name), &p.steady_state));
+        }
+    }
+    let at = if results.analysis.system.n_dof() == 6 {
+        "at the combined C.G."
+    } else {
+        ""
+    };
+    Some((at.to_string(), &results.analysis.steady_state))
+}
+
+/// Response against time over the common period (seed Fig. 3 style).
+pub fn time_chart(app: &App) -> ChartSpec {
+    let Some((at, state)) = shown_state(app) else {
+        return ChartSpec::new("Response vs time", "t (s)", "response");
+    };
+    let history = state.time_history(TIME_POINTS);
+    let shown: Vec<String> = history
+        .dof_names
+        .iter()
+        .filter(|d| !app.view.hidden.contains(*d))
+        .cloned()
+        .collect();
+    let mut spec = ChartSpec::new(
+        format!(
+            "Steady-state response {at} over one period ({} s)",
+            format_number(state.period.period_s)
+        ),
+        "t (s)",
+        axis_label(&shown),
+    );
+    for (i, name) in history.dof_names.iter().enumerate() {
+        if app.view.hidden.contains(name) {
+            continue;
+        }
+        let (scale, unit) = response_scale(name);
+        let mut points: Vec<(f64, f64)> = history
+            .t_s
+            .iter()
+            .zip(&history.values[i])
+            .map(|(&t, &v)| (t, v * scale))
+            .collect();
+        // Close the period so the curve spans [0, T].
+        if let Some(&(_, v0)) = points.first() {
+            points.push((state.period.period_s, v0));
+        }
+        spec.series.push(Series {
+            label: if unit.is_empty() {
+                name.clone()
+            } else {
+                format!("{name} ({unit})")
+            },
+            points,
+            color: i,
+            style: Style::Line,
+        });
+    }
+    spec.stale = app.stale;
+    spec
+}
+
+/// Amplitude against soil G (seed Figs. 4 and 6), current G marked.
+pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
+    let sweep = app.sweep.as_ref()?;
+    let (unit, factor) = Quantity::Modulus.unit(app.units);
+    let measure = app.view.measure;
+    let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
+    let shown: Vec<String> = names
+        .iter()
+        .filter(|d| !app.view.hidden.contains(*d))
+        .cloned()
+        .collect();
+    let mut spec = ChartSpec::new(
+        format!("Steady-state amplitude vs soil G: {}", measure.label()),
+        format!("G ({unit})"),
+        axis_label(&shown),
+    );
+    for (i, name) in names.iter().enumerate() {
+        if app.view.hidden.contains(name) {
+            continue;
+        }
+        let (scale, unit) = response_scale(name);
+        spec.series.push(Series {
+            label: if unit.is_empty() {
+                name.clone()
+            } else {
+                format!("{name} ({unit})")
+            },
+            points: sweep
+                .g_pa
+                .iter()
+                .zip(&sweep.stats)
+                .map(|(g, stats)| (g / factor, measure.of(&stats[i]) * scale))
+                .collect(),
+            color: i,
+            style: Style::Line,
+        });
+    }
+    if let Some(g) = app.shear_modulus_pa() {
+        spec.markers.push((
+            g / factor,
+            format!("current G = {} {unit}", format_number(g / factor)),
+        ));
+    }
+    spec.stale = app.stale;
+    Some(spec)
+}
+
+/// Natural frequencies against the load harmonics: the resonance picture.
+pub fn resonance_chart(app: &App) -> ChartSpec {
+    let mut spec = ChartSpec::new(
+        "Load harmonics (response they cause) and natural frequencies (dashed)",
+        "frequency (Hz)",
+        "largest response of the harmonic (µm or µrad)",
+    );
+    let Some(results) = &app.results else {
+        return spec;
+    };
+    let state = &results.analysis.steady_state;
+    let points = state
+        .harmonics
+        .iter()
+        .map(|h| {
+            let biggest = h
+                .response
+                .iter()
+                .zip(&state.dof_names)
+                .map(|(x, d)| x.norm() * response_scale(d).0)
+                .fold(0.0, f64::max);
+            (h.omega_rad_s / std::f64::consts::TAU, biggest)
+        })
+        .collect();
+    spec.series.push(Series {
+        label: "load harmonics".into(),
+        points,
+        color: 0,
+        style: Style::Stems,
+    });
+    if let Some(modes) = &results.analysis.modes {
+        for (i, m) in modes.iter().enumerate() {
+            spec.markers.push((
+                m.freq_hz,
+                format!(
+                    "f{} = {} Hz ({})",
+                    i + 1,
+                    format_number(m.freq_hz),
+                    m.dominant_dof
+                ),
+            ));
+        }
+    }
+    spec.stale = app.stale;
+    spec
+}
+
+/// The selected load component: its samples and its Fourier reconstruction.
+pub fn load_chart(app: &App) -> Option<ChartSpec> {
+    let loads = app.doc.get("loads")?.as_array()?;
+    let index = app.view.load_index.min(loads.len().checked_sub(1)?);
+    let load = &loads[index];
+    let law_value = load.get("law")?;
+    let name = load
+        .get("name")
+        .and_then(Value::as_str)
+        .map(str::to_string)
+        .unwrap_or(format!("load {}", index + 1));
+    let spec_law: LawSpec = serde_json::from_value(law_value.clone()).ok()?;
+    let law = spec_law.to_time_law("law").ok()?;
+    let unit = law_value
+        .pointer("/table/unit")
+        .or_else(|| law_value.pointer("/harmonics/0/unit"));
+    let per = match unit.and_then(Value::as_str) {
+        Some("kgf") => 1.0 / plinth_solver::case::law::KGF_N,
+        _ => 1.0,
+    };
+    let y_label = if per == 1.0 {
+        "load (N or N·m)"
+    } else {
+        "load (kgf or kgf·m)"
+    };
+    let mut spec = ChartSpec::new(
+        format!("{name}: samples and Fourier series"),
+        "t (s)",
+        y_label,
+    );
+    match &law {
+        TimeLaw::Table(table) => {
+            let n = table.samples.len();
+            let dt = table.period_s / n as f64;
+            spec.series.push(Series {
+                label: "table".into(),
+                points: table
+                    .samples
+                    .iter()
+                    .enumerate()
+                    .map(|(j, v)| (j as f64 * dt, v * per))
+                    .collect(),
+                color: 1,
+                style: Style::Dots,
+            });
+            let s = table_spectrum(table);
+            spec.series.push(Series {
+                label: format!("Fourier series ({} harmonics)", s.coefficients.len()),
+                points: (0..=400)
+                    .map(|j| {
+                        let t = table.period_s * j as f64 / 400.0;
+                        (t, s.value_at(t, None) * per)
+                    })
+                    .collect(),
+                color: 0,
+                style: Style::Line,
+            });
+        }
+        TimeLaw::Harmonics(terms) => {
+            let w_min = terms
+                .iter()
+                .map(|t| t.omega_rad_s)
+                .fold(f64::INFINITY, f64::min);
+            let period = if w_min.is_finite() {
+                std::f64::consts::TAU / w_min
+            } else {
+                1.0
+            };
+            spec.series.push(Series {
+                label: "sum of harmonic terms".into(),
+                points: (0..=400)
+                    .map(|j| {
+                        let t = period * j as f64 / 400.0;
+                        (
+                            t,
+                            terms
+                                .iter()
+                                .map(|h| {
+                                    h.cos * (h.omega_rad_s * t).cos()
+                                        + h.sin * (h.omega_rad_s * t).sin()
+                                })
+                                .sum::<f64>()
+                                * per,
+                        )
+                    })
+                    .collect(),
+                color: 0,
+                style: Style::Line,
+            });
+        }
+        TimeLaw::Constant(v) => spec.series.push(Series {
+            label: "constant".into(),
+            points: vec![(0.0, *v), (1.0, *v)],
+            color: 0,
+            style: Style::Line,
+        }),
+    }
+    Some(spec)
+}
+
+/// Plan view to scale: block outline, units' C.G.s, piles and the combined C.G.
+pub fn plan_chart(app: &App) -> Option<ChartSpec> {
+    let block = app.doc.get("block")?;
+    let (sx, sy) = (
+        block.get("size_x")?.as_f64()?,
+        block.get("size_y")?.as_f64()?,
+    );
+    let c = block.get("centre")?.as_array()?;
+    let (cx, cy) = (c.first()?.as_f64()?, c.get(1)?.as_f64()?);
+    let mut spec = ChartSpec::new("Plan view (to scale)", "x (m)", "y (m)");
+    spec.series.push(Series {
+        label: "block".into(),
+        points: vec![
+            (cx - sx / 2.0, cy - sy / 2.0),
+            (cx + sx / 2.0, cy - sy / 2.0),
+            (cx + sx / 2.0, cy + sy / 2.0),
+            (cx - sx / 2.0, cy + sy / 2.0),
+            (cx - sx / 2.0, cy - sy / 2.0),
+        ],
+        color: 6,
+        style: Style::Line,
+    });
+    let xy = |v: &Value, key: &str| -> Option<(f64, f64)> {
+        let p = v.get(key)?.as_array()?;
+        Some((p.first()?.as_f64()?, p.get(1)?.as_f64()?))
+    };
+    if let Some(units) = app.doc.get("units").and_then(Value::as_array) {
+        spec.series.push(Series {
+            label: "machine units".into(),
+            points: units.iter().filter_map(|u| xy(u, "position")).collect(),
+            color: 1,
+            style: Style::Dots,
+        });
+    }
+    if let Some(piles) = json_path::get(&app.doc, "piles.layout").and_then(Value::as_array) {
+        spec.series.push(Series {
+            label: "pile heads".into(),
+            points: piles
+                .iter()
+                .filter_map(|p| {
+                    xy(p, "position")
+                        .or_else(|| Some((p.get("x")?.as_f64()?, p.get("y")?.as_f64()?)))
+                })
+                .collect(),
+            color: 0,
+            style: Style::Dots,
+        });
+    }
+    if let Some(cg) = app
+        .results
+        .as_ref()
+        .and_then(|r| r.extras.get("mass_properties"))
+        .and_then(|m| m.get("cg").or_else(|| m.get("cg_m")))
+        .and_then(Value::as_array)
+    {
+        if let (Some(x), Some(y)) = (
+            cg.first().and_then(Value::as_f64),
+            cg.get(1).and_then(Value::as_f64),
+        ) {
+            spec.series.push(Series {
+                label: "combined C.G.".into(),
+                points: vec![(x, y)],
+                color: 2,
+                style: Style::Dots,
+            });
+        }
+    }
+    // Equal scale on both axes: widen the shorter span (the canvas is drawn square).
+    let ((x0, x1), (y0, y1)) = spec.bounds();
+    let half = (x1 - x0).max(y1 - y0) / 2.0 * 1.08;
+    let (mx, my) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    spec.fixed_bounds = Some(((mx - half, mx + half), (my - half, my + half)));
+    spec.stale = app.stale;
+    Some(spec)
+}
+
+/// Amplitude statistics of what the time chart shows.
+pub fn amplitude_table(app: &App) -> Option<Table> {
+    let results = app.results.as_ref()?;
+    let stats: &[AmplitudeStats] = match &app.view.point {
+        Some(name) => results
+            .analysis
+            .points
+            .iter()
+            .find(|p| &p.name == name)?
+            .amplitudes
+            .as_deref()?,
+        None => results.analysis.amplitudes.as_deref()?,
+    };
+    let mut rows = Vec::new();
+    for s in stats {
+        let (scale, unit) = response_scale(&s.dof);
+        let f = |v: f64| format_number(v * scale);
+        rows.push(vec![
+            if unit.is_empty() {
+                s.dof.clone()
+            } else {
+                format!("{} ({unit})", s.dof)
+            },
+            f(s.mean),
+            f(s.min),
+            f(s.max),
+            f(s.max_abs),
+            f(s.half_peak_to_peak),
+            f(s.rms),
+        ]);
+    }
+    Some(Table {
+        title: "Amplitudes over the period (max |x| includes the static offset; half peak-to-peak does not)".into(),
+        header: ["DOF", "mean", "min", "max", "max |x|", "half peak-to-peak", "RMS"].map(String::from).to_vec(),
+        rows,
+    })
+}
+
+/// Natural frequencies and modes.
+pub fn modes_table(app: &App) -> Option<Table> {
+    let results = app.results.as_ref()?;
+    let modes = results.analysis.modes.as_ref()?;
+    let names = &results.analysis.system.dof_names;
+    let mut header = vec![
+        "mode".to_string(),
+        "f (Hz)".into(),
+        "dominant DOF".into(),
+        "energy share".into(),
+    ];
+    header.extend(names.iter().cloned());
+    Some(Table {
+        title: "Undamped natural frequencies and mode shapes (largest entry +1)".into(),
+        header,
+        rows: modes
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let mut row = vec![
+                    (i + 1).to_string(),
+                    format_number(m.freq_hz),
+                    m.dominant_dof.clone(),
+                    format!("{:.0} %", m.dominant_share * 100.0),
+                ];
+                row.extend(m.shape.iter().map(|v| format!("{v:.3}")));
+                row
+            })
+            .collect(),
+    })
+}
+
+/// M, C and K as tables.
+pub fn matrix_tables(app: &App) -> Vec<Table> {
+    let Some(results) = &app.results else {
+        return Vec::new();
+    };
+    let sys = &results.analysis.system;
+    [
+        ("Mass matrix M", &sys.mass),
+        ("Damping matrix C", &sys.damping),
+        ("Stiffness matrix K", &sys.stiffness),
+    ]
+    .into_iter()
+    .map(|(title, m)| Table {
+        title: format!("{title} (SI, DOFs {})", sys.dof_names.join(", ")),
+        header: std::iter::once(String::new())
+            .chain(sys.dof_names.iter().cloned())
+            .collect(),
+        rows: (0..m.nrows())
+            .map(|i| {
+                std::iter::once(sys.dof_names[i].clone())
+                    .chain((0..m.ncols()).map(|j| format!("{:.4e}", m[(i, j)])))
+                    .collect()
+            })
+            .collect(),
+    })
+    .collect()
+}
+
+/// Kind-specific report sections (mass properties, soil or pile constants) as tables.
+pub fn extra_tables(app: &App) -> Vec<Table> {
+    let Some(results) = &app.results else {
+        return Vec::new();
+    };
+    let mut tables = Vec::new();
+    for (key, value) in &results.extras {
+        let title = crate::form::humanize(key);
+        match value {
+            Value::Array(items) if items.iter().all(Value::is_object) && !items.is_empty() => {
+                let header: Vec<String> = items[0]
+                    .as_object()
+                    .map(|o| o.keys().cloned().collect())
+                    .unwrap_or_default();
+                let rows = items
+                    .iter()
+                    .map(|it| header.iter().map(|h| cell(it.get(h))).collect())
+                    .collect();
+                tables.push(Table {
+                    title,
+                    header,
+                    rows,
+                });
+            }
+            Value::Object(map) => {
+                let rows = map
+                    .iter()
+                    .map(|(k, v)| vec![k.clone(), cell(Some(v))])
+                    .collect();
+                tables.push(Table {
+                    title,
+                    header: vec!["quantity".into(), "value (SI)".into()],
+                    rows,
+                });
+            }
+            other => tables.push(Table {
+                title,
+                header: vec!["value".into()],
+                rows: vec![vec![cell(Some(other))]],
+            }),
+        }
+    }
+    tables
+}
+
+fn cell(v: Option<&Value>) -> String {
+    match v {
+        Some(Value::Number(n)) => n.as_f64().map(format_number).unwrap_or_default(),
+        Some(Value::String(s)) => s.clone(),
+        Some(Value::Array(xs)) if xs.iter().all(Value::is_number) => xs
+            .iter()
+            .map(|x| x.as_f64().map(format_number).unwrap_or_default())
+            .collect::<Vec<_>>()
+            .join(", "),
+        Some(other) => other.to_string(),
+        None => String::new(),
+    }
+}
+
+/// Stability and warnings in plain words, most important first.
+pub fn messages(app: &App) -> Vec<(bool, String)> {
+    let mut out: Vec<(bool, String)> = app
+        .case_problems
+        .iter()
+        .map(|p| (true, p.clone()))
+        .collect();
+    if let Some(results) = &app.results {
+        if let Some(s) = &results.analysis.stability {
+            out.push((!s.is_stable(), s.describe()));
+        }
+        out.extend(results.analysis.warnings.iter().map(|w| (true, w.clone())));
+    }
+    if app.stale {
+        out.insert(0, (true, "The results shown are from the last valid input (stale): correct the marked fields.".into()));
+    }
+    out
+}
+
+/// Time history and amplitudes as CSV (SI units), for export.
+pub fn results_csv(app: &App) -> Option<String> {
+    let (_, state) = shown_state(app)?;
+    let h = state.time_history(TIME_POINTS);
+    let mut csv = format!("t,{}\n", h.dof_names.join(","));
+    for (j, t) in h.t_s.iter().enumerate() {
+        csv.push_str(&format!("{t:.9e}"));
+        for series in &h.values {
+            csv.push_str(&format!(",{:.9e}", series[j]));
+        }
+        csv.push('\n');
+    }
+    Some(csv)
+}

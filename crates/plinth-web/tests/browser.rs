@@ -1,0 +1,91 @@
+//! Browser tests (real headless Chromium via `wasm-pack test --headless --chrome`): mount the app,
+//! dispatch real DOM events, check what was drawn.
+#![cfg(target_arch = "wasm32")]
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+use web_sys::{HtmlCanvasElement, HtmlInputElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn document() -> web_sys::Document {
+    web_sys::window().unwrap().document().unwrap()
+}
+
+fn mounted() {
+    // Start clean: no autosaved case from an earlier test.
+    if let Ok(Some(storage)) = web_sys::window().unwrap().local_storage() {
+        let _ = storage.clear();
+    }
+    if document().get_element_by_id("status").is_none() {
+        plinth_web::start();
+    }
+}
+
+fn canvas_url(id: &str) -> String {
+    let canvas: HtmlCanvasElement = document()
+        .get_element_by_id(id)
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    canvas.to_data_url().unwrap()
+}
+
+fn type_into(id: &str, text: &str) {
+    let input: HtmlInputElement = document()
+        .get_element_by_id(id)
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    input.set_value(text);
+    let init = web_sys::EventInit::new();
+    init.set_bubbles(true);
+    let event = web_sys::Event::new_with_event_init_dict("input", &init).unwrap();
+    input.dispatch_event(&event).unwrap();
+}
+
+#[wasm_bindgen_test]
+fn opens_with_the_engine_case_solved_and_plotted() {
+    mounted();
+    let status = document().get_element_by_id("status").unwrap();
+    assert!(
+        status.get_attribute("data-solve-ms").is_some(),
+        "status reports a solve"
+    );
+    assert!(status.text_content().unwrap().contains("paper-block-1.5m"));
+    assert!(
+        canvas_url("chart-time").len() > 5000,
+        "the time chart is drawn"
+    );
+    let banner = document().get_element_by_id("panic-banner").unwrap();
+    assert!(banner.has_attribute("hidden"), "no error banner");
+}
+
+#[wasm_bindgen_test]
+fn typing_a_new_g_redraws_and_garbage_is_kept_and_named() {
+    mounted();
+    let before = canvas_url("chart-time");
+    type_into("field-soil-shear_modulus", "20");
+    let after = canvas_url("chart-time");
+    assert_ne!(before, after, "the chart changed with G");
+
+    type_into("field-soil-shear_modulus", "2O");
+    let problem = document()
+        .get_element_by_id("field-soil-shear_modulus-problem")
+        .unwrap();
+    assert!(
+        problem.text_content().unwrap().contains("2O"),
+        "the message names the text"
+    );
+    let input: HtmlInputElement = document()
+        .get_element_by_id("field-soil-shear_modulus")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    assert_eq!(input.value(), "2O", "what the user typed is kept");
+    let status = document().get_element_by_id("status").unwrap();
+    assert_eq!(status.get_attribute("data-stale").as_deref(), Some("1"));
+    assert_eq!(canvas_url("chart-time"), after, "the last valid plot stays");
+    type_into("field-soil-shear_modulus", "49");
+    assert_eq!(status.get_attribute("data-stale").as_deref(), Some("0"));
+}
