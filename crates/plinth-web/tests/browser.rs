@@ -85,7 +85,12 @@ fn typing_a_new_g_redraws_and_garbage_is_kept_and_named() {
     assert_eq!(input.value(), "2O", "what the user typed is kept");
     let status = document().get_element_by_id("status").unwrap();
     assert_eq!(status.get_attribute("data-stale").as_deref(), Some("1"));
-    assert_eq!(canvas_url("chart-time"), after, "the last valid plot stays");
+    // The last valid plot stays on screen, redrawn with a "stale" mark in its title.
+    let stale = canvas_url("chart-time");
+    assert!(
+        stale.len() > 5000 && stale != after,
+        "the last valid plot stays, marked stale"
+    );
     type_into("field-soil-shear_modulus", "49");
     assert_eq!(status.get_attribute("data-stale").as_deref(), Some("0"));
 }
