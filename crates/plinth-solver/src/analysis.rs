@@ -54,8 +54,9 @@ impl AnalysisOptions {
         }
     }
 
-    /// For parameter sweeps: amplitudes of the DOFs and points only (no eigen-analysis, no time
-    /// history, no conditioning estimate).
+    /// For parameter sweeps: amplitudes of the DOFs only (no eigen-analysis, no time history, no
+    /// conditioning estimate, no output points: each point costs about as much as the DOFs'
+    /// own amplitudes, so set `points` when a sweep needs them).
     pub fn sweep() -> Self {
         let mut steady_state = SteadyStateOptions::standard();
         steady_state.check_conditioning = false;
@@ -66,7 +67,7 @@ impl AnalysisOptions {
             resonance_min_load_fraction: 1e-3,
             amplitudes: true,
             time_history_points: None,
-            points: true,
+            points: false,
         }
     }
 }

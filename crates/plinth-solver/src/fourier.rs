@@ -17,8 +17,26 @@ use crate::error::{InputProblem, SolveError};
 use crate::load::{LoadComponent, SampledPeriod, TimeLaw};
 use nalgebra::DVector;
 use num_complex::Complex64;
-use rustfft::FftPlanner;
+use rustfft::{Fft, FftPlanner};
+use std::cell::RefCell;
 use std::f64::consts::TAU;
+use std::sync::Arc;
+
+thread_local! {
+    /// One FFT planner per thread: `rustfft` plans (twiddle tables) are cached by length, so the
+    /// many equal-size transforms of a sweep are planned once. Pure memoisation, no I/O.
+    static PLANNER: RefCell<FftPlanner<f64>> = RefCell::new(FftPlanner::new());
+}
+
+/// A forward FFT of length `n` from the thread's plan cache.
+pub(crate) fn fft_forward(n: usize) -> Arc<dyn Fft<f64>> {
+    PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n))
+}
+
+/// An inverse (unnormalised) FFT of length `n` from the thread's plan cache.
+pub(crate) fn fft_inverse(n: usize) -> Arc<dyn Fft<f64>> {
+    PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(n))
+}
 
 /// The Fourier series of one table: mean and complex amplitudes of harmonics `1..=K`.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,7 +91,7 @@ pub fn table_spectrum(table: &SampledPeriod) -> TableSpectrum {
         .iter()
         .map(|&v| Complex64::new(v, 0.0))
         .collect();
-    FftPlanner::new().plan_fft_forward(n).process(&mut buf);
+    fft_forward(n).process(&mut buf);
     let inv_n = 1.0 / n as f64;
     let k_max = n / 2;
     let coefficients = (1..=k_max)

@@ -8,12 +8,11 @@
 //! `Z(ω)` directly through [`DynamicStiffness`].
 
 use crate::error::{InputProblem, SolveError};
-use crate::fourier::{common_fundamental, load_spectrum, LoadSpectrum};
+use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectrum};
 use crate::load::LoadComponent;
 use crate::system::{DynamicStiffness, LinearSystem};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
-use rustfft::FftPlanner;
 use serde::Serialize;
 use std::f64::consts::TAU;
 
@@ -26,7 +25,8 @@ pub const SINGULAR_RCOND: f64 = f64::EPSILON;
 /// quasi-periodic over a window, which keeps the extremum search bounded.
 pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
 
-/// Grid points per period of the highest harmonic used to bracket extrema before refining them.
+/// Most grid points per period of the highest harmonic used to bracket extrema before refining
+/// them (finer grids gain nothing: the refinement is exact).
 const GRID_POINTS_PER_SHORTEST_PERIOD: usize = 8;
 
 /// Options of a steady-state solve. There is no `Default`: the caller decides;
@@ -174,22 +174,47 @@ impl Stiffness<'_> {
             Stiffness::Dynamic(z) => z.n_dof(),
         }
     }
+}
 
-    fn fill(&self, omega: f64, out: &mut [Complex64]) {
-        let n = self.n_dof();
-        match self {
+/// `Z(ω)` ready to be written row-major into a buffer: constant matrices are copied once into
+/// flat row-major arrays so that filling is a tight loop.
+enum Filler<'a> {
+    Linear {
+        k: Vec<f64>,
+        m: Vec<f64>,
+        c: Vec<f64>,
+    },
+    Dynamic(&'a dyn DynamicStiffness),
+}
+
+impl<'a> Filler<'a> {
+    fn new(z: Stiffness<'a>) -> Self {
+        match z {
             Stiffness::Linear(s) => {
-                let w2 = omega * omega;
-                for i in 0..n {
-                    for j in 0..n {
-                        out[i * n + j] = Complex64::new(
-                            s.stiffness[(i, j)] - w2 * s.mass[(i, j)],
-                            omega * s.damping[(i, j)],
-                        );
-                    }
+                let flat = |a: &DMatrix<f64>| {
+                    let n = a.nrows();
+                    (0..n * n).map(|ij| a[(ij / n, ij % n)]).collect()
+                };
+                Filler::Linear {
+                    k: flat(&s.stiffness),
+                    m: flat(&s.mass),
+                    c: flat(&s.damping),
                 }
             }
-            Stiffness::Dynamic(z) => {
+            Stiffness::Dynamic(d) => Filler::Dynamic(d),
+        }
+    }
+
+    #[inline(always)]
+    fn fill(&self, omega: f64, n: usize, out: &mut [Complex64]) {
+        match self {
+            Filler::Linear { k, m, c } => {
+                let w2 = omega * omega;
+                for (((o, k), m), c) in out[..n * n].iter_mut().zip(k).zip(m).zip(c) {
+                    *o = Complex64::new(k - w2 * m, omega * c);
+                }
+            }
+            Filler::Dynamic(z) => {
                 let m = z.at(omega);
                 for i in 0..n {
                     for j in 0..n {
@@ -201,114 +226,235 @@ impl Stiffness<'_> {
     }
 }
 
-/// Dense complex LU with partial pivoting on a reused buffer (row-major).
-///
-/// Written here rather than using `nalgebra::LU` so that the ~100 harmonic solves of a case reuse
-/// one allocation, and so that the 1-norm condition number comes from the same factors.
-pub(crate) struct LuWork {
-    n: usize,
-    a: Vec<Complex64>,
-    perm: Vec<usize>,
-    col: Vec<Complex64>,
-}
-
 fn cabs1(z: Complex64) -> f64 {
     z.re.abs() + z.im.abs()
 }
 
-impl LuWork {
-    pub(crate) fn new(n: usize) -> Self {
-        Self {
-            n,
-            a: vec![Complex64::new(0.0, 0.0); n * n],
-            perm: (0..n).collect(),
-            col: vec![Complex64::new(0.0, 0.0); n],
-        }
-    }
+// Dense complex LU with partial pivoting (Golub & Van Loan, *Matrix Computations*, 4th ed.,
+// Alg. 3.4.1) on a row-major buffer. Written here rather than using `nalgebra::LU` so that the
+// ~100 harmonic solves of a case reuse stack buffers (no allocation per frequency), so that small
+// systems get a size-specialised copy (see `solve_harmonics`), and so that the 1-norm condition
+// number comes from the same factors.
 
-    /// 1-norm of the matrix currently in the buffer (before factoring).
-    fn norm1(&self) -> f64 {
-        let n = self.n;
-        (0..n)
-            .map(|j| (0..n).map(|i| self.a[i * n + j].norm()).sum::<f64>())
-            .fold(0.0, f64::max)
-    }
-
-    /// Factor in place; `false` when a pivot is exactly zero or not finite.
-    fn factor(&mut self) -> bool {
-        let n = self.n;
-        for (i, p) in self.perm.iter_mut().enumerate() {
-            *p = i;
-        }
-        for k in 0..n {
-            let mut piv = k;
-            let mut best = cabs1(self.a[k * n + k]);
-            for i in k + 1..n {
-                let v = cabs1(self.a[i * n + k]);
-                if v > best {
-                    best = v;
-                    piv = i;
-                }
-            }
-            if best == 0.0 || !best.is_finite() {
-                return false;
-            }
-            if piv != k {
-                for j in 0..n {
-                    self.a.swap(k * n + j, piv * n + j);
-                }
-                self.perm.swap(k, piv);
-            }
-            let inv = 1.0 / self.a[k * n + k];
-            for i in k + 1..n {
-                let l = self.a[i * n + k] * inv;
-                self.a[i * n + k] = l;
-                if l.re != 0.0 || l.im != 0.0 {
-                    for j in k + 1..n {
-                        let u = self.a[k * n + j];
-                        self.a[i * n + j] -= l * u;
-                    }
-                }
-            }
-        }
-        true
-    }
-
-    /// Solve `A x = b` with the factors; `b` is overwritten by `x`.
-    fn solve(&mut self, b: &mut [Complex64]) {
-        let n = self.n;
+/// 1-norm of the `n×n` row-major matrix in `a`.
+#[inline(always)]
+fn norm1(a: &[Complex64], n: usize) -> f64 {
+    let mut best = 0.0_f64;
+    for j in 0..n {
+        let mut s = 0.0;
         for i in 0..n {
-            self.col[i] = b[self.perm[i]];
+            s += a[i * n + j].norm();
         }
-        for i in 0..n {
-            let mut s = self.col[i];
-            for j in 0..i {
-                s -= self.a[i * n + j] * self.col[j];
-            }
-            self.col[i] = s;
-        }
-        for i in (0..n).rev() {
-            let mut s = self.col[i];
-            for j in i + 1..n {
-                s -= self.a[i * n + j] * self.col[j];
-            }
-            self.col[i] = s / self.a[i * n + i];
-        }
-        b.copy_from_slice(&self.col);
+        best = best.max(s);
     }
+    best
+}
 
-    /// `‖A⁻¹‖₁` from the factors, column by column (exact; n solves).
-    fn inverse_norm1(&mut self, scratch: &mut [Complex64]) -> f64 {
-        let n = self.n;
-        let mut best = 0.0_f64;
-        for j in 0..n {
-            for (i, s) in scratch.iter_mut().enumerate() {
-                *s = Complex64::new(if i == j { 1.0 } else { 0.0 }, 0.0);
+/// Factor `a` in place (`P A = L U`: unit L below the diagonal, U above it, and the reciprocals
+/// of U's diagonal on the diagonal); `false` when a pivot is exactly zero or not finite.
+#[inline(always)]
+fn lu_factor(a: &mut [Complex64], perm: &mut [usize], n: usize) -> bool {
+    let a = &mut a[..n * n];
+    for (i, p) in perm[..n].iter_mut().enumerate() {
+        *p = i;
+    }
+    for k in 0..n {
+        let mut piv = k;
+        let mut best = cabs1(a[k * n + k]);
+        for i in k + 1..n {
+            let v = cabs1(a[i * n + k]);
+            if v > best {
+                best = v;
+                piv = i;
             }
-            self.solve(scratch);
-            best = best.max(scratch.iter().map(|z| z.norm()).sum::<f64>());
         }
-        best
+        if best == 0.0 || !best.is_finite() {
+            return false;
+        }
+        if piv != k {
+            for j in 0..n {
+                a.swap(k * n + j, piv * n + j);
+            }
+            perm.swap(k, piv);
+        }
+        let inv = 1.0 / a[k * n + k];
+        // Keep the reciprocal pivot on the diagonal: the solves then multiply instead of divide.
+        a[k * n + k] = inv;
+        let (top, bottom) = a.split_at_mut((k + 1) * n);
+        let row_k = &top[k * n..];
+        for row in bottom.chunks_exact_mut(n) {
+            let l = row[k] * inv;
+            row[k] = l;
+            if l.re != 0.0 || l.im != 0.0 {
+                for (x, u) in row[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
+                    *x -= l * u;
+                }
+            }
+        }
+    }
+    true
+}
+
+/// Solve `A x = b` with the factors; `b` is overwritten by `x` (`tmp` is scratch of length n).
+#[inline(always)]
+fn lu_solve(a: &[Complex64], perm: &[usize], n: usize, b: &mut [Complex64], tmp: &mut [Complex64]) {
+    let (a, b, tmp) = (&a[..n * n], &mut b[..n], &mut tmp[..n]);
+    for i in 0..n {
+        tmp[i] = b[perm[i]];
+    }
+    for i in 0..n {
+        let row = &a[i * n..i * n + i];
+        let mut s = tmp[i];
+        for (l, x) in row.iter().zip(&tmp[..i]) {
+            s -= l * x;
+        }
+        tmp[i] = s;
+    }
+    for i in (0..n).rev() {
+        let row = &a[i * n..(i + 1) * n];
+        let mut s = tmp[i];
+        for (u, x) in row[i + 1..].iter().zip(&tmp[i + 1..]) {
+            s -= u * x;
+        }
+        tmp[i] = s * row[i];
+    }
+    b.copy_from_slice(tmp);
+}
+
+/// `‖A⁻¹‖₁` from the factors, column by column (exact; n solves).
+#[inline(always)]
+fn inverse_norm1(
+    a: &[Complex64],
+    perm: &[usize],
+    n: usize,
+    col: &mut [Complex64],
+    tmp: &mut [Complex64],
+) -> f64 {
+    let mut best = 0.0_f64;
+    for j in 0..n {
+        for (i, s) in col[..n].iter_mut().enumerate() {
+            *s = Complex64::new(if i == j { 1.0 } else { 0.0 }, 0.0);
+        }
+        lu_solve(a, perm, n, col, tmp);
+        best = best.max(col[..n].iter().map(|z| z.norm()).sum::<f64>());
+    }
+    best
+}
+
+/// Result of the loop over harmonics: responses and `(ω, rcond)` of ill-conditioned solves.
+type HarmonicsOut = (Vec<HarmonicResponse>, Vec<(f64, f64)>);
+
+/// One factorisation and solve per distinct harmonic, on caller-provided buffers of size ≥ n²
+/// and ≥ n. Inlined into size-specialised callers so that small systems run with known bounds.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn harmonics_loop(
+    filler: &Filler<'_>,
+    spectrum: &LoadSpectrum,
+    options: &SteadyStateOptions,
+    w0: Option<f64>,
+    n: usize,
+    a: &mut [Complex64],
+    perm: &mut [usize],
+    rhs: &mut [Complex64],
+    col: &mut [Complex64],
+    tmp: &mut [Complex64],
+) -> Result<HarmonicsOut, SolveError> {
+    let mut harmonics = Vec::with_capacity(spectrum.harmonics.len());
+    let mut ill = Vec::new();
+    for h in &spectrum.harmonics {
+        let w = h.omega_rad_s;
+        filler.fill(w, n, a);
+        let norm = if options.check_conditioning {
+            norm1(a, n)
+        } else {
+            0.0
+        };
+        if !lu_factor(a, perm, n) {
+            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+        }
+        let rcond = if options.check_conditioning {
+            let r = 1.0 / (norm * inverse_norm1(a, perm, n, col, tmp));
+            if r.is_nan() || r < SINGULAR_RCOND {
+                return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+            }
+            if r < options.ill_conditioning_rcond {
+                ill.push((w, r));
+            }
+            Some(r)
+        } else {
+            None
+        };
+        rhs[..n].copy_from_slice(h.force.as_slice());
+        lu_solve(a, perm, n, rhs, tmp);
+        if rhs[..n]
+            .iter()
+            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
+        {
+            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+        }
+        harmonics.push(HarmonicResponse {
+            omega_rad_s: w,
+            multiple: w0.map(|w0| (w / w0).round() as u64),
+            response: DVector::from_column_slice(&rhs[..n]),
+            rcond,
+        });
+    }
+    Ok((harmonics, ill))
+}
+
+/// [`harmonics_loop`] on stack buffers for a compile-time size `N`.
+fn harmonics_fixed<const N: usize>(
+    filler: &Filler<'_>,
+    spectrum: &LoadSpectrum,
+    options: &SteadyStateOptions,
+    w0: Option<f64>,
+) -> Result<HarmonicsOut, SolveError> {
+    let zero = Complex64::new(0.0, 0.0);
+    let mut a = [[zero; N]; N];
+    let mut perm = [0usize; N];
+    let (mut rhs, mut col, mut tmp) = ([zero; N], [zero; N], [zero; N]);
+    harmonics_loop(
+        filler,
+        spectrum,
+        options,
+        w0,
+        N,
+        a.as_flattened_mut(),
+        &mut perm,
+        &mut rhs,
+        &mut col,
+        &mut tmp,
+    )
+}
+
+/// All harmonic solves: size-specialised for n ≤ 8 (every machine-foundation model), heap
+/// buffers otherwise.
+fn solve_harmonics(
+    filler: &Filler<'_>,
+    spectrum: &LoadSpectrum,
+    options: &SteadyStateOptions,
+    w0: Option<f64>,
+    n: usize,
+) -> Result<HarmonicsOut, SolveError> {
+    match n {
+        1 => harmonics_fixed::<1>(filler, spectrum, options, w0),
+        2 => harmonics_fixed::<2>(filler, spectrum, options, w0),
+        3 => harmonics_fixed::<3>(filler, spectrum, options, w0),
+        4 => harmonics_fixed::<4>(filler, spectrum, options, w0),
+        5 => harmonics_fixed::<5>(filler, spectrum, options, w0),
+        6 => harmonics_fixed::<6>(filler, spectrum, options, w0),
+        7 => harmonics_fixed::<7>(filler, spectrum, options, w0),
+        8 => harmonics_fixed::<8>(filler, spectrum, options, w0),
+        _ => {
+            let zero = Complex64::new(0.0, 0.0);
+            let mut a = vec![zero; n * n];
+            let mut perm = vec![0usize; n];
+            let (mut rhs, mut col, mut tmp) = (vec![zero; n], vec![zero; n], vec![zero; n]);
+            harmonics_loop(
+                filler, spectrum, options, w0, n, &mut a, &mut perm, &mut rhs, &mut col, &mut tmp,
+            )
+        }
     }
 }
 
@@ -468,9 +614,10 @@ pub fn solve_spectrum(
     let mut warnings = Vec::new();
     let (period, warning) = common_period(spectrum, options);
     warnings.extend(warning);
-    let mut lu = LuWork::new(n);
-    let mut rhs = vec![Complex64::new(0.0, 0.0); n];
-    let mut scratch = vec![Complex64::new(0.0, 0.0); n];
+    let zero = Complex64::new(0.0, 0.0);
+    let mut a = vec![zero; n * n];
+    let mut perm = vec![0usize; n];
+    let (mut rhs, mut col, mut tmp) = (vec![zero; n], vec![zero; n], vec![zero; n]);
 
     // Static part K A0 = F0 (seed Eq. 13, first block).
     let static_response = if spectrum.mean.iter().all(|f| *f == 0.0) {
@@ -482,13 +629,13 @@ pub fn solve_spectrum(
         };
         for i in 0..n {
             for j in 0..n {
-                lu.a[i * n + j] = Complex64::new(k_real[(i, j)], 0.0);
+                a[i * n + j] = Complex64::new(k_real[(i, j)], 0.0);
             }
         }
-        let norm = lu.norm1();
-        let ok = lu.factor();
+        let norm = norm1(&a, n);
+        let ok = lu_factor(&mut a, &mut perm, n);
         let rcond = if ok {
-            1.0 / (norm * lu.inverse_norm1(&mut scratch))
+            1.0 / (norm * inverse_norm1(&a, &perm, n, &mut col, &mut tmp))
         } else {
             0.0
         };
@@ -505,48 +652,13 @@ pub fn solve_spectrum(
         for (r, f) in rhs.iter_mut().zip(spectrum.mean.iter()) {
             *r = Complex64::new(*f, 0.0);
         }
-        lu.solve(&mut rhs);
+        lu_solve(&a, &perm, n, &mut rhs, &mut tmp);
         DVector::from_iterator(n, rhs.iter().map(|c| c.re))
     };
 
     let w0 = period.fundamental_omega_rad_s;
-    let mut harmonics = Vec::with_capacity(spectrum.harmonics.len());
-    let mut ill = Vec::new();
-    for h in &spectrum.harmonics {
-        let w = h.omega_rad_s;
-        z.fill(w, &mut lu.a);
-        let norm = if options.check_conditioning {
-            lu.norm1()
-        } else {
-            0.0
-        };
-        if !lu.factor() {
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-        }
-        let rcond = if options.check_conditioning {
-            let r = 1.0 / (norm * lu.inverse_norm1(&mut scratch));
-            if r.is_nan() || r < SINGULAR_RCOND {
-                return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-            }
-            if r < options.ill_conditioning_rcond {
-                ill.push((w, r));
-            }
-            Some(r)
-        } else {
-            None
-        };
-        rhs.copy_from_slice(h.force.as_slice());
-        lu.solve(&mut rhs);
-        if rhs.iter().any(|c| !(c.re.is_finite() && c.im.is_finite())) {
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-        }
-        harmonics.push(HarmonicResponse {
-            omega_rad_s: w,
-            multiple: w0.map(|w0| (w / w0).round() as u64),
-            response: DVector::from_column_slice(&rhs),
-            rcond,
-        });
-    }
+    let filler = Filler::new(z);
+    let (harmonics, ill) = solve_harmonics(&filler, spectrum, options, w0, n)?;
     if !ill.is_empty() {
         let worst = ill
             .iter()
@@ -572,16 +684,16 @@ pub fn solve_spectrum(
 /// Value, first and second time derivative of one DOF at `t` from its harmonics.
 struct Evaluator<'a> {
     mean: f64,
-    coeffs: Vec<Complex64>,
+    coeffs: &'a [Complex64],
     omegas: &'a [f64],
-    multiples: Option<Vec<u64>>,
+    multiples: Option<&'a [u64]>,
     fundamental: f64,
 }
 
 impl Evaluator<'_> {
     fn eval(&self, t: f64) -> (f64, f64, f64) {
         let (mut x, mut v, mut a) = (self.mean, 0.0, 0.0);
-        match &self.multiples {
+        match self.multiples {
             Some(mults) => {
                 let step = Complex64::from_polar(1.0, self.fundamental * t);
                 let mut rot = Complex64::new(1.0, 0.0);
@@ -677,7 +789,7 @@ impl SteadyState {
         if self.period.kind != PeriodKind::Periodic || n == 0 {
             return self.time_history_direct(n_points);
         }
-        let fft = FftPlanner::new().plan_fft_inverse(n);
+        let fft = fft_inverse(n);
         let mut buf = vec![Complex64::new(0.0, 0.0); n];
         let mut values = Vec::with_capacity(self.n_dof());
         for d in 0..self.n_dof() {
@@ -739,121 +851,40 @@ impl SteadyState {
 
     /// Mean, min, max, max |x|, half peak-to-peak and RMS of every DOF over the period (or window).
     ///
-    /// Extrema are bracketed on a grid of at least 8 points per period of the highest harmonic,
-    /// every grid extremum that could hold the global one (by the bound `h²/8 · max|x''|` on the
-    /// grid's shortfall) is refined by Newton's method on `x'(t) = 0`, and the best is kept, so
-    /// extrema are exact to round-off rather than to the grid.
+    /// Extrema are bracketed on a grid (inverse FFT for a periodic response) fine enough that the
+    /// bound `h²/8 · Σ|X_k| ω_k²` on how far a grid value can fall below a nearby extremum is a
+    /// few per cent of the signal; every cluster of grid values within that bound of the best is
+    /// refined by Newton's method on `x'(t) = 0` unless the bound shows it cannot win, so extrema
+    /// are exact to round-off rather than to the grid.
     pub fn amplitudes(&self) -> Vec<AmplitudeStats> {
         let omegas: Vec<f64> = self.harmonics.iter().map(|h| h.omega_rad_s).collect();
-        let periodic = self.period.kind == PeriodKind::Periodic;
-        let multiples: Option<Vec<u64>> = if periodic {
+        let multiples: Option<Vec<u64>> = if self.period.kind == PeriodKind::Periodic {
             self.harmonics.iter().map(|h| h.multiple).collect()
         } else {
             None
         };
-        let w_max = omegas.last().copied().unwrap_or(0.0);
-        let span = self.period.period_s;
-        // Grid.
-        let (n_grid, fft) = if self.harmonics.is_empty() {
-            (1, None)
-        } else if let Some(m) = &multiples {
-            let k_max = *m.last().unwrap_or(&1) as usize;
-            let n = smooth_size((GRID_POINTS_PER_SHORTEST_PERIOD * k_max).max(64));
-            (n, Some(FftPlanner::new().plan_fft_inverse(n)))
-        } else {
-            let per = (span * w_max / TAU * GRID_POINTS_PER_SHORTEST_PERIOD as f64).ceil();
-            (per.clamp(64.0, 131_072.0) as usize, None)
-        };
-        let h_grid = if periodic {
-            span / n_grid as f64
-        } else {
-            span / (n_grid.max(2) - 1) as f64
-        };
-        let mut buf = vec![Complex64::new(0.0, 0.0); n_grid];
-        let direct = if fft.is_none() && !self.harmonics.is_empty() {
-            Some(self.time_history_direct_window(n_grid, h_grid))
-        } else {
-            None
-        };
-        let mut out = Vec::with_capacity(self.n_dof());
-        for d in 0..self.n_dof() {
-            let mean = self.static_response[d];
-            let coeffs: Vec<Complex64> = self.harmonics.iter().map(|h| h.response[d]).collect();
-            let rms = (mean * mean + coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
-            if coeffs.iter().all(|c| c.re == 0.0 && c.im == 0.0) {
-                out.push(AmplitudeStats {
-                    dof: self.dof_names[d].clone(),
-                    mean,
-                    min: mean,
-                    max: mean,
-                    max_abs: mean.abs(),
-                    half_peak_to_peak: 0.0,
-                    rms,
-                    t_min_s: 0.0,
-                    t_max_s: 0.0,
-                });
-                continue;
-            }
-            let grid: Vec<f64> = match (&fft, &direct) {
-                (Some(fft), _) => {
-                    self.fill_bins(d, &mut buf);
-                    fft.process(&mut buf);
-                    buf.iter().map(|c| c.re).collect()
+        let mut coeffs = vec![Complex64::new(0.0, 0.0); self.harmonics.len()];
+        let mut work = GridWork::default();
+        (0..self.n_dof())
+            .map(|d| {
+                for (c, h) in coeffs.iter_mut().zip(&self.harmonics) {
+                    *c = h.response[d];
                 }
-                (None, Some(values)) => values[d].clone(),
-                _ => vec![mean],
-            };
-            let ev = Evaluator {
-                mean,
-                coeffs,
-                omegas: &omegas,
-                multiples: multiples.clone(),
-                fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
-            };
-            let m2: f64 = ev
-                .coeffs
-                .iter()
-                .zip(&omegas)
-                .map(|(c, w)| c.norm() * w * w)
-                .sum();
-            let shortfall = h_grid * h_grid / 8.0 * m2;
-            let (t_max, max) = refine_extremum(&ev, &grid, h_grid, periodic, span, shortfall, 1.0);
-            let (t_min, min_neg) =
-                refine_extremum(&ev, &grid, h_grid, periodic, span, shortfall, -1.0);
-            let min = -min_neg;
-            out.push(AmplitudeStats {
-                dof: self.dof_names[d].clone(),
-                mean,
-                min,
-                max,
-                max_abs: max.abs().max(min.abs()),
-                half_peak_to_peak: (max - min) / 2.0,
-                rms,
-                t_min_s: t_min,
-                t_max_s: t_max,
-            });
-        }
-        out
-    }
-
-    fn time_history_direct_window(&self, n: usize, dt: f64) -> Vec<Vec<f64>> {
-        let mut values: Vec<Vec<f64>> = (0..self.n_dof())
-            .map(|d| vec![self.static_response[d]; n])
-            .collect();
-        for h in &self.harmonics {
-            let step = Complex64::from_polar(1.0, h.omega_rad_s * dt);
-            let mut rot = Complex64::new(1.0, 0.0);
-            for j in 0..n {
-                if j % 64 == 0 {
-                    rot = Complex64::from_polar(1.0, h.omega_rad_s * j as f64 * dt);
-                }
-                for (d, series) in values.iter_mut().enumerate() {
-                    series[j] += (h.response[d] * rot).re;
-                }
-                rot *= step;
-            }
-        }
-        values
+                let ev = Evaluator {
+                    mean: self.static_response[d],
+                    coeffs: &coeffs,
+                    omegas: &omegas,
+                    multiples: multiples.as_deref(),
+                    fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
+                };
+                signal_stats(
+                    &ev,
+                    self.period.period_s,
+                    &mut work,
+                    self.dof_names[d].clone(),
+                )
+            })
+            .collect()
     }
 
     /// The response of the linear combinations `map · x` (e.g. the motion at a point, seed Eq. 1),
@@ -891,7 +922,127 @@ impl SteadyState {
     }
 }
 
-/// Refine the largest value of `sign · x(t)`; returns `(t, sign · x)`.
+/// The bound on a grid's shortfall below the true extremum is kept at or below this fraction of
+/// the signal's oscillating RMS when choosing the grid (dimensionless). Smaller means a finer grid
+/// and fewer clusters to refine; 2 % keeps both cheap.
+const GRID_SHORTFALL_FRACTION: f64 = 0.02;
+/// Fewest grid points over a period or window.
+const MIN_GRID: usize = 16;
+/// Most grid points over a period (FFT) or a window (direct sums).
+const MAX_GRID: usize = 1 << 17;
+/// Most clusters refined per extremum (each costs a few evaluations).
+const MAX_CLUSTERS: usize = 64;
+
+/// Reused buffers of the amplitude statistics.
+#[derive(Default)]
+struct GridWork {
+    buf: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    grid: Vec<f64>,
+}
+
+/// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`.
+fn signal_stats(
+    ev: &Evaluator<'_>,
+    span: f64,
+    work: &mut GridWork,
+    name: String,
+) -> AmplitudeStats {
+    let mean = ev.mean;
+    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
+    let rms = (mean * mean + osc_ms).sqrt();
+    let m2: f64 = ev
+        .coeffs
+        .iter()
+        .zip(ev.omegas)
+        .map(|(c, w)| c.norm() * w * w)
+        .sum();
+    if osc_ms == 0.0 || m2 == 0.0 || span.is_nan() || span <= 0.0 {
+        return AmplitudeStats {
+            dof: name,
+            mean,
+            min: mean,
+            max: mean,
+            max_abs: mean.abs(),
+            half_peak_to_peak: 0.0,
+            rms,
+            t_min_s: 0.0,
+            t_max_s: 0.0,
+        };
+    }
+    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
+    let n_target = (span / h_target).ceil().min(MAX_GRID as f64) as usize;
+    let periodic = ev.multiples.is_some();
+    let (h, grid): (f64, &[f64]) = match ev.multiples {
+        Some(mults) => {
+            let k_max = *mults.last().unwrap_or(&1) as usize;
+            let n = smooth_size(
+                n_target
+                    .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
+                    .clamp(MIN_GRID, MAX_GRID),
+            );
+            let zero = Complex64::new(0.0, 0.0);
+            work.buf.clear();
+            work.buf.resize(n, zero);
+            work.buf[0] += mean;
+            for (c, &m) in ev.coeffs.iter().zip(mults) {
+                let m = (m % n as u64) as usize;
+                let half = c * 0.5;
+                work.buf[m] += half;
+                work.buf[(n - m) % n] += half.conj();
+            }
+            let fft = fft_inverse(n);
+            work.scratch.clear();
+            work.scratch.resize(fft.get_inplace_scratch_len(), zero);
+            fft.process_with_scratch(&mut work.buf, &mut work.scratch);
+            work.grid.clear();
+            work.grid.extend(work.buf.iter().map(|c| c.re));
+            (span / n as f64, &work.grid)
+        }
+        None => {
+            let n = n_target.clamp(MIN_GRID, MAX_GRID);
+            let dt = span / (n - 1) as f64;
+            work.grid.clear();
+            work.grid.resize(n, mean);
+            for (c, &w) in ev.coeffs.iter().zip(ev.omegas) {
+                let step = Complex64::from_polar(1.0, w * dt);
+                let mut rot = Complex64::new(1.0, 0.0);
+                for (j, g) in work.grid.iter_mut().enumerate() {
+                    if j % 64 == 0 {
+                        // Re-anchor the recurrence to keep round-off at the 1e-15 level.
+                        rot = Complex64::from_polar(1.0, w * j as f64 * dt);
+                    }
+                    *g += (c * rot).re;
+                    rot *= step;
+                }
+            }
+            (dt, &work.grid)
+        }
+    };
+    let shortfall = h * h / 8.0 * m2;
+    let (t_max, max) = refine_extremum(ev, grid, h, periodic, span, shortfall, 1.0);
+    let (t_min, min_neg) = refine_extremum(ev, grid, h, periodic, span, shortfall, -1.0);
+    let min = -min_neg;
+    AmplitudeStats {
+        dof: name,
+        mean,
+        min,
+        max,
+        max_abs: max.abs().max(min.abs()),
+        half_peak_to_peak: (max - min) / 2.0,
+        rms,
+        t_min_s: t_min,
+        t_max_s: t_max,
+    }
+}
+
+/// Refine the largest value of `sign · x(t)` from grid samples `grid[j] = x(j h)`; returns
+/// `(t, sign · x)`.
+///
+/// A true maximum at `t*` has a grid point within `h/2`, whose value is at least
+/// `x(t*) − shortfall`; so only clusters of consecutive grid values within `shortfall` of the
+/// grid maximum can hold it, and a cluster whose best value plus `shortfall` does not beat the
+/// best refined value so far is skipped (branch and bound).
 fn refine_extremum(
     ev: &Evaluator<'_>,
     grid: &[f64],
@@ -914,47 +1065,88 @@ fn refine_extremum(
     if n < 3 {
         return best;
     }
-    // Candidate grid extrema that could hold the global one.
-    let mut cands: Vec<(f64, usize)> = Vec::new();
-    for j in 0..n {
-        let (l, r) = if periodic {
-            ((j + n - 1) % n, (j + 1) % n)
+    let threshold = v_best - shortfall;
+    // Clusters: runs of consecutive grid points at or above the threshold, as
+    // (best value, best index, first index, last index); a run may wrap when periodic.
+    let mut clusters: Vec<(f64, usize, usize, usize)> = Vec::new();
+    let start = if periodic {
+        // Start scanning just after a point below the threshold so no run is split.
+        (0..n).find(|&j| g(j) < threshold).map_or(0, |j| j + 1)
+    } else {
+        0
+    };
+    let mut j = 0;
+    while j < n {
+        let idx = (start + j) % n;
+        if g(idx) >= threshold {
+            let first = idx;
+            let (mut bv, mut bi, mut last) = (g(idx), idx, idx);
+            j += 1;
+            while j < n && g((start + j) % n) >= threshold {
+                let k = (start + j) % n;
+                if g(k) > bv {
+                    bv = g(k);
+                    bi = k;
+                }
+                last = k;
+                j += 1;
+            }
+            clusters.push((bv, bi, first, last));
         } else {
-            (j.saturating_sub(1), (j + 1).min(n - 1))
-        };
-        if g(j) >= g(l) && g(j) >= g(r) && g(j) >= v_best - shortfall {
-            cands.push((g(j), j));
+            j += 1;
         }
     }
-    cands.sort_by(|a, b| b.0.total_cmp(&a.0));
-    cands.truncate(16);
-    for (_, j) in cands {
-        let t0 = j as f64 * h;
+    clusters.sort_by(|a, b| b.0.total_cmp(&a.0));
+    clusters.truncate(MAX_CLUSTERS);
+    for (bv, bi, first, last) in clusters {
+        if bv + shortfall <= best.1 {
+            continue;
+        }
+        // Search interval: the cluster widened by one step (unwrapped times when periodic).
+        let t_first = first as f64 * h;
+        let mut t_last = last as f64 * h;
+        if t_last < t_first {
+            t_last += span;
+        }
+        let mut t_b = bi as f64 * h;
+        if t_b < t_first {
+            t_b += span;
+        }
         let (lo, hi) = if periodic {
-            (t0 - h, t0 + h)
+            (t_first - h, t_last + h)
         } else {
-            ((t0 - h).max(0.0), (t0 + h).min(span))
+            ((t_first - h).max(0.0), (t_last + h).min(span))
         };
-        let mut t = t0;
+        // Start at the vertex of the parabola through the best point and its neighbours.
+        let mut t = t_b;
+        let (l, r) = if periodic {
+            (Some((bi + n - 1) % n), Some((bi + 1) % n))
+        } else {
+            (bi.checked_sub(1), (bi + 1 < n).then_some(bi + 1))
+        };
+        if let (Some(l), Some(r)) = (l, r) {
+            let denom = g(l) - 2.0 * g(bi) + g(r);
+            if denom < 0.0 {
+                t += (0.5 * h * (g(l) - g(r)) / denom).clamp(-h, h);
+            }
+        }
+        t = t.clamp(lo, hi);
         for _ in 0..12 {
             let (x, v, a) = ev.eval(t);
             let (x, v, a) = (sign * x, sign * v, sign * a);
             if x > best.1 {
                 best = (t, x);
             }
-            if a >= 0.0 {
+            let step = if a < 0.0 {
+                -v / a
+            } else {
+                0.25 * h * v.signum()
+            };
+            let t_new = (t + step.clamp(-h, h)).clamp(lo, hi);
+            if (t_new - t).abs() <= 1e-13 * span {
                 break;
             }
-            let t_new = (t - v / a).clamp(lo, hi);
-            let done = (t_new - t).abs() <= 1e-13 * span.max(h);
             t = t_new;
-            if done {
-                let x = sign * ev.eval(t).0;
-                if x > best.1 {
-                    best = (t, x);
-                }
-                break;
-            }
         }
     }
     if periodic {
