@@ -79,6 +79,10 @@ pub fn mount() {
     render_form(&app.borrow());
     render_outputs(&app.borrow());
     set_status(&app.borrow(), 0.0, now_ms() - t0);
+    // performance.now() counts from navigation start: the time to the first plot.
+    if let Some(status) = by_id("status") {
+        let _ = status.set_attribute("data-first-plot-ms", &format!("{:.1}", now_ms()));
+    }
 }
 
 /// From a share link (`#case=`), else the autosaved case, else the default preset.

@@ -21,10 +21,17 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
     std::fs::create_dir_all(&artifacts).map_err(|e| e.to_string())?;
     // A sub-path proves the site uses relative URLs only.
     let server = crate::static_server::start(&dist, 0, "/plinth/")?;
-    let driver = Driver::start(tc)?;
+    let driver = Driver::start(tc, "profile")?;
     let scenarios: &[(&str, Scenario)] = &[
         ("page loads and plots the engine case", loads_and_plots),
         ("editing an input redraws the chart", edit_redraws),
+        ("every preset loads and plots", each_preset_loads),
+        ("moving the G slider redraws the plots", slider_moves_plots),
+        (
+            "a malformed table is named next to its field and kept",
+            malformed_table_is_named_and_kept,
+        ),
+        ("a reload restores the edit", reload_restores_the_edit),
     ];
     let mut failures = Vec::new();
     for (name, scenario) in scenarios {
@@ -37,6 +44,24 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             }
         }
     }
+    let start = Instant::now();
+    match share_link_opens_in_a_fresh_profile(&driver, &server.url, tc) {
+        Ok(()) => println!(
+            "    ok   a share link opens the same case in a fresh profile ({:.1} s)",
+            start.elapsed().as_secs_f64()
+        ),
+        Err(e) => {
+            println!("    FAIL share link: {e}");
+            failures.push(format!("share link: {e}"));
+        }
+    }
+    match measure_edit_timings(&driver, &server.url, &artifacts.join("timings.json")) {
+        Ok(t) => println!("    live-edit timings (reported, not asserted): {t}"),
+        Err(e) => failures.push(format!("timings: {e}")),
+    }
+    // The screenshot shows the engine case as it opens.
+    let _ = driver.exec("localStorage.clear()", json!([]));
+    let _ = driver.goto(&server.url).and_then(|()| wait_ready(&driver));
     match driver.screenshot() {
         Ok(png) => {
             let file = artifacts.join("plinth.png");
@@ -54,6 +79,181 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
 }
 
 type Scenario = fn(&Driver, &str) -> Result<(), String>;
+
+fn each_preset_loads(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let names = driver.exec(
+        "return [...document.querySelectorAll('#preset option')].map(o => o.value)",
+        json!([]),
+    )?;
+    let names: Vec<String> = names
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(|v| v.as_str().map(str::to_string))
+        .collect();
+    if names.len() < 4 {
+        return Err(format!("the preset picker lists {names:?}"));
+    }
+    for name in &names {
+        driver.exec(
+            "const s = document.getElementById('preset'); s.value = arguments[0]; s.dispatchEvent(new Event('change', {bubbles: true}));",
+            json!([name]),
+        )?;
+        let status = driver.exec(
+            "return document.getElementById('status').innerText",
+            json!([]),
+        )?;
+        if !status.as_str().unwrap_or("").contains(name.as_str()) {
+            return Err(format!("after picking {name} the status says {status}"));
+        }
+        let (ink, _) = canvas(driver, "#chart-time")?;
+        if ink < 1500 {
+            return Err(format!("{name}: the time chart looks blank ({ink} pixels)"));
+        }
+        no_error_banner(driver).map_err(|e| format!("{name}: {e}"))?;
+    }
+    Ok(())
+}
+
+fn slider_moves_plots(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let time_before = canvas(driver, "#chart-time")?;
+    let sweep_before = canvas(driver, "#chart-sweep")?;
+    driver.exec(
+        "const s = document.getElementById('g-slider'); s.value = String(Number(s.min) + 0.8 * (Number(s.max) - Number(s.min))); s.dispatchEvent(new Event('input', {bubbles: true}));",
+        json!([]),
+    )?;
+    let time_after = canvas(driver, "#chart-time")?;
+    let sweep_after = canvas(driver, "#chart-sweep")?;
+    if time_after.1 == time_before.1 || sweep_after.1 == sweep_before.1 {
+        return Err("moving the G slider did not redraw the time and sweep charts".into());
+    }
+    let field = driver.exec(
+        "return document.getElementById('field-soil-shear_modulus').value",
+        json!([]),
+    )?;
+    if field.as_str().unwrap_or("").is_empty() {
+        return Err("the G number field did not follow the slider".into());
+    }
+    no_error_banner(driver)
+}
+
+fn malformed_table_is_named_and_kept(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let reply = driver.exec(
+        "const t = document.querySelector('textarea.table-input'); if (!t) return null;
+         t.value = '-375\\n-685\\nnot-a-number\\n-1398'; t.dispatchEvent(new Event('input', {bubbles: true}));
+         const p = document.getElementById(t.id + '-problem');
+         return [t.value, p ? p.innerText : '', document.getElementById('status').dataset.stale];",
+        json!([]),
+    )?;
+    let Some(parts) = reply.as_array() else {
+        return Err("the engine case shows no load table".into());
+    };
+    let kept = parts[0].as_str().unwrap_or("");
+    let message = parts[1].as_str().unwrap_or("");
+    if !kept.contains("not-a-number") {
+        return Err(format!("the pasted text was not kept: {kept:?}"));
+    }
+    if !message.contains("line 3") {
+        return Err(format!(
+            "the message does not name the bad line: {message:?}"
+        ));
+    }
+    if parts[2].as_str() != Some("1") {
+        return Err("the results are not marked stale".into());
+    }
+    no_error_banner(driver)
+}
+
+fn reload_restores_the_edit(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let field = driver.find("#field-soil-shear_modulus")?;
+    driver.clear(&field)?;
+    driver.send_keys(&field, "33.5")?;
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let value = driver.exec(
+        "return document.getElementById('field-soil-shear_modulus').value",
+        json!([]),
+    )?;
+    if value.as_str() != Some("33.5") {
+        return Err(format!(
+            "after a reload G shows {value}, not the edited 33.5"
+        ));
+    }
+    Ok(())
+}
+
+fn share_link_opens_in_a_fresh_profile(
+    driver: &Driver,
+    url: &str,
+    tc: &Toolchain,
+) -> Result<(), String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let field = driver.find("#field-soil-shear_modulus")?;
+    driver.clear(&field)?;
+    driver.send_keys(&field, "27.25")?;
+    driver.exec("document.getElementById('share').click()", json!([]))?;
+    let link = driver.exec("return location.href", json!([]))?;
+    let link = link.as_str().unwrap_or("").to_string();
+    if !link.contains("#case=") {
+        return Err(format!("the share link holds no case: {link}"));
+    }
+    let fresh = Driver::start(tc, "profile-fresh")?;
+    let result = (|| {
+        fresh.goto(&link)?;
+        wait_ready(&fresh)?;
+        let value = fresh.exec(
+            "return document.getElementById('field-soil-shear_modulus').value",
+            json!([]),
+        )?;
+        if value.as_str() != Some("27.25") {
+            return Err(format!("the shared case opens with G = {value}, not 27.25"));
+        }
+        no_error_banner(&fresh)
+    })();
+    fresh.quit();
+    result
+}
+
+/// Live-edit timings on the block case (seed engine, 100-point G sweep shown), as the page
+/// reports them in `data-solve-ms` / `data-draw-ms`. Measured and reported, never asserted.
+fn measure_edit_timings(
+    driver: &Driver,
+    url: &str,
+    out: &std::path::Path,
+) -> Result<String, String> {
+    driver.goto(url)?;
+    wait_ready(driver)?;
+    let script = "
+const status = document.getElementById('status');
+const s = document.getElementById('g-slider');
+const f = document.getElementById('field-soil-poisson_ratio');
+const med = xs => { const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; };
+const slide = [], other = [];
+for (let i = 0; i < 41; i++) {
+  s.value = String(Number(s.min) + (i % 20 + 1) / 21 * (Number(s.max) - Number(s.min)));
+  s.dispatchEvent(new Event('input', {bubbles: true}));
+  slide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+}
+for (let i = 0; i < 11; i++) {
+  f.value = String(0.28 + 0.002 * (i % 5));
+  f.dispatchEvent(new Event('input', {bubbles: true}));
+  other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+}
+return {slider_median_ms: med(slide), other_edit_median_ms: med(other), slider_samples: slide.length, other_samples: other.length, first_plot_ms: Number(status.dataset.firstPlotMs)};";
+    let v = driver.exec(script, json!([]))?;
+    std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
+        .map_err(|e| e.to_string())?;
+    Ok(v.to_string())
+}
 
 /// Counts non-white pixels of a canvas and hashes its pixels, so "not blank" and "changed" are
 /// checked on what was really drawn.
@@ -163,7 +363,7 @@ pub struct Driver {
 }
 
 impl Driver {
-    fn start(tc: &Toolchain) -> Result<Driver, String> {
+    fn start(tc: &Toolchain, profile: &str) -> Result<Driver, String> {
         let port = std::net::TcpListener::bind("127.0.0.1:0")
             .and_then(|l| l.local_addr())
             .map_err(|e| format!("no free port for chromedriver: {e}"))?
@@ -182,7 +382,7 @@ impl Driver {
             }
             std::thread::sleep(Duration::from_millis(100));
         }
-        let user_dir = root().join("target").join("e2e").join("profile");
+        let user_dir = root().join("target").join("e2e").join(profile);
         let _ = std::fs::remove_dir_all(&user_dir);
         let caps = json!({"capabilities": {"alwaysMatch": {
             "browserName": "chrome",
