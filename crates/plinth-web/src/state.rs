@@ -493,19 +493,30 @@ fn record_error(app: &mut App, err: SolveError) {
     }
 }
 
-/// Amplitudes at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with soil.
+/// The case's soil shear modulus (Pa), for the kinds that have soil.
+fn shear_modulus_mut(case: &mut Case) -> Option<&mut f64> {
+    match case {
+        Case::Block(b) => Some(&mut b.soil.shear_modulus),
+        Case::Piles(p) => Some(&mut p.soil.shear_modulus),
+        _ => None,
+    }
+}
+
+/// Amplitudes of the DOFs at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with
+/// soil. Only the DOF amplitudes are computed (no eigen-analysis, points or time history): the
+/// curve does not depend on the current G, so the slider never recomputes it.
 pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
-    let mut doc = serde_json::to_value(case).ok()?;
-    json_path::get(&doc, form::SHEAR_MODULUS_PATH)?.as_f64()?;
-    let options = AnalysisOptions::sweep();
+    let mut case = case.clone();
+    shear_modulus_mut(&mut case)?;
+    let mut options = AnalysisOptions::sweep();
+    options.points = false;
     let mut g_pa = Vec::with_capacity(SWEEP_POINTS);
     let mut stats = Vec::with_capacity(SWEEP_POINTS);
     for i in 0..SWEEP_POINTS {
         let g = range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64;
-        json_path::set(&mut doc, form::SHEAR_MODULUS_PATH, Value::from(g));
-        let Ok(case) = serde_json::from_value::<Case>(doc.clone()) else {
-            continue;
-        };
+        if let Some(slot) = shear_modulus_mut(&mut case) {
+            *slot = g;
+        }
         if let Ok(analysis) = analyze(&case, &options) {
             if let Some(a) = analysis.amplitudes {
                 g_pa.push(g);
@@ -514,4 +525,146 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
         }
     }
     (!g_pa.is_empty()).then_some(Sweep { g_pa, stats })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use plinth_solver::tolerance::{assert_close, Tol};
+
+    #[test]
+    fn opens_with_the_engine_case_solved_and_a_sweep() {
+        let app = App::new("paper-block-1.5m");
+        assert!(app.results.is_some() && !app.stale);
+        let sweep = app.sweep.as_ref().expect("block cases have a G sweep");
+        assert_eq!(sweep.g_pa.len(), SWEEP_POINTS);
+    }
+
+    /// The sweep point at the current G equals the full analysis at that G (same solver, two
+    /// paths through the state): 1e-9 relative is round-off of the refined extrema.
+    #[test]
+    fn sweep_agrees_with_the_full_analysis_at_the_same_g() {
+        let mut app = App::new("paper-block-1.5m");
+        let g = app.sweep.as_ref().unwrap().g_pa[37];
+        update(
+            &mut app,
+            Msg::Slide {
+                path: form::SHEAR_MODULUS_PATH.into(),
+                si: g,
+            },
+        );
+        let full = app
+            .results
+            .as_ref()
+            .unwrap()
+            .analysis
+            .amplitudes
+            .clone()
+            .unwrap();
+        let swept = &app.sweep.as_ref().unwrap().stats[37];
+        for (a, b) in full.iter().zip(swept) {
+            assert_close(
+                &format!("{} half p-p", a.dof),
+                b.half_peak_to_peak,
+                a.half_peak_to_peak,
+                Tol {
+                    rel: 1e-9,
+                    abs: 1e-18,
+                },
+            );
+            assert_close(
+                &format!("{} max |x|", a.dof),
+                b.max_abs,
+                a.max_abs,
+                Tol {
+                    rel: 1e-9,
+                    abs: 1e-18,
+                },
+            );
+        }
+    }
+
+    #[test]
+    fn bad_text_is_kept_named_and_leaves_stale_results() {
+        let mut app = App::new("paper-block-1.5m");
+        let before = app.results.as_ref().unwrap().analysis.amplitudes.clone();
+        update(
+            &mut app,
+            Msg::Edit {
+                path: form::SHEAR_MODULUS_PATH.into(),
+                text: "-3".into(),
+            },
+        );
+        // A negative modulus parses, then the solver names the field.
+        assert!(
+            app.field_problems.contains_key(form::SHEAR_MODULUS_PATH),
+            "{:?}",
+            app.field_problems
+        );
+        assert!(app.stale);
+        assert_eq!(
+            app.results.as_ref().unwrap().analysis.amplitudes,
+            before,
+            "last valid results kept"
+        );
+        update(
+            &mut app,
+            Msg::Edit {
+                path: "units[0].mass".into(),
+                text: "12x".into(),
+            },
+        );
+        assert_eq!(
+            app.field_text("units[0].mass", form::kind_of(&app.doc, "units[0].mass")),
+            "12x"
+        );
+        assert!(app.field_problems["units[0].mass"].contains("12x"));
+    }
+
+    #[test]
+    fn unit_switch_converts_values_not_the_model() {
+        let mut app = App::new("paper-block-1.5m");
+        let doc = app.doc.clone();
+        update(&mut app, Msg::SetUnits(UnitSystem::Kgf));
+        assert_eq!(app.doc, doc);
+        let kind = form::kind_of(&app.doc, form::SHEAR_MODULUS_PATH);
+        assert_eq!(
+            app.field_text(form::SHEAR_MODULUS_PATH, kind),
+            "5000000",
+            "seed: G = 0.5e7 kgf/m²"
+        );
+    }
+
+    #[test]
+    fn rows_add_move_remove_and_garbage_import_keeps_the_case() {
+        let mut app = App::new("paper-block-1.5m");
+        let n = app.doc["units"].as_array().unwrap().len();
+        update(
+            &mut app,
+            Msg::AddRow {
+                path: "units".into(),
+            },
+        );
+        assert_eq!(app.doc["units"].as_array().unwrap().len(), n + 1);
+        update(
+            &mut app,
+            Msg::MoveRow {
+                path: "units".into(),
+                index: n,
+                up: true,
+            },
+        );
+        update(
+            &mut app,
+            Msg::RemoveRow {
+                path: "units".into(),
+                index: n - 1,
+            },
+        );
+        assert_eq!(app.doc["units"].as_array().unwrap().len(), n);
+        let doc = app.doc.clone();
+        update(&mut app, Msg::Import("this is not json".into()));
+        assert_eq!(app.doc, doc);
+        assert!(app.case_problems[0].contains("not JSON"));
+    }
 }
