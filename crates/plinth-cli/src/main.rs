@@ -288,6 +288,17 @@ fn report(case: &Case, a: &Analysis, verification: Option<Value>) -> Value {
                 .collect(),
         ),
     );
+    if let Some(needed) = &a.harmonics_needed {
+        let acc = AnalysisOptions::full().harmonics_accuracy.unwrap_or(0.0);
+        out.insert(
+            "harmonics_needed".into(),
+            json!({
+                "relative_accuracy": acc,
+                "per_dof": a.system.dof_names.iter().zip(needed).map(|(d, k)| json!({"dof": d, "harmonics": k})).collect::<Vec<_>>(),
+                "load_tables": a.load_tables,
+            }),
+        );
+    }
     out.insert(
         "matrices".into(),
         json!({
@@ -473,7 +484,7 @@ fn sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
     })?;
     // Validate the unmodified case first, so its own problems are reported as such.
     parse(text)?;
-    let opts = AnalysisOptions::sweep();
+    let opts = AnalysisOptions::sweep_dofs_only();
     let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
     let mut warned = std::collections::BTreeSet::new();
     for &x in values {

@@ -14,7 +14,9 @@ fn plinth(args: &[&str], stdin: Option<&str>) -> Output {
     {
         let mut input = child.stdin.take().unwrap();
         if let Some(s) = stdin {
-            input.write_all(s.as_bytes()).unwrap();
+            // The binary may exit before reading its input (a usage error): a broken pipe here
+            // is expected then, and the exit status tells the rest.
+            let _ = input.write_all(s.as_bytes());
         }
     }
     child.wait_with_output().unwrap()

@@ -76,10 +76,13 @@ fn steady(c: &mut Criterion) {
     });
     g.bench_function(
         "analysis for a sweep point (assembled case, DOFs only)",
-        |b| b.iter(|| analyze_assembled(black_box(&a), &AnalysisOptions::sweep()).unwrap()),
+        |b| {
+            b.iter(|| {
+                analyze_assembled(black_box(&a), &AnalysisOptions::sweep_dofs_only()).unwrap()
+            })
+        },
     );
-    let mut with_points = AnalysisOptions::sweep();
-    with_points.points = true;
+    let with_points = AnalysisOptions::sweep();
     g.bench_function(
         "analysis for a sweep point (assembled case, DOFs + 14 points)",
         |b| b.iter(|| analyze_assembled(black_box(&a), &with_points).unwrap()),
@@ -108,7 +111,7 @@ fn sweep(c: &mut Criterion) {
     g.bench_function("100 x (assemble block + analysis for a sweep point)", |b| {
         b.iter(|| {
             for c in &cases {
-                black_box(analyze(c, &AnalysisOptions::sweep()).unwrap());
+                black_box(analyze(c, &AnalysisOptions::sweep_dofs_only()).unwrap());
             }
         })
     });
@@ -141,9 +144,19 @@ fn integrator(c: &mut Criterion) {
             1e-9,
         ),
         (
+            "DOPRI5 shooting, rtol 1e-11",
+            IntegrationMode::Shooting,
+            1e-11,
+        ),
+        (
             "DOPRI5 from rest, rtol 1e-9",
             IntegrationMode::FromRest,
             1e-9,
+        ),
+        (
+            "DOPRI5 from rest, rtol 1e-11",
+            IntegrationMode::FromRest,
+            1e-11,
         ),
     ] {
         let mut opts = IntegratorOptions::standard();

@@ -7,7 +7,8 @@
 
 use crate::case::{Assembled, Case};
 use crate::error::SolveError;
-use crate::fourier::load_spectrum;
+use crate::fourier::{harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum};
+use crate::load::TimeLaw;
 use crate::rigid::RIGID_DOF_NAMES;
 use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
 use crate::steady_state::{
@@ -37,11 +38,15 @@ pub struct AnalysisOptions {
     pub time_history_points: Option<usize>,
     /// Compute the response at the case's output points.
     pub points: bool,
+    /// Report how many harmonics reach this relative accuracy of the amplitudes (per DOF) and of
+    /// each load table (dimensionless; `None` skips it).
+    pub harmonics_accuracy: Option<f64>,
 }
 
 impl AnalysisOptions {
     /// Everything: standard steady state, eigen-analysis, ±20 % resonance band (all harmonics
-    /// above 1e-3 of the largest load), amplitudes, points, and a 1024-point time history.
+    /// above 1e-3 of the largest load), amplitudes, points, a 1024-point time history, and the
+    /// harmonics needed for 1e-3 accuracy.
     pub fn full() -> Self {
         Self {
             steady_state: SteadyStateOptions::standard(),
@@ -51,12 +56,13 @@ impl AnalysisOptions {
             amplitudes: true,
             time_history_points: Some(1024),
             points: true,
+            harmonics_accuracy: Some(1e-3),
         }
     }
 
-    /// For parameter sweeps: amplitudes of the DOFs only (no eigen-analysis, no time history, no
-    /// conditioning estimate, no output points: each point costs about as much as the DOFs'
-    /// own amplitudes, so set `points` when a sweep needs them).
+    /// For parameter sweeps: amplitudes of the DOFs and points (no eigen-analysis, no time
+    /// history, no conditioning estimate). Each output point costs about as much as the DOFs'
+    /// own amplitudes; [`AnalysisOptions::sweep_dofs_only`] skips them.
     pub fn sweep() -> Self {
         let mut steady_state = SteadyStateOptions::standard();
         steady_state.check_conditioning = false;
@@ -67,7 +73,16 @@ impl AnalysisOptions {
             resonance_min_load_fraction: 1e-3,
             amplitudes: true,
             time_history_points: None,
+            points: true,
+            harmonics_accuracy: None,
+        }
+    }
+
+    /// [`AnalysisOptions::sweep`] without the output points: the cheapest useful analysis.
+    pub fn sweep_dofs_only() -> Self {
+        Self {
             points: false,
+            ..Self::sweep()
         }
     }
 }
@@ -103,8 +118,31 @@ pub struct Analysis {
     pub time_history: Option<TimeHistory>,
     /// Response at the case's points, when requested.
     pub points: Vec<PointResult>,
+    /// Per DOF, the number of lowest harmonics that reach `harmonics_accuracy` of the amplitudes
+    /// ([`SteadyState::harmonics_needed`]), when requested.
+    pub harmonics_needed: Option<Vec<usize>>,
+    /// The load tables and their harmonic content, when `harmonics_accuracy` is set.
+    pub load_tables: Vec<TableSummary>,
     /// Plain-language warnings.
     pub warnings: Vec<String>,
+}
+
+/// The harmonic content of one load table.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TableSummary {
+    /// The load component's name.
+    pub load: String,
+    /// Period of the table (s).
+    pub period_s: f64,
+    /// Samples per period (after removing any closing row).
+    pub samples: usize,
+    /// Harmonics the table supports, ⌊N/2⌋.
+    pub harmonics_supported: usize,
+    /// Harmonics used in the solve (after any truncation).
+    pub harmonics_used: usize,
+    /// Harmonics needed so that the dropped ones change the load by at most the requested
+    /// accuracy times its largest sample ([`crate::fourier::harmonics_needed`]).
+    pub harmonics_needed: usize,
 }
 
 impl Analysis {
@@ -246,6 +284,30 @@ pub fn analyze_assembled(
 
     let amplitudes = options.amplitudes.then(|| steady.amplitudes());
     let time_history = options.time_history_points.map(|p| steady.time_history(p));
+    let harmonics_needed = match (options.harmonics_accuracy, &amplitudes) {
+        (Some(acc), Some(stats)) => Some(steady.harmonics_needed(acc, stats)),
+        _ => None,
+    };
+    let mut load_tables = Vec::new();
+    if let Some(acc) = options.harmonics_accuracy {
+        for load in &assembled.loads {
+            if let TimeLaw::Table(t) = &load.law {
+                let spec = table_spectrum(t);
+                let supported = spec.coefficients.len();
+                load_tables.push(TableSummary {
+                    load: load.name.clone(),
+                    period_s: t.period_s,
+                    samples: t.samples.len(),
+                    harmonics_supported: supported,
+                    harmonics_used: options
+                        .steady_state
+                        .max_table_harmonics
+                        .map_or(supported, |m| m.min(supported)),
+                    harmonics_needed: fourier_harmonics_needed(&spec, &t.samples, acc),
+                });
+            }
+        }
+    }
     let mut points = Vec::new();
     if options.points {
         for p in &assembled.points {
@@ -267,6 +329,8 @@ pub fn analyze_assembled(
         amplitudes,
         time_history,
         points,
+        harmonics_needed,
+        load_tables,
         warnings,
     })
 }

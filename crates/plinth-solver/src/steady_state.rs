@@ -25,6 +25,12 @@ pub const SINGULAR_RCOND: f64 = f64::EPSILON;
 /// quasi-periodic over a window, which keeps the extremum search bounded.
 pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
 
+/// Up to this many harmonics a time history is summed directly; above it an inverse FFT is
+/// faster. Measured (BENCHMARKS.md, "Solver"): 1024 points, 3 harmonics on 3 DOFs: direct 13 µs,
+/// FFT 18 µs; 72 harmonics on 6 DOFs: direct 513 µs, FFT 39 µs; the costs per DOF are about
+/// 1.4 ns × points × harmonics (direct) and 6 ns × points (FFT), which cross at 4 to 5 harmonics.
+pub const DIRECT_SUM_MAX_HARMONICS: usize = 4;
+
 /// Most grid points per period of the highest harmonic used to bracket extrema before refining
 /// them (finer grids gain nothing: the refinement is exact).
 const GRID_POINTS_PER_SHORTEST_PERIOD: usize = 8;
@@ -770,12 +776,15 @@ impl SteadyState {
 
     /// The response at `n_points` times `j · period / n_points` over the period (or window).
     ///
-    /// A periodic response is evaluated by one inverse FFT of size `n_points` per DOF (harmonic
-    /// `m` of the fundamental goes to bin `m mod n_points`, which is exact at the grid times for any
-    /// size); a quasi-periodic one by direct summation with rotation recurrences.
+    /// A periodic response with more than [`DIRECT_SUM_MAX_HARMONICS`] harmonics is evaluated by
+    /// one inverse FFT of size `n_points` per DOF (harmonic `m` of the fundamental goes to bin
+    /// `m mod n_points`, which is exact at the grid times for any size); otherwise, and for a
+    /// quasi-periodic response, by direct summation with rotation recurrences.
     pub fn time_history(&self, n_points: usize) -> TimeHistory {
         match self.period.kind {
-            PeriodKind::Periodic if !self.harmonics.is_empty() => self.time_history_fft(n_points),
+            PeriodKind::Periodic if self.harmonics.len() > DIRECT_SUM_MAX_HARMONICS => {
+                self.time_history_fft(n_points)
+            }
             _ => self.time_history_direct(n_points),
         }
     }
@@ -883,6 +892,27 @@ impl SteadyState {
                     &mut work,
                     self.dof_names[d].clone(),
                 )
+            })
+            .collect()
+    }
+
+    /// Per DOF, how many of the lowest distinct harmonics are needed so that dropping all higher
+    /// ones changes `x(t)` by at most `rel_accuracy · max|x|` at every time, and so changes every
+    /// amplitude statistic (mean excepted, which is exact) by at most that much. The bound is the
+    /// tail sum `Σ_{k>K} |X_k| ≥ max_t |Δx(t)|` (triangle inequality), so the counts are
+    /// conservative. `stats` are this steady state's [`SteadyState::amplitudes`].
+    pub fn harmonics_needed(&self, rel_accuracy: f64, stats: &[AmplitudeStats]) -> Vec<usize> {
+        (0..self.n_dof())
+            .map(|d| {
+                let allowed = rel_accuracy.max(0.0) * stats.get(d).map_or(0.0, |s| s.max_abs);
+                let mut tail: f64 = self.harmonics.iter().map(|h| h.response[d].norm()).sum();
+                for (k, h) in self.harmonics.iter().enumerate() {
+                    if tail <= allowed {
+                        return k;
+                    }
+                    tail -= h.response[d].norm();
+                }
+                self.harmonics.len()
             })
             .collect()
     }
