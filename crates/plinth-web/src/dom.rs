@@ -77,7 +77,7 @@ pub fn mount() {
     install_listeners(&doc);
     let t0 = now_ms();
     render_form(&app.borrow());
-    render_outputs(&app.borrow());
+    render_outputs(&app.borrow(), false);
     set_status(&app.borrow(), 0.0, now_ms() - t0);
     // performance.now() counts from navigation start: the time to the first plot.
     if let Some(status) = by_id("status") {
@@ -126,7 +126,7 @@ fn build_skeleton(doc: &Document, body: &HtmlElement) {
     ));
     let controls = el(doc, "div", "controls");
     let preset = select(doc, "preset", "Case");
-    for name in plinth_solver::presets::names() {
+    for name in state::case_names() {
         add_option(doc, &preset.1, name, name);
     }
     let _ = controls.append_child(&preset.0);
@@ -247,7 +247,7 @@ fn dispatch(msg: Msg) {
     }
     render_problems(&app);
     if redraw.outputs {
-        render_outputs(&app);
+        render_outputs(&app, redraw.only_g);
     }
     let t2 = now_ms();
     set_status(&app, t1 - t0, t2 - t1);
@@ -756,7 +756,8 @@ fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
     let _ = root.present();
 }
 
-fn render_outputs(app: &App) {
+/// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
+fn render_outputs(app: &App, only_g: bool) {
     let doc = document();
     if let Some(list) = by_id("messages") {
         list.set_text_content(None);
@@ -773,8 +774,10 @@ fn render_outputs(app: &App) {
     draw_chart("chart-time", Some(&views::time_chart(app)));
     draw_chart("chart-sweep", views::sweep_chart(app).as_ref());
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
-    draw_chart("chart-load", views::load_chart(app).as_ref());
-    draw_chart("chart-plan", views::plan_chart(app).as_ref());
+    if !only_g {
+        draw_chart("chart-load", views::load_chart(app).as_ref());
+        draw_chart("chart-plan", views::plan_chart(app).as_ref());
+    }
     if let Some(tables) = by_id("tables") {
         tables.set_text_content(None);
         let mut all = Vec::new();
@@ -809,7 +812,7 @@ fn render_view_controls(doc: &Document, app: &App) {
         };
         add_option(doc, &s, "", centre);
         if let Some(r) = &app.results {
-            for p in &r.analysis.points {
+            for p in &r.points {
                 add_option(doc, &s, &p.name, &p.name);
             }
         }

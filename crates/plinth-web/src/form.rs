@@ -364,6 +364,7 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
                 help: None,
                 children: ["x", "y", "z"]
                     .iter()
+                    .take(items.len())
                     .enumerate()
                     .map(|(i, axis)| {
                         Node::Field(Field {
@@ -452,7 +453,7 @@ fn flat_columns(
     for (k, v) in first {
         match v {
             Value::Array(xs) if xs.iter().all(Value::is_number) && is_point(k, xs) => {
-                for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+                for (i, axis) in ["x", "y", "z"].iter().take(xs.len()).enumerate() {
                     columns.push((
                         format!("{k}[{i}]"),
                         format!("{} {axis}", humanize(k)),

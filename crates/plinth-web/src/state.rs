@@ -9,8 +9,8 @@
 use crate::form::{self, FieldKind};
 use crate::json_path;
 use crate::units::UnitSystem;
-use plinth_solver::analysis::{analyze, Analysis, AnalysisOptions};
-use plinth_solver::case::{parse_case, Case};
+use plinth_solver::analysis::{analyze, analyze_assembled, Analysis, AnalysisOptions};
+use plinth_solver::case::{parse_case, Case, ResponsePoint};
 use plinth_solver::error::SolveError;
 use plinth_solver::steady_state::AmplitudeStats;
 use serde_json::Value;
@@ -67,6 +67,8 @@ pub struct Results {
     pub analysis: Analysis,
     /// Kind-specific report sections (mass properties, soil or pile constants).
     pub extras: serde_json::Map<String, Value>,
+    /// The case's named output points (their response is mapped from the DOFs when shown).
+    pub points: Vec<ResponsePoint>,
 }
 
 /// Amplitudes against soil shear modulus (seed Figs. 4 and 6).
@@ -198,6 +200,32 @@ pub struct Redraw {
     pub form: bool,
     /// Results, problems or view changed: redraw outputs.
     pub outputs: bool,
+    /// Only the soil G changed: charts that do not depend on it (loads, plan) stay as drawn.
+    pub only_g: bool,
+}
+
+/// Blank cases of each kind, starting points for a new machine (`crates/plinth-web/cases/`).
+const BLANK_CASES: &[(&str, &str)] = &[
+    ("blank-block", include_str!("../cases/blank-block.json")),
+    ("blank-piles", include_str!("../cases/blank-piles.json")),
+    ("blank-general", include_str!("../cases/blank-general.json")),
+];
+
+/// Every case the picker offers: the seed's presets, then a blank case of each kind.
+pub fn case_names() -> Vec<&'static str> {
+    let mut names = plinth_solver::presets::names();
+    names.extend(BLANK_CASES.iter().map(|(n, _)| *n));
+    names
+}
+
+/// The JSON of a built-in case or blank case.
+pub fn case_json(name: &str) -> Option<&'static str> {
+    plinth_solver::presets::get(name).or_else(|| {
+        BLANK_CASES
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, j)| *j)
+    })
 }
 
 /// Number of G values in the sweep chart.
@@ -278,11 +306,12 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
     let mut redraw = Redraw {
         form: false,
         outputs: true,
+        only_g: false,
     };
     // Does the edit change the sweep curve (everything but the current G does)?
     let mut sweep_changes = true;
     match msg {
-        Msg::LoadPreset(name) => match plinth_solver::presets::get(&name) {
+        Msg::LoadPreset(name) => match case_json(&name) {
             Some(json) => match serde_json::from_str::<Value>(json) {
                 Ok(doc) => {
                     app.set_doc(doc, &name);
@@ -430,8 +459,18 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
             return redraw;
         }
     }
+    redraw.only_g = !sweep_changes && !redraw.form;
     solve(app, sweep_changes || app.sweep.is_none());
     redraw
+}
+
+/// What the page computes for the current case: everything but the output points, whose
+/// response is mapped from the DOFs only for the point on show.
+fn page_options() -> AnalysisOptions {
+    let mut options = AnalysisOptions::full();
+    options.points = false;
+    options.time_history_points = Some(crate::views::TIME_POINTS);
+    options
 }
 
 /// Drafts and problems under a list whose rows moved no longer belong to their paths.
@@ -459,11 +498,20 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             return;
         }
     };
-    match analyze(&case, &AnalysisOptions::full()) {
+    let assembled = match case.assemble() {
+        Ok(a) => a,
+        Err(problems) => {
+            record_error(app, SolveError::Invalid(problems));
+            app.stale = true;
+            return;
+        }
+    };
+    match analyze_assembled(&assembled, &page_options()) {
         Ok(analysis) => {
             app.results = Some(Results {
                 analysis,
                 extras: case.report_extras(),
+                points: assembled.points,
             });
             app.stale = false;
         }
@@ -531,6 +579,22 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
 mod tests {
     use super::*;
     use plinth_solver::tolerance::{assert_close, Tol};
+
+    #[test]
+    fn every_case_in_the_picker_solves() {
+        for name in case_names() {
+            let app = App::new(name);
+            assert!(
+                app.results.is_some(),
+                "{name}: {:?} {:?}",
+                app.case_problems,
+                app.field_problems
+            );
+            assert!(!app.stale, "{name}");
+            assert_eq!(app.preset, name);
+        }
+        assert!(case_names().iter().any(|n| n.starts_with("blank-piles")));
+    }
 
     #[test]
     fn opens_with_the_engine_case_solved_and_a_sweep() {

@@ -45,12 +45,20 @@ fn axis_label(dofs: &[String]) -> String {
     }
 }
 
-/// The steady state shown in the time chart: the C.G. DOFs or the selected point's.
-fn shown_state(app: &App) -> Option<(String, &SteadyState)> {
+/// The steady state shown in the time chart: the C.G. DOFs, or the selected point's (seed Eq. 1,
+/// mapped from the DOFs on demand).
+fn shown_state(app: &App) -> Option<(String, std::borrow::Cow<'_, SteadyState>)> {
     let results = app.results.as_ref()?;
     if let Some(name) = &app.view.point {
-        if let Some(p) = results.analysis.points.iter().find(|p| &p.name == name) {
-            return Some((format!("at {}", p.name), &p.steady_state));
+        if let Some(p) = results.points.iter().find(|p| &p.name == name) {
+            let rows: Vec<String> = plinth_solver::rigid::RIGID_DOF_NAMES
+                .iter()
+                .take(p.map.nrows())
+                .map(|s| s.to_string())
+                .collect();
+            if let Ok(state) = results.analysis.steady_state.map(&p.map, rows) {
+                return Some((format!("at {}", p.name), std::borrow::Cow::Owned(state)));
+            }
         }
     }
     let at = if results.analysis.system.n_dof() == 6 {
@@ -58,7 +66,23 @@ fn shown_state(app: &App) -> Option<(String, &SteadyState)> {
     } else {
         ""
     };
-    Some((at.to_string(), &results.analysis.steady_state))
+    Some((
+        at.to_string(),
+        std::borrow::Cow::Borrowed(&results.analysis.steady_state),
+    ))
+}
+
+/// The time history of what is shown: the analysis' own samples for the DOFs.
+fn shown_history(app: &App, state: &SteadyState) -> plinth_solver::steady_state::TimeHistory {
+    match (
+        &app.view.point,
+        app.results
+            .as_ref()
+            .and_then(|r| r.analysis.time_history.as_ref()),
+    ) {
+        (None, Some(h)) if h.t_s.len() == TIME_POINTS => h.clone(),
+        _ => state.time_history(TIME_POINTS),
+    }
 }
 
 /// Response against time over the common period (seed Fig. 3 style).
@@ -66,7 +90,7 @@ pub fn time_chart(app: &App) -> ChartSpec {
     let Some((at, state)) = shown_state(app) else {
         return ChartSpec::new("Response vs time", "t (s)", "response");
     };
-    let history = state.time_history(TIME_POINTS);
+    let history = shown_history(app, &state);
     let shown: Vec<String> = history
         .dof_names
         .iter()
@@ -479,49 +503,98 @@ pub fn matrix_tables(app: &App) -> Vec<Table> {
     .collect()
 }
 
-/// Kind-specific report sections (mass properties, soil or pile constants) as tables.
+/// Kind-specific report sections (mass properties, soil or pile constants, pile-head forces) as
+/// tables: scalars of an object in one table, lists of records as tables, nested parts in their
+/// own titled tables.
 pub fn extra_tables(app: &App) -> Vec<Table> {
     let Some(results) = &app.results else {
         return Vec::new();
     };
     let mut tables = Vec::new();
     for (key, value) in &results.extras {
-        let title = crate::form::humanize(key);
-        match value {
-            Value::Array(items) if items.iter().all(Value::is_object) && !items.is_empty() => {
-                let header: Vec<String> = items[0]
-                    .as_object()
-                    .map(|o| o.keys().cloned().collect())
-                    .unwrap_or_default();
-                let rows = items
-                    .iter()
-                    .map(|it| header.iter().map(|h| cell(it.get(h))).collect())
-                    .collect();
-                tables.push(Table {
-                    title,
-                    header,
-                    rows,
-                });
-            }
-            Value::Object(map) => {
-                let rows = map
-                    .iter()
-                    .map(|(k, v)| vec![k.clone(), cell(Some(v))])
-                    .collect();
-                tables.push(Table {
-                    title,
+        tables_of(&crate::form::humanize(key), value, &mut tables);
+    }
+    tables
+}
+
+fn is_leaf(v: &Value) -> bool {
+    match v {
+        Value::Array(xs) => xs.iter().all(|x| !x.is_object() && !x.is_array()),
+        Value::Object(_) => false,
+        _ => true,
+    }
+}
+
+fn tables_of(title: &str, value: &Value, out: &mut Vec<Table>) {
+    match value {
+        Value::Object(map) => {
+            let rows: Vec<Vec<String>> = map
+                .iter()
+                .filter(|(_, v)| is_leaf(v))
+                .map(|(k, v)| vec![k.clone(), cell(Some(v))])
+                .collect();
+            if !rows.is_empty() {
+                out.push(Table {
+                    title: title.to_string(),
                     header: vec!["quantity".into(), "value (SI)".into()],
                     rows,
                 });
             }
-            other => tables.push(Table {
-                title,
-                header: vec!["value".into()],
-                rows: vec![vec![cell(Some(other))]],
-            }),
+            for (k, v) in map.iter().filter(|(_, v)| !is_leaf(v)) {
+                tables_of(&format!("{title} › {}", crate::form::humanize(k)), v, out);
+            }
         }
+        Value::Array(items)
+            if !items.is_empty()
+                && items
+                    .iter()
+                    .all(|it| it.as_object().is_some_and(|o| o.values().all(is_leaf))) =>
+        {
+            let header: Vec<String> = items[0]
+                .as_object()
+                .map(|o| o.keys().cloned().collect())
+                .unwrap_or_default();
+            let rows = items
+                .iter()
+                .map(|it| header.iter().map(|h| cell(it.get(h))).collect())
+                .collect();
+            out.push(Table {
+                title: title.to_string(),
+                header,
+                rows,
+            });
+        }
+        Value::Array(items) if items.iter().all(|x| x.is_array()) && !items.is_empty() => {
+            let rows = items
+                .iter()
+                .map(|r| {
+                    r.as_array()
+                        .map(|xs| xs.iter().map(|x| cell(Some(x))).collect())
+                        .unwrap_or_default()
+                })
+                .collect();
+            out.push(Table {
+                title: title.to_string(),
+                header: Vec::new(),
+                rows,
+            });
+        }
+        Value::Array(items) => {
+            for (i, item) in items.iter().enumerate() {
+                let name = item
+                    .get("name")
+                    .or_else(|| item.get("pile"))
+                    .map(|v| cell(Some(v)))
+                    .unwrap_or_else(|| (i + 1).to_string());
+                tables_of(&format!("{title} › {name}"), item, out);
+            }
+        }
+        other => out.push(Table {
+            title: title.to_string(),
+            header: vec!["value".into()],
+            rows: vec![vec![cell(Some(other))]],
+        }),
     }
-    tables
 }
 
 fn cell(v: Option<&Value>) -> String {
@@ -560,7 +633,7 @@ pub fn messages(app: &App) -> Vec<(bool, String)> {
 /// Time history and amplitudes as CSV (SI units), for export.
 pub fn results_csv(app: &App) -> Option<String> {
     let (_, state) = shown_state(app)?;
-    let h = state.time_history(TIME_POINTS);
+    let h = shown_history(app, &state);
     let mut csv = format!("t,{}\n", h.dof_names.join(","));
     for (j, t) in h.t_s.iter().enumerate() {
         csv.push_str(&format!("{t:.9e}"));

@@ -237,18 +237,20 @@ const status = document.getElementById('status');
 const s = document.getElementById('g-slider');
 const f = document.getElementById('field-soil-poisson_ratio');
 const med = xs => { const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; };
-const slide = [], other = [];
+const slide = [], other = [], slideSolve = [], otherSolve = [];
 for (let i = 0; i < 41; i++) {
   s.value = String(Number(s.min) + (i % 20 + 1) / 21 * (Number(s.max) - Number(s.min)));
   s.dispatchEvent(new Event('input', {bubbles: true}));
   slide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  slideSolve.push(Number(status.dataset.solveMs));
 }
 for (let i = 0; i < 11; i++) {
   f.value = String(0.28 + 0.002 * (i % 5));
   f.dispatchEvent(new Event('input', {bubbles: true}));
   other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  otherSolve.push(Number(status.dataset.solveMs));
 }
-return {slider_median_ms: med(slide), other_edit_median_ms: med(other), slider_samples: slide.length, other_samples: other.length, first_plot_ms: Number(status.dataset.firstPlotMs)};";
+return {slider_median_ms: med(slide), slider_solve_median_ms: med(slideSolve), other_edit_median_ms: med(other), other_edit_solve_median_ms: med(otherSolve), slider_samples: slide.length, other_samples: other.length, first_plot_ms: Number(status.dataset.firstPlotMs)};";
     let v = driver.exec(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
         .map_err(|e| e.to_string())?;
