@@ -455,10 +455,10 @@ fn render_form(app: &App) {
 fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element {
     match node {
         Node::Group {
+            path,
             title,
             help,
             children,
-            ..
         } => {
             let fs = el(doc, if depth == 0 { "div" } else { "fieldset" }, "group");
             if depth > 0 {
@@ -469,6 +469,9 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             }
             for child in children {
                 let _ = fs.append_child(&render_node(doc, app, child, depth + 1));
+            }
+            if path == "piles" {
+                let _ = fs.append_child(&grid_generator(doc));
             }
             fs
         }
@@ -558,6 +561,20 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             }
             for (i, item) in items.iter().enumerate() {
                 let sub = render_node(doc, app, item, depth + 1);
+                if path == "loads" {
+                    // A small plot of each load and of its Fourier series, drawn with the outputs.
+                    if let Ok(canvas) =
+                        el(doc, "canvas", "load-preview").dyn_into::<HtmlCanvasElement>()
+                    {
+                        canvas.set_id(&format!("load-preview-{i}"));
+                        canvas.set_width(380);
+                        canvas.set_height(170);
+                        let _ = canvas.set_attribute("role", "img");
+                        let _ =
+                            canvas.set_attribute("aria-label", "Load samples and Fourier series");
+                        let _ = sub.append_child(&canvas);
+                    }
+                }
                 let buttons = el(doc, "div", "row-buttons");
                 for (action, label, aria) in [
                     ("up", "↑", "Move up"),
@@ -604,6 +621,61 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             fs
         }
     }
+}
+
+/// Rows × columns × spacing: replaces the pile layout by a grid centred on the layout origin.
+fn grid_generator(doc: &Document) -> Element {
+    let fs = el(doc, "fieldset", "group");
+    let _ = fs.append_child(&text(doc, "legend", "", "Generate a grid layout"));
+    let _ = fs.append_child(&text(
+        doc,
+        "p",
+        "help",
+        "Replaces the pile list by rows (along y) × columns (along x) piles at the given spacings, centred on the layout origin.",
+    ));
+    for (id, label, value) in [
+        ("grid-rows", "Rows (along y)", "2"),
+        ("grid-columns", "Columns (along x)", "2"),
+        ("grid-spacing-x", "Spacing along x (m)", "1.3"),
+        ("grid-spacing-y", "Spacing along y (m)", "5.285"),
+    ] {
+        let row = el(doc, "div", "field");
+        let l = text(doc, "label", "", label);
+        let _ = l.set_attribute("for", id);
+        let _ = row.append_child(&l);
+        if let Ok(i) = el(doc, "input", "").dyn_into::<HtmlInputElement>() {
+            i.set_type("text");
+            i.set_id(id);
+            i.set_value(value);
+            let _ = i.set_attribute("inputmode", "decimal");
+            let _ = row.append_child(&i);
+        }
+        let _ = fs.append_child(&row);
+    }
+    let b = text(doc, "button", "", "Replace the layout by this grid");
+    b.set_id("grid-generate");
+    let _ = b.set_attribute("type", "button");
+    let _ = fs.append_child(&b);
+    let problem = el(doc, "span", "problem");
+    problem.set_id("grid-problem");
+    let _ = fs.append_child(&problem);
+    fs
+}
+
+fn generate_grid() {
+    let read = |id: &str| {
+        by_id(id)
+            .and_then(|e| e.dyn_into::<HtmlInputElement>().ok())
+            .map(|i| i.value())
+            .unwrap_or_default()
+    };
+    let msg = Msg::GeneratePileGrid {
+        rows: read("grid-rows"),
+        columns: read("grid-columns"),
+        spacing_x: read("grid-spacing-x"),
+        spacing_y: read("grid-spacing-y"),
+    };
+    dispatch(msg);
 }
 
 fn row_button(
@@ -721,6 +793,9 @@ fn render_problems(app: &App) {
             }
         }
     }
+    if let Some(span) = by_id("grid-problem") {
+        span.set_text_content(app.grid_problem.as_deref());
+    }
     for (path, message) in &app.field_problems {
         let id = dom_id(path);
         if let Some(span) = by_id(&format!("{id}-problem")) {
@@ -775,8 +850,22 @@ fn render_outputs(app: &App, only_g: bool) {
     draw_chart("chart-sweep", views::sweep_chart(app).as_ref());
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
     if !only_g {
-        draw_chart("chart-load", views::load_chart(app).as_ref());
+        draw_chart(
+            "chart-load",
+            views::load_chart(app, app.view.load_index).as_ref(),
+        );
         draw_chart("chart-plan", views::plan_chart(app).as_ref());
+        let n_loads = app
+            .doc
+            .get("loads")
+            .and_then(|l| l.as_array())
+            .map_or(0, Vec::len);
+        for i in 0..n_loads {
+            draw_chart(
+                &format!("load-preview-{i}"),
+                views::load_chart(app, i).as_ref(),
+            );
+        }
     }
     if let Some(tables) = by_id("tables") {
         tables.set_text_content(None);

@@ -114,6 +114,8 @@ pub struct App {
     pub sweep: Option<Sweep>,
     /// Timings of the last update.
     pub timings: Timings,
+    /// What is wrong with the grid generator's inputs, if anything.
+    pub grid_problem: Option<String>,
 }
 
 /// Every way the page can change.
@@ -191,6 +193,17 @@ pub enum Msg {
     SetOverlay(bool),
     /// Replace the case by imported JSON text.
     Import(String),
+    /// Replace the pile layout by a rows × columns grid (texts as typed).
+    GeneratePileGrid {
+        /// Rows along y.
+        rows: String,
+        /// Columns along x.
+        columns: String,
+        /// Spacing along x (m).
+        spacing_x: String,
+        /// Spacing along y (m).
+        spacing_y: String,
+    },
 }
 
 /// What the view must redraw after an update.
@@ -253,6 +266,7 @@ impl App {
             stale: false,
             sweep: None,
             timings: Timings::default(),
+            grid_problem: None,
         };
         update(&mut app, Msg::LoadPreset(preset.to_string()));
         app
@@ -454,6 +468,26 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
             app.view.load_index = index;
             return redraw;
         }
+        Msg::GeneratePileGrid {
+            rows,
+            columns,
+            spacing_x,
+            spacing_y,
+        } => match pile_grid(&rows, &columns, &spacing_x, &spacing_y) {
+            Ok(layout) => {
+                app.grid_problem = None;
+                if !json_path::set(&mut app.doc, "piles.layout", layout) {
+                    app.grid_problem = Some("this case has no piles".into());
+                    return redraw;
+                }
+                clear_under(app, "piles.layout");
+                redraw.form = true;
+            }
+            Err(message) => {
+                app.grid_problem = Some(message);
+                return redraw;
+            }
+        },
         Msg::SetOverlay(on) => {
             app.view.overlay_integration = on;
             return redraw;
@@ -471,6 +505,40 @@ fn page_options() -> AnalysisOptions {
     options.points = false;
     options.time_history_points = Some(crate::views::TIME_POINTS);
     options
+}
+
+/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m).
+fn pile_grid(rows: &str, columns: &str, spacing_x: &str, spacing_y: &str) -> Result<Value, String> {
+    let count = |text: &str, what: &str| -> Result<usize, String> {
+        match crate::units::parse_number(text) {
+            Ok(v) if v >= 1.0 && v <= 50.0 && v.fract() == 0.0 => Ok(v as usize),
+            Ok(v) => Err(format!(
+                "{what} must be a whole number from 1 to 50 (got {v})"
+            )),
+            Err(e) => Err(format!("{what} {e}")),
+        }
+    };
+    let spacing = |text: &str, what: &str| -> Result<f64, String> {
+        match crate::units::parse_number(text) {
+            Ok(v) if v > 0.0 => Ok(v),
+            Ok(v) => Err(format!("{what} must be positive (got {v} m)")),
+            Err(e) => Err(format!("{what} {e}")),
+        }
+    };
+    let (r, c) = (count(rows, "rows")?, count(columns, "columns")?);
+    let (sx, sy) = (
+        spacing(spacing_x, "spacing along x")?,
+        spacing(spacing_y, "spacing along y")?,
+    );
+    let mut layout = Vec::with_capacity(r * c);
+    for i in 0..r {
+        for j in 0..c {
+            let x = (j as f64 - (c as f64 - 1.0) / 2.0) * sx;
+            let y = (i as f64 - (r as f64 - 1.0) / 2.0) * sy;
+            layout.push(serde_json::json!({ "position": [x, y] }));
+        }
+    }
+    Ok(Value::Array(layout))
 }
 
 /// Drafts and problems under a list whose rows moved no longer belong to their paths.
@@ -594,6 +662,52 @@ mod tests {
             assert_eq!(app.preset, name);
         }
         assert!(case_names().iter().any(|n| n.starts_with("blank-piles")));
+    }
+
+    /// The seed's 4-pile layout (±0.65 m, ±2.6425 m about the C.G.) is a 2 × 2 grid at
+    /// 1.3 m × 5.285 m: regenerating it must leave the results unchanged (same matrices).
+    #[test]
+    fn grid_generator_reproduces_the_seed_layout_and_names_bad_input() {
+        let mut app = App::new("paper-piles");
+        let before = app
+            .results
+            .as_ref()
+            .unwrap()
+            .analysis
+            .system
+            .stiffness
+            .clone();
+        update(
+            &mut app,
+            Msg::GeneratePileGrid {
+                rows: "2".into(),
+                columns: "2".into(),
+                spacing_x: "1.3".into(),
+                spacing_y: "5.285".into(),
+            },
+        );
+        let after = &app.results.as_ref().unwrap().analysis.system.stiffness;
+        for (a, b) in after.iter().zip(before.iter()) {
+            assert_close(
+                "K entry",
+                *a,
+                *b,
+                Tol {
+                    rel: 1e-12,
+                    abs: 1e-3,
+                },
+            );
+        }
+        update(
+            &mut app,
+            Msg::GeneratePileGrid {
+                rows: "0".into(),
+                columns: "2".into(),
+                spacing_x: "1".into(),
+                spacing_y: "x".into(),
+            },
+        );
+        assert!(app.grid_problem.as_deref().unwrap().contains("rows"));
     }
 
     #[test]

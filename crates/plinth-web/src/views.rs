@@ -230,9 +230,9 @@ pub fn resonance_chart(app: &App) -> ChartSpec {
 }
 
 /// The selected load component: its samples and its Fourier reconstruction.
-pub fn load_chart(app: &App) -> Option<ChartSpec> {
+pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
     let loads = app.doc.get("loads")?.as_array()?;
-    let index = app.view.load_index.min(loads.len().checked_sub(1)?);
+    let index = index.min(loads.len().checked_sub(1)?);
     let load = &loads[index];
     let law_value = load.get("law")?;
     let name = load
