@@ -298,6 +298,7 @@ fn install_listeners(doc: &Document) {
             }
             match target.id().as_str() {
                 "share" => share_link(),
+                "grid-generate" => generate_grid(),
                 "export-json" => with_app(|app| {
                     download("plinth-case.json", "application/json", &app.case_json())
                 }),

@@ -511,7 +511,7 @@ fn page_options() -> AnalysisOptions {
 fn pile_grid(rows: &str, columns: &str, spacing_x: &str, spacing_y: &str) -> Result<Value, String> {
     let count = |text: &str, what: &str| -> Result<usize, String> {
         match crate::units::parse_number(text) {
-            Ok(v) if v >= 1.0 && v <= 50.0 && v.fract() == 0.0 => Ok(v as usize),
+            Ok(v) if (1.0..=50.0).contains(&v) && v.fract() == 0.0 => Ok(v as usize),
             Ok(v) => Err(format!(
                 "{what} must be a whole number from 1 to 50 (got {v})"
             )),
