@@ -1,0 +1,167 @@
+//! The analysis layer: stability classes, undamped modes and their labels, resonance and ill-conditioning warnings.
+
+use nalgebra::{DMatrix, DVector};
+use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
+use plinth_solver::case::Assembled;
+use plinth_solver::load::{HarmonicTerm, LoadComponent, TimeLaw};
+use plinth_solver::stability::{stability, undamped_modes, Modes, StabilityClass};
+use plinth_solver::system::LinearSystem;
+use plinth_solver::tolerance::{assert_close, Tol};
+use std::f64::consts::TAU;
+
+fn system(m: &[f64], c: &[f64], k: &[f64], names: &[&str]) -> LinearSystem {
+    let n = names.len();
+    LinearSystem {
+        dof_names: names.iter().map(|s| s.to_string()).collect(),
+        mass: DMatrix::from_row_slice(n, n, m),
+        damping: DMatrix::from_row_slice(n, n, c),
+        stiffness: DMatrix::from_row_slice(n, n, k),
+    }
+}
+
+fn harmonic_on(n: usize, d: usize, omega_rad_s: f64) -> LoadComponent {
+    let mut pattern = DVector::zeros(n);
+    pattern[d] = 1.0;
+    LoadComponent {
+        name: "F".into(),
+        pattern,
+        law: TimeLaw::Harmonics(vec![HarmonicTerm {
+            omega_rad_s,
+            cos: 1.0,
+            sin: 0.0,
+        }]),
+    }
+}
+
+fn assembled(system: LinearSystem, loads: Vec<LoadComponent>) -> Assembled {
+    Assembled {
+        system,
+        frequency_dependent: None,
+        loads,
+        points: Vec::new(),
+    }
+}
+
+#[test]
+fn stability_classes() {
+    // Damped: stable; undamped: marginal (λ = ±i√(k/m)); negative damping: unstable with growth
+    // rate −c/2m (closed form of the SDOF characteristic roots).
+    let cases = [
+        (0.4, StabilityClass::Stable, -0.1),
+        (0.0, StabilityClass::Marginal, 0.0),
+        (-0.4, StabilityClass::Unstable, 0.1),
+    ];
+    for (c, class, growth) in cases {
+        let s = stability(&system(&[2.0], &[c], &[200.0], &["x1"])).unwrap();
+        assert_eq!(s.class, class, "c = {c}");
+        // QR eigenvalues: backward stable, 1e-12 absolute on O(10) eigenvalues.
+        assert_close("growth rate", s.growth_rate_per_s, growth, Tol::abs(1e-12));
+    }
+    let marginal = stability(&system(&[2.0], &[0.0], &[200.0], &["x1"])).unwrap();
+    assert!(marginal.describe().contains("not reached from rest"));
+}
+
+#[test]
+fn two_dof_chain_modes_and_labels() {
+    // Fixed–free chain, m = 1, k = 1: K = [[2, −1], [−1, 1]], ω² = (3 ∓ √5)/2 (closed form).
+    let sys = system(
+        &[1.0, 0.0, 0.0, 1.0],
+        &[0.0; 4],
+        &[2.0, -1.0, -1.0, 1.0],
+        &["a", "b"],
+    );
+    let Modes::Found {
+        modes,
+        non_positive,
+    } = undamped_modes(&sys)
+    else {
+        panic!("symmetric system has modes")
+    };
+    assert_eq!(non_positive, 0);
+    let w1 = ((3.0 - 5f64.sqrt()) / 2.0).sqrt();
+    let w2 = ((3.0 + 5f64.sqrt()) / 2.0).sqrt();
+    // Symmetric eigensolver: round-off only.
+    assert_close("w1", modes[0].omega_rad_s, w1, Tol::rel(1e-13));
+    assert_close("w2", modes[1].omega_rad_s, w2, Tol::rel(1e-13));
+    assert_close("f1", modes[0].freq_hz, w1 / TAU, Tol::rel(1e-13));
+    // First mode: b moves φ_b/φ_a = 2 − ω1² = (1 + √5)/2 times a, so b dominates; the second
+    // mode is dominated by a.
+    assert_eq!(modes[0].dominant_dof, "b");
+    assert_eq!(modes[1].dominant_dof, "a");
+    assert_close(
+        "shape ratio",
+        modes[0].shape[0] / modes[0].shape[1],
+        2.0 / (1.0 + 5f64.sqrt()),
+        Tol::rel(1e-12),
+    );
+    // Non-symmetric K: no undamped modes by the symmetric theory.
+    let skew = system(
+        &[1.0, 0.0, 0.0, 1.0],
+        &[0.0; 4],
+        &[2.0, -1.0, -0.5, 1.0],
+        &["a", "b"],
+    );
+    assert_eq!(undamped_modes(&skew), Modes::NotSymmetric);
+}
+
+#[test]
+fn resonance_warning_follows_the_band() {
+    // SDOF with f_n = 10 Hz; a load at 11 Hz is 10 % away.
+    let wn = TAU * 10.0;
+    let sys = system(&[1.0], &[0.5], &[wn * wn], &["x1"]);
+    let run = |band: f64| {
+        let mut opts = AnalysisOptions::full();
+        opts.resonance_band = band;
+        let a = assembled(sys.clone(), vec![harmonic_on(1, 0, TAU * 11.0)]);
+        analyze_assembled(&a, &opts).unwrap().warnings
+    };
+    assert!(run(0.2)
+        .iter()
+        .any(|w| w.contains("resonance") && w.contains("10.0000 Hz")));
+    assert!(!run(0.05).iter().any(|w| w.contains("resonance")));
+}
+
+#[test]
+fn resonance_warning_needs_the_load_to_excite_the_mode() {
+    // Two uncoupled DOFs at 10 Hz and 30 Hz; a 10 Hz load on the 30 Hz DOF does no work on the
+    // 10 Hz mode and is 67 % away from the other: no warning. On the 10 Hz DOF: a warning.
+    let (w1, w2) = (TAU * 10.0, TAU * 30.0);
+    let sys = system(
+        &[1.0, 0.0, 0.0, 1.0],
+        &[0.5, 0.0, 0.0, 0.5],
+        &[w1 * w1, 0.0, 0.0, w2 * w2],
+        &["a", "b"],
+    );
+    let warn = |d: usize| {
+        let a = assembled(sys.clone(), vec![harmonic_on(2, d, TAU * 10.5)]);
+        analyze_assembled(&a, &AnalysisOptions::full())
+            .unwrap()
+            .warnings
+    };
+    assert!(warn(0).iter().any(|w| w.contains("resonance")));
+    assert!(!warn(1).iter().any(|w| w.contains("resonance")));
+}
+
+#[test]
+fn near_singular_harmonic_solve_warns_about_conditioning() {
+    // For 1 DOF rcond is exactly 1, so use 2 uncoupled DOFs: one driven at its natural frequency
+    // with damping 1e-10 of critical (|Z11| = 2e-10 ωn², as k − ω²m cancels exactly), one stiff
+    // (|Z22| ≈ 99 ωn²): rcond = |Z11| / |Z22| ≈ 2e-10 / 99, below the 1e-8 warning level.
+    let wn = TAU * 10.0;
+    let sys = system(
+        &[1.0, 0.0, 0.0, 1.0],
+        &[2.0e-10 * wn, 0.0, 0.0, 1.0],
+        &[wn * wn, 0.0, 0.0, 100.0 * wn * wn],
+        &["a", "b"],
+    );
+    let a = assembled(sys, vec![harmonic_on(2, 0, wn)]);
+    let out = analyze_assembled(&a, &AnalysisOptions::full()).unwrap();
+    assert!(
+        out.warnings.iter().any(|w| w.contains("ill-conditioned")),
+        "{:?}",
+        out.warnings
+    );
+    let rcond = out.steady_state.harmonics[0].rcond.unwrap();
+    // |Z11| = 2e-10 ωn², ‖Z‖₁ = 99 ωn², ‖Z⁻¹‖₁ = 1/|Z11|: rcond = 2e-10/99 (closed form).
+    assert_close("rcond", rcond, 2.0e-10 / 99.0, Tol::rel(1e-6));
+}
