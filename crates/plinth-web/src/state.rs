@@ -9,10 +9,12 @@
 use crate::form::{self, FieldKind};
 use crate::json_path;
 use crate::units::UnitSystem;
-use plinth_solver::analysis::{analyze, analyze_assembled, Analysis, AnalysisOptions};
+use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
 use plinth_solver::case::{parse_case, Case, ResponsePoint};
 use plinth_solver::error::SolveError;
+use plinth_solver::fourier::load_spectrum;
 use plinth_solver::steady_state::AmplitudeStats;
+use plinth_solver::steady_state::{solve_spectrum, Stiffness};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -619,13 +621,21 @@ fn shear_modulus_mut(case: &mut Case) -> Option<&mut f64> {
 }
 
 /// Amplitudes of the DOFs at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with
-/// soil. Only the DOF amplitudes are computed (no eigen-analysis, points or time history): the
-/// curve does not depend on the current G, so the slider never recomputes it.
+/// soil. The curve does not depend on the current G, so the slider never recomputes it. The loads
+/// (and so their spectrum at the C.G.) do not depend on G either: the spectrum is computed once and
+/// each point is one assembly of K, C plus one solve per harmonic and the DOF amplitudes.
 pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
     let mut case = case.clone();
     shear_modulus_mut(&mut case)?;
-    let mut options = AnalysisOptions::sweep();
-    options.points = false;
+    let options = AnalysisOptions::sweep_dofs_only();
+    let first = case.assemble().ok()?;
+    let spectrum = load_spectrum(
+        &first.loads,
+        first.system.n_dof(),
+        options.steady_state.max_table_harmonics,
+        options.steady_state.merge_rel_tol,
+    )
+    .ok()?;
     let mut g_pa = Vec::with_capacity(SWEEP_POINTS);
     let mut stats = Vec::with_capacity(SWEEP_POINTS);
     for i in 0..SWEEP_POINTS {
@@ -633,11 +643,21 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
         if let Some(slot) = shear_modulus_mut(&mut case) {
             *slot = g;
         }
-        if let Ok(analysis) = analyze(&case, &options) {
-            if let Some(a) = analysis.amplitudes {
-                g_pa.push(g);
-                stats.push(a);
-            }
+        let Ok(assembled) = case.assemble() else {
+            continue;
+        };
+        let z = match &assembled.frequency_dependent {
+            Some(dynamic) => Stiffness::Dynamic(dynamic.as_ref()),
+            None => Stiffness::Linear(&assembled.system),
+        };
+        if let Ok(state) = solve_spectrum(
+            z,
+            &assembled.system.dof_names,
+            &spectrum,
+            &options.steady_state,
+        ) {
+            g_pa.push(g);
+            stats.push(state.amplitudes());
         }
     }
     (!g_pa.is_empty()).then_some(Sweep { g_pa, stats })
