@@ -13,6 +13,9 @@
 //! plinth report CASE.json [--verify]     JSON report (stability, modes, warnings, amplitudes, ...)
 //! ```
 //!
+//! Solving commands also accept `--max-harmonics N` (keep at most N harmonics of each load
+//! table), `--window-s S` (the window, s, over which a quasi-periodic response is described) and
+//! `--resonance-band B` (relative band of the resonance warnings, default 0.2).
 //! `CASE.json` may be `-` for standard input. Units are SI (m, rad, s).
 
 use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
@@ -33,6 +36,7 @@ const USAGE: &str = "usage:
   plinth amplitudes CASE.json [--verify]
   plinth sweep CASE.json --param PATH --values V1,V2,...
   plinth report CASE.json [--verify]
+Solving commands also take --max-harmonics N, --window-s S, --resonance-band B.
 CASE.json may be - for standard input.";
 
 /// Default number of time-history points of `plinth solve`.
@@ -69,7 +73,28 @@ struct Flags {
     points: Option<usize>,
     param: Option<String>,
     values: Option<Vec<f64>>,
+    max_harmonics: Option<usize>,
+    window_s: Option<f64>,
+    resonance_band: Option<f64>,
 }
+
+impl Flags {
+    /// Apply the solver options given on the command line.
+    fn apply(&self, opts: &mut AnalysisOptions) {
+        if self.max_harmonics.is_some() {
+            opts.steady_state.max_table_harmonics = self.max_harmonics;
+        }
+        if self.window_s.is_some() {
+            opts.steady_state.window_s = self.window_s;
+        }
+        if let Some(b) = self.resonance_band {
+            opts.resonance_band = b;
+        }
+    }
+}
+
+/// Options every solving command accepts.
+const SOLVER_FLAGS: [&str; 3] = ["--max-harmonics", "--window-s", "--resonance-band"];
 
 fn parse_flags(args: &[String], allowed: &[&str]) -> Result<Flags, Failure> {
     let mut f = Flags {
@@ -77,6 +102,9 @@ fn parse_flags(args: &[String], allowed: &[&str]) -> Result<Flags, Failure> {
         points: None,
         param: None,
         values: None,
+        max_harmonics: None,
+        window_s: None,
+        resonance_band: None,
     };
     let mut i = 0;
     while i < args.len() {
@@ -102,6 +130,28 @@ fn parse_flags(args: &[String], allowed: &[&str]) -> Result<Flags, Failure> {
                 f.points = Some(n);
             }
             "--param" => f.param = Some(value()?),
+            "--max-harmonics" => {
+                let v = value()?;
+                let n: usize = v.parse().ok().filter(|n| *n >= 1).ok_or_else(|| {
+                    Failure::Usage(format!("--max-harmonics: `{v}` is not a positive integer"))
+                })?;
+                f.max_harmonics = Some(n);
+            }
+            "--window-s" | "--resonance-band" => {
+                let v = value()?;
+                let x: f64 = v
+                    .parse()
+                    .ok()
+                    .filter(|x: &f64| x.is_finite() && *x > 0.0)
+                    .ok_or_else(|| {
+                        Failure::Usage(format!("{a}: `{v}` is not a positive number"))
+                    })?;
+                if a == "--window-s" {
+                    f.window_s = Some(x);
+                } else {
+                    f.resonance_band = Some(x);
+                }
+            }
             "--values" => {
                 let v = value()?;
                 let mut vals = Vec::new();
@@ -177,13 +227,17 @@ fn csv_field(s: &str) -> String {
 }
 
 /// Run the time integrator and describe the agreement on stderr.
-fn run_verify(assembled: &Assembled, analysis: &Analysis) -> Option<Value> {
+fn run_verify(
+    assembled: &Assembled,
+    analysis: &Analysis,
+    max_harmonics: Option<usize>,
+) -> Option<Value> {
     if assembled.frequency_dependent.is_some() {
         eprintln!("verify: not available: the supports are frequency dependent, which the time integrator does not model");
         return None;
     }
     let mut opts = IntegratorOptions::standard();
-    opts.max_table_harmonics = AnalysisOptions::full().steady_state.max_table_harmonics;
+    opts.max_table_harmonics = max_harmonics;
     match verify(
         &assembled.system,
         &assembled.loads,
@@ -290,6 +344,7 @@ fn report(case: &Case, a: &Analysis, verification: Option<Value>) -> Value {
     );
     if let Some(needed) = &a.harmonics_needed {
         let acc = AnalysisOptions::full().harmonics_accuracy.unwrap_or(0.0);
+        // (the CLI always uses the full analysis' accuracy for this section)
         out.insert(
             "harmonics_needed".into(),
             json!({
@@ -394,12 +449,13 @@ fn run(args: &[String]) -> Result<String, Failure> {
             let path = rest
                 .first()
                 .ok_or_else(|| Failure::Usage(format!("`{cmd}` needs a CASE.json")))?;
-            let allowed: &[&str] = match cmd.as_str() {
-                "solve" => &["--points", "--verify"],
-                "sweep" => &["--param", "--values"],
-                _ => &["--verify"],
+            let mut allowed: Vec<&str> = match cmd.as_str() {
+                "solve" => vec!["--points", "--verify"],
+                "sweep" => vec!["--param", "--values"],
+                _ => vec!["--verify"],
             };
-            let flags = parse_flags(&rest[1..], allowed)?;
+            allowed.extend(SOLVER_FLAGS);
+            let flags = parse_flags(&rest[1..], &allowed)?;
             let text = read_case_text(path)?;
             if cmd == "sweep" {
                 return sweep(&text, &flags);
@@ -407,6 +463,7 @@ fn run(args: &[String]) -> Result<String, Failure> {
             let case = parse(&text)?;
             let assembled = assemble(&case)?;
             let mut opts = AnalysisOptions::full();
+            flags.apply(&mut opts);
             opts.time_history_points =
                 (cmd == "solve").then_some(flags.points.unwrap_or(DEFAULT_POINTS));
             let analysis = analyze_assembled(&assembled, &opts)?;
@@ -414,7 +471,7 @@ fn run(args: &[String]) -> Result<String, Failure> {
                 eprintln!("warning: {w}");
             }
             let verification = if flags.verify {
-                run_verify(&assembled, &analysis)
+                run_verify(&assembled, &analysis, opts.steady_state.max_table_harmonics)
             } else {
                 None
             };
@@ -484,7 +541,8 @@ fn sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
     })?;
     // Validate the unmodified case first, so its own problems are reported as such.
     parse(text)?;
-    let opts = AnalysisOptions::sweep_dofs_only();
+    let mut opts = AnalysisOptions::sweep_dofs_only();
+    flags.apply(&mut opts);
     let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
     let mut warned = std::collections::BTreeSet::new();
     for &x in values {

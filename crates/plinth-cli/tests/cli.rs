@@ -170,3 +170,33 @@ fn errors_name_the_field_and_exit_non_zero() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("line 1"), "{}", stderr(&o));
 }
+
+#[test]
+fn solver_options_are_accepted_and_checked() {
+    // paper-3dof has no tables, so truncating tables leaves it unchanged.
+    let a = plinth(&["amplitudes", "-"], Some(&paper()));
+    let b = plinth(
+        &[
+            "amplitudes",
+            "-",
+            "--max-harmonics",
+            "3",
+            "--window-s",
+            "2",
+            "--resonance-band",
+            "0.1",
+        ],
+        Some(&paper()),
+    );
+    assert!(b.status.success(), "{}", stderr(&b));
+    assert_eq!(stdout(&a), stdout(&b));
+    for bad in [
+        ["--max-harmonics", "0"],
+        ["--window-s", "-1"],
+        ["--resonance-band", "x"],
+    ] {
+        let o = plinth(&["amplitudes", "-", bad[0], bad[1]], Some(&paper()));
+        assert_eq!(o.status.code(), Some(2), "{bad:?}");
+        assert!(stderr(&o).contains(bad[0]), "{}", stderr(&o));
+    }
+}
