@@ -362,7 +362,8 @@ mod tests {
                 samples: samples.clone(),
             });
             for (j, v) in samples.iter().enumerate() {
-                // Interpolation is exact; 1e-12 absolute allows FFT round-off on O(1..400) values.
+                // Interpolation is exact; 1e-11 absolute allows FFT and summation round-off on values up
+                // to ~400 (144 terms of ~1e-16 relative error each).
                 let t = j as f64 * 0.12 / n as f64;
                 assert_close("sample", s.value_at(t, None), *v, Tol::abs(1e-11));
             }

@@ -550,8 +550,9 @@ pub fn common_period(
                     fundamental_omega_rad_s: None,
                 },
                 Some(format!(
-                    "the load periods are not rational multiples of each other (within {:.0e}), so the response is quasi-periodic: it never repeats exactly; it is described over a window of {window:.6} s{}",
+                    "the load periods are not rational multiples of each other (within {:.0e}, denominators up to {}, common period at most {MAX_PERIODIC_MULTIPLE} cycles of the fundamental), so the response is quasi-periodic: it never repeats exactly; it is described over a window of {window:.6} s{}",
                     options.commensurate_rel_tol,
+                    options.max_period_denominator,
                     if options.window_s.is_some() { "" } else { " (20 times the longest component period; set a window to change it)" }
                 )),
             )
