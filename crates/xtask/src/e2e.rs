@@ -81,8 +81,7 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
 type Scenario = fn(&Driver, &str) -> Result<(), String>;
 
 fn each_preset_loads(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let names = driver.exec(
         "return [...document.querySelectorAll('#preset option')].map(o => o.value)",
         json!([]),
@@ -118,8 +117,7 @@ fn each_preset_loads(driver: &Driver, url: &str) -> Result<(), String> {
 }
 
 fn slider_moves_plots(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let time_before = canvas(driver, "#chart-time")?;
     let sweep_before = canvas(driver, "#chart-sweep")?;
     driver.exec(
@@ -142,8 +140,7 @@ fn slider_moves_plots(driver: &Driver, url: &str) -> Result<(), String> {
 }
 
 fn malformed_table_is_named_and_kept(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let reply = driver.exec(
         "const t = document.querySelector('textarea.table-input'); if (!t) return null;
          t.value = '-375\\n-685\\nnot-a-number\\n-1398'; t.dispatchEvent(new Event('input', {bubbles: true}));
@@ -171,11 +168,11 @@ fn malformed_table_is_named_and_kept(driver: &Driver, url: &str) -> Result<(), S
 }
 
 fn reload_restores_the_edit(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let field = driver.find("#field-soil-shear_modulus")?;
     driver.clear(&field)?;
     driver.send_keys(&field, "33.5")?;
+    // Open the page again (same profile): the autosaved case must come back.
     driver.goto(url)?;
     wait_ready(driver)?;
     let value = driver.exec(
@@ -195,8 +192,7 @@ fn share_link_opens_in_a_fresh_profile(
     url: &str,
     tc: &Toolchain,
 ) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let field = driver.find("#field-soil-shear_modulus")?;
     driver.clear(&field)?;
     driver.send_keys(&field, "27.25")?;
@@ -230,8 +226,7 @@ fn measure_edit_timings(
     url: &str,
     out: &std::path::Path,
 ) -> Result<String, String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let script = "
 const status = document.getElementById('status');
 const s = document.getElementById('g-slider');
@@ -271,8 +266,7 @@ for (let i = 0; i < d.length; i += 4) {
 return [ink, h];";
 
 fn loads_and_plots(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let (ink, _) = canvas(driver, "#chart-time")?;
     if ink < 2000 {
         return Err(format!(
@@ -296,8 +290,7 @@ fn loads_and_plots(driver: &Driver, url: &str) -> Result<(), String> {
 }
 
 fn edit_redraws(driver: &Driver, url: &str) -> Result<(), String> {
-    driver.goto(url)?;
-    wait_ready(driver)?;
+    open_fresh(driver, url)?;
     let before = canvas(driver, "#chart-time")?;
     let field = driver.find("#field-soil-shear_modulus")?;
     driver.clear(&field)?;
@@ -314,6 +307,14 @@ fn edit_redraws(driver: &Driver, url: &str) -> Result<(), String> {
         std::thread::sleep(Duration::from_millis(100));
     }
     no_error_banner(driver)
+}
+
+/// Open the page as a first-time visitor: no autosaved case from an earlier scenario.
+fn open_fresh(driver: &Driver, url: &str) -> Result<(), String> {
+    driver.goto(url)?;
+    driver.exec("localStorage.clear()", json!([]))?;
+    driver.goto(url)?;
+    wait_ready(driver)
 }
 
 fn wait_ready(driver: &Driver) -> Result<(), String> {
