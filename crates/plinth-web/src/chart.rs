@@ -195,7 +195,7 @@ where
             Style::Line => chart
                 .draw_series(LineSeries::new(
                     s.points.iter().copied(),
-                    color.stroke_width(2),
+                    color.stroke_width(1),
                 ))?
                 .label(s.label.as_str())
                 .legend(legend),

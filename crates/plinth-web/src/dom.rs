@@ -433,6 +433,8 @@ fn form_click(e: &web_sys::Event) {
 }
 
 fn render_form(app: &App) {
+    // The form holds the load preview canvases: new ones must be drawn.
+    SHOWN_LOADS.with(|k| *k.borrow_mut() = None);
     let doc = document();
     let Some(form_box) = by_id("form") else {
         return;
@@ -835,27 +837,39 @@ fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
 /// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
 fn render_outputs(app: &App, only_g: bool) {
     let doc = document();
-    if let Some(list) = by_id("messages") {
-        list.set_text_content(None);
-        for (warn, message) in views::messages(app) {
-            let _ = list.append_child(&text(
-                &doc,
-                "li",
-                if warn { "warn" } else { "ok" },
-                &message,
-            ));
-        }
-    }
-    render_view_controls(&doc, app);
+    let mut parts: Vec<(&str, f64)> = Vec::new();
+    let mut mark = now_ms();
+    let mut lap = |name: &'static str, parts: &mut Vec<(&str, f64)>| {
+        let t = now_ms();
+        parts.push((name, t - mark));
+        mark = t;
+    };
+    // Charts first: the DOM updates below invalidate style and layout, which the first canvas
+    // call after them would otherwise pay for synchronously.
     draw_chart("chart-time", Some(&views::time_chart(app)));
+    lap("time", &mut parts);
     draw_chart("chart-sweep", views::sweep_chart(app).as_ref());
+    lap("sweep", &mut parts);
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
-    if !only_g {
+    lap("resonance", &mut parts);
+    // The load and plan charts depend on a few parts of the case only: redraw them when those
+    // changed (never on a G edit).
+    let load_key = (
+        app.doc.get("loads").cloned(),
+        app.view.load_index,
+        app.stale,
+    );
+    let plan_key = (
+        ["block", "units", "piles"].map(|k| app.doc.get(k).cloned()),
+        app.results
+            .as_ref()
+            .and_then(|r| r.extras.get("mass_properties").cloned()),
+    );
+    if !only_g && SHOWN_LOADS.with(|k| *k.borrow() != Some(load_key.clone())) {
         draw_chart(
             "chart-load",
             views::load_chart(app, app.view.load_index).as_ref(),
         );
-        draw_chart("chart-plan", views::plan_chart(app).as_ref());
         let n_loads = app
             .doc
             .get("loads")
@@ -867,7 +881,13 @@ fn render_outputs(app: &App, only_g: bool) {
                 views::load_chart(app, i).as_ref(),
             );
         }
+        SHOWN_LOADS.with(|k| *k.borrow_mut() = Some(load_key));
     }
+    if !only_g && SHOWN_PLAN.with(|k| *k.borrow() != Some(plan_key.clone())) {
+        draw_chart("chart-plan", views::plan_chart(app).as_ref());
+        SHOWN_PLAN.with(|k| *k.borrow_mut() = Some(plan_key));
+    }
+    lap("loads+plan", &mut parts);
     if let Some(tables) = by_id("tables") {
         tables.set_text_content(None);
         let mut all = Vec::new();
@@ -879,9 +899,62 @@ fn render_outputs(app: &App, only_g: bool) {
             let _ = tables.append_child(&render_table(&doc, t));
         }
     }
+    lap("tables", &mut parts);
+    render_messages(&doc, app);
+    render_view_controls(&doc, app);
+    lap("controls", &mut parts);
+    if let Some(status) = by_id("status") {
+        let text: Vec<String> = parts.iter().map(|(n, ms)| format!("{n}:{ms:.1}")).collect();
+        let _ = status.set_attribute("data-draw-parts", &text.join(" "));
+    }
 }
 
+type LoadKey = (Option<serde_json::Value>, usize, bool);
+type PlanKey = ([Option<serde_json::Value>; 3], Option<serde_json::Value>);
+
+thread_local! {
+    static SHOWN_LOADS: RefCell<Option<LoadKey>> = const { RefCell::new(None) };
+    static SHOWN_PLAN: RefCell<Option<PlanKey>> = const { RefCell::new(None) };
+    static SHOWN_MESSAGES: RefCell<Vec<(bool, String)>> = const { RefCell::new(Vec::new()) };
+    static SHOWN_CONTROLS: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+/// Stability, warnings and problems; the list is rebuilt only when its text changed.
+fn render_messages(doc: &Document, app: &App) {
+    let messages = views::messages(app);
+    if SHOWN_MESSAGES.with(|m| *m.borrow() == messages) {
+        return;
+    }
+    if let Some(list) = by_id("messages") {
+        list.set_text_content(None);
+        for (warn, message) in &messages {
+            let _ = list.append_child(&text(doc, "li", if *warn { "warn" } else { "ok" }, message));
+        }
+    }
+    SHOWN_MESSAGES.with(|m| *m.borrow_mut() = messages);
+}
+
+/// The view controls, rebuilt only when their options or state changed.
 fn render_view_controls(doc: &Document, app: &App) {
+    let signature = format!(
+        "{:?}|{:?}|{:?}|{}|{:?}|{:?}",
+        app.view.measure,
+        app.view.point,
+        app.view.hidden,
+        app.view.load_index,
+        app.results.as_ref().map(|r| (
+            r.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+            r.analysis.steady_state.dof_names.clone()
+        )),
+        app.doc
+            .get("loads")
+            .and_then(|l| l.as_array())
+            .map(|l| l.iter().map(|x| x.get("name").cloned()).collect::<Vec<_>>()),
+    );
+    if SHOWN_CONTROLS.with(|c| *c.borrow() == signature) {
+        return;
+    }
+    SHOWN_CONTROLS.with(|c| *c.borrow_mut() = signature);
     if let Some(s) = by_id("measure").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
         s.set_value(if app.view.measure == Measure::MaxAbs {
             "max"

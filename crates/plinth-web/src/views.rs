@@ -131,8 +131,27 @@ pub fn time_chart(app: &App) -> ChartSpec {
             style: Style::Line,
         });
     }
+    mark_zero_series(&mut spec);
     spec.stale = app.stale;
     spec
+}
+
+/// Series that are identically zero (e.g. q, r, θx of a symmetric layout, which carry no load)
+/// keep their legend entry, labelled "≡ 0", but are not drawn: a flat line adds nothing and
+/// costs drawing time.
+fn mark_zero_series(spec: &mut ChartSpec) {
+    let peak = spec
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1.abs()))
+        .fold(0.0, f64::max);
+    for s in &mut spec.series {
+        let own = s.points.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        if !s.points.is_empty() && own <= 1e-9 * peak {
+            s.points.clear();
+            s.label.push_str(" ≡ 0");
+        }
+    }
 }
 
 /// Amplitude against soil G (seed Figs. 4 and 6), current G marked.

@@ -227,26 +227,38 @@ fn measure_edit_timings(
     out: &std::path::Path,
 ) -> Result<String, String> {
     open_fresh(driver, url)?;
+    // One edit per animation frame, as a user's drag delivers them: the layout and paint of
+    // the previous edit happen in the frame between, not inside the next edit's timing.
     let script = "
+const done = arguments[arguments.length - 1];
 const status = document.getElementById('status');
 const s = document.getElementById('g-slider');
 const f = document.getElementById('field-soil-poisson_ratio');
 const med = xs => { const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; };
-const slide = [], other = [], slideSolve = [], otherSolve = [];
-for (let i = 0; i < 41; i++) {
-  s.value = String(Number(s.min) + (i % 20 + 1) / 21 * (Number(s.max) - Number(s.min)));
-  s.dispatchEvent(new Event('input', {bubbles: true}));
-  slide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-  slideSolve.push(Number(status.dataset.solveMs));
-}
-for (let i = 0; i < 11; i++) {
-  f.value = String(0.28 + 0.002 * (i % 5));
-  f.dispatchEvent(new Event('input', {bubbles: true}));
-  other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-  otherSolve.push(Number(status.dataset.solveMs));
-}
-return {slider_median_ms: med(slide), slider_solve_median_ms: med(slideSolve), other_edit_median_ms: med(other), other_edit_solve_median_ms: med(otherSolve), slider_samples: slide.length, other_samples: other.length, first_plot_ms: Number(status.dataset.firstPlotMs)};";
-    let v = driver.exec(script, json!([]))?;
+const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0)));
+(async () => {
+  const slide = [], other = [], slideSolve = [], otherSolve = [], parts = [];
+  for (let i = 0; i < 41; i++) {
+    await frame();
+    s.value = String(Number(s.min) + (i % 20 + 1) / 21 * (Number(s.max) - Number(s.min)));
+    s.dispatchEvent(new Event('input', {bubbles: true}));
+    slide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+    slideSolve.push(Number(status.dataset.solveMs));
+    parts.push(status.dataset.drawParts);
+  }
+  for (let i = 0; i < 11; i++) {
+    await frame();
+    f.value = String(0.28 + 0.002 * (i % 5));
+    f.dispatchEvent(new Event('input', {bubbles: true}));
+    other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+    otherSolve.push(Number(status.dataset.solveMs));
+  }
+  done({slider_median_ms: med(slide), slider_solve_median_ms: med(slideSolve), other_edit_median_ms: med(other),
+        other_edit_solve_median_ms: med(otherSolve), slider_samples: slide.length, other_samples: other.length,
+        first_plot_ms: Number(status.dataset.firstPlotMs), slider_draw_parts_sample: parts[20],
+        last_draw_parts: status.dataset.drawParts});
+})();";
+    let v = driver.exec_async(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
         .map_err(|e| e.to_string())?;
     Ok(v.to_string())
@@ -416,6 +428,13 @@ impl Driver {
     fn exec(&self, script: &str, args: Value) -> Result<Value, String> {
         post(
             &format!("{}/execute/sync", self.base),
+            json!({ "script": script, "args": args }),
+        )
+    }
+
+    fn exec_async(&self, script: &str, args: Value) -> Result<Value, String> {
+        post(
+            &format!("{}/execute/async", self.base),
             json!({ "script": script, "args": args }),
         )
     }
