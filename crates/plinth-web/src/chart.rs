@@ -126,10 +126,28 @@ impl ChartSpec {
 }
 
 /// Draw `spec` filling `area`.
+/// Where data coordinates land on the drawing (pixels), for overlays drawn without plotters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PixelMap {
+    /// Two x values in data units and their pixel columns.
+    pub x: [(f64, i32); 2],
+    /// Pixel rows of the plotting area's top and bottom.
+    pub y_px: (i32, i32),
+}
+
+impl PixelMap {
+    /// Pixel column of data value `x` (linear axes).
+    pub fn x_px(&self, x: f64) -> f64 {
+        let [(d0, p0), (d1, p1)] = self.x;
+        p0 as f64 + (x - d0) / (d1 - d0) * (p1 - p0) as f64
+    }
+}
+
+/// Draw `spec` filling `area`; returns where the data range landed.
 pub fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     spec: &ChartSpec,
-) -> Result<(), String> {
+) -> Result<PixelMap, String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("chart `{}`: {e}", spec.title);
     area.fill(&WHITE).map_err(err)?;
     let ((x0, x1), (y0, y1)) = spec.bounds();
@@ -158,7 +176,7 @@ pub fn draw<DB: DrawingBackend>(
 fn mesh_and_series<'a, DB, X>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, plotters::coord::types::RangedCoordf64>>,
     spec: &ChartSpec,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+) -> Result<PixelMap, DrawingAreaErrorKind<DB::ErrorType>>
 where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
@@ -171,18 +189,16 @@ where
         .y_labels(6)
         .y_label_formatter(&|v| short(*v))
         .x_label_formatter(&|v| short(*v))
-        .light_line_style(RGBColor(235, 235, 235))
+        // No minor grid: each minor line is one more canvas stroke, and the major grid suffices.
+        .light_line_style(TRANSPARENT)
+        .bold_line_style(RGBColor(225, 225, 225))
         .draw()?;
     let (_, (y0, y1)) = spec.bounds();
     for (x, label) in &spec.markers {
-        let grey = RGBColor(90, 90, 90);
+        // Solid thin lines: a dashed line costs one canvas stroke per dash.
+        let grey = RGBColor(110, 110, 110);
         chart
-            .draw_series(DashedLineSeries::new(
-                [(*x, y0), (*x, y1)],
-                4,
-                3,
-                grey.stroke_width(1),
-            ))?
+            .draw_series(LineSeries::new([(*x, y0), (*x, y1)], grey.stroke_width(1)))?
             .label(label.as_str())
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], grey));
     }
@@ -212,14 +228,16 @@ where
                 .draw_series(s.points.iter().map(|&p| Circle::new(p, 2, color.filled())))?
                 .label(s.label.as_str())
                 .legend(legend),
-            Style::Stems => {
-                chart
-                    .draw_series(s.points.iter().map(|&(x, y)| {
-                        PathElement::new([(x, 0.0), (x, y)], color.stroke_width(2))
-                    }))?
-                    .label(s.label.as_str())
-                    .legend(legend)
-            }
+            // All stems in one path (down to the axis and back between them): one stroke.
+            Style::Stems => chart
+                .draw_series(LineSeries::new(
+                    s.points
+                        .iter()
+                        .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)]),
+                    color.stroke_width(2),
+                ))?
+                .label(s.label.as_str())
+                .legend(legend),
         };
     }
     if !spec.series.is_empty() {
@@ -230,7 +248,13 @@ where
             .position(SeriesLabelPosition::UpperRight)
             .draw()?;
     }
-    Ok(())
+    let ((x0, x1), (y0, y1)) = spec.bounds();
+    let (px0, top) = chart.backend_coord(&(x0, y1));
+    let (px1, bottom) = chart.backend_coord(&(x1, y0));
+    Ok(PixelMap {
+        x: [(x0, px0), (x1, px1)],
+        y_px: (top, bottom),
+    })
 }
 
 /// Axis numbers: 3 significant digits, exponent form outside 1e-3..1e5.

@@ -810,6 +810,90 @@ fn render_problems(app: &App) {
     }
 }
 
+/// The sweep curves do not depend on the current G: they are drawn once into an off-screen
+/// canvas, and a G change only copies that image and draws the current-G marker on it.
+fn draw_sweep(app: &App) {
+    let Some(mut spec) = views::sweep_chart(app) else {
+        draw_chart("chart-sweep", None);
+        return;
+    };
+    let Some(canvas) = by_id("chart-sweep").and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok())
+    else {
+        return;
+    };
+    let markers = std::mem::take(&mut spec.markers);
+    let key = (app.sweep.clone(), spec.clone());
+    let cached = SWEEP_CACHE.with(|c| {
+        c.borrow()
+            .as_ref()
+            .filter(|(k, _, _)| *k == key)
+            .map(|(_, image, map)| (image.clone(), *map))
+    });
+    let (image, map) = match cached {
+        Some(hit) => hit,
+        None => {
+            let Some(image) = document()
+                .create_element("canvas")
+                .ok()
+                .and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok())
+            else {
+                return;
+            };
+            image.set_width(canvas.width());
+            image.set_height(canvas.height());
+            let Some(backend) = CanvasBackend::with_canvas_object(image.clone()) else {
+                return;
+            };
+            let root = backend.into_drawing_area();
+            let map = match crate::chart::draw(&root, &spec) {
+                Ok(map) => map,
+                Err(e) => {
+                    web_sys::console::warn_1(&JsValue::from_str(&e));
+                    return;
+                }
+            };
+            let _ = root.present();
+            SWEEP_CACHE.with(|c| *c.borrow_mut() = Some((key, image.clone(), map)));
+            (image, map)
+        }
+    };
+    if let Some(f) = by_id("chart-sweep-figure") {
+        let _ = f.remove_attribute("hidden");
+    }
+    let Some(ctx) = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+    else {
+        return;
+    };
+    let _ = ctx.draw_image_with_html_canvas_element(&image, 0.0, 0.0);
+    for (x, label) in markers {
+        let px = map.x_px(x);
+        let (top, bottom) = (map.y_px.0 as f64, map.y_px.1 as f64);
+        ctx.save();
+        ctx.set_stroke_style_str("rgb(90,90,90)");
+        ctx.set_line_width(1.0);
+        let dash = js_sys::Array::of2(&JsValue::from_f64(4.0), &JsValue::from_f64(3.0));
+        let _ = ctx.set_line_dash(&dash);
+        ctx.begin_path();
+        ctx.move_to(px, top);
+        ctx.line_to(px, bottom);
+        ctx.stroke();
+        ctx.set_fill_style_str("rgb(60,60,60)");
+        ctx.set_font("12px sans-serif");
+        let right = px > (map.x[0].1 + map.x[1].1) as f64 / 2.0;
+        ctx.set_text_align(if right { "right" } else { "left" });
+        let _ = ctx.fill_text(
+            &label,
+            if right { px - 4.0 } else { px + 4.0 },
+            bottom - 6.0,
+        );
+        ctx.restore();
+    }
+}
+
 fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
     let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
         return;
@@ -848,7 +932,7 @@ fn render_outputs(app: &App, only_g: bool) {
     // call after them would otherwise pay for synchronously.
     draw_chart("chart-time", Some(&views::time_chart(app)));
     lap("time", &mut parts);
-    draw_chart("chart-sweep", views::sweep_chart(app).as_ref());
+    draw_sweep(app);
     lap("sweep", &mut parts);
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
     lap("resonance", &mut parts);
@@ -889,15 +973,12 @@ fn render_outputs(app: &App, only_g: bool) {
     }
     lap("loads+plan", &mut parts);
     if let Some(tables) = by_id("tables") {
-        tables.set_text_content(None);
         let mut all = Vec::new();
         all.extend(views::amplitude_table(app));
         all.extend(views::modes_table(app));
         all.extend(views::extra_tables(app));
         all.extend(views::matrix_tables(app));
-        for t in &all {
-            let _ = tables.append_child(&render_table(&doc, t));
-        }
+        render_tables(&doc, &tables, &all);
     }
     lap("tables", &mut parts);
     render_messages(&doc, app);
@@ -912,7 +993,13 @@ fn render_outputs(app: &App, only_g: bool) {
 type LoadKey = (Option<serde_json::Value>, usize, bool);
 type PlanKey = ([Option<serde_json::Value>; 3], Option<serde_json::Value>);
 
+type SweepKey = (Option<state::Sweep>, crate::chart::ChartSpec);
+
+type TableShape = Vec<(String, Vec<String>, Vec<usize>)>;
+
 thread_local! {
+    static SHOWN_TABLES: RefCell<Option<(TableShape, Vec<String>)>> = const { RefCell::new(None) };
+    static SWEEP_CACHE: RefCell<Option<(SweepKey, HtmlCanvasElement, crate::chart::PixelMap)>> = const { RefCell::new(None) };
     static SHOWN_LOADS: RefCell<Option<LoadKey>> = const { RefCell::new(None) };
     static SHOWN_PLAN: RefCell<Option<PlanKey>> = const { RefCell::new(None) };
     static SHOWN_MESSAGES: RefCell<Vec<(bool, String)>> = const { RefCell::new(Vec::new()) };
@@ -1022,6 +1109,56 @@ fn render_view_controls(doc: &Document, app: &App) {
             let _ = series.append_child(&label);
         }
     }
+}
+
+/// Rebuild the tables when their titles or shapes changed; otherwise only change the text of the
+/// cells whose value changed (far less DOM work on every edit).
+fn render_tables(doc: &Document, container: &Element, tables: &[Table]) {
+    let shape: Vec<(String, Vec<String>, Vec<usize>)> = tables
+        .iter()
+        .map(|t| {
+            (
+                t.title.clone(),
+                t.header.clone(),
+                t.rows.iter().map(Vec::len).collect(),
+            )
+        })
+        .collect();
+    let same_shape =
+        SHOWN_TABLES.with(|s| s.borrow().as_ref().map(|(shape0, _)| shape0) == Some(&shape));
+    if !same_shape {
+        container.set_text_content(None);
+        for t in tables {
+            let _ = container.append_child(&render_table(doc, t));
+        }
+        let cells = tables
+            .iter()
+            .flat_map(|t| t.rows.iter().flatten().cloned())
+            .collect();
+        SHOWN_TABLES.with(|s| *s.borrow_mut() = Some((shape, cells)));
+        return;
+    }
+    let Ok(tds) = container.query_selector_all("td") else {
+        return;
+    };
+    SHOWN_TABLES.with(|s| {
+        let mut s = s.borrow_mut();
+        let Some((_, shown)) = s.as_mut() else { return };
+        for (i, cell) in tables
+            .iter()
+            .flat_map(|t| t.rows.iter().flatten())
+            .enumerate()
+        {
+            if shown.get(i) != Some(cell) {
+                if let Some(td) = tds.item(i as u32) {
+                    td.set_text_content(Some(cell));
+                }
+                if let Some(slot) = shown.get_mut(i) {
+                    slot.clone_from(cell);
+                }
+            }
+        }
+    });
 }
 
 fn render_table(doc: &Document, t: &Table) -> Element {
