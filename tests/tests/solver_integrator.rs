@@ -99,6 +99,7 @@ fn integrator_agrees_with_fourier_on_random_stable_systems() {
         );
         let loads = random_loads(&mut rng, n);
         let ss = steady_state_linear(&sys, &loads, &SteadyStateOptions::standard()).unwrap();
+        let amplitude: Vec<f64> = ss.amplitudes().iter().map(|a| a.max_abs).collect();
         for mode in [IntegrationMode::FromRest, IntegrationMode::Shooting] {
             let mut opts = IntegratorOptions::standard();
             opts.mode = mode;
@@ -156,4 +157,40 @@ fn a_wrong_steady_state_is_caught() {
     opts.mode = IntegrationMode::Shooting;
     let v = verify(&sys, &loads, &ss, &opts).unwrap();
     assert!(v.max_rel_difference > 1e-3, "{:.3e}", v.max_rel_difference);
+}
+
+/// The integrated samples the page overlays are the integrator's own states, timed from the
+/// start of the compared period: at each sample they differ from the Fourier displacement at the
+/// same time by no more than the reported maximum difference (which is itself ≤ 1e-6 of the
+/// amplitude, as above), both from rest and by shooting.
+#[test]
+fn integrated_samples_overlay_the_fourier_history() {
+    let mut rng = Rng(11);
+    let sys = random_stable(&mut rng, 3);
+    let loads = random_loads(&mut rng, 3);
+    let ss = steady_state_linear(&sys, &loads, &SteadyStateOptions::standard()).unwrap();
+    let amplitude: Vec<f64> = ss.amplitudes().iter().map(|a| a.max_abs).collect();
+    for mode in [IntegrationMode::FromRest, IntegrationMode::Shooting] {
+        let mut opts = IntegratorOptions::standard();
+        opts.rel_tol = 1e-9;
+        opts.abs_tol_fraction = 1e-10;
+        opts.mode = mode;
+        let v = verify(&sys, &loads, &ss, &opts).unwrap();
+        let h = &v.integrated;
+        assert_eq!(h.values.len(), 3);
+        assert_eq!(h.t_s.len(), opts.compare_points);
+        assert!(h.t_s[0].abs() < 1e-12 && *h.t_s.last().unwrap() < ss.period.period_s);
+        for (j, &t) in h.t_s.iter().enumerate() {
+            let x = ss.displacement(t);
+            for d in 0..3 {
+                let diff = (h.values[d][j] - x[d]).abs();
+                assert!(
+                    diff <= v.per_dof_max_abs_difference[d] + 1e-9 * amplitude[d],
+                    "{mode:?} dof {d} t {t}: {diff:.3e} > {:.3e}",
+                    v.per_dof_max_abs_difference[d]
+                );
+            }
+        }
+        assert!(v.max_rel_difference <= 1e-6, "{:.3e}", v.max_rel_difference);
+    }
 }

@@ -21,7 +21,7 @@ use crate::fourier::table_spectrum;
 use crate::fourier::TableSpectrum;
 use crate::load::{LoadComponent, TimeLaw};
 use crate::stability::stability;
-use crate::steady_state::{PeriodKind, SteadyState};
+use crate::steady_state::{PeriodKind, SteadyState, TimeHistory};
 use crate::system::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 
@@ -98,6 +98,9 @@ pub struct Verification {
     pub steps: usize,
     /// Simulated time (s).
     pub simulated_s: f64,
+    /// The integrated displacements at the comparison times, with times measured from the start
+    /// of the compared period (so they overlay the Fourier history over `[0, period)`).
+    pub integrated: TimeHistory,
 }
 
 /// The load `F(t)` evaluated directly from the components (N or N·m per DOF).
@@ -513,12 +516,14 @@ pub fn verify(
         .map(|j| t_start + span * j as f64 / m as f64)
         .collect();
     let mut per_dof = vec![0.0_f64; n];
+    let mut integrated = vec![vec![0.0; m]; n];
     let mut y = y_start;
     let mut st = make_stepper(true, atol);
     st.run(t_start, t_start + span, &mut y, &t_out, |j, y| {
         let x_f = steady.displacement(t_out[j]);
         for d in 0..n {
             per_dof[d] = per_dof[d].max((y[d] - x_f[d]).abs());
+            integrated[d][j] = y[d];
         }
     })?;
     steps += st.steps;
@@ -544,5 +549,10 @@ pub fn verify(
         per_dof_max_abs_difference: per_dof,
         steps,
         simulated_s: simulated,
+        integrated: TimeHistory {
+            t_s: t_out.iter().map(|t| t - t_start).collect(),
+            dof_names: steady.dof_names.clone(),
+            values: integrated,
+        },
     })
 }
