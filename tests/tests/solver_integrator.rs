@@ -99,7 +99,6 @@ fn integrator_agrees_with_fourier_on_random_stable_systems() {
         );
         let loads = random_loads(&mut rng, n);
         let ss = steady_state_linear(&sys, &loads, &SteadyStateOptions::standard()).unwrap();
-        let amplitude: Vec<f64> = ss.amplitudes().iter().map(|a| a.max_abs).collect();
         for mode in [IntegrationMode::FromRest, IntegrationMode::Shooting] {
             let mut opts = IntegratorOptions::standard();
             opts.mode = mode;
