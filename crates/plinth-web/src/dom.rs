@@ -177,6 +177,19 @@ fn build_skeleton(doc: &Document, body: &HtmlElement) {
     let _ = view.append_child(&measure.0);
     let point = select(doc, "point", "Response at");
     let _ = view.append_child(&point.0);
+    let overlay_label = el(doc, "label", "inline");
+    if let Ok(overlay) = el(doc, "input", "").dyn_into::<HtmlInputElement>() {
+        overlay.set_type("checkbox");
+        overlay.set_id("overlay");
+        let _ = overlay_label.append_child(&overlay);
+    }
+    let _ = overlay_label.append_child(&text(
+        doc,
+        "span",
+        "",
+        "Overlay the built-in time integration",
+    ));
+    let _ = view.append_child(&overlay_label);
     let series = el(doc, "div", "series");
     series.set_id("series");
     let _ = view.append_child(&series);
@@ -334,6 +347,12 @@ fn install_listeners(doc: &Document) {
                 ("point", Some(v)) => dispatch(Msg::SelectPoint((!v.is_empty()).then_some(v))),
                 ("load", Some(v)) => dispatch(Msg::SelectLoad(v.parse().unwrap_or(0))),
                 ("import", _) => import_file(&target),
+                ("overlay", _) => {
+                    let on = target
+                        .dyn_ref::<HtmlInputElement>()
+                        .is_some_and(|i| i.checked());
+                    run_overlay(on);
+                }
                 _ => {
                     if let Some(name) = target.get_attribute("data-series") {
                         dispatch(Msg::ToggleSeries(name));
@@ -342,6 +361,28 @@ fn install_listeners(doc: &Document) {
             }
         }),
     );
+}
+
+/// Tick: solve by Fourier and integrate in time, both timed, then show the overlay and the table.
+fn run_overlay(on: bool) {
+    dispatch(Msg::SetOverlay(on));
+    if !on {
+        return;
+    }
+    let Some(app) = APP.with(|a| a.borrow().clone()) else {
+        return;
+    };
+    let t0 = now_ms();
+    state::solve(&mut app.borrow_mut(), false);
+    let t1 = now_ms();
+    let result = state::cross_check(&app.borrow());
+    let t2 = now_ms();
+    app.borrow_mut().cross_check = Some(state::CrossCheck {
+        result,
+        fourier_ms: t1 - t0,
+        integration_ms: t2 - t1,
+    });
+    render_outputs(&app.borrow(), false);
 }
 
 fn with_app(f: impl FnOnce(&App)) {
@@ -974,6 +1015,7 @@ fn render_outputs(app: &App, only_g: bool) {
     lap("loads+plan", &mut parts);
     if let Some(tables) = by_id("tables") {
         let mut all = Vec::new();
+        all.extend(views::cross_check_table(app));
         all.extend(views::amplitude_table(app));
         all.extend(views::modes_table(app));
         all.extend(views::extra_tables(app));
@@ -1024,7 +1066,8 @@ fn render_messages(doc: &Document, app: &App) {
 /// The view controls, rebuilt only when their options or state changed.
 fn render_view_controls(doc: &Document, app: &App) {
     let signature = format!(
-        "{:?}|{:?}|{:?}|{}|{:?}|{:?}",
+        "{}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
+        app.view.overlay_integration,
         app.view.measure,
         app.view.point,
         app.view.hidden,
@@ -1042,6 +1085,9 @@ fn render_view_controls(doc: &Document, app: &App) {
         return;
     }
     SHOWN_CONTROLS.with(|c| *c.borrow_mut() = signature);
+    if let Some(o) = by_id("overlay").and_then(|o| o.dyn_into::<HtmlInputElement>().ok()) {
+        o.set_checked(app.view.overlay_integration);
+    }
     if let Some(s) = by_id("measure").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
         s.set_value(if app.view.measure == Measure::MaxAbs {
             "max"

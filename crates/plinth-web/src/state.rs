@@ -13,6 +13,7 @@ use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
 use plinth_solver::case::{parse_case, Case, ResponsePoint};
 use plinth_solver::error::SolveError;
 use plinth_solver::fourier::load_spectrum;
+use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
 use plinth_solver::steady_state::AmplitudeStats;
 use plinth_solver::steady_state::{solve_spectrum, Stiffness};
 use serde_json::Value;
@@ -73,6 +74,17 @@ pub struct Results {
     pub points: Vec<ResponsePoint>,
 }
 
+/// The built-in time integration run against the Fourier result (the seed's comparison).
+#[derive(Clone, Debug)]
+pub struct CrossCheck {
+    /// The comparison, or why it could not be made.
+    pub result: Result<Verification, String>,
+    /// Time of the Fourier solve of the same case (ms), measured by the page.
+    pub fourier_ms: f64,
+    /// Time of the integration (ms), measured by the page.
+    pub integration_ms: f64,
+}
+
 /// Amplitudes against soil shear modulus (seed Figs. 4 and 6).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
@@ -118,6 +130,8 @@ pub struct App {
     pub timings: Timings,
     /// What is wrong with the grid generator's inputs, if anything.
     pub grid_problem: Option<String>,
+    /// The time-integration cross-check, when asked for (cleared by any edit of the model).
+    pub cross_check: Option<CrossCheck>,
 }
 
 /// Every way the page can change.
@@ -269,6 +283,7 @@ impl App {
             sweep: None,
             timings: Timings::default(),
             grid_problem: None,
+            cross_check: None,
         };
         update(&mut app, Msg::LoadPreset(preset.to_string()));
         app
@@ -492,10 +507,19 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
         },
         Msg::SetOverlay(on) => {
             app.view.overlay_integration = on;
+            if !on {
+                app.cross_check = None;
+            }
             return redraw;
         }
     }
     redraw.only_g = !sweep_changes && !redraw.form;
+    // The cross-check belongs to the model it was run on: an edit clears it (ticking the box again
+    // re-runs it; integrating on every keystroke would make editing slow).
+    if app.view.overlay_integration {
+        app.view.overlay_integration = false;
+        app.cross_check = None;
+    }
     solve(app, sweep_changes || app.sweep.is_none());
     redraw
 }
@@ -609,6 +633,43 @@ fn record_error(app: &mut App, err: SolveError) {
         }
         other => app.case_problems.push(other.to_string()),
     }
+}
+
+/// Integrator settings of the page: relative tolerance 1e-9 per step (agreement with the
+/// Fourier result to about 1e-7 of the amplitude: far below what a chart shows, and 10–100× fewer
+/// steps than the CLI's 1e-11), 256 comparison points over the period.
+fn page_integrator_options() -> IntegratorOptions {
+    let mut options = IntegratorOptions::standard();
+    options.rel_tol = 1e-9;
+    options.abs_tol_fraction = 1e-10;
+    options.compare_points = 256;
+    options
+}
+
+/// Run the built-in time integration on the current case and compare it with the Fourier
+/// result; the caller measures and records the run times.
+pub fn cross_check(app: &App) -> Result<Verification, String> {
+    if app.stale {
+        return Err("the input has problems; correct them first".into());
+    }
+    let case = parse_case(&app.doc.to_string()).map_err(|p| p.to_string())?;
+    let assembled = case
+        .assemble()
+        .map_err(|p| SolveError::Invalid(p).to_string())?;
+    if assembled.frequency_dependent.is_some() {
+        return Err("the supports are frequency dependent (Novak's impedances at every harmonic): a time integrator cannot represent them; switch the pile impedance to constant to compare".into());
+    }
+    let results = app
+        .results
+        .as_ref()
+        .ok_or("there is no result to compare with")?;
+    verify(
+        &assembled.system,
+        &assembled.loads,
+        &results.analysis.steady_state,
+        &page_integrator_options(),
+    )
+    .map_err(|e| e.to_string())
 }
 
 /// The case's soil shear modulus (Pa), for the kinds that have soil.
@@ -728,6 +789,30 @@ mod tests {
             },
         );
         assert!(app.grid_problem.as_deref().unwrap().contains("rows"));
+    }
+
+    /// The page's cross-check on the seed's block case: the integration reaches the Fourier
+    /// steady state to 1e-5 of the amplitude (page tolerance 1e-9 per step; the CLI's tighter
+    /// settings give ~1e-10, see block_physics), and any edit clears it.
+    #[test]
+    fn cross_check_agrees_on_the_engine_case_and_an_edit_clears_it() {
+        let mut app = App::new("paper-block-0.3m");
+        update(&mut app, Msg::SetOverlay(true));
+        let v = cross_check(&app).expect("the block case integrates");
+        assert!(v.max_rel_difference < 1e-5, "{:.3e}", v.max_rel_difference);
+        app.cross_check = Some(CrossCheck {
+            result: Ok(v),
+            fourier_ms: 1.0,
+            integration_ms: 2.0,
+        });
+        update(
+            &mut app,
+            Msg::Edit {
+                path: "soil.poisson_ratio".into(),
+                text: "0.31".into(),
+            },
+        );
+        assert!(app.cross_check.is_none() && !app.view.overlay_integration);
     }
 
     #[test]

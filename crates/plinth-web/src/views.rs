@@ -132,8 +132,87 @@ pub fn time_chart(app: &App) -> ChartSpec {
         });
     }
     mark_zero_series(&mut spec);
+    if let (None, Some(Ok(v))) = (&app.view.point, app.cross_check.as_ref().map(|c| &c.result)) {
+        for (i, name) in v.integrated.dof_names.iter().enumerate() {
+            let zero = spec
+                .series
+                .iter()
+                .any(|s| s.label.starts_with(name.as_str()) && s.points.is_empty());
+            if app.view.hidden.contains(name) || zero {
+                continue;
+            }
+            let (scale, _) = response_scale(name);
+            spec.series.push(Series {
+                label: format!("{name}: time integration"),
+                points: v
+                    .integrated
+                    .t_s
+                    .iter()
+                    .zip(&v.integrated.values[i])
+                    .map(|(&t, &x)| (t, x * scale))
+                    .collect(),
+                color: i,
+                style: Style::Dots,
+            });
+        }
+    }
     spec.stale = app.stale;
     spec
+}
+
+/// The time-integration cross-check: differences and both run times (the seed's comparison).
+pub fn cross_check_table(app: &App) -> Option<Table> {
+    let check = app.cross_check.as_ref()?;
+    let mut rows = Vec::new();
+    match &check.result {
+        Ok(v) => {
+            rows.push(vec![
+                "method".into(),
+                format!("{:?} (adaptive Dormand–Prince 5(4))", v.method),
+            ]);
+            rows.push(vec![
+                "largest difference / amplitude".into(),
+                format!("{:.2e}", v.max_rel_difference),
+            ]);
+            for (d, e) in v
+                .integrated
+                .dof_names
+                .iter()
+                .zip(&v.per_dof_max_abs_difference)
+            {
+                let (scale, unit) = response_scale(d);
+                rows.push(vec![
+                    format!("largest difference in {d}"),
+                    format!("{} {unit}", format_number(e * scale)),
+                ]);
+            }
+            rows.push(vec!["integration steps".into(), v.steps.to_string()]);
+            rows.push(vec![
+                "simulated time".into(),
+                format!("{} s", format_number(v.simulated_s)),
+            ]);
+        }
+        Err(e) => rows.push(vec!["not possible".into(), e.clone()]),
+    }
+    rows.push(vec![
+        "Fourier solve (this page)".into(),
+        format!("{:.1} ms", check.fourier_ms),
+    ]);
+    rows.push(vec![
+        "time integration (this page)".into(),
+        format!("{:.1} ms", check.integration_ms),
+    ]);
+    if check.result.is_ok() && check.fourier_ms > 0.0 {
+        rows.push(vec![
+            "ratio".into(),
+            format!("{:.0}×", check.integration_ms / check.fourier_ms),
+        ]);
+    }
+    Some(Table {
+        title: "Built-in time integration vs the Fourier steady state".into(),
+        header: vec!["".into(), "".into()],
+        rows,
+    })
 }
 
 /// Series that are identically zero (e.g. q, r, θx of a symmetric layout, which carry no load)

@@ -32,6 +32,10 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             malformed_table_is_named_and_kept,
         ),
         ("a reload restores the edit", reload_restores_the_edit),
+        (
+            "the time-integration overlay shows both run times",
+            integration_overlay,
+        ),
     ];
     let mut failures = Vec::new();
     for (name, scenario) in scenarios {
@@ -163,6 +167,35 @@ fn malformed_table_is_named_and_kept(driver: &Driver, url: &str) -> Result<(), S
     }
     if parts[2].as_str() != Some("1") {
         return Err("the results are not marked stale".into());
+    }
+    no_error_banner(driver)
+}
+
+fn integration_overlay(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    let before = canvas(driver, "#chart-time")?;
+    let reply = driver.exec(
+        "const o = document.getElementById('overlay'); o.checked = true; o.dispatchEvent(new Event('change', {bubbles: true}));
+         const cap = [...document.querySelectorAll('#tables caption')].find(c => c.innerText.includes('time integration'));
+         return cap ? cap.closest('table').innerText : null;",
+        json!([]),
+    )?;
+    let table = reply
+        .as_str()
+        .ok_or("no cross-check table after ticking the overlay")?;
+    for needle in [
+        "largest difference",
+        "Fourier solve",
+        "time integration (this page)",
+        "ratio",
+    ] {
+        if !table.contains(needle) {
+            return Err(format!("the cross-check table lacks `{needle}`: {table}"));
+        }
+    }
+    let after = canvas(driver, "#chart-time")?;
+    if after.1 == before.1 {
+        return Err("the time chart did not change with the overlay".into());
     }
     no_error_banner(driver)
 }
