@@ -407,8 +407,10 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
                     .map(|(i, item)| {
                         let name = item.get("name").and_then(Value::as_str).map(str::to_string);
                         let mut n = node(&format!("{path}[{i}]"), key, item, doc);
-                        if let Node::Group { title, .. } = &mut n {
+                        if let Node::Group { title, help, .. } = &mut n {
                             *title = name.unwrap_or_else(|| format!("{} {}", humanize(key), i + 1));
+                            // The list's help is shown once, above its items.
+                            *help = None;
                         }
                         n
                     })

@@ -276,6 +276,7 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
             format!("current G = {} {unit}", format_number(g / factor)),
         ));
     }
+    mark_zero_series(&mut spec);
     spec.stale = app.stale;
     Some(spec)
 }
@@ -283,7 +284,7 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
 /// Natural frequencies against the load harmonics: the resonance picture.
 pub fn resonance_chart(app: &App) -> ChartSpec {
     let mut spec = ChartSpec::new(
-        "Load harmonics (response they cause) and natural frequencies (dashed)",
+        "Load harmonics (response they cause) and undamped natural frequencies (grey lines)",
         "frequency (Hz)",
         "largest response of the harmonic (µm or µrad)",
     );
