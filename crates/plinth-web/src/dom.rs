@@ -263,6 +263,7 @@ fn dispatch(msg: Msg) {
         render_outputs(&app, redraw.only_g);
     }
     let t2 = now_ms();
+    LAST_COST_MS.set(t2 - t0);
     set_status(&app, t1 - t0, t2 - t1);
     if let Some(storage) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
         let _ = storage.set_item(STORAGE_KEY, &app.case_json());
@@ -439,7 +440,68 @@ fn form_event(e: &web_sys::Event, is_change: bool) {
         ("choice", true) => Msg::SetChoice { path, value },
         _ => return,
     };
-    dispatch(msg);
+    submit_typing(msg);
+}
+
+/// An edit longer than this (ms, one frame at 60 Hz) makes the next typing coalesce.
+const FRAME_MS: f64 = 16.0;
+
+thread_local! {
+    /// Cost (solve + draw, ms) of the last dispatched edit.
+    static LAST_COST_MS: std::cell::Cell<f64> = const { std::cell::Cell::new(0.0) };
+    /// The latest typing or slider message waiting for the next animation frame.
+    static PENDING: RefCell<Option<Msg>> = const { RefCell::new(None) };
+}
+
+fn msg_path(msg: &Msg) -> Option<&str> {
+    match msg {
+        Msg::Edit { path, .. } | Msg::Slide { path, .. } | Msg::EditTable { path, .. } => {
+            Some(path)
+        }
+        _ => None,
+    }
+}
+
+/// Typing and slider moves are solved and drawn synchronously while an edit costs less than a
+/// frame; once one costs more, the following ones coalesce into one `requestAnimationFrame`, so
+/// only the latest state is solved. A pending edit of another field is applied first: nothing
+/// typed is dropped.
+fn submit_typing(msg: Msg) {
+    let pending = PENDING.with(|p| p.borrow().is_some());
+    if LAST_COST_MS.get() <= FRAME_MS && !pending {
+        dispatch(msg);
+        return;
+    }
+    let previous = PENDING.with(|p| {
+        let mut p = p.borrow_mut();
+        let differs = p
+            .as_ref()
+            .is_some_and(|old| msg_path(old) != msg_path(&msg));
+        let previous = if differs { p.take() } else { None };
+        *p = Some(msg);
+        previous
+    });
+    if let Some(previous) = previous {
+        dispatch(previous);
+    }
+    if !pending {
+        set_pending_flag(true);
+        let cb = Closure::once_into_js(|| {
+            if let Some(msg) = PENDING.with(|p| p.borrow_mut().take()) {
+                dispatch(msg);
+            }
+            set_pending_flag(false);
+        });
+        if let Some(w) = web_sys::window() {
+            let _ = w.request_animation_frame(cb.unchecked_ref());
+        }
+    }
+}
+
+fn set_pending_flag(on: bool) {
+    if let Some(status) = by_id("status") {
+        let _ = status.set_attribute("data-pending", if on { "1" } else { "0" });
+    }
 }
 
 fn form_click(e: &web_sys::Event) {

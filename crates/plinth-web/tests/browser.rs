@@ -31,7 +31,22 @@ fn canvas_url(id: &str) -> String {
     canvas.to_data_url().unwrap()
 }
 
-fn type_into(id: &str, text: &str) {
+/// Resolves after the next animation frame (and its callbacks, where a coalesced edit is applied).
+async fn next_frame() {
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        let _ = web_sys::window().unwrap().request_animation_frame(&resolve);
+    });
+    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        let _ = web_sys::window()
+            .unwrap()
+            .set_timeout_with_callback(&resolve);
+    });
+    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
+}
+
+/// Type like a user: the edit, then a frame (costly edits coalesce into the next frame).
+async fn type_into(id: &str, text: &str) {
     let input: HtmlInputElement = document()
         .get_element_by_id(id)
         .unwrap()
@@ -42,6 +57,7 @@ fn type_into(id: &str, text: &str) {
     init.set_bubbles(true);
     let event = web_sys::Event::new_with_event_init_dict("input", &init).unwrap();
     input.dispatch_event(&event).unwrap();
+    next_frame().await;
 }
 
 #[wasm_bindgen_test]
@@ -62,14 +78,14 @@ fn opens_with_the_engine_case_solved_and_plotted() {
 }
 
 #[wasm_bindgen_test]
-fn typing_a_new_g_redraws_and_garbage_is_kept_and_named() {
+async fn typing_a_new_g_redraws_and_garbage_is_kept_and_named() {
     mounted();
     let before = canvas_url("chart-time");
-    type_into("field-soil-shear_modulus", "20");
+    type_into("field-soil-shear_modulus", "20").await;
     let after = canvas_url("chart-time");
     assert_ne!(before, after, "the chart changed with G");
 
-    type_into("field-soil-shear_modulus", "2O");
+    type_into("field-soil-shear_modulus", "2O").await;
     let problem = document()
         .get_element_by_id("field-soil-shear_modulus-problem")
         .unwrap();
@@ -91,6 +107,6 @@ fn typing_a_new_g_redraws_and_garbage_is_kept_and_named() {
         stale.len() > 5000 && stale != after,
         "the last valid plot stays, marked stale"
     );
-    type_into("field-soil-shear_modulus", "49");
+    type_into("field-soil-shear_modulus", "49").await;
     assert_eq!(status.get_attribute("data-stale").as_deref(), Some("0"));
 }

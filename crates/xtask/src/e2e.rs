@@ -488,13 +488,27 @@ impl Driver {
         post(&format!("{}/element/{element}/clear", self.base), json!({})).map(|_| ())
     }
 
-    /// Real key events, so the page sees `input` events as a user's typing.
+    /// Real key events, so the page sees `input` events as a user's typing; returns once the page
+    /// has applied them (a costly edit makes the next keys coalesce into an animation frame).
     fn send_keys(&self, element: &str, text: &str) -> Result<(), String> {
         post(
             &format!("{}/element/{element}/value", self.base),
             json!({ "text": text }),
-        )
-        .map(|_| ())
+        )?;
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            let pending = self.exec(
+                "const s = document.getElementById('status'); return s ? s.dataset.pending === '1' : false",
+                json!([]),
+            )?;
+            if pending != Value::Bool(true) {
+                return Ok(());
+            }
+            if Instant::now() > deadline {
+                return Err("the page still holds a coalesced edit after 10 s".into());
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
     }
 
     fn screenshot(&self) -> Result<Vec<u8>, String> {
