@@ -812,12 +812,7 @@ fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
     let row = el(doc, "div", "field");
     let label = el(doc, "label", "");
     let _ = label.set_attribute("for", &dom_id(&field.path));
-    let unit = field.unit(app.units);
-    label.set_text_content(Some(&if unit.is_empty() || unit == "–" {
-        field.label.clone()
-    } else {
-        format!("{} ({unit})", field.label)
-    }));
+    label.set_text_content(Some(&labelled_with_unit(app, field)));
     let _ = row.append_child(&label);
     let _ = row.append_child(&input_for(doc, app, field));
     if field.path == SHEAR_MODULUS_PATH {
@@ -879,8 +874,19 @@ fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
     };
     e.set_id(&id);
     let _ = e.set_attribute("data-path", &field.path);
-    let _ = e.set_attribute("aria-label", &field.label);
+    let _ = e.set_attribute("aria-label", &labelled_with_unit(app, field));
     e
+}
+
+/// A field's label with its unit in the current system, e.g. "Shear modulus G (MPa)": the visible
+/// label and the accessible name, so a screen reader says the unit too.
+fn labelled_with_unit(app: &App, field: &Field) -> String {
+    let unit = field.unit(app.units);
+    if unit.is_empty() || unit == "–" {
+        field.label.clone()
+    } else {
+        format!("{} ({unit})", field.label)
+    }
 }
 
 fn render_problems(app: &App) {

@@ -36,6 +36,14 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             "the time-integration overlay shows both run times",
             integration_overlay,
         ),
+        (
+            "every control is labelled (with its unit) and reachable by keyboard",
+            keyboard_and_labels,
+        ),
+        (
+            "readable at 1280×800 (two columns) and on a narrow screen (one column)",
+            layout_wide_and_narrow,
+        ),
     ];
     let mut failures = Vec::new();
     for (name, scenario) in scenarios {
@@ -197,6 +205,130 @@ fn integration_overlay(driver: &Driver, url: &str) -> Result<(), String> {
     if after.1 == before.1 {
         return Err("the time chart did not change with the overlay".into());
     }
+    no_error_banner(driver)
+}
+
+/// WebDriver's codes for special keys (W3C WebDriver, "keyboard actions").
+const KEY_TAB: &str = "\u{E004}";
+const KEY_ARROW_RIGHT: &str = "\u{E014}";
+
+fn keyboard_and_labels(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    // Every control has an accessible name and a place in the tab order.
+    let bad = driver.exec(
+        "const name = e => (e.getAttribute('aria-label') || '').trim()
+           || [...(e.labels || [])].map(l => l.innerText).join('').trim() || (e.innerText || '').trim();
+         return [...document.querySelectorAll('input, select, textarea, button')]
+           .filter(e => !name(e) || e.tabIndex < 0 || e.disabled)
+           .map(e => e.id || e.outerHTML.slice(0, 100));",
+        json!([]),
+    )?;
+    if bad.as_array().is_some_and(|a| !a.is_empty()) {
+        return Err(format!(
+            "controls without a name or out of the tab order: {bad}"
+        ));
+    }
+    // Quantities carry their unit in the label and the accessible name, in either unit system.
+    for (system, unit) in [("si", "(MPa)"), ("kgf", "(kgf/m²)")] {
+        let names = driver.exec(
+            "const u = document.getElementById('units'); u.value = arguments[0]; u.dispatchEvent(new Event('change', {bubbles: true}));
+             const f = document.getElementById('field-soil-shear_modulus');
+             return [f.getAttribute('aria-label'), [...f.labels].map(l => l.innerText).join('')];",
+            json!([system]),
+        )?;
+        let text = names.to_string();
+        if names
+            .as_array()
+            .is_none_or(|a| a.iter().any(|n| !n.as_str().unwrap_or("").contains(unit)))
+        {
+            return Err(format!(
+                "in {system} units the G field is named {text}, without {unit}"
+            ));
+        }
+    }
+    open_fresh(driver, url)?;
+    // Tab moves the focus from one control to the next.
+    driver.exec("document.getElementById('preset').focus()", json!([]))?;
+    driver.keys(KEY_TAB)?;
+    let focused = driver.exec(
+        "return document.activeElement ? document.activeElement.id : ''",
+        json!([]),
+    )?;
+    if focused
+        .as_str()
+        .is_none_or(|id| id.is_empty() || id == "preset")
+    {
+        return Err(format!("Tab from the case picker focused {focused}"));
+    }
+    // The G slider moves with the arrow keys, and the plots follow.
+    let before = canvas(driver, "#chart-time")?;
+    let g_before = driver.exec(
+        "return document.getElementById('field-soil-shear_modulus').value",
+        json!([]),
+    )?;
+    let slider = driver.find("#g-slider")?;
+    driver.send_keys(&slider, &KEY_ARROW_RIGHT.repeat(20))?;
+    let g_after = driver.exec(
+        "return document.getElementById('field-soil-shear_modulus').value",
+        json!([]),
+    )?;
+    let after = canvas(driver, "#chart-time")?;
+    if g_after == g_before || after.1 == before.1 {
+        return Err(format!(
+            "arrow keys on the G slider: G {g_before} -> {g_after}, chart changed: {}",
+            after.1 != before.1
+        ));
+    }
+    no_error_banner(driver)
+}
+
+/// The page at a laptop size and at a phone width: the inputs and results side by side, then in
+/// one column, and never wider than the window (charts scale down; wide tables scroll in place).
+fn layout_wide_and_narrow(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    let probe = "return {columns: getComputedStyle(document.querySelector('.layout')).gridTemplateColumns.split(' ').length,
+                         overflow: document.documentElement.scrollWidth - window.innerWidth,
+                         wide: [...document.querySelectorAll('canvas, fieldset, table')]
+                            .filter(e => e.getBoundingClientRect().right > window.innerWidth + 1 && !e.closest('.table-wrap'))
+                            .map(e => e.id || e.tagName).slice(0, 5),
+                         width: window.innerWidth}";
+    let result = (|| {
+        for (width, height, columns) in [(1280, 800, 2), (400, 800, 1)] {
+            driver.set_window(width, height)?;
+            let v = driver.exec(probe, json!([]))?;
+            if v["columns"].as_u64() != Some(columns) {
+                return Err(format!(
+                    "at {width}×{height} the layout has {} columns, not {columns}",
+                    v["columns"]
+                ));
+            }
+            if v["overflow"].as_i64().unwrap_or(1) > 0 {
+                return Err(format!(
+                    "at {width}×{height} the page is wider than the window: {v}"
+                ));
+            }
+            if v["wide"].as_array().is_some_and(|a| !a.is_empty()) {
+                return Err(format!(
+                    "at {width}×{height} these stick out of the window: {}",
+                    v["wide"]
+                ));
+            }
+            let (ink, _) = canvas(driver, "#chart-time")?;
+            if ink < 1500 {
+                return Err(format!("at {width}×{height} the time chart looks blank"));
+            }
+            if let Ok(png) = driver.screenshot() {
+                let file = root()
+                    .join("target")
+                    .join("e2e")
+                    .join(format!("plinth-{width}x{height}.png"));
+                let _ = std::fs::write(file, png);
+            }
+        }
+        Ok(())
+    })();
+    driver.set_window(1280, 900)?;
+    result?;
     no_error_banner(driver)
 }
 
@@ -509,6 +641,28 @@ impl Driver {
             }
             std::thread::sleep(Duration::from_millis(20));
         }
+    }
+
+    /// Key presses to whatever has the focus (W3C WebDriver key actions).
+    fn keys(&self, text: &str) -> Result<(), String> {
+        let mut actions = Vec::new();
+        for c in text.chars() {
+            actions.push(json!({"type": "keyDown", "value": c.to_string()}));
+            actions.push(json!({"type": "keyUp", "value": c.to_string()}));
+        }
+        post(
+            &format!("{}/actions", self.base),
+            json!({"actions": [{"type": "key", "id": "keyboard", "actions": actions}]}),
+        )
+        .map(|_| ())
+    }
+
+    fn set_window(&self, width: u32, height: u32) -> Result<(), String> {
+        post(
+            &format!("{}/window/rect", self.base),
+            json!({"width": width, "height": height}),
+        )
+        .map(|_| ())
     }
 
     fn screenshot(&self) -> Result<Vec<u8>, String> {
