@@ -313,6 +313,13 @@ fn install_listeners(doc: &Document) {
             match target.id().as_str() {
                 "share" => share_link(),
                 "grid-generate" => generate_grid(),
+                "dof-resize" => {
+                    let text = by_id("dof-count")
+                        .and_then(|e| e.dyn_into::<HtmlInputElement>().ok())
+                        .map(|i| i.value())
+                        .unwrap_or_default();
+                    dispatch(Msg::SetDofCount(text));
+                }
                 "export-json" => with_app(|app| {
                     download("plinth-case.json", "application/json", &app.case_json())
                 }),
@@ -573,6 +580,9 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             if let Some(help) = help {
                 let _ = fs.append_child(&text(doc, "p", "help", help));
             }
+            if depth == 0 && app.doc.get("kind").and_then(|k| k.as_str()) == Some("general") {
+                let _ = fs.append_child(&dof_resizer(doc, app));
+            }
             for child in children {
                 let _ = fs.append_child(&render_node(doc, app, child, depth + 1));
             }
@@ -768,6 +778,44 @@ fn grid_generator(doc: &Document) -> Element {
     fs
 }
 
+/// The number of DOFs of a general system, applied by a button (not while typing: passing through
+/// "1" on the way to "12" must not cut the matrices).
+fn dof_resizer(doc: &Document, app: &App) -> Element {
+    let fs = el(doc, "fieldset", "group");
+    let _ = fs.append_child(&text(doc, "legend", "", "Degrees of freedom"));
+    let _ = fs.append_child(&text(
+        doc,
+        "p",
+        "help",
+        &format!("Resizes M, C and K (1 to {}); entries that remain are kept, a new DOF gets the last diagonal entries and no coupling.", state::MAX_GENERAL_DOFS),
+    ));
+    let row = el(doc, "div", "field");
+    let l = text(doc, "label", "", "Number of DOFs n");
+    let _ = l.set_attribute("for", "dof-count");
+    let _ = row.append_child(&l);
+    if let Ok(i) = el(doc, "input", "").dyn_into::<HtmlInputElement>() {
+        i.set_type("text");
+        i.set_id("dof-count");
+        let n = app
+            .doc
+            .get("stiffness")
+            .and_then(|k| k.as_array())
+            .map_or(0, Vec::len);
+        i.set_value(&n.to_string());
+        let _ = i.set_attribute("inputmode", "numeric");
+        let _ = row.append_child(&i);
+    }
+    let _ = fs.append_child(&row);
+    let b = text(doc, "button", "", "Resize the matrices");
+    b.set_id("dof-resize");
+    let _ = b.set_attribute("type", "button");
+    let _ = fs.append_child(&b);
+    let problem = el(doc, "span", "problem");
+    problem.set_id("dof-problem");
+    let _ = fs.append_child(&problem);
+    fs
+}
+
 fn generate_grid() {
     let read = |id: &str| {
         by_id(id)
@@ -861,7 +909,7 @@ fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
             let _ = i.set_attribute("data-action", "bool");
             i.into()
         }
-        FieldKind::Number(_) | FieldKind::Text => {
+        FieldKind::Number(_) | FieldKind::Text | FieldKind::Names => {
             let i: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
             i.set_type("text");
             if matches!(field.kind, FieldKind::Number(_)) {
@@ -907,6 +955,9 @@ fn render_problems(app: &App) {
     }
     if let Some(span) = by_id("grid-problem") {
         span.set_text_content(app.grid_problem.as_deref());
+    }
+    if let Some(span) = by_id("dof-problem") {
+        span.set_text_content(app.dof_problem.as_deref());
     }
     for (path, message) in &app.field_problems {
         let id = dom_id(path);

@@ -25,6 +25,8 @@ pub enum FieldKind {
     Choice(&'static [&'static str]),
     /// A list of numbers, edited as lines (paste CSV or spreadsheet columns).
     Table,
+    /// A list of names (e.g. the DOF names of a general system), edited as comma-separated text.
+    Names,
 }
 
 /// One node of the form.
@@ -118,6 +120,7 @@ const GROUP_HELP: &[(&str, &str, &str)] = &[
 /// `(key, label)` for fields.
 const FIELD_LABELS: &[(&str, &str)] = &[
     ("shear_modulus", "Shear modulus G"),
+    ("dof_names", "DOF names (comma-separated)"),
     ("poisson_ratio", "Poisson's ratio ν"),
     ("density", "Density ρ"),
     ("mass", "Mass"),
@@ -203,6 +206,9 @@ pub fn kind_of(doc: &Value, path: &str) -> FieldKind {
     match json_path::get(doc, path) {
         Some(Value::Bool(_)) => FieldKind::Bool,
         Some(Value::String(_)) => FieldKind::Text,
+        Some(Value::Array(items)) if !items.is_empty() && items.iter().all(Value::is_string) => {
+            FieldKind::Names
+        }
         Some(Value::Array(_)) => FieldKind::Table,
         _ => FieldKind::Number(quantity_of(path)),
     }
@@ -234,7 +240,27 @@ pub fn parse_value(text: &str, kind: FieldKind, units: UnitSystem) -> Result<Val
             "true" | "1" | "on" | "yes"
         ))),
         FieldKind::Table => parse_table(text).map(Value::from),
+        FieldKind::Names => parse_names(text).map(Value::from),
     }
+}
+
+/// Names separated by commas, semicolons or line breaks; each non-empty and without spaces at the
+/// ends, no two alike.
+pub fn parse_names(text: &str) -> Result<Vec<String>, String> {
+    let names: Vec<String> = text
+        .split([',', ';', '\n'])
+        .map(|n| n.trim().to_string())
+        .filter(|n| !n.is_empty())
+        .collect();
+    if names.is_empty() {
+        return Err("give at least one name, separated by commas".into());
+    }
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(format!("the name `{n}` appears twice; each must be unique"));
+        }
+    }
+    Ok(names)
 }
 
 /// The text a field shows for its JSON value.
@@ -248,6 +274,11 @@ pub fn format_value(value: Option<&Value>, kind: FieldKind, units: UnitSystem) -
             .map(|v| v.as_f64().map(format_number).unwrap_or_default())
             .collect::<Vec<_>>()
             .join("\n"),
+        (Some(Value::Array(names)), FieldKind::Names) => names
+            .iter()
+            .filter_map(Value::as_str)
+            .collect::<Vec<_>>()
+            .join(", "),
         (Some(Value::String(s)), _) => s.clone(),
         (Some(Value::Bool(b)), _) => b.to_string(),
         (Some(Value::Number(n)), _) => n.to_string(),
@@ -503,6 +534,22 @@ mod tests {
         let csv = "0, -28.3\n5, -81.2\n";
         assert_eq!(parse_table(csv).unwrap(), vec![-28.3, -81.2]);
         assert_eq!(parse_table("1\n2\n3").unwrap(), vec![1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn dof_names_are_a_list_of_unique_names() {
+        let doc = json!({"kind": "general", "dof_names": ["x1", "x2"]});
+        assert_eq!(kind_of(&doc, "dof_names"), FieldKind::Names);
+        let shown = format_value(doc.get("dof_names"), FieldKind::Names, UnitSystem::Si);
+        assert_eq!(shown, "x1, x2");
+        assert_eq!(
+            parse_value(" u, v ;w\n", FieldKind::Names, UnitSystem::Si).unwrap(),
+            json!(["u", "v", "w"])
+        );
+        assert!(parse_names("a, b, a")
+            .unwrap_err()
+            .contains("`a` appears twice"));
+        assert!(parse_names(" , ").unwrap_err().contains("at least one"));
     }
 
     #[test]

@@ -130,6 +130,8 @@ pub struct App {
     pub timings: Timings,
     /// What is wrong with the grid generator's inputs, if anything.
     pub grid_problem: Option<String>,
+    /// Why the last DOF-count change of a general system was refused.
+    pub dof_problem: Option<String>,
     /// The time-integration cross-check, when asked for (cleared by any edit of the model).
     pub cross_check: Option<CrossCheck>,
 }
@@ -220,6 +222,8 @@ pub enum Msg {
         /// Spacing along y (m).
         spacing_y: String,
     },
+    /// Resize a general system to this many DOFs (text as typed).
+    SetDofCount(String),
 }
 
 /// What the view must redraw after an update.
@@ -283,6 +287,7 @@ impl App {
             sweep: None,
             timings: Timings::default(),
             grid_problem: None,
+            dof_problem: None,
             cross_check: None,
         };
         update(&mut app, Msg::LoadPreset(preset.to_string()));
@@ -505,6 +510,20 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                 return redraw;
             }
         },
+        Msg::SetDofCount(text) => match resize_general(&app.doc, &text) {
+            Ok(doc) => {
+                app.dof_problem = None;
+                app.doc = doc;
+                for key in ["dof_names", "mass", "damping", "stiffness"] {
+                    clear_under(app, key);
+                }
+                redraw.form = true;
+            }
+            Err(message) => {
+                app.dof_problem = Some(message);
+                return redraw;
+            }
+        },
         Msg::SetOverlay(on) => {
             app.view.overlay_integration = on;
             if !on {
@@ -534,6 +553,76 @@ fn page_options() -> AnalysisOptions {
 }
 
 /// Pile heads of a rows × columns grid centred on the layout origin, row by row (m).
+/// Largest DOF count the page's matrix editor offers (3 matrices of n × n fields).
+pub const MAX_GENERAL_DOFS: usize = 30;
+
+/// A general system resized to `text` DOFs: M, C and K keep their top-left entries; each new DOF
+/// gets the last diagonal entry of each matrix on its diagonal (so a well-posed system stays well
+/// posed) and zeros elsewhere, and a name `x{k}`. Loads are kept as they are; one on a removed DOF
+/// is then reported by the solver, naming the load.
+pub fn resize_general(doc: &Value, text: &str) -> Result<Value, String> {
+    let n: usize = text
+        .trim()
+        .parse()
+        .ok()
+        .filter(|n| (1..=MAX_GENERAL_DOFS).contains(n))
+        .ok_or_else(|| {
+            format!(
+                "number of DOFs: `{}` is not a whole number from 1 to {MAX_GENERAL_DOFS}",
+                text.trim()
+            )
+        })?;
+    if doc.get("kind").and_then(Value::as_str) != Some("general") {
+        return Err("only a general system's DOFs can be changed; a block always has six".into());
+    }
+    let mut doc = doc.clone();
+    for key in ["mass", "damping", "stiffness"] {
+        let old: Vec<Vec<Value>> = doc
+            .get(key)
+            .and_then(Value::as_array)
+            .map(|rows| {
+                rows.iter()
+                    .map(|r| r.as_array().cloned().unwrap_or_default())
+                    .collect()
+            })
+            .unwrap_or_default();
+        let last_diag = old
+            .len()
+            .checked_sub(1)
+            .and_then(|i| old[i].get(i).cloned())
+            .unwrap_or(Value::from(if key == "damping" { 0.0 } else { 1.0 }));
+        let resized: Vec<Value> = (0..n)
+            .map(|i| {
+                Value::Array(
+                    (0..n)
+                        .map(|j| match old.get(i).and_then(|r| r.get(j)) {
+                            Some(v) if i < old.len() && j < old.len() => v.clone(),
+                            _ if i == j => last_diag.clone(),
+                            _ => Value::from(0.0),
+                        })
+                        .collect(),
+                )
+            })
+            .collect();
+        doc[key] = Value::Array(resized);
+    }
+    let mut names: Vec<Value> = doc
+        .get("dof_names")
+        .and_then(Value::as_array)
+        .cloned()
+        .unwrap_or_default();
+    names.truncate(n);
+    while names.len() < n {
+        let mut k = names.len() + 1;
+        while names.iter().any(|v| v.as_str() == Some(&format!("x{k}"))) {
+            k += 1;
+        }
+        names.push(Value::String(format!("x{k}")));
+    }
+    doc["dof_names"] = Value::Array(names);
+    Ok(doc)
+}
+
 fn pile_grid(rows: &str, columns: &str, spacing_x: &str, spacing_y: &str) -> Result<Value, String> {
     let count = |text: &str, what: &str| -> Result<usize, String> {
         match crate::units::parse_number(text) {
@@ -747,6 +836,39 @@ mod tests {
 
     /// The seed's 4-pile layout (±0.65 m, ±2.6425 m about the C.G.) is a 2 × 2 grid at
     /// 1.3 m × 5.285 m: regenerating it must leave the results unchanged (same matrices).
+    #[test]
+    fn general_systems_resize_keeping_entries_and_refuse_bad_counts() {
+        let mut app = App::new("paper-3dof");
+        let k_before = app.doc["stiffness"].clone();
+        update(&mut app, Msg::SetDofCount("5".into()));
+        assert_eq!(app.dof_problem, None);
+        let k = &app.doc["stiffness"];
+        assert_eq!(k.as_array().unwrap().len(), 5);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert_eq!(k[i][j], k_before[i][j], "K[{i}][{j}] kept");
+            }
+        }
+        // New DOFs repeat the last diagonal entry and are uncoupled.
+        assert_eq!(k[4][4], k_before[2][2]);
+        assert_eq!(k[3][0], 0.0);
+        assert_eq!(app.doc["dof_names"].as_array().unwrap().len(), 5);
+        assert!(app.results.is_some(), "the resized system solves");
+        assert_eq!(app.results.as_ref().unwrap().analysis.system.n_dof(), 5);
+        // Back to 3: the seed's system again.
+        update(&mut app, Msg::SetDofCount("3".into()));
+        assert_eq!(app.doc["stiffness"], k_before);
+        for bad in ["0", "31", "two", "-1"] {
+            update(&mut app, Msg::SetDofCount(bad.into()));
+            let problem = app.dof_problem.clone().unwrap_or_default();
+            assert!(problem.contains("number of DOFs"), "{bad}: {problem}");
+            assert_eq!(app.doc["stiffness"], k_before, "{bad} leaves the case");
+        }
+        let mut block = App::new("paper-block-1.5m");
+        update(&mut block, Msg::SetDofCount("4".into()));
+        assert!(block.dof_problem.as_deref().unwrap().contains("six"));
+    }
+
     #[test]
     fn grid_generator_reproduces_the_seed_layout_and_names_bad_input() {
         let mut app = App::new("paper-piles");
