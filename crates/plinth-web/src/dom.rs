@@ -257,6 +257,10 @@ fn dispatch(msg: Msg) {
     let app = app.borrow();
     if redraw.form {
         render_form(&app);
+    } else {
+        for table in &redraw.refresh_tables {
+            refresh_table(&app, table);
+        }
     }
     render_problems(&app);
     if redraw.outputs {
@@ -857,6 +861,9 @@ fn problem_span(doc: &Document, path: &str) -> Element {
 }
 
 fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
+    if field.kind == FieldKind::Table {
+        return render_table_field(doc, app, field);
+    }
     let row = el(doc, "div", "field");
     let label = el(doc, "label", "");
     let _ = label.set_attribute("for", &dom_id(&field.path));
@@ -879,6 +886,123 @@ fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
     }
     let _ = row.append_child(&problem_span(doc, &field.path));
     row
+}
+
+/// A load table: a grid of its samples (crank angle or time against value, one input per value)
+/// and, folded below it, the whole table as text, for pasting CSV or spreadsheet columns.
+fn render_table_field(doc: &Document, app: &App, field: &Field) -> Element {
+    let row = el(doc, "div", "field table-field");
+    let unit = form::table_value_unit(&app.doc, &field.path);
+    let title = if unit.is_empty() {
+        field.label.clone()
+    } else {
+        format!("{} ({unit})", field.label)
+    };
+    let _ = row.append_child(&text(doc, "div", "table-title", &title));
+    let _ = row.append_child(&sample_grid(doc, app, &field.path));
+    let details = el(doc, "details", "paste");
+    if app.drafts.contains_key(&field.path) {
+        // Text that does not parse stays open in front of the user.
+        let _ = details.set_attribute("open", "");
+    }
+    let _ = details.append_child(&text(doc, "summary", "", "Paste or type the whole table"));
+    let label = text(
+        doc,
+        "label",
+        "help",
+        "One value per line; CSV or spreadsheet columns with an optional header line (the last column is used).",
+    );
+    let _ = label.set_attribute("for", &dom_id(&field.path));
+    let _ = details.append_child(&label);
+    let _ = details.append_child(&input_for(doc, app, field));
+    let _ = row.append_child(&details);
+    let _ = row.append_child(&problem_span(doc, &field.path));
+    row
+}
+
+/// The grid of a load table's samples: row labels from its step (or period), one input per value.
+fn sample_grid(doc: &Document, app: &App, path: &str) -> Element {
+    let wrap = el(doc, "div", "samples-wrap");
+    wrap.set_id(&format!("{}-grid", dom_id(path)));
+    let (axis, xs) = form::table_axis(&app.doc, path);
+    let unit = form::table_value_unit(&app.doc, path);
+    let table = el(doc, "table", "samples");
+    let head = el(doc, "tr", "");
+    let _ = head.append_child(&text(doc, "th", "", axis));
+    let _ = head.append_child(&text(
+        doc,
+        "th",
+        "",
+        &if unit.is_empty() {
+            "value".to_string()
+        } else {
+            format!("value ({unit})")
+        },
+    ));
+    let _ = table.append_child(&head);
+    for (i, x) in xs.iter().enumerate() {
+        let tr = el(doc, "tr", "");
+        let x = crate::units::format_number(*x);
+        let th = text(doc, "th", "", &x);
+        let _ = th.set_attribute("scope", "row");
+        let _ = tr.append_child(&th);
+        let td = el(doc, "td", "");
+        let cell = Field {
+            path: format!("{path}[{i}]"),
+            label: if unit.is_empty() {
+                format!("value at {axis} = {x}")
+            } else {
+                format!("value ({unit}) at {axis} = {x}")
+            },
+            kind: FieldKind::Number(Quantity::Plain),
+        };
+        let _ = td.append_child(&input_for(doc, app, &cell));
+        let _ = tr.append_child(&td);
+        let _ = table.append_child(&tr);
+    }
+    let _ = wrap.append_child(&table);
+    wrap
+}
+
+/// After an edit of a load table in one of its two views, bring the other up to date; the element
+/// that has the focus is never rewritten under the user's cursor.
+fn refresh_table(app: &App, path: &str) {
+    let doc = document();
+    let focused = doc.active_element();
+    let is_focused = |e: &Element| focused.as_ref().is_some_and(|f| f == e);
+    if let Some(t) =
+        by_id(&dom_id(path)).and_then(|e| e.dyn_into::<web_sys::HtmlTextAreaElement>().ok())
+    {
+        if !is_focused(&t) {
+            t.set_value(&app.field_text(path, FieldKind::Table));
+        }
+    }
+    let Some(grid) = by_id(&format!("{}-grid", dom_id(path))) else {
+        return;
+    };
+    if focused.as_ref().is_some_and(|f| grid.contains(Some(f))) {
+        // A cell is being typed in: the row count is unchanged, refresh the other cells only.
+        let n = json_path_len(app, path);
+        for i in 0..n {
+            let cell_path = format!("{path}[{i}]");
+            if let Some(input) =
+                by_id(&dom_id(&cell_path)).and_then(|e| e.dyn_into::<HtmlInputElement>().ok())
+            {
+                if !is_focused(&input) {
+                    input
+                        .set_value(&app.field_text(&cell_path, FieldKind::Number(Quantity::Plain)));
+                }
+            }
+        }
+    } else {
+        let _ = grid.replace_with_with_node_1(&sample_grid(&doc, app, path));
+    }
+}
+
+fn json_path_len(app: &App, path: &str) -> usize {
+    crate::json_path::get(&app.doc, path)
+        .and_then(|v| v.as_array())
+        .map_or(0, Vec::len)
 }
 
 fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
@@ -963,6 +1087,17 @@ fn render_problems(app: &App) {
         let id = dom_id(path);
         if let Some(span) = by_id(&format!("{id}-problem")) {
             span.set_text_content(Some(message));
+        } else if let Some((table, i)) = form::table_of_cell(&app.doc, path) {
+            // A grid cell: its message goes under the table, naming the row.
+            if let Some(span) = by_id(&format!("{}-problem", dom_id(&table))) {
+                let before = span.text_content().unwrap_or_default();
+                let line = format!("value {}: {message}", i + 1);
+                span.set_text_content(Some(&if before.is_empty() {
+                    line
+                } else {
+                    format!("{before}; {line}")
+                }));
+            }
         }
         if let Some(input) = by_id(&id) {
             let _ = input.set_attribute("aria-invalid", "true");

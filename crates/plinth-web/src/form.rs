@@ -346,6 +346,78 @@ pub fn parse_table(text: &str) -> Result<Vec<f64>, String> {
     Ok(values)
 }
 
+/// The row labels of a load table's grid: the abscissa of each sample (crank angle in degrees, or
+/// time in seconds) from the table's step, or from its period and the closing-row rule of
+/// `plinth_solver::case::law` (without a step the last value closes the period when it equals
+/// the first); sample numbers 1, 2, … when the table has neither.
+pub fn table_axis(doc: &Value, table_path: &str) -> (&'static str, Vec<f64>) {
+    let values = json_path::get(doc, table_path)
+        .and_then(Value::as_array)
+        .map_or(&[][..], Vec::as_slice);
+    let n = values.len();
+    let spec = table_path
+        .strip_suffix(".values")
+        .and_then(|parent| json_path::get(doc, parent));
+    let number = |key: &str| spec.and_then(|s| s.get(key)).and_then(Value::as_f64);
+    let first = values.first().and_then(Value::as_f64);
+    let last = values.last().and_then(Value::as_f64);
+    let largest = values
+        .iter()
+        .filter_map(Value::as_f64)
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let closes =
+        n >= 3 && matches!((first, last), (Some(a), Some(b)) if (a - b).abs() <= 1e-12 * largest);
+    let samples = if closes { n - 1 } else { n };
+    let spacing = |step: Option<f64>, period: Option<f64>| {
+        step.or_else(|| period.map(|p| p / samples.max(1) as f64))
+    };
+    let (label, step) = if let Some(step) = spacing(number("step_deg"), number("period_deg")) {
+        ("crank angle (°)", step)
+    } else if let Some(step) = spacing(number("step_s"), number("period_s")) {
+        ("t (s)", step)
+    } else {
+        return ("sample", (1..=n).map(|i| i as f64).collect());
+    };
+    (label, (0..n).map(|i| i as f64 * step).collect())
+}
+
+/// The unit of a load table's values: the law's `unit` (SI or kgf) for a force or a moment, from
+/// the load's `direction`; empty for a general system's loads (the model's own units).
+pub fn table_value_unit(doc: &Value, table_path: &str) -> &'static str {
+    let kgf = table_path
+        .strip_suffix(".values")
+        .and_then(|parent| json_path::get(doc, &format!("{parent}.unit")))
+        .and_then(Value::as_str)
+        == Some("kgf");
+    let mut prefix = table_path;
+    let direction = loop {
+        match prefix.rfind('.') {
+            Some(dot) => prefix = &prefix[..dot],
+            None => break None,
+        }
+        if let Some(d) = json_path::get(doc, &format!("{prefix}.direction")).and_then(Value::as_str)
+        {
+            break Some(d);
+        }
+    };
+    match (direction.map(|d| d.starts_with('m')), kgf) {
+        (None, _) => "",
+        (Some(false), false) => "N",
+        (Some(true), false) => "N·m",
+        (Some(false), true) => "kgf",
+        (Some(true), true) => "kgf·m",
+    }
+}
+
+/// The table holding the cell at `path` and the cell's index (`…values[3]` → (`…values`, 3)),
+/// when `path` is an entry of a list of numbers.
+pub fn table_of_cell(doc: &Value, path: &str) -> Option<(String, usize)> {
+    let open = path.rfind('[')?;
+    let index: usize = path.strip_suffix(']')?.get(open + 1..)?.parse().ok()?;
+    let table = &path[..open];
+    (kind_of(doc, table) == FieldKind::Table).then(|| (table.to_string(), index))
+}
+
 /// Build the form of a case document.
 pub fn build(doc: &Value) -> Node {
     let mut children = Vec::new();
@@ -550,6 +622,43 @@ mod tests {
             .unwrap_err()
             .contains("`a` appears twice"));
         assert!(parse_names(" , ").unwrap_err().contains("at least one"));
+    }
+
+    #[test]
+    fn load_table_grids_label_rows_by_crank_angle_or_time_in_the_laws_unit() {
+        let doc = json!({"loads": [
+            {"direction": "my", "law": {"table": {"period_deg": 90, "speed_rpm": 1000, "step_deg": 5,
+                "unit": "kgf", "values": [1.0, 2.0, 3.0]}}},
+            {"direction": "fx", "law": {"table": {"period_s": 0.3, "values": [4.0, 5.0, 6.0, 4.0]}}},
+            {"direction": "fz", "law": {"table": {"period_s": 0.3, "values": [4.0, 5.0, 6.0]}}}
+        ]});
+        let t0 = "loads[0].law.table.values";
+        assert_eq!(
+            table_axis(&doc, t0),
+            ("crank angle (°)", vec![0.0, 5.0, 10.0])
+        );
+        assert_eq!(table_value_unit(&doc, t0), "kgf·m");
+        // Without a step, a last value equal to the first closes the period: 3 samples in 0.3 s.
+        let (label, t) = table_axis(&doc, "loads[1].law.table.values");
+        assert_eq!(label, "t (s)");
+        assert_close_all(&t, &[0.0, 0.1, 0.2, 0.3]);
+        let (_, t) = table_axis(&doc, "loads[2].law.table.values");
+        assert_close_all(&t, &[0.0, 0.1, 0.2]);
+        assert_eq!(table_value_unit(&doc, "loads[1].law.table.values"), "N");
+        assert_eq!(
+            table_of_cell(&doc, "loads[0].law.table.values[2]"),
+            Some((t0.to_string(), 2))
+        );
+        assert_eq!(table_of_cell(&doc, "loads[0].direction"), None);
+        let general = json!({"loads": [{"dof": "x1", "law": {"table": {"period_s": 1.0, "values": [1.0, 2.0]}}}]});
+        assert_eq!(table_value_unit(&general, "loads[0].law.table.values"), "");
+    }
+
+    fn assert_close_all(got: &[f64], want: &[f64]) {
+        assert_eq!(got.len(), want.len());
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() <= 1e-12, "{got:?} vs {want:?}");
+        }
     }
 
     #[test]

@@ -227,7 +227,7 @@ pub enum Msg {
 }
 
 /// What the view must redraw after an update.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Redraw {
     /// The form's structure changed (rows, case kind, units): rebuild it.
     pub form: bool,
@@ -235,6 +235,8 @@ pub struct Redraw {
     pub outputs: bool,
     /// Only the soil G changed: charts that do not depend on it (loads, plan) stay as drawn.
     pub only_g: bool,
+    /// Load tables shown two ways (grid and pasteable text) whose other view must follow an edit.
+    pub refresh_tables: Vec<String>,
 }
 
 /// Blank cases of each kind, starting points for a new machine (`crates/plinth-web/cases/`).
@@ -343,6 +345,7 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
         form: false,
         outputs: true,
         only_g: false,
+        refresh_tables: Vec::new(),
     };
     // Does the edit change the sweep curve (everything but the current G does)?
     let mut sweep_changes = true;
@@ -388,6 +391,9 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                     app.field_problems.remove(&path);
                     json_path::set(&mut app.doc, &path, value);
                     sweep_changes = path != form::SHEAR_MODULUS_PATH;
+                    if let Some((table, _)) = form::table_of_cell(&app.doc, &path) {
+                        redraw.refresh_tables.push(table);
+                    }
                 }
                 Err(message) => {
                     app.field_problems.insert(path, message);
@@ -416,7 +422,9 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                 Ok(values) => {
                     app.drafts.remove(&path);
                     app.field_problems.remove(&path);
+                    clear_under(app, &path);
                     json_path::set(&mut app.doc, &path, Value::from(values));
+                    redraw.refresh_tables.push(path);
                 }
                 Err(message) => {
                     app.field_problems.insert(path, message);
@@ -867,6 +875,69 @@ mod tests {
         let mut block = App::new("paper-block-1.5m");
         update(&mut block, Msg::SetDofCount("4".into()));
         assert!(block.dof_problem.as_deref().unwrap().contains("six"));
+    }
+
+    #[test]
+    fn a_load_table_edits_cell_by_cell_or_as_pasted_text() {
+        let mut app = App::new("paper-block-1.5m");
+        let table = "loads[0].law.table.values";
+        let cell = format!("{table}[3]");
+        let r = update(
+            &mut app,
+            Msg::Edit {
+                path: cell.clone(),
+                text: "-1400".into(),
+            },
+        );
+        assert_eq!(r.refresh_tables, vec![table.to_string()]);
+        assert_eq!(json_path::get(&app.doc, &cell), Some(&Value::from(-1400.0)));
+        assert!(!app.stale);
+        // A bad cell is kept as typed and named; the results go stale.
+        update(
+            &mut app,
+            Msg::Edit {
+                path: cell.clone(),
+                text: "-14o0".into(),
+            },
+        );
+        assert_eq!(
+            app.field_text(&cell, form::kind_of(&app.doc, &cell)),
+            "-14o0"
+        );
+        assert!(app.field_problems.contains_key(&cell));
+        assert!(app.stale);
+        // Pasting the whole table replaces it and clears the cell's draft.
+        // 90° in 5° steps: 18 samples, here with the closing row at 90°, as spreadsheet columns.
+        let pasted: String = std::iter::once("angle\tF_ex\n".to_string())
+            .chain((0..=18).map(|i| format!("{}\t{}\n", 5 * i, (i % 18) as f64 * 10.0 - 50.0)))
+            .collect();
+        let r = update(
+            &mut app,
+            Msg::EditTable {
+                path: table.into(),
+                text: pasted,
+            },
+        );
+        assert_eq!(r.refresh_tables, vec![table.to_string()]);
+        assert!(
+            app.field_problems.is_empty() && app.drafts.is_empty(),
+            "{:?}",
+            app.field_problems
+        );
+        assert!(!app.stale, "{:?}", app.case_problems);
+        // Too few rows for the step: the solver's message is shown at the table.
+        update(
+            &mut app,
+            Msg::EditTable {
+                path: table.into(),
+                text: "1\n2\n3".into(),
+            },
+        );
+        assert!(
+            app.field_problems[table].contains("18 values"),
+            "{:?}",
+            app.field_problems
+        );
     }
 
     #[test]

@@ -31,6 +31,10 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             "a malformed table is named next to its field and kept",
             malformed_table_is_named_and_kept,
         ),
+        (
+            "a load table cell edit updates the text view and the load plot",
+            table_cell_edit,
+        ),
         ("a reload restores the edit", reload_restores_the_edit),
         (
             "the time-integration overlay shows both run times",
@@ -175,6 +179,38 @@ fn malformed_table_is_named_and_kept(driver: &Driver, url: &str) -> Result<(), S
     }
     if parts[2].as_str() != Some("1") {
         return Err("the results are not marked stale".into());
+    }
+    no_error_banner(driver)
+}
+
+fn table_cell_edit(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    let before = canvas(driver, "#load-preview-0")?;
+    // The second sample (5°): the first is also the closing row at 90°, which must match it.
+    let cell = driver.find(".samples tr:nth-child(3) input")?;
+    driver.clear(&cell)?;
+    driver.send_keys(&cell, "-2000")?;
+    let text = driver.exec(
+        "return document.querySelector('textarea.table-input').value.split('\\n')[1]",
+        json!([]),
+    )?;
+    if text.as_str() != Some("-2000") {
+        return Err(format!(
+            "the table's text view shows {text} second, not -2000"
+        ));
+    }
+    let after = canvas(driver, "#load-preview-0")?;
+    if after.1 == before.1 {
+        return Err("the load plot did not change after editing a table cell".into());
+    }
+    let heads = driver.exec(
+        "return [...document.querySelectorAll('.samples th')].slice(0, 4).map(h => h.innerText)",
+        json!([]),
+    )?;
+    if !heads.to_string().contains("crank angle") {
+        return Err(format!(
+            "the grid's rows are not labelled by crank angle: {heads}"
+        ));
     }
     no_error_banner(driver)
 }
