@@ -531,6 +531,7 @@ fn form_click(e: &web_sys::Event) {
         .unwrap_or(0);
     dispatch(match action.as_str() {
         "add" => Msg::AddRow { path },
+        "inertia" => Msg::ToggleInertia { path, index },
         "remove" => Msg::RemoveRow { path, index },
         "up" => Msg::MoveRow {
             path,
@@ -593,6 +594,8 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             if path == "piles" {
                 let _ = fs.append_child(&grid_generator(doc));
             }
+            // Problems the solver names at this group (or below it, where nothing shows them).
+            let _ = fs.append_child(&problem_span(doc, path));
             fs
         }
         Node::Field(field) => render_field(doc, app, field),
@@ -660,12 +663,26 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
                         &format!("{aria} row {}", i + 1),
                     ));
                 }
+                if path == "units" {
+                    let _ = td.append_child(&row_button(
+                        doc,
+                        path,
+                        "inertia",
+                        i,
+                        "+ inertia",
+                        &format!(
+                            "Give unit {} its own inertia tensor (else a point mass)",
+                            i + 1
+                        ),
+                    ));
+                }
                 let _ = tr.append_child(&td);
                 let _ = table.append_child(&tr);
             }
             let _ = wrap.append_child(&table);
             let _ = fs.append_child(&wrap);
             let _ = fs.append_child(&row_button(doc, path, "add", 0, "+ Add row", "Add a row"));
+            let _ = fs.append_child(&problem_span(doc, path));
             fs
         }
         Node::Items {
@@ -710,10 +727,30 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
                         &format!("{aria} item {}", i + 1),
                     ));
                 }
+                if path == "units" {
+                    let has = app.doc["units"][i].get("inertia").is_some();
+                    let _ = buttons.append_child(&row_button(
+                        doc,
+                        path,
+                        "inertia",
+                        i,
+                        if has {
+                            "Make a point mass"
+                        } else {
+                            "+ own inertia"
+                        },
+                        &if has {
+                            format!("Remove the own inertia of unit {} (a point mass)", i + 1)
+                        } else {
+                            format!("Give unit {} its own inertia tensor", i + 1)
+                        },
+                    ));
+                }
                 let _ = sub.append_child(&buttons);
                 let _ = fs.append_child(&sub);
             }
             let _ = fs.append_child(&row_button(doc, path, "add", 0, "+ Add", "Add an item"));
+            let _ = fs.append_child(&problem_span(doc, path));
             fs
         }
         Node::Matrix { path, title, shape } => {
@@ -1085,23 +1122,52 @@ fn render_problems(app: &App) {
     }
     for (path, message) in &app.field_problems {
         let id = dom_id(path);
-        if let Some(span) = by_id(&format!("{id}-problem")) {
-            span.set_text_content(Some(message));
-        } else if let Some((table, i)) = form::table_of_cell(&app.doc, path) {
-            // A grid cell: its message goes under the table, naming the row.
-            if let Some(span) = by_id(&format!("{}-problem", dom_id(&table))) {
-                let before = span.text_content().unwrap_or_default();
-                let line = format!("value {}: {message}", i + 1);
-                span.set_text_content(Some(&if before.is_empty() {
-                    line
-                } else {
-                    format!("{before}; {line}")
-                }));
+        // The field's own message span, else the nearest enclosing group's (a grid cell, a matrix
+        // entry, a problem the solver names at a list), the message then saying where.
+        let mut at = path.as_str();
+        let span = loop {
+            if let Some(span) = by_id(&format!("{}-problem", dom_id(at))) {
+                break Some(span);
             }
+            match crate::json_path::parent(at) {
+                Some(up) => at = up,
+                None => break None,
+            }
+        };
+        if let Some(span) = span {
+            let line = if at == path {
+                message.clone()
+            } else if let Some((_, i)) = form::table_of_cell(&app.doc, path) {
+                format!("value {}: {message}", i + 1)
+            } else {
+                format!("{}: {message}", where_below(&path[at.len()..]))
+            };
+            let before = span.text_content().unwrap_or_default();
+            span.set_text_content(Some(&if before.is_empty() {
+                line
+            } else {
+                format!("{before}; {line}")
+            }));
         }
         if let Some(input) = by_id(&id) {
             let _ = input.set_attribute("aria-invalid", "true");
         }
+    }
+}
+
+/// Where below a group a problem is, in words: `[1][2]` → "row 2, column 3", `.law.unit` →
+/// "law.unit".
+fn where_below(rest: &str) -> String {
+    let indices: Vec<usize> = rest
+        .split(['[', ']'])
+        .filter(|p| !p.is_empty())
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .unwrap_or_default();
+    match indices.as_slice() {
+        [i, j] if rest.starts_with('[') => format!("row {}, column {}", i + 1, j + 1),
+        [i] if rest.starts_with('[') && rest.ends_with(']') => format!("item {}", i + 1),
+        _ => rest.trim_start_matches('.').to_string(),
     }
 }
 

@@ -482,7 +482,11 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
         Value::Array(items) if !items.is_empty() && items.iter().all(Value::is_array) => {
             Node::Matrix {
                 path: path.to_string(),
-                title: humanize(key),
+                title: if key == "inertia" {
+                    "Own inertia tensor about its C.G. (kg·m²; diagonal ∫(y²+z²)dm…, off-diagonal −∫xy dm…)".into()
+                } else {
+                    humanize(key)
+                },
                 shape: (
                     items.len(),
                     items

@@ -84,6 +84,19 @@ pub fn dom_id(path: &str) -> String {
     id
 }
 
+/// The path one step up (`loads[0].law` → `loads[0]` → `loads` → ``), `None` above the root.
+pub fn parent(path: &str) -> Option<&str> {
+    if path.is_empty() {
+        return None;
+    }
+    let cut = if path.ends_with(']') {
+        path.rfind('[')
+    } else {
+        path.rfind('.')
+    };
+    Some(cut.map_or("", |i| &path[..i]))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -100,5 +113,13 @@ mod tests {
         assert!(parse("a[x]").is_none());
         assert_eq!(dom_id("units[2].mass"), "field-units-2-mass");
         assert_eq!(dom_id("soil.shear_modulus"), "field-soil-shear_modulus");
+        assert_eq!(
+            parent("loads[0].law.values[3]"),
+            Some("loads[0].law.values")
+        );
+        assert_eq!(parent("loads[0].law"), Some("loads[0]"));
+        assert_eq!(parent("loads[0]"), Some("loads"));
+        assert_eq!(parent("loads"), Some(""));
+        assert_eq!(parent(""), None);
     }
 }

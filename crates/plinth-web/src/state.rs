@@ -222,6 +222,14 @@ pub enum Msg {
         /// Spacing along y (m).
         spacing_y: String,
     },
+    /// Give a machine unit its own inertia tensor (a zero tensor to edit), or remove it (a point
+    /// mass again).
+    ToggleInertia {
+        /// The list (`units`).
+        path: String,
+        /// The unit's index.
+        index: usize,
+    },
     /// Resize a general system to this many DOFs (text as typed).
     SetDofCount(String),
 }
@@ -518,6 +526,22 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                 return redraw;
             }
         },
+        Msg::ToggleInertia { path, index } => {
+            let unit_path = format!("{path}[{index}]");
+            let Some(Value::Object(unit)) = json_path::get(&app.doc, &unit_path).cloned() else {
+                return redraw;
+            };
+            let mut unit = unit;
+            if unit.remove("inertia").is_none() {
+                unit.insert(
+                    "inertia".into(),
+                    serde_json::json!([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),
+                );
+            }
+            json_path::set(&mut app.doc, &unit_path, Value::Object(unit));
+            clear_under(app, &path);
+            redraw.form = true;
+        }
         Msg::SetDofCount(text) => match resize_general(&app.doc, &text) {
             Ok(doc) => {
                 app.dof_problem = None;
@@ -844,6 +868,66 @@ mod tests {
 
     /// The seed's 4-pile layout (±0.65 m, ±2.6425 m about the C.G.) is a 2 × 2 grid at
     /// 1.3 m × 5.285 m: regenerating it must leave the results unchanged (same matrices).
+    #[test]
+    fn a_unit_gets_and_loses_its_own_inertia() {
+        let mut app = App::new("paper-block-1.5m");
+        let tensor = |app: &App| {
+            app.results.as_ref().unwrap().extras["mass_properties"]["inertia_tensor_kg_m2"].clone()
+        };
+        let before = tensor(&app);
+        update(
+            &mut app,
+            Msg::ToggleInertia {
+                path: "units".into(),
+                index: 0,
+            },
+        );
+        // A zero own tensor is a point mass: nothing changes until it is edited.
+        assert_eq!(tensor(&app), before);
+        // One diagonal entry alone is not a physical tensor (named, results kept)…
+        update(
+            &mut app,
+            Msg::Edit {
+                path: "units[0].inertia[0][0]".into(),
+                text: "500".into(),
+            },
+        );
+        assert!(app.stale);
+        assert!(
+            app.field_problems.contains_key("units[0].inertia"),
+            "{:?}",
+            app.field_problems
+        );
+        // …all three (a solid sphere's) are.
+        for d in 1..3 {
+            update(
+                &mut app,
+                Msg::Edit {
+                    path: format!("units[0].inertia[{d}][{d}]"),
+                    text: "500".into(),
+                },
+            );
+        }
+        assert!(!app.stale, "{:?}", app.field_problems);
+        let after = tensor(&app);
+        let ixx = |t: &Value| t[0][0].as_f64().unwrap();
+        assert_close(
+            "I_xx grows by the unit's own",
+            ixx(&after) - ixx(&before),
+            500.0,
+            Tol::rel(1e-9),
+        );
+        update(
+            &mut app,
+            Msg::ToggleInertia {
+                path: "units".into(),
+                index: 0,
+            },
+        );
+        assert!(app.doc["units"][0].get("inertia").is_none());
+        assert_eq!(tensor(&app), before);
+    }
+
     #[test]
     fn general_systems_resize_keeping_entries_and_refuse_bad_counts() {
         let mut app = App::new("paper-3dof");

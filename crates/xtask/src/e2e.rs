@@ -35,6 +35,10 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             "a load table cell edit updates the text view and the load plot",
             table_cell_edit,
         ),
+        (
+            "a unit's own inertia is added, and a non-physical tensor is named",
+            unit_inertia,
+        ),
         ("a reload restores the edit", reload_restores_the_edit),
         (
             "the time-integration overlay shows both run times",
@@ -211,6 +215,38 @@ fn table_cell_edit(driver: &Driver, url: &str) -> Result<(), String> {
         return Err(format!(
             "the grid's rows are not labelled by crank angle: {heads}"
         ));
+    }
+    no_error_banner(driver)
+}
+
+fn unit_inertia(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    driver.exec(
+        "document.querySelector('button[data-row-action=inertia][data-index=\"0\"]').click()",
+        json!([]),
+    )?;
+    let cell = driver.find("#field-units-0-inertia-0-0")?;
+    driver.clear(&cell)?;
+    driver.send_keys(&cell, "500")?;
+    let reply = driver.exec(
+        "return [document.getElementById('field-units-0-inertia-problem').innerText, document.getElementById('status').dataset.stale]",
+        json!([]),
+    )?;
+    let message = reply[0].as_str().unwrap_or("");
+    if !message.contains("not a physical inertia tensor") || reply[1].as_str() != Some("1") {
+        return Err(format!("a one-entry inertia tensor gives {reply}"));
+    }
+    for d in 1..3 {
+        let cell = driver.find(&format!("#field-units-0-inertia-{d}-{d}"))?;
+        driver.clear(&cell)?;
+        driver.send_keys(&cell, "500")?;
+    }
+    let stale = driver.exec(
+        "return document.getElementById('status').dataset.stale",
+        json!([]),
+    )?;
+    if stale.as_str() != Some("0") {
+        return Err("a valid own inertia left the results stale".into());
     }
     no_error_banner(driver)
 }
