@@ -1,0 +1,120 @@
+//! Tidy rules: the architecture's invariants (ARCHITECTURE.md) checked on the source tree itself.
+
+use std::path::{Path, PathBuf};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ sits in the workspace")
+        .to_path_buf()
+}
+
+/// Every `.rs` file under `dir`, recursively (build output excluded).
+fn rust_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return out;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        let name = entry.file_name();
+        if path.is_dir() {
+            if name != "target" && name != "dist" && !name.to_string_lossy().starts_with('.') {
+                out.extend(rust_files(&path));
+            }
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+    out
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn every_rust_file_starts_by_saying_what_it_is_for() {
+    let root = workspace();
+    let mut missing = Vec::new();
+    for dir in ["crates", "tests"] {
+        for file in rust_files(&root.join(dir)) {
+            if !read(&file).trim_start().starts_with("//!") {
+                missing.push(
+                    file.strip_prefix(&root)
+                        .unwrap_or(&file)
+                        .display()
+                        .to_string(),
+                );
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "files without a leading `//!` line: {missing:?}"
+    );
+}
+
+#[test]
+fn the_solver_has_no_platform_or_io_dependency() {
+    let manifest = read(&workspace().join("crates/plinth-solver/Cargo.toml"));
+    let deps = manifest
+        .split("[dependencies]")
+        .nth(1)
+        .and_then(|rest| rest.split("\n[").next())
+        .unwrap_or("");
+    for banned in [
+        "wasm-bindgen",
+        "web-sys",
+        "js-sys",
+        "plotters",
+        "getrandom",
+        "tokio",
+    ] {
+        assert!(
+            !deps.contains(banned),
+            "plinth-solver depends on `{banned}`: the solver must stay pure"
+        );
+    }
+    for file in rust_files(&workspace().join("crates/plinth-solver/src")) {
+        let text = read(&file);
+        for banned in [
+            "std::fs",
+            "std::net",
+            "std::process",
+            "std::time::Instant",
+            "println!",
+        ] {
+            assert!(
+                !text.contains(banned),
+                "{} uses `{banned}`: the solver does no I/O",
+                file.display()
+            );
+        }
+    }
+}
+
+#[test]
+fn only_the_dom_module_touches_the_page_and_never_as_html() {
+    let src = workspace().join("crates/plinth-web/src");
+    for file in rust_files(&src) {
+        let text = read(&file);
+        let is_dom = file.file_name().is_some_and(|n| n == "dom.rs");
+        if !is_dom {
+            assert!(
+                !text.contains("web_sys"),
+                "{} imports web_sys: only dom.rs touches the DOM",
+                file.display()
+            );
+        }
+        let code: String = text
+            .lines()
+            .filter(|l| !l.trim_start().starts_with("//"))
+            .collect();
+        assert!(
+            !code.contains("set_inner_html") && !code.contains("innerHTML"),
+            "{} writes HTML: user text must reach the page as text nodes only",
+            file.display()
+        );
+    }
+}
