@@ -963,6 +963,9 @@ const MIN_GRID: usize = 16;
 const MAX_GRID: usize = 1 << 17;
 /// Most clusters refined per extremum (each costs a few evaluations).
 const MAX_CLUSTERS: usize = 64;
+/// Relative size of a Newton step's predicted gain below which an extremum's value is converged:
+/// a few units of f64 round-off (2.2e-16) in the sum of harmonics.
+const VALUE_ROUND_OFF: f64 = 1e-15;
 
 /// Reused buffers of the amplitude statistics.
 #[derive(Default)]
@@ -1173,6 +1176,12 @@ fn refine_extremum(
             } else {
                 0.25 * h * v.signum()
             };
+            // Near the peak a Newton step gains about v²/(2|a|): once that is below round-off of
+            // the value, further steps cannot change it (the time is then known to ~1e-8 of the
+            // span, far inside what any output needs).
+            if a < 0.0 && 0.5 * v * step <= VALUE_ROUND_OFF * (x.abs() + shortfall) {
+                break;
+            }
             let t_new = (t + step.clamp(-h, h)).clamp(lo, hi);
             if (t_new - t).abs() <= 1e-13 * span {
                 break;

@@ -345,7 +345,10 @@ impl TableSpec {
         };
         let values_field = format!("{field}.values");
         for (i, v) in self.values.iter().enumerate() {
-            check_finite(*v, &format!("{values_field}[{i}]"), problems);
+            // The field name is formatted only for a bad value: a sweep re-reads every table.
+            if !v.is_finite() {
+                check_finite(*v, &format!("{values_field}[{i}]"), problems);
+            }
         }
         if problems.len() != before {
             return None;
