@@ -181,19 +181,21 @@ where
     DB: DrawingBackend + 'a,
     X: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    let ((x0, x1), (y0, y1)) = spec.bounds();
+    // A tick computed as 0 + round-off (e.g. -2.78e-17) reads 0.
+    let (x_span, y_span) = ((x1 - x0).abs(), (y1 - y0).abs());
     chart
         .configure_mesh()
         .x_desc(spec.x_label.as_str())
         .y_desc(spec.y_label.as_str())
         .x_labels(7)
         .y_labels(6)
-        .y_label_formatter(&|v| short(*v))
-        .x_label_formatter(&|v| short(*v))
+        .y_label_formatter(&|v| short(snap_to_zero(*v, y_span)))
+        .x_label_formatter(&|v| short(snap_to_zero(*v, x_span)))
         // No minor grid: each minor line is one more canvas stroke, and the major grid suffices.
         .light_line_style(TRANSPARENT)
         .bold_line_style(RGBColor(225, 225, 225))
         .draw()?;
-    let (_, (y0, y1)) = spec.bounds();
     for (x, label) in &spec.markers {
         // Solid thin lines: a dashed line costs one canvas stroke per dash.
         let grey = RGBColor(110, 110, 110);
@@ -255,6 +257,15 @@ where
         x: [(x0, px0), (x1, px1)],
         y_px: (top, bottom),
     })
+}
+
+/// `v`, or 0 when it is round-off relative to the axis span (ticks are computed in floating point).
+pub fn snap_to_zero(v: f64, span: f64) -> f64 {
+    if v.abs() <= 1e-9 * span {
+        0.0
+    } else {
+        v
+    }
 }
 
 /// Axis numbers: 3 significant digits, exponent form outside 1e-3..1e5.
@@ -325,6 +336,25 @@ mod tests {
         let ((x0, x1), (y0, y1)) = flat.bounds();
         assert!(x1 > x0 && y1 > y0);
         assert!(to_svg(&flat, 300, 200).is_ok());
+    }
+
+    #[test]
+    fn a_round_off_tick_reads_zero() {
+        // An axis from -0.24 to 0.07 in steps of 0.1 computes its middle tick as -2.78e-17.
+        let mut spec = ChartSpec::new("offset", "t (s)", "x");
+        spec.series.push(Series {
+            label: "x".into(),
+            points: vec![(0.0, -0.24), (0.6, 0.07)],
+            color: 0,
+            style: Style::Line,
+        });
+        let svg = to_svg(&spec, 640, 360).unwrap();
+        assert!(
+            !svg.contains("e-17") && !svg.contains("e-18"),
+            "a tick shows round-off"
+        );
+        assert_eq!(snap_to_zero(-2.78e-17, 0.31), 0.0);
+        assert_eq!(snap_to_zero(1e-6, 0.31), 1e-6);
     }
 
     #[test]

@@ -101,6 +101,25 @@ impl Field {
     }
 }
 
+/// Order of the top-level groups in the form: what the case is, the system, then its loads.
+const TOP_LEVEL_ORDER: &[&str] = &[
+    "name",
+    "description",
+    "dof_names",
+    "mass",
+    "damping",
+    "stiffness",
+    "units",
+    "block",
+    "soil",
+    "piles",
+    "options",
+    "neglect_products_of_inertia",
+    "loads",
+    "points",
+    "analysis",
+];
+
 /// Keys never shown as fields (structure, not data).
 const HIDDEN_KEYS: &[&str] = &["kind", "format_version", "version"];
 
@@ -121,6 +140,7 @@ const GROUP_HELP: &[(&str, &str, &str)] = &[
 const FIELD_LABELS: &[(&str, &str)] = &[
     ("shear_modulus", "Shear modulus G"),
     ("dof_names", "DOF names (comma-separated)"),
+    ("dof", "DOF"),
     ("poisson_ratio", "Poisson's ratio ν"),
     ("density", "Density ρ"),
     ("mass", "Mass"),
@@ -422,11 +442,20 @@ pub fn table_of_cell(doc: &Value, path: &str) -> Option<(String, usize)> {
 pub fn build(doc: &Value) -> Node {
     let mut children = Vec::new();
     if let Some(map) = doc.as_object() {
-        for (key, value) in map {
+        // The order an engineer fills a case in; keys not listed follow, alphabetically.
+        let rank = |k: &str| {
+            TOP_LEVEL_ORDER
+                .iter()
+                .position(|o| *o == k)
+                .unwrap_or(usize::MAX)
+        };
+        let mut keys: Vec<&String> = map.keys().collect();
+        keys.sort_by_key(|k| rank(k));
+        for key in keys {
             if HIDDEN_KEYS.contains(&key.as_str()) {
                 continue;
             }
-            children.push(node(key, key, value, doc));
+            children.push(node(key, key, &map[key], doc));
         }
     }
     Node::Group {

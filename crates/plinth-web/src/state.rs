@@ -962,6 +962,19 @@ mod tests {
     }
 
     #[test]
+    fn the_seed_3dof_case_is_said_to_be_unstable_once() {
+        let app = App::new("paper-3dof");
+        let messages = crate::views::messages(&app);
+        let unstable: Vec<_> = messages
+            .iter()
+            .filter(|(_, m)| m.contains("unstable"))
+            .collect();
+        assert_eq!(unstable.len(), 1, "{messages:?}");
+        assert!(unstable[0].0, "shown as a warning");
+        assert!(unstable[0].1.contains("not reached from rest"));
+    }
+
+    #[test]
     fn a_load_table_edits_cell_by_cell_or_as_pasted_text() {
         let mut app = App::new("paper-block-1.5m");
         let table = "loads[0].law.table.values";

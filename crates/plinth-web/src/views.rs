@@ -99,7 +99,8 @@ pub fn time_chart(app: &App) -> ChartSpec {
         .collect();
     let mut spec = ChartSpec::new(
         format!(
-            "Steady-state response {at} over one period ({} s)",
+            "Steady-state response{}{at} over one period ({} s)",
+            if at.is_empty() { "" } else { " " },
             format_number(state.period.period_s)
         ),
         "t (s)",
@@ -284,9 +285,9 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
 /// Natural frequencies against the load harmonics: the resonance picture.
 pub fn resonance_chart(app: &App) -> ChartSpec {
     let mut spec = ChartSpec::new(
-        "Load harmonics (response they cause) and undamped natural frequencies (grey lines)",
+        "Load harmonics (largest DOF response each causes) and undamped natural frequencies (grey lines)",
         "frequency (Hz)",
-        "largest response of the harmonic (µm or µrad)",
+        "|X| of the harmonic (µm, µrad)",
     );
     let Some(results) = &app.results else {
         return spec;
@@ -718,10 +719,20 @@ pub fn messages(app: &App) -> Vec<(bool, String)> {
         .map(|p| (true, p.clone()))
         .collect();
     if let Some(results) = &app.results {
+        let mut stability_said = None;
         if let Some(s) = &results.analysis.stability {
             out.push((!s.is_stable(), s.describe()));
+            // The solver also lists an unstable system among its warnings: say it once.
+            stability_said = Some(format!("the system is {}", s.describe()));
         }
-        out.extend(results.analysis.warnings.iter().map(|w| (true, w.clone())));
+        out.extend(
+            results
+                .analysis
+                .warnings
+                .iter()
+                .filter(|w| stability_said.as_ref() != Some(*w))
+                .map(|w| (true, w.clone())),
+        );
     }
     if app.stale {
         out.insert(0, (true, "The results shown are from the last valid input (stale): correct the marked fields.".into()));
