@@ -121,7 +121,14 @@ impl ChartSpec {
                 (lo - span * frac, hi + span * frac)
             }
         };
-        (if self.log_x { x } else { pad(x, 0.0) }, pad(y, 0.06))
+        // Stems (spectra) get room at the sides so the first and last are not on the frame; a time
+        // history spans exactly its period.
+        let x_pad = if self.series.iter().any(|s| s.style == Style::Stems) {
+            0.03
+        } else {
+            0.0
+        };
+        (if self.log_x { x } else { pad(x, x_pad) }, pad(y, 0.06))
     }
 }
 
