@@ -782,20 +782,53 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
 
 /// Rows × columns × spacing: replaces the pile layout by a grid centred on the layout origin.
 fn grid_generator(doc: &Document) -> Element {
-    let fs = el(doc, "fieldset", "group");
-    let _ = fs.append_child(&text(doc, "legend", "", "Generate a grid layout"));
-    let _ = fs.append_child(&text(
+    command_box(
         doc,
-        "p",
-        "help",
+        "Generate a grid layout",
         "Replaces the pile list by rows (along y) × columns (along x) piles at the given spacings, centred on the layout origin.",
-    ));
-    for (id, label, value) in [
-        ("grid-rows", "Rows (along y)", "2"),
-        ("grid-columns", "Columns (along x)", "2"),
-        ("grid-spacing-x", "Spacing along x (m)", "1.3"),
-        ("grid-spacing-y", "Spacing along y (m)", "5.285"),
-    ] {
+        &[
+            ("grid-rows", "Rows (along y)", "2".into()),
+            ("grid-columns", "Columns (along x)", "2".into()),
+            ("grid-spacing-x", "Spacing along x (m)", "1.3".into()),
+            ("grid-spacing-y", "Spacing along y (m)", "5.285".into()),
+        ],
+        ("grid-generate", "Replace the layout by this grid"),
+        "grid-problem",
+    )
+}
+
+/// The number of DOFs of a general system, applied by a button (not while typing: passing through
+/// "1" on the way to "12" must not cut the matrices).
+fn dof_resizer(doc: &Document, app: &App) -> Element {
+    let n = app
+        .doc
+        .get("stiffness")
+        .and_then(|k| k.as_array())
+        .map_or(0, Vec::len);
+    command_box(
+        doc,
+        "Degrees of freedom",
+        &format!("Resizes M, C and K (1 to {}); entries that remain are kept, a new DOF gets the last diagonal entries and no coupling.", state::MAX_GENERAL_DOFS),
+        &[("dof-count", "Number of DOFs n", n.to_string())],
+        ("dof-resize", "Resize the matrices"),
+        "dof-problem",
+    )
+}
+
+/// A group of inputs `(id, label, initial text)` that one button applies (their text is read when
+/// it is pressed), with a message span for what it refuses.
+fn command_box(
+    doc: &Document,
+    legend: &str,
+    help: &str,
+    inputs: &[(&str, &str, String)],
+    (button_id, button_label): (&str, &str),
+    problem_id: &str,
+) -> Element {
+    let fs = el(doc, "fieldset", "group");
+    let _ = fs.append_child(&text(doc, "legend", "", legend));
+    let _ = fs.append_child(&text(doc, "p", "help", help));
+    for (id, label, value) in inputs {
         let row = el(doc, "div", "field");
         let l = text(doc, "label", "", label);
         let _ = l.set_attribute("for", id);
@@ -809,50 +842,12 @@ fn grid_generator(doc: &Document) -> Element {
         }
         let _ = fs.append_child(&row);
     }
-    let b = text(doc, "button", "", "Replace the layout by this grid");
-    b.set_id("grid-generate");
+    let b = text(doc, "button", "", button_label);
+    b.set_id(button_id);
     let _ = b.set_attribute("type", "button");
     let _ = fs.append_child(&b);
     let problem = el(doc, "span", "problem");
-    problem.set_id("grid-problem");
-    let _ = fs.append_child(&problem);
-    fs
-}
-
-/// The number of DOFs of a general system, applied by a button (not while typing: passing through
-/// "1" on the way to "12" must not cut the matrices).
-fn dof_resizer(doc: &Document, app: &App) -> Element {
-    let fs = el(doc, "fieldset", "group");
-    let _ = fs.append_child(&text(doc, "legend", "", "Degrees of freedom"));
-    let _ = fs.append_child(&text(
-        doc,
-        "p",
-        "help",
-        &format!("Resizes M, C and K (1 to {}); entries that remain are kept, a new DOF gets the last diagonal entries and no coupling.", state::MAX_GENERAL_DOFS),
-    ));
-    let row = el(doc, "div", "field");
-    let l = text(doc, "label", "", "Number of DOFs n");
-    let _ = l.set_attribute("for", "dof-count");
-    let _ = row.append_child(&l);
-    if let Ok(i) = el(doc, "input", "").dyn_into::<HtmlInputElement>() {
-        i.set_type("text");
-        i.set_id("dof-count");
-        let n = app
-            .doc
-            .get("stiffness")
-            .and_then(|k| k.as_array())
-            .map_or(0, Vec::len);
-        i.set_value(&n.to_string());
-        let _ = i.set_attribute("inputmode", "numeric");
-        let _ = row.append_child(&i);
-    }
-    let _ = fs.append_child(&row);
-    let b = text(doc, "button", "", "Resize the matrices");
-    b.set_id("dof-resize");
-    let _ = b.set_attribute("type", "button");
-    let _ = fs.append_child(&b);
-    let problem = el(doc, "span", "problem");
-    problem.set_id("dof-problem");
+    problem.set_id(problem_id);
     let _ = fs.append_child(&problem);
     fs
 }

@@ -39,6 +39,10 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             "a unit's own inertia is added, and a non-physical tensor is named",
             unit_inertia,
         ),
+        (
+            "a general system is resized, and a bad DOF count is named",
+            general_resize,
+        ),
         ("a reload restores the edit", reload_restores_the_edit),
         (
             "the time-integration overlay shows both run times",
@@ -247,6 +251,36 @@ fn unit_inertia(driver: &Driver, url: &str) -> Result<(), String> {
     )?;
     if stale.as_str() != Some("0") {
         return Err("a valid own inertia left the results stale".into());
+    }
+    no_error_banner(driver)
+}
+
+fn general_resize(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    let reply = driver.exec(
+        "const s = document.getElementById('preset'); s.value = 'paper-3dof'; s.dispatchEvent(new Event('change', {bubbles: true}));
+         const n = document.getElementById('dof-count'); n.value = '4';
+         document.getElementById('dof-resize').click();
+         const cells = document.querySelectorAll('[data-path^=\"stiffness[\"]').length;
+         document.getElementById('dof-count').value = 'four';
+         document.getElementById('dof-resize').click();
+         return [cells, document.getElementById('dof-problem').innerText,
+                 document.querySelectorAll('[data-path^=\"stiffness[\"]').length];",
+        json!([]),
+    )?;
+    if reply[0].as_u64() != Some(16) {
+        return Err(format!(
+            "after resizing to 4 DOFs K has {} fields, not 16",
+            reply[0]
+        ));
+    }
+    if !reply[1].as_str().unwrap_or("").contains("number of DOFs") || reply[2].as_u64() != Some(16)
+    {
+        return Err(format!("a bad DOF count gives {reply}"));
+    }
+    let (ink, _) = canvas(driver, "#chart-time")?;
+    if ink < 1500 {
+        return Err("the 4-DOF system's time chart looks blank".into());
     }
     no_error_banner(driver)
 }
