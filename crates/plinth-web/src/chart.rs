@@ -219,7 +219,7 @@ where
         match s.style {
             Style::Line => chart
                 .draw_series(LineSeries::new(
-                    s.points.iter().copied(),
+                    flat_as_two_points(&s.points).iter().copied(),
                     color.stroke_width(1),
                 ))?
                 .label(s.label.as_str())
@@ -264,6 +264,19 @@ where
         x: [(x0, px0), (x1, px1)],
         y_px: (top, bottom),
     })
+}
+
+/// A line whose values are all equal (a DOF that does not move) drawn from its two ends: the same
+/// picture for a fraction of the canvas calls.
+pub fn flat_as_two_points(points: &[(f64, f64)]) -> std::borrow::Cow<'_, [(f64, f64)]> {
+    match (points.first(), points.last()) {
+        (Some(&first), Some(&last))
+            if points.len() > 2 && points.iter().all(|p| p.1 == first.1) =>
+        {
+            std::borrow::Cow::Owned(vec![first, last])
+        }
+        _ => std::borrow::Cow::Borrowed(points),
+    }
 }
 
 /// `v`, or 0 when it is round-off relative to the axis span (ticks are computed in floating point).
@@ -362,6 +375,14 @@ mod tests {
         );
         assert_eq!(snap_to_zero(-2.78e-17, 0.31), 0.0);
         assert_eq!(snap_to_zero(1e-6, 0.31), 1e-6);
+    }
+
+    #[test]
+    fn a_flat_line_is_drawn_from_its_ends_and_others_in_full() {
+        let flat: Vec<(f64, f64)> = (0..1024).map(|i| (i as f64, 0.0)).collect();
+        assert_eq!(&*flat_as_two_points(&flat), &[(0.0, 0.0), (1023.0, 0.0)]);
+        let wave: Vec<(f64, f64)> = (0..50).map(|i| (i as f64, (i as f64).sin())).collect();
+        assert_eq!(flat_as_two_points(&wave).len(), 50);
     }
 
     #[test]

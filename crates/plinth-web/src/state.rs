@@ -807,8 +807,16 @@ fn shear_modulus_mut(case: &mut Case) -> Option<&mut f64> {
 /// (and so their spectrum at the C.G.) do not depend on G either: the spectrum is computed once and
 /// each point is one assembly of K, C plus one solve per harmonic and the DOF amplitudes.
 pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
+    sweep_with(case, range, true)
+}
+
+/// The sweep; with `scale_block_soil`, a block on soil is assembled once and scaled: every soil
+/// spring of seed Table A1.1 is proportional to G and every dashpot `D·2√(k m)` to √G (the mass
+/// ratios, and so the damping ratios D, do not involve G), so `K(G) = K(G₀)·G/G₀` and
+/// `C(G) = C(G₀)·√(G/G₀)` exactly. Tested against assembling at every G.
+fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<Sweep> {
     let mut case = case.clone();
-    shear_modulus_mut(&mut case)?;
+    let g0 = *shear_modulus_mut(&mut case)?;
     let options = AnalysisOptions::sweep_dofs_only();
     let first = case.assemble().ok()?;
     let spectrum = load_spectrum(
@@ -818,26 +826,46 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
         options.steady_state.merge_rel_tol,
     )
     .ok()?;
+    let scalable = scale_block_soil
+        && matches!(case, Case::Block(_))
+        && first.frequency_dependent.is_none()
+        && g0 > 0.0;
+    let mut scaled = first.system.clone();
     let mut g_pa = Vec::with_capacity(SWEEP_POINTS);
     let mut stats = Vec::with_capacity(SWEEP_POINTS);
     for i in 0..SWEEP_POINTS {
         let g = range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64;
-        if let Some(slot) = shear_modulus_mut(&mut case) {
-            *slot = g;
-        }
-        let Ok(assembled) = case.assemble() else {
-            continue;
+        let state = if scalable {
+            if g <= 0.0 {
+                continue;
+            }
+            scaled.stiffness = &first.system.stiffness * (g / g0);
+            scaled.damping = &first.system.damping * (g / g0).sqrt();
+            solve_spectrum(
+                Stiffness::Linear(&scaled),
+                &scaled.dof_names,
+                &spectrum,
+                &options.steady_state,
+            )
+        } else {
+            if let Some(slot) = shear_modulus_mut(&mut case) {
+                *slot = g;
+            }
+            let Ok(assembled) = case.assemble() else {
+                continue;
+            };
+            let z = match &assembled.frequency_dependent {
+                Some(dynamic) => Stiffness::Dynamic(dynamic.as_ref()),
+                None => Stiffness::Linear(&assembled.system),
+            };
+            solve_spectrum(
+                z,
+                &assembled.system.dof_names,
+                &spectrum,
+                &options.steady_state,
+            )
         };
-        let z = match &assembled.frequency_dependent {
-            Some(dynamic) => Stiffness::Dynamic(dynamic.as_ref()),
-            None => Stiffness::Linear(&assembled.system),
-        };
-        if let Ok(state) = solve_spectrum(
-            z,
-            &assembled.system.dof_names,
-            &spectrum,
-            &options.steady_state,
-        ) {
+        if let Ok(state) = state {
             g_pa.push(g);
             stats.push(state.amplitudes());
         }
@@ -1115,6 +1143,41 @@ mod tests {
 
     /// The sweep point at the current G equals the full analysis at that G (same solver, two
     /// paths through the state): 1e-9 relative is round-off of the refined extrema.
+    #[test]
+    fn the_scaled_block_sweep_equals_assembling_at_every_g() {
+        for preset in ["paper-block-1.5m", "paper-block-0.3m"] {
+            let app = App::new(preset);
+            let case = parse_case(&app.doc.to_string()).unwrap();
+            let scaled = sweep_with(&case, app.view.sweep_range_pa, true).unwrap();
+            let assembled = sweep_with(&case, app.view.sweep_range_pa, false).unwrap();
+            assert_eq!(scaled.g_pa, assembled.g_pa);
+            for (a, b) in scaled
+                .stats
+                .iter()
+                .flatten()
+                .zip(assembled.stats.iter().flatten())
+            {
+                // Round-off only: the scaling is exact algebra on the same matrices.
+                let tol = Tol {
+                    rel: 1e-10,
+                    abs: 1e-14 * b.max_abs.max(1e-12),
+                };
+                assert_close(
+                    &format!("{preset} {} max|x|", b.dof),
+                    a.max_abs,
+                    b.max_abs,
+                    tol,
+                );
+                assert_close(
+                    &format!("{preset} {} half p-p", b.dof),
+                    a.half_peak_to_peak,
+                    b.half_peak_to_peak,
+                    tol,
+                );
+            }
+        }
+    }
+
     #[test]
     fn sweep_agrees_with_the_full_analysis_at_the_same_g() {
         let mut app = App::new("paper-block-1.5m");
