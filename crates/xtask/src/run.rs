@@ -1,13 +1,18 @@
 //! Running commands with clear step messages, and the `test` pipeline that CI runs.
 
 use crate::setup::Toolchain;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
 /// The workspace root (the xtask crate lives in `crates/xtask`).
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    // `cargo run` sets CARGO_MANIFEST_DIR for the process too: prefer it, so a binary built by
+    // another checkout that shares this target directory still works on this one.
+    let manifest = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")));
+    manifest
         .ancestors()
         .nth(2)
         .expect("xtask sits two levels below the workspace root")
