@@ -528,10 +528,10 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
         },
         Msg::ToggleInertia { path, index } => {
             let unit_path = format!("{path}[{index}]");
-            let Some(Value::Object(unit)) = json_path::get(&app.doc, &unit_path).cloned() else {
+            let Some(Value::Object(mut unit)) = json_path::get(&app.doc, &unit_path).cloned()
+            else {
                 return redraw;
             };
-            let mut unit = unit;
             if unit.remove("inertia").is_none() {
                 unit.insert(
                     "inertia".into(),
@@ -584,7 +584,6 @@ fn page_options() -> AnalysisOptions {
     options
 }
 
-/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m).
 /// Largest DOF count the page's matrix editor offers (3 matrices of n × n fields).
 pub const MAX_GENERAL_DOFS: usize = 30;
 
@@ -655,6 +654,7 @@ pub fn resize_general(doc: &Value, text: &str) -> Result<Value, String> {
     Ok(doc)
 }
 
+/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m).
 fn pile_grid(rows: &str, columns: &str, spacing_x: &str, spacing_y: &str) -> Result<Value, String> {
     let count = |text: &str, what: &str| -> Result<usize, String> {
         match crate::units::parse_number(text) {
@@ -805,7 +805,8 @@ fn shear_modulus_mut(case: &mut Case) -> Option<&mut f64> {
 /// Amplitudes of the DOFs at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with
 /// soil. The curve does not depend on the current G, so the slider never recomputes it. The loads
 /// (and so their spectrum at the C.G.) do not depend on G either: the spectrum is computed once and
-/// each point is one assembly of K, C plus one solve per harmonic and the DOF amplitudes.
+/// each point is K, C at that G (scaled from one assembly for a block on soil, assembled for piles)
+/// plus one solve per harmonic and the DOF amplitudes.
 pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
     sweep_with(case, range, true)
 }
@@ -894,8 +895,6 @@ mod tests {
         assert!(case_names().iter().any(|n| n.starts_with("blank-piles")));
     }
 
-    /// The seed's 4-pile layout (±0.65 m, ±2.6425 m about the C.G.) is a 2 × 2 grid at
-    /// 1.3 m × 5.285 m: regenerating it must leave the results unchanged (same matrices).
     #[test]
     fn a_unit_gets_and_loses_its_own_inertia() {
         let mut app = App::new("paper-block-1.5m");
@@ -1065,6 +1064,8 @@ mod tests {
         );
     }
 
+    /// The seed's 4-pile layout (±0.65 m, ±2.6425 m about the C.G.) is a 2 × 2 grid at
+    /// 1.3 m × 5.285 m: regenerating it must leave the results unchanged (same matrices).
     #[test]
     fn grid_generator_reproduces_the_seed_layout_and_names_bad_input() {
         let mut app = App::new("paper-piles");
