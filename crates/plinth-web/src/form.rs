@@ -7,6 +7,7 @@
 
 use crate::json_path;
 use crate::units::{format_number, parse_number, Quantity, UnitSystem};
+use plinth_solver::case::law::CLOSING_WITHOUT_STEP_REL_TOL;
 use serde_json::Value;
 
 /// Path of the soil shear modulus (Pa): the slider's field and the sweep's parameter.
@@ -385,8 +386,8 @@ pub fn table_axis(doc: &Value, table_path: &str) -> (&'static str, Vec<f64>) {
         .iter()
         .filter_map(Value::as_f64)
         .fold(0.0_f64, |m, v| m.max(v.abs()));
-    let closes =
-        n >= 3 && matches!((first, last), (Some(a), Some(b)) if (a - b).abs() <= 1e-12 * largest);
+    let closes = n >= 3
+        && matches!((first, last), (Some(a), Some(b)) if (a - b).abs() <= CLOSING_WITHOUT_STEP_REL_TOL * largest);
     let samples = if closes { n - 1 } else { n };
     let spacing = |step: Option<f64>, period: Option<f64>| {
         step.or_else(|| period.map(|p| p / samples.max(1) as f64))
@@ -409,17 +410,9 @@ pub fn table_value_unit(doc: &Value, table_path: &str) -> &'static str {
         .and_then(|parent| json_path::get(doc, &format!("{parent}.unit")))
         .and_then(Value::as_str)
         == Some("kgf");
-    let mut prefix = table_path;
-    let direction = loop {
-        match prefix.rfind('.') {
-            Some(dot) => prefix = &prefix[..dot],
-            None => break None,
-        }
-        if let Some(d) = json_path::get(doc, &format!("{prefix}.direction")).and_then(Value::as_str)
-        {
-            break Some(d);
-        }
-    };
+    // The nearest enclosing object with a `direction` (the load component).
+    let direction = std::iter::successors(json_path::parent(table_path), |p| json_path::parent(p))
+        .find_map(|p| json_path::get(doc, p)?.get("direction")?.as_str());
     match (direction.map(|d| d.starts_with('m')), kgf) {
         (None, _) => "",
         (Some(false), false) => "N",
@@ -630,6 +623,7 @@ pub fn humanize(key: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use plinth_solver::tolerance::{assert_close, Tol};
     use serde_json::json;
 
     #[test]
@@ -674,9 +668,9 @@ mod tests {
         // Without a step, a last value equal to the first closes the period: 3 samples in 0.3 s.
         let (label, t) = table_axis(&doc, "loads[1].law.table.values");
         assert_eq!(label, "t (s)");
-        assert_close_all(&t, &[0.0, 0.1, 0.2, 0.3]);
+        assert_close_all("times, closing row", &t, &[0.0, 0.1, 0.2, 0.3]);
         let (_, t) = table_axis(&doc, "loads[2].law.table.values");
-        assert_close_all(&t, &[0.0, 0.1, 0.2]);
+        assert_close_all("times", &t, &[0.0, 0.1, 0.2]);
         assert_eq!(table_value_unit(&doc, "loads[1].law.table.values"), "N");
         assert_eq!(
             table_of_cell(&doc, "loads[0].law.table.values[2]"),
@@ -687,10 +681,11 @@ mod tests {
         assert_eq!(table_value_unit(&general, "loads[0].law.table.values"), "");
     }
 
-    fn assert_close_all(got: &[f64], want: &[f64]) {
-        assert_eq!(got.len(), want.len());
+    /// Abscissae are sums of a step: round-off only.
+    fn assert_close_all(what: &str, got: &[f64], want: &[f64]) {
+        assert_eq!(got.len(), want.len(), "{what}: {got:?}");
         for (g, w) in got.iter().zip(want) {
-            assert!((g - w).abs() <= 1e-12, "{got:?} vs {want:?}");
+            assert_close(what, *g, *w, Tol::abs(1e-12));
         }
     }
 

@@ -47,7 +47,7 @@ const STEP_COUNT_REL_TOL: f64 = 1e-9;
 /// Relative tolerance for a closing value equal to the first when the step is given.
 const CLOSING_WITH_STEP_REL_TOL: f64 = 1e-9;
 /// Relative tolerance for a closing value equal to the first when no step is given.
-const CLOSING_WITHOUT_STEP_REL_TOL: f64 = 1e-12;
+pub const CLOSING_WITHOUT_STEP_REL_TOL: f64 = 1e-12;
 
 /// The JSON form of a scalar periodic time law (N or N·m), externally tagged.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
