@@ -621,16 +621,7 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
                     kind: *kind,
                 };
                 let unit = f.unit(app.units);
-                let _ = head.append_child(&text(
-                    doc,
-                    "th",
-                    "",
-                    &if unit.is_empty() {
-                        label.clone()
-                    } else {
-                        format!("{label} ({unit})")
-                    },
-                ));
+                let _ = head.append_child(&text(doc, "th", "", &with_unit(label, unit)));
                 let _ = key;
             }
             let _ = head.append_child(&text(doc, "th", "", ""));
@@ -925,12 +916,12 @@ fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
 fn render_table_field(doc: &Document, app: &App, field: &Field) -> Element {
     let row = el(doc, "div", "field table-field");
     let unit = form::table_value_unit(&app.doc, &field.path);
-    let title = if unit.is_empty() {
-        field.label.clone()
-    } else {
-        format!("{} ({unit})", field.label)
-    };
-    let _ = row.append_child(&text(doc, "div", "table-title", &title));
+    let _ = row.append_child(&text(
+        doc,
+        "div",
+        "table-title",
+        &with_unit(&field.label, unit),
+    ));
     let _ = row.append_child(&sample_grid(doc, app, &field.path));
     let details = el(doc, "details", "paste");
     if app.drafts.contains_key(&field.path) {
@@ -961,16 +952,7 @@ fn sample_grid(doc: &Document, app: &App, path: &str) -> Element {
     let table = el(doc, "table", "samples");
     let head = el(doc, "tr", "");
     let _ = head.append_child(&text(doc, "th", "", axis));
-    let _ = head.append_child(&text(
-        doc,
-        "th",
-        "",
-        &if unit.is_empty() {
-            "value".to_string()
-        } else {
-            format!("value ({unit})")
-        },
-    ));
+    let _ = head.append_child(&text(doc, "th", "", &with_unit("value", unit)));
     let _ = table.append_child(&head);
     for (i, x) in xs.iter().enumerate() {
         let tr = el(doc, "tr", "");
@@ -981,11 +963,7 @@ fn sample_grid(doc: &Document, app: &App, path: &str) -> Element {
         let td = el(doc, "td", "");
         let cell = Field {
             path: format!("{path}[{i}]"),
-            label: if unit.is_empty() {
-                format!("value at {axis} = {x}")
-            } else {
-                format!("value ({unit}) at {axis} = {x}")
-            },
+            label: format!("{} at {axis} = {x}", with_unit("value", unit)),
             kind: FieldKind::Number(Quantity::Plain),
         };
         let _ = td.append_child(&input_for(doc, app, &cell));
@@ -1085,11 +1063,18 @@ fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
 /// A field's label with its unit in the current system, e.g. "Shear modulus G (MPa)": the visible
 /// label and the accessible name, so a screen reader says the unit too.
 fn labelled_with_unit(app: &App, field: &Field) -> String {
-    let unit = field.unit(app.units);
-    if unit.is_empty() || unit == "–" {
-        field.label.clone()
+    match field.unit(app.units) {
+        "–" => field.label.clone(),
+        unit => with_unit(&field.label, unit),
+    }
+}
+
+/// `label (unit)`, or the bare label when there is no unit.
+fn with_unit(label: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        label.to_string()
     } else {
-        format!("{} ({unit})", field.label)
+        format!("{label} ({unit})")
     }
 }
 
@@ -1135,7 +1120,10 @@ fn render_problems(app: &App) {
             } else if let Some((_, i)) = form::table_of_cell(&app.doc, path) {
                 format!("value {}: {message}", i + 1)
             } else {
-                format!("{}: {message}", where_below(&path[at.len()..]))
+                format!(
+                    "{}: {message}",
+                    crate::json_path::describe_below(&path[at.len()..])
+                )
             };
             let before = span.text_content().unwrap_or_default();
             span.set_text_content(Some(&if before.is_empty() {
@@ -1147,22 +1135,6 @@ fn render_problems(app: &App) {
         if let Some(input) = by_id(&id) {
             let _ = input.set_attribute("aria-invalid", "true");
         }
-    }
-}
-
-/// Where below a group a problem is, in words: `[1][2]` → "row 2, column 3", `.law.unit` →
-/// "law.unit".
-fn where_below(rest: &str) -> String {
-    let indices: Vec<usize> = rest
-        .split(['[', ']'])
-        .filter(|p| !p.is_empty())
-        .map(str::parse)
-        .collect::<Result<_, _>>()
-        .unwrap_or_default();
-    match indices.as_slice() {
-        [i, j] if rest.starts_with('[') => format!("row {}, column {}", i + 1, j + 1),
-        [i] if rest.starts_with('[') && rest.ends_with(']') => format!("item {}", i + 1),
-        _ => rest.trim_start_matches('.').to_string(),
     }
 }
 

@@ -97,6 +97,22 @@ pub fn parent(path: &str) -> Option<&str> {
     Some(cut.map_or("", |i| &path[..i]))
 }
 
+/// Where below a path a problem is, in words, from the rest of its path: `[1][2]` → "row 2,
+/// column 3" (a matrix entry), `[4]` → "item 5", `.law.unit` → "law.unit".
+pub fn describe_below(rest: &str) -> String {
+    let indices: Vec<usize> = rest
+        .split(['[', ']'])
+        .filter(|p| !p.is_empty())
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .unwrap_or_default();
+    match indices.as_slice() {
+        [i, j] if rest.starts_with('[') => format!("row {}, column {}", i + 1, j + 1),
+        [i] if rest.starts_with('[') && rest.ends_with(']') => format!("item {}", i + 1),
+        _ => rest.trim_start_matches('.').to_string(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -121,5 +137,9 @@ mod tests {
         assert_eq!(parent("loads[0]"), Some("loads"));
         assert_eq!(parent("loads"), Some(""));
         assert_eq!(parent(""), None);
+        assert_eq!(describe_below("[1][2]"), "row 2, column 3");
+        assert_eq!(describe_below("[4]"), "item 5");
+        assert_eq!(describe_below(".law.unit"), "law.unit");
+        assert_eq!(describe_below("[0].mass"), "[0].mass");
     }
 }
