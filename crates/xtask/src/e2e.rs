@@ -195,9 +195,7 @@ fn table_cell_edit(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
     let before = canvas(driver, "#load-preview-0")?;
     // The second sample (5°): the first is also the closing row at 90°, which must match it.
-    let cell = driver.find(".samples tr:nth-child(3) input")?;
-    driver.clear(&cell)?;
-    driver.send_keys(&cell, "-2000")?;
+    driver.retype(".samples tr:nth-child(3) input", "-2000")?;
     let text = driver.exec(
         "return document.querySelector('textarea.table-input').value.split('\\n')[1]",
         json!([]),
@@ -229,9 +227,7 @@ fn unit_inertia(driver: &Driver, url: &str) -> Result<(), String> {
         "document.querySelector('button[data-row-action=inertia][data-index=\"0\"]').click()",
         json!([]),
     )?;
-    let cell = driver.find("#field-units-0-inertia-0-0")?;
-    driver.clear(&cell)?;
-    driver.send_keys(&cell, "500")?;
+    driver.retype("#field-units-0-inertia-0-0", "500")?;
     let reply = driver.exec(
         "return [document.getElementById('field-units-0-inertia-problem').innerText, document.getElementById('status').dataset.stale]",
         json!([]),
@@ -241,9 +237,7 @@ fn unit_inertia(driver: &Driver, url: &str) -> Result<(), String> {
         return Err(format!("a one-entry inertia tensor gives {reply}"));
     }
     for d in 1..3 {
-        let cell = driver.find(&format!("#field-units-0-inertia-{d}-{d}"))?;
-        driver.clear(&cell)?;
-        driver.send_keys(&cell, "500")?;
+        driver.retype(&format!("#field-units-0-inertia-{d}-{d}"), "500")?;
     }
     let stale = driver.exec(
         "return document.getElementById('status').dataset.stale",
@@ -440,9 +434,7 @@ fn layout_wide_and_narrow(driver: &Driver, url: &str) -> Result<(), String> {
 
 fn reload_restores_the_edit(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
-    let field = driver.find("#field-soil-shear_modulus")?;
-    driver.clear(&field)?;
-    driver.send_keys(&field, "33.5")?;
+    driver.retype("#field-soil-shear_modulus", "33.5")?;
     // Open the page again (same profile): the autosaved case must come back.
     driver.goto(url)?;
     wait_ready(driver)?;
@@ -464,9 +456,7 @@ fn share_link_opens_in_a_fresh_profile(
     tc: &Toolchain,
 ) -> Result<(), String> {
     open_fresh(driver, url)?;
-    let field = driver.find("#field-soil-shear_modulus")?;
-    driver.clear(&field)?;
-    driver.send_keys(&field, "27.25")?;
+    driver.retype("#field-soil-shear_modulus", "27.25")?;
     driver.exec("document.getElementById('share').click()", json!([]))?;
     let link = driver.exec("return location.href", json!([]))?;
     let link = link.as_str().unwrap_or("").to_string();
@@ -575,9 +565,7 @@ fn loads_and_plots(driver: &Driver, url: &str) -> Result<(), String> {
 fn edit_redraws(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
     let before = canvas(driver, "#chart-time")?;
-    let field = driver.find("#field-soil-shear_modulus")?;
-    driver.clear(&field)?;
-    driver.send_keys(&field, "20")?;
+    driver.retype("#field-soil-shear_modulus", "20")?;
     let deadline = Instant::now() + Duration::from_secs(10);
     loop {
         let after = canvas(driver, "#chart-time")?;
@@ -720,6 +708,13 @@ impl Driver {
             .as_str()
             .map(str::to_string)
             .ok_or_else(|| format!("no element `{css}` (WebDriver said {v})"))
+    }
+
+    /// Clear the input matching `css` and type `text` into it, as a user replaces a value.
+    fn retype(&self, css: &str, text: &str) -> Result<(), String> {
+        let element = self.find(css)?;
+        self.clear(&element)?;
+        self.send_keys(&element, text)
     }
 
     fn clear(&self, element: &str) -> Result<(), String> {
