@@ -339,3 +339,45 @@ fn time_histories_by_fft_and_direct_sum_agree_with_pointwise_evaluation() {
         }
     }
 }
+
+#[test]
+fn paired_dofs_have_the_statistics_each_has_alone() {
+    // The amplitude statistics transform two periodic DOFs with one complex inverse FFT (the
+    // second as the imaginary part). Each DOF mapped out alone takes the one-signal path; the
+    // refined extrema are exact to round-off on either grid, so they agree to round-off. Three
+    // DOFs: a pair and a single one. Loads with 1–9 harmonics of 10 rad/s and a mean.
+    let sys = three_dof(3.0);
+    let loads = vec![
+        on(3, 0, "mean", TimeLaw::Constant(200.0)),
+        on(
+            3,
+            0,
+            "a",
+            harmonics(&[(10.0, 100.0, 30.0), (30.0, 0.0, 60.0), (90.0, 20.0, 0.0)]),
+        ),
+        on(
+            3,
+            1,
+            "b",
+            harmonics(&[(20.0, -80.0, 10.0), (50.0, 5.0, 40.0)]),
+        ),
+        on(3, 2, "c", harmonics(&[(70.0, 0.0, 90.0)])),
+    ];
+    let ss = solve(&sys, &loads);
+    assert_eq!(ss.period.kind, PeriodKind::Periodic);
+    let together = ss.amplitudes();
+    for (d, t) in together.iter().enumerate() {
+        let mut row = DMatrix::zeros(1, 3);
+        row[(0, d)] = 1.0;
+        let alone = &ss.map(&row, vec![t.dof.clone()]).unwrap().amplitudes()[0];
+        let tol = Tol::abs(1e-12 * t.max_abs);
+        for (name, a, b) in [
+            ("max", t.max, alone.max),
+            ("min", t.min, alone.min),
+            ("half p-p", t.half_peak_to_peak, alone.half_peak_to_peak),
+            ("rms", t.rms, alone.rms),
+        ] {
+            assert_close(&format!("{} {name}", t.dof), a, b, tol);
+        }
+    }
+}

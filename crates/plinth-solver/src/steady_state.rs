@@ -873,28 +873,44 @@ impl SteadyState {
         } else {
             None
         };
-        let mut coeffs = vec![Complex64::new(0.0, 0.0); self.harmonics.len()];
-        let mut work = GridWork::default();
-        (0..self.n_dof())
-            .map(|d| {
-                for (c, h) in coeffs.iter_mut().zip(&self.harmonics) {
-                    *c = h.response[d];
-                }
-                let ev = Evaluator {
-                    mean: self.static_response[d],
-                    coeffs: &coeffs,
-                    omegas: &omegas,
-                    multiples: multiples.as_deref(),
-                    fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
-                };
-                signal_stats(
-                    &ev,
-                    self.period.period_s,
-                    &mut work,
-                    self.dof_names[d].clone(),
-                )
+        let coeffs: Vec<Vec<Complex64>> = (0..self.n_dof())
+            .map(|d| self.harmonics.iter().map(|h| h.response[d]).collect())
+            .collect();
+        let evaluators: Vec<Evaluator<'_>> = coeffs
+            .iter()
+            .enumerate()
+            .map(|(d, c)| Evaluator {
+                mean: self.static_response[d],
+                coeffs: c,
+                omegas: &omegas,
+                multiples: multiples.as_deref(),
+                fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
             })
-            .collect()
+            .collect();
+        let span = self.period.period_s;
+        let mut work = GridWork::default();
+        let mut stats = Vec::with_capacity(self.n_dof());
+        let mut d = 0;
+        while d < self.n_dof() {
+            let name = |d: usize| self.dof_names[d].clone();
+            // Two periodic signals share one complex inverse FFT (the second as the imaginary
+            // part): half the transforms of one per DOF.
+            if let Some(pair) = evaluators.get(d..d + 2) {
+                if let Some(n) = shared_periodic_grid(&pair[0], &pair[1], span) {
+                    let [a, b] = two_periodic_grids(&pair[0], &pair[1], n, &mut work);
+                    let h = span / n as f64;
+                    stats.push(stats_on_grid(&pair[0], &a, h, span, name(d)));
+                    stats.push(stats_on_grid(&pair[1], &b, h, span, name(d + 1)));
+                    work.grid = a;
+                    work.grid_b = b;
+                    d += 2;
+                    continue;
+                }
+            }
+            stats.push(signal_stats(&evaluators[d], span, &mut work, name(d)));
+            d += 1;
+        }
+        stats
     }
 
     /// Per DOF, how many of the lowest distinct harmonics are needed so that dropping all higher
@@ -973,6 +989,91 @@ struct GridWork {
     buf: Vec<Complex64>,
     scratch: Vec<Complex64>,
     grid: Vec<f64>,
+    grid_b: Vec<f64>,
+}
+
+/// The oscillating mean square `Σ|X_k|²/2` of a signal and `Σ|X_k| ω_k²`, the bound on `|x''|`
+/// that sets its grid; `None` for a signal that does not move (or an empty span).
+fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<(f64, f64)> {
+    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
+    let m2: f64 = ev
+        .coeffs
+        .iter()
+        .zip(ev.omegas)
+        .map(|(c, w)| c.norm() * w * w)
+        .sum();
+    (osc_ms > 0.0 && m2 > 0.0 && span > 0.0).then_some((osc_ms, m2))
+}
+
+/// Grid points over `span` that keep a grid value's shortfall below a nearby extremum within
+/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`).
+fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
+    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
+    (span / h_target).ceil().min(MAX_GRID as f64) as usize
+}
+
+/// The FFT size of a periodic signal's grid; `None` when it does not move or is not periodic.
+fn periodic_grid_len(ev: &Evaluator<'_>, span: f64) -> Option<usize> {
+    let mults = ev.multiples?;
+    let (osc_ms, m2) = grid_moments(ev, span)?;
+    let k_max = *mults.last().unwrap_or(&1) as usize;
+    Some(smooth_size(
+        target_grid_len(osc_ms, m2, span)
+            .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
+            .clamp(MIN_GRID, MAX_GRID),
+    ))
+}
+
+/// One FFT size fine enough for both periodic signals, when both move.
+fn shared_periodic_grid(a: &Evaluator<'_>, b: &Evaluator<'_>, span: f64) -> Option<usize> {
+    Some(periodic_grid_len(a, span)?.max(periodic_grid_len(b, span)?))
+}
+
+/// Add `scale · x` to the `n`-bin spectrum `buf` of the periodic signal `x` (mean in bin 0, each
+/// harmonic split between bins `m` and `n − m`), so an inverse FFT gives `scale · x(j span/n)`.
+fn add_spectrum(ev: &Evaluator<'_>, scale: Complex64, buf: &mut [Complex64]) {
+    let n = buf.len();
+    buf[0] += scale * ev.mean;
+    for (c, &m) in ev.coeffs.iter().zip(ev.multiples.unwrap_or(&[])) {
+        let m = (m % n as u64) as usize;
+        let half = c * 0.5;
+        buf[m] += scale * half;
+        buf[(n - m) % n] += scale * half.conj();
+    }
+}
+
+/// The inverse FFT of `buf` in place.
+fn inverse_fft_in_place(work: &mut GridWork) {
+    let zero = Complex64::new(0.0, 0.0);
+    let fft = fft_inverse(work.buf.len());
+    work.scratch.clear();
+    work.scratch.resize(fft.get_inplace_scratch_len(), zero);
+    fft.process_with_scratch(&mut work.buf, &mut work.scratch);
+}
+
+/// The `n`-point grids of two real periodic signals from one inverse FFT of `X_a + i X_b`: its
+/// real part is `a`, its imaginary part `b`. Returns the work's two grid buffers, filled.
+fn two_periodic_grids(
+    a: &Evaluator<'_>,
+    b: &Evaluator<'_>,
+    n: usize,
+    work: &mut GridWork,
+) -> [Vec<f64>; 2] {
+    let zero = Complex64::new(0.0, 0.0);
+    work.buf.clear();
+    work.buf.resize(n, zero);
+    add_spectrum(a, Complex64::new(1.0, 0.0), &mut work.buf);
+    add_spectrum(b, Complex64::new(0.0, 1.0), &mut work.buf);
+    inverse_fft_in_place(work);
+    let (mut ga, mut gb) = (
+        std::mem::take(&mut work.grid),
+        std::mem::take(&mut work.grid_b),
+    );
+    ga.clear();
+    gb.clear();
+    ga.extend(work.buf.iter().map(|c| c.re));
+    gb.extend(work.buf.iter().map(|c| c.im));
+    [ga, gb]
 }
 
 /// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`.
@@ -982,62 +1083,24 @@ fn signal_stats(
     work: &mut GridWork,
     name: String,
 ) -> AmplitudeStats {
-    let mean = ev.mean;
-    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
-    let rms = (mean * mean + osc_ms).sqrt();
-    let m2: f64 = ev
-        .coeffs
-        .iter()
-        .zip(ev.omegas)
-        .map(|(c, w)| c.norm() * w * w)
-        .sum();
-    if osc_ms == 0.0 || m2 == 0.0 || span.is_nan() || span <= 0.0 {
-        return AmplitudeStats {
-            dof: name,
-            mean,
-            min: mean,
-            max: mean,
-            max_abs: mean.abs(),
-            half_peak_to_peak: 0.0,
-            rms,
-            t_min_s: 0.0,
-            t_max_s: 0.0,
-        };
-    }
-    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
-    let n_target = (span / h_target).ceil().min(MAX_GRID as f64) as usize;
-    let periodic = ev.multiples.is_some();
-    let (h, grid): (f64, &[f64]) = match ev.multiples {
-        Some(mults) => {
-            let k_max = *mults.last().unwrap_or(&1) as usize;
-            let n = smooth_size(
-                n_target
-                    .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
-                    .clamp(MIN_GRID, MAX_GRID),
-            );
-            let zero = Complex64::new(0.0, 0.0);
+    let Some((osc_ms, m2)) = grid_moments(ev, span) else {
+        return stats_on_grid(ev, &[], 0.0, span, name);
+    };
+    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, span) {
+        Some(n) => {
             work.buf.clear();
-            work.buf.resize(n, zero);
-            work.buf[0] += mean;
-            for (c, &m) in ev.coeffs.iter().zip(mults) {
-                let m = (m % n as u64) as usize;
-                let half = c * 0.5;
-                work.buf[m] += half;
-                work.buf[(n - m) % n] += half.conj();
-            }
-            let fft = fft_inverse(n);
-            work.scratch.clear();
-            work.scratch.resize(fft.get_inplace_scratch_len(), zero);
-            fft.process_with_scratch(&mut work.buf, &mut work.scratch);
+            work.buf.resize(n, Complex64::new(0.0, 0.0));
+            add_spectrum(ev, Complex64::new(1.0, 0.0), &mut work.buf);
+            inverse_fft_in_place(work);
             work.grid.clear();
             work.grid.extend(work.buf.iter().map(|c| c.re));
             (span / n as f64, &work.grid)
         }
         None => {
-            let n = n_target.clamp(MIN_GRID, MAX_GRID);
+            let n = target_grid_len(osc_ms, m2, span).clamp(MIN_GRID, MAX_GRID);
             let dt = span / (n - 1) as f64;
             work.grid.clear();
-            work.grid.resize(n, mean);
+            work.grid.resize(n, ev.mean);
             for (c, &w) in ev.coeffs.iter().zip(ev.omegas) {
                 let step = Complex64::from_polar(1.0, w * dt);
                 let mut rot = Complex64::new(1.0, 0.0);
@@ -1053,6 +1116,34 @@ fn signal_stats(
             (dt, &work.grid)
         }
     };
+    stats_on_grid(ev, grid, h, span, name)
+}
+
+/// The statistics of a signal from its samples `grid[j] = x(j h)` (periodic when the evaluator
+/// has multiples), extrema refined; an empty grid means the signal does not move.
+fn stats_on_grid(
+    ev: &Evaluator<'_>,
+    grid: &[f64],
+    h: f64,
+    span: f64,
+    name: String,
+) -> AmplitudeStats {
+    let mean = ev.mean;
+    let rms = (mean * mean + ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
+    let Some((_, m2)) = grid_moments(ev, span).filter(|_| !grid.is_empty()) else {
+        return AmplitudeStats {
+            dof: name,
+            mean,
+            min: mean,
+            max: mean,
+            max_abs: mean.abs(),
+            half_peak_to_peak: 0.0,
+            rms,
+            t_min_s: 0.0,
+            t_max_s: 0.0,
+        };
+    };
+    let periodic = ev.multiples.is_some();
     let shortfall = h * h / 8.0 * m2;
     let (t_max, max) = refine_extremum(ev, grid, h, periodic, span, shortfall, 1.0);
     let (t_min, min_neg) = refine_extremum(ev, grid, h, periodic, span, shortfall, -1.0);
