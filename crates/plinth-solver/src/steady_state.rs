@@ -888,6 +888,8 @@ impl SteadyState {
             })
             .collect();
         let span = self.period.period_s;
+        let moments: Vec<Option<(f64, f64)>> =
+            evaluators.iter().map(|ev| grid_moments(ev, span)).collect();
         let mut work = GridWork::default();
         let mut stats = Vec::with_capacity(self.n_dof());
         let mut d = 0;
@@ -895,19 +897,33 @@ impl SteadyState {
             let name = |d: usize| self.dof_names[d].clone();
             // Two periodic signals share one complex inverse FFT (the second as the imaginary
             // part): half the transforms of one per DOF.
-            if let Some(pair) = evaluators.get(d..d + 2) {
-                if let Some(n) = shared_periodic_grid(&pair[0], &pair[1], span) {
+            if let (Some(pair), Some(&(Some(ma), Some(mb)))) = (
+                evaluators.get(d..d + 2),
+                moments.get(d..d + 2).map(|m| (m[0], m[1])).as_ref(),
+            ) {
+                let lens = (
+                    periodic_grid_len(&pair[0], ma, span),
+                    periodic_grid_len(&pair[1], mb, span),
+                );
+                if let (Some(na), Some(nb)) = lens {
+                    let n = na.max(nb);
                     let [a, b] = two_periodic_grids(&pair[0], &pair[1], n, &mut work);
                     let h = span / n as f64;
-                    stats.push(stats_on_grid(&pair[0], &a, h, span, name(d)));
-                    stats.push(stats_on_grid(&pair[1], &b, h, span, name(d + 1)));
+                    stats.push(stats_on_grid(&pair[0], Some(ma), &a, h, span, name(d)));
+                    stats.push(stats_on_grid(&pair[1], Some(mb), &b, h, span, name(d + 1)));
                     work.grid = a;
                     work.grid_b = b;
                     d += 2;
                     continue;
                 }
             }
-            stats.push(signal_stats(&evaluators[d], span, &mut work, name(d)));
+            stats.push(signal_stats(
+                &evaluators[d],
+                moments[d],
+                span,
+                &mut work,
+                name(d),
+            ));
             d += 1;
         }
         stats
@@ -996,11 +1012,13 @@ struct GridWork {
 /// that sets its grid; `None` for a signal that does not move (or an empty span).
 fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<(f64, f64)> {
     let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
+    // |X| as √(re² + im²), not `norm` (hypot, several times slower): responses in metres and
+    // radians are far from where their squares could overflow or underflow.
     let m2: f64 = ev
         .coeffs
         .iter()
         .zip(ev.omegas)
-        .map(|(c, w)| c.norm() * w * w)
+        .map(|(c, w)| c.norm_sqr().sqrt() * w * w)
         .sum();
     (osc_ms > 0.0 && m2 > 0.0 && span > 0.0).then_some((osc_ms, m2))
 }
@@ -1012,21 +1030,16 @@ fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
     (span / h_target).ceil().min(MAX_GRID as f64) as usize
 }
 
-/// The FFT size of a periodic signal's grid; `None` when it does not move or is not periodic.
-fn periodic_grid_len(ev: &Evaluator<'_>, span: f64) -> Option<usize> {
+/// The FFT size of a periodic signal's grid, from its [`grid_moments`]; `None` when it is not
+/// periodic.
+fn periodic_grid_len(ev: &Evaluator<'_>, (osc_ms, m2): (f64, f64), span: f64) -> Option<usize> {
     let mults = ev.multiples?;
-    let (osc_ms, m2) = grid_moments(ev, span)?;
     let k_max = *mults.last().unwrap_or(&1) as usize;
     Some(smooth_size(
         target_grid_len(osc_ms, m2, span)
             .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
             .clamp(MIN_GRID, MAX_GRID),
     ))
-}
-
-/// One FFT size fine enough for both periodic signals, when both move.
-fn shared_periodic_grid(a: &Evaluator<'_>, b: &Evaluator<'_>, span: f64) -> Option<usize> {
-    Some(periodic_grid_len(a, span)?.max(periodic_grid_len(b, span)?))
 }
 
 /// Add `scale · x` to the `n`-bin spectrum `buf` of the periodic signal `x` (mean in bin 0, each
@@ -1076,17 +1089,19 @@ fn two_periodic_grids(
     [ga, gb]
 }
 
-/// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`.
+/// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`, whose
+/// [`grid_moments`] are `moments`.
 fn signal_stats(
     ev: &Evaluator<'_>,
+    moments: Option<(f64, f64)>,
     span: f64,
     work: &mut GridWork,
     name: String,
 ) -> AmplitudeStats {
-    let Some((osc_ms, m2)) = grid_moments(ev, span) else {
-        return stats_on_grid(ev, &[], 0.0, span, name);
+    let Some((osc_ms, m2)) = moments else {
+        return stats_on_grid(ev, None, &[], 0.0, span, name);
     };
-    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, span) {
+    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, (osc_ms, m2), span) {
         Some(n) => {
             work.buf.clear();
             work.buf.resize(n, Complex64::new(0.0, 0.0));
@@ -1116,13 +1131,15 @@ fn signal_stats(
             (dt, &work.grid)
         }
     };
-    stats_on_grid(ev, grid, h, span, name)
+    stats_on_grid(ev, moments, grid, h, span, name)
 }
 
 /// The statistics of a signal from its samples `grid[j] = x(j h)` (periodic when the evaluator
-/// has multiples), extrema refined; an empty grid means the signal does not move.
+/// has multiples), extrema refined; `moments` are its [`grid_moments`], `None` when it does not
+/// move (the grid is then not read).
 fn stats_on_grid(
     ev: &Evaluator<'_>,
+    moments: Option<(f64, f64)>,
     grid: &[f64],
     h: f64,
     span: f64,
@@ -1130,7 +1147,7 @@ fn stats_on_grid(
 ) -> AmplitudeStats {
     let mean = ev.mean;
     let rms = (mean * mean + ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
-    let Some((_, m2)) = grid_moments(ev, span).filter(|_| !grid.is_empty()) else {
+    let Some((_, m2)) = moments.filter(|_| !grid.is_empty()) else {
         return AmplitudeStats {
             dof: name,
             mean,
