@@ -99,11 +99,15 @@ fn only_the_dom_module_touches_the_page_and_never_as_html() {
     let src = workspace().join("crates/plinth-web/src");
     for file in rust_files(&src) {
         let text = read(&file);
-        let is_dom = file.file_name().is_some_and(|n| n == "dom.rs");
+        // dom.rs owns the page; canvas.rs is the charts' drawing backend, which reads only the
+        // canvas it is given.
+        let is_dom = file
+            .file_name()
+            .is_some_and(|n| n == "dom.rs" || n == "canvas.rs");
         if !is_dom {
             assert!(
                 !text.contains("web_sys"),
-                "{} imports web_sys: only dom.rs touches the DOM",
+                "{} imports web_sys: only dom.rs (the page) and canvas.rs (the chart backend) do",
                 file.display()
             );
         }

@@ -5,6 +5,7 @@
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Okabe–Ito colour-blind-safe palette (Okabe & Ito 2008, "Color Universal Design").
 pub const PALETTE: [RGBColor; 7] = [
@@ -203,59 +204,42 @@ where
         .light_line_style(TRANSPARENT)
         .bold_line_style(RGBColor(225, 225, 225))
         .draw()?;
+    // Legend entries: (text, colour, swatch line width).
+    let mut legend: Vec<(&str, RGBColor, u32)> = Vec::new();
     for (x, label) in &spec.markers {
         // Solid thin lines: a dashed line costs one canvas stroke per dash.
         let grey = RGBColor(110, 110, 110);
-        chart
-            .draw_series(LineSeries::new([(*x, y0), (*x, y1)], grey.stroke_width(1)))?
-            .label(label.as_str())
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 16, y)], grey));
+        chart.draw_series(LineSeries::new([(*x, y0), (*x, y1)], grey.stroke_width(1)))?;
+        legend.push((label.as_str(), grey, 1));
     }
     for s in &spec.series {
         let color = PALETTE[s.color % PALETTE.len()];
-        let legend = move |(x, y): (i32, i32)| {
-            PathElement::new([(x, y), (x + 16, y)], color.stroke_width(2))
-        };
         match s.style {
-            Style::Line => chart
-                .draw_series(LineSeries::new(
-                    flat_as_two_points(&s.points).iter().copied(),
-                    color.stroke_width(1),
-                ))?
-                .label(s.label.as_str())
-                .legend(legend),
-            Style::Dashed => chart
-                .draw_series(DashedLineSeries::new(
-                    s.points.iter().copied(),
-                    6,
-                    4,
-                    color.stroke_width(2),
-                ))?
-                .label(s.label.as_str())
-                .legend(legend),
-            Style::Dots => chart
-                .draw_series(s.points.iter().map(|&p| Circle::new(p, 2, color.filled())))?
-                .label(s.label.as_str())
-                .legend(legend),
+            Style::Line => chart.draw_series(LineSeries::new(
+                flat_as_two_points(&s.points).iter().copied(),
+                color.stroke_width(1),
+            ))?,
+            Style::Dashed => chart.draw_series(DashedLineSeries::new(
+                s.points.iter().copied(),
+                6,
+                4,
+                color.stroke_width(2),
+            ))?,
+            Style::Dots => {
+                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 2, color.filled())))?
+            }
             // All stems in one path (down to the axis and back between them): one stroke.
-            Style::Stems => chart
-                .draw_series(LineSeries::new(
-                    s.points
-                        .iter()
-                        .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)]),
-                    color.stroke_width(2),
-                ))?
-                .label(s.label.as_str())
-                .legend(legend),
+            Style::Stems => chart.draw_series(LineSeries::new(
+                s.points
+                    .iter()
+                    .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)]),
+                color.stroke_width(2),
+            ))?,
         };
+        legend.push((s.label.as_str(), color, 2));
     }
     if !spec.series.is_empty() {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(200, 200, 200))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        draw_legend(&chart.plotting_area().strip_coord_spec(), &legend)?;
     }
     let ((x0, x1), (y0, y1)) = spec.bounds();
     let (px0, top) = chart.backend_coord(&(x0, y1));
@@ -264,6 +248,58 @@ where
         x: [(x0, px0), (x1, px1)],
         y_px: (top, bottom),
     })
+}
+
+/// The legend box in the upper right of the plotting area: a swatch and a text per entry.
+///
+/// Drawn here rather than by plotters' series labels, which size their text through the font
+/// backend directly (on the web: a DOM element per line, measured with a forced page layout);
+/// this measures through the drawing backend, which the page answers from the canvas itself.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(&str, RGBColor, u32)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    /// Pixels: padding inside the box, the swatch's length and the gap before its text.
+    const PAD: i32 = 6;
+    const SWATCH: i32 = 16;
+    const GAP: i32 = 6;
+    let style = ("sans-serif", 12)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    let mut sizes = Vec::with_capacity(entries.len());
+    for (text, _, _) in entries {
+        let (w, h) = area.estimate_text_size(text, &style)?;
+        sizes.push((w as i32, h.max(12) as i32 + 2));
+    }
+    let text_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
+    let w = PAD + SWATCH + GAP + text_w + PAD;
+    let h = PAD + sizes.iter().map(|s| s.1).sum::<i32>() + PAD;
+    let (area_w, _) = area.dim_in_pixel();
+    let (x, y) = (area_w as i32 - w - 4, 4);
+    area.draw(&Rectangle::new(
+        [(x, y), (x + w, y + h)],
+        WHITE.mix(0.85).filled(),
+    ))?;
+    area.draw(&Rectangle::new(
+        [(x, y), (x + w, y + h)],
+        RGBColor(200, 200, 200),
+    ))?;
+    let mut top = y + PAD;
+    for ((text, color, width), (_, line_h)) in entries.iter().zip(&sizes) {
+        let mid = top + line_h / 2;
+        area.draw(&PathElement::new(
+            [(x + PAD, mid), (x + PAD + SWATCH, mid)],
+            color.stroke_width(*width),
+        ))?;
+        area.draw(&Text::new(
+            *text,
+            (x + PAD + SWATCH + GAP, mid),
+            style.clone(),
+        ))?;
+        top += line_h;
+    }
+    Ok(())
 }
 
 /// A line whose values are all equal (a DOF that does not move) drawn from its two ends: the same
@@ -340,6 +376,36 @@ mod tests {
             "the curve is drawn as a polyline"
         );
         assert!(svg.contains("rgb(0,114,178)") || svg.contains("#0072B2"));
+    }
+
+    #[test]
+    fn the_legend_names_every_series_and_marker_inside_the_plot() {
+        let mut spec = sine_spec();
+        spec.series.push(Series {
+            label: "time integration".into(),
+            points: vec![(0.0, 0.0), (1.0, 0.5)],
+            color: 1,
+            style: Style::Dashed,
+        });
+        let svg = to_svg(&spec, 640, 360).unwrap();
+        // A text element per entry (the SVG backend writes the text on its own line), after the
+        // curves, so drawn over them.
+        let curve = svg.find("<polyline").unwrap();
+        for label in ["\np\n", "\nG now\n", "\ntime integration\n"] {
+            let at = svg
+                .find(label)
+                .unwrap_or_else(|| panic!("{label} in the legend"));
+            assert!(at > curve, "{label} drawn before the curves");
+        }
+        // The box: a translucent white fill and a grey border.
+        assert!(
+            svg.contains("opacity=\"0.85\" fill=\"#FFFFFF\""),
+            "legend background"
+        );
+        assert!(
+            svg.contains("fill=\"none\" stroke=\"#C8C8C8\""),
+            "legend border"
+        );
     }
 
     #[test]

@@ -2,13 +2,13 @@
 //! renders the form, the charts (plotters on canvas) and the tables. No `innerHTML` anywhere:
 //! user text only ever reaches the page as text nodes and input values.
 
+use crate::canvas::Canvas;
 use crate::form::{self, Field, FieldKind, Node, SHEAR_MODULUS_PATH};
 use crate::json_path::dom_id;
 use crate::state::{self, App, Measure, Msg};
 use crate::units::{Quantity, UnitSystem};
 use crate::views::{self, Table};
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
@@ -1169,7 +1169,7 @@ fn draw_sweep(app: &App) {
             };
             image.set_width(canvas.width());
             image.set_height(canvas.height());
-            let Some(backend) = CanvasBackend::with_canvas_object(image.clone()) else {
+            let Some(backend) = Canvas::new(image.clone()) else {
                 return;
             };
             let root = backend.into_drawing_area();
@@ -1236,7 +1236,7 @@ fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
     if let Some(f) = figure {
         let _ = f.remove_attribute("hidden");
     }
-    let Some(backend) = CanvasBackend::with_canvas_object(canvas) else {
+    let Some(backend) = Canvas::new(canvas) else {
         return;
     };
     let root = backend.into_drawing_area();

@@ -1,6 +1,7 @@
 //! Plinth's browser front end: builds the page from Rust, keeps the state, draws the charts.
 //!
-//! Pure modules (`units`, `json_path`, `chart`) are tested natively; only `dom` touches web-sys.
+//! Pure modules (`units`, `json_path`, `chart`, ...) are tested natively; only `dom` (the page)
+//! and `canvas` (the charts' drawing backend) touch web-sys.
 
 pub mod chart;
 pub mod form;
@@ -9,6 +10,8 @@ pub mod state;
 pub mod units;
 pub mod views;
 
+#[cfg(target_arch = "wasm32")]
+pub mod canvas;
 #[cfg(target_arch = "wasm32")]
 mod dom;
 

@@ -61,6 +61,59 @@ async fn type_into(id: &str, text: &str) {
 }
 
 #[wasm_bindgen_test]
+fn the_chart_backend_measures_on_its_canvas_and_draws_off_screen() {
+    use plotters::prelude::*;
+    let canvas: HtmlCanvasElement = document()
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    canvas.set_width(320);
+    canvas.set_height(200);
+    // Not in the page: no layout box, yet the backend's size is the bitmap's.
+    let backend = plinth_web::canvas::Canvas::new(canvas.clone()).unwrap();
+    assert_eq!(backend.get_size(), (320, 200));
+    // Text sizes are the canvas's own measure, in the font string it draws with.
+    let text = "displacement (µm)";
+    let style = TextStyle::from(("sans-serif", 12).into_font());
+    let (w, h) = backend.estimate_text_size(text, &style).unwrap();
+    let ctx: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .unwrap()
+        .unwrap()
+        .dyn_into()
+        .unwrap();
+    ctx.set_font("normal 12px sans-serif");
+    let expected = ctx.measure_text(text).unwrap().width();
+    assert_eq!(w, expected.ceil() as u32);
+    assert!((12..=20).contains(&h), "a 12 px font's line box: {h} px");
+    // A chart drawn on it covers the bitmap: ink in every quarter.
+    let mut spec = plinth_web::chart::ChartSpec::new("off-screen", "t (s)", "x (µm)");
+    spec.series.push(plinth_web::chart::Series {
+        label: "x".into(),
+        points: (0..200)
+            .map(|i| (i as f64 * 0.01, (i as f64 * 0.1).sin()))
+            .collect(),
+        color: 0,
+        style: plinth_web::chart::Style::Line,
+    });
+    let root = backend.into_drawing_area();
+    plinth_web::chart::draw(&root, &spec).unwrap();
+    root.present().unwrap();
+    let pixels = ctx.get_image_data(0.0, 0.0, 320.0, 200.0).unwrap().data();
+    for (qx, qy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+        let inked = (0..100)
+            .flat_map(|y| (0..160).map(move |x| (qx * 160 + x, qy * 100 + y)))
+            .filter(|&(x, y)| {
+                let i = 4 * (y * 320 + x);
+                pixels[i] < 200 || pixels[i + 1] < 200 || pixels[i + 2] < 200
+            })
+            .count();
+        assert!(inked > 20, "quarter ({qx}, {qy}) has {inked} dark pixels");
+    }
+}
+
+#[wasm_bindgen_test]
 fn opens_with_the_engine_case_solved_and_plotted() {
     mounted();
     let status = document().get_element_by_id("status").unwrap();
