@@ -11,31 +11,59 @@
 //! (its sine part vanishes at every sample and is taken as zero, the usual symmetric choice), so
 //! `X_{N/2} = c_{N/2}`, real.
 //!
-//! The DFT uses `rustfft`. Harmonic terms are taken as given; a constant adds to the mean.
+//! The DFT uses `rustfft` (radix-4 and Bluestein's algorithm, see `plan`). Harmonic terms are taken as given; a constant adds to the mean.
 
 use crate::error::{InputProblem, SolveError};
 use crate::load::{LoadComponent, SampledPeriod, TimeLaw};
 use nalgebra::DVector;
 use num_complex::Complex64;
-use rustfft::{Fft, FftPlanner};
+use rustfft::algorithm::{BluesteinsAlgorithm, Radix4};
+use rustfft::{Fft, FftDirection};
 use std::cell::RefCell;
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
 thread_local! {
-    /// One FFT planner per thread: `rustfft` plans (twiddle tables) are cached by length, so the
-    /// many equal-size transforms of a sweep are planned once. Pure memoisation, no I/O.
-    static PLANNER: RefCell<FftPlanner<f64>> = RefCell::new(FftPlanner::new());
+    /// The thread's FFT plans (twiddle tables), by length and direction: the many equal-size
+    /// transforms of a sweep are planned once. Pure memoisation, no I/O.
+    static PLANS: RefCell<Vec<(usize, FftDirection, Arc<dyn Fft<f64>>)>> =
+        const { RefCell::new(Vec::new()) };
+}
+
+/// An FFT of length `n` in `direction`, from the thread's plan cache.
+///
+/// Two of rustfft's algorithms, chosen here rather than by its planner, which compiles every
+/// algorithm and butterfly it might pick (a third of the solver's code in the browser build):
+/// radix-4 for a power of two, and for any other length Bluestein's algorithm, exact like any
+/// DFT (a chirp convolution done by a power-of-two FFT of length ≥ 2n − 1; Bluestein 1970,
+/// rustfft's `BluesteinsAlgorithm`). The solver's own grids are powers of two; other lengths are
+/// the user's tables, transformed once per load edit.
+fn plan(n: usize, direction: FftDirection) -> Arc<dyn Fft<f64>> {
+    PLANS.with(|plans| {
+        let mut plans = plans.borrow_mut();
+        if let Some((_, _, fft)) = plans.iter().find(|(m, d, _)| *m == n && *d == direction) {
+            return Arc::clone(fft);
+        }
+        // Length 0 (an empty buffer, never transformed by the solver) takes the length-1 plan.
+        let fft: Arc<dyn Fft<f64>> = if n <= 1 || n.is_power_of_two() {
+            Arc::new(Radix4::new(n.max(1), direction))
+        } else {
+            let inner = Arc::new(Radix4::new((2 * n - 1).next_power_of_two(), direction));
+            Arc::new(BluesteinsAlgorithm::new(n, inner))
+        };
+        plans.push((n, direction, Arc::clone(&fft)));
+        fft
+    })
 }
 
 /// A forward FFT of length `n` from the thread's plan cache.
 pub(crate) fn fft_forward(n: usize) -> Arc<dyn Fft<f64>> {
-    PLANNER.with(|p| p.borrow_mut().plan_fft_forward(n))
+    plan(n, FftDirection::Forward)
 }
 
 /// An inverse (unnormalised) FFT of length `n` from the thread's plan cache.
 pub(crate) fn fft_inverse(n: usize) -> Arc<dyn Fft<f64>> {
-    PLANNER.with(|p| p.borrow_mut().plan_fft_inverse(n))
+    plan(n, FftDirection::Inverse)
 }
 
 /// The Fourier series of one table: mean and complex amplitudes of harmonics `1..=K`.
@@ -366,6 +394,35 @@ mod tests {
                 // to ~400 (144 terms of ~1e-16 relative error each).
                 let t = j as f64 * 0.12 / n as f64;
                 assert_close("sample", s.value_at(t, None), *v, Tol::abs(1e-11));
+            }
+        }
+    }
+
+    #[test]
+    fn every_length_transforms_as_the_dft_by_its_definition() {
+        // Radix-4 for powers of two and Bluestein's algorithm for the rest (`plan`), against the
+        // DFT summed from its definition in long form. Tolerance: both are round-off of sums of
+        // n terms of size ≤ 2 (cos + sin samples), so 1e-12 absolute for n ≤ 360 (n ε · a few).
+        for n in (1..=40).chain([64, 72, 97, 144, 256, 360]) {
+            let x: Vec<Complex64> = (0..n)
+                .map(|j| Complex64::new((j as f64 * 0.37).cos(), (j as f64 * 1.3).sin()))
+                .collect();
+            for (direction, sign) in [(FftDirection::Forward, -1.0), (FftDirection::Inverse, 1.0)] {
+                let mut fast = x.clone();
+                plan(n, direction).process(&mut fast);
+                for (k, got) in fast.iter().enumerate() {
+                    let want: Complex64 = x
+                        .iter()
+                        .enumerate()
+                        .map(|(j, v)| {
+                            let angle = sign * TAU * ((j * k) % n) as f64 / n as f64;
+                            v * Complex64::from_polar(1.0, angle)
+                        })
+                        .sum();
+                    let what = format!("n = {n}, bin {k}, {direction:?}");
+                    assert_close(&format!("{what} re"), got.re, want.re, Tol::abs(1e-12));
+                    assert_close(&format!("{what} im"), got.im, want.im, Tol::abs(1e-12));
+                }
             }
         }
     }

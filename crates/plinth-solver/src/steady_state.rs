@@ -32,7 +32,7 @@ pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
 pub const DIRECT_SUM_MAX_HARMONICS: usize = 4;
 
 /// Most grid points per period of the highest harmonic used to bracket extrema before refining
-/// them (finer grids gain nothing: the refinement is exact).
+/// them, before rounding to a power of two (finer grids gain nothing: the refinement is exact).
 const GRID_POINTS_PER_SHORTEST_PERIOD: usize = 8;
 
 /// Options of a steady-state solve. There is no `Default`: the caller decides;
@@ -729,19 +729,18 @@ impl Evaluator<'_> {
     }
 }
 
-/// The FFT size used for a periodic grid: the smallest `2^a 3^b ≥ n` (fast radices for rustfft).
-fn smooth_size(n: usize) -> usize {
-    let mut best = usize::MAX;
-    let mut p3 = 1usize;
-    while p3 < 2 * n.max(1) {
-        let mut p = p3;
-        while p < n {
-            p *= 2;
-        }
-        best = best.min(p);
-        p3 *= 3;
+/// The FFT size of a periodic grid of about `n` points: the power of two nearest to `n` by ratio
+/// (within a factor √2 either way), the length the solver's radix-4 FFT takes directly
+/// ([`crate::fourier`]). Any size gives exact samples (each harmonic goes to bin `m mod size`), and
+/// the extrema are refined from whatever grid is used; the size only trades grid cost against
+/// clusters to refine.
+fn grid_fft_size(n: usize) -> usize {
+    let up = n.max(1).next_power_of_two();
+    if up as f64 > std::f64::consts::SQRT_2 * n as f64 {
+        up / 2
+    } else {
+        up
     }
-    best
 }
 
 impl SteadyState {
@@ -1035,7 +1034,7 @@ fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
 fn periodic_grid_len(ev: &Evaluator<'_>, (osc_ms, m2): (f64, f64), span: f64) -> Option<usize> {
     let mults = ev.multiples?;
     let k_max = *mults.last().unwrap_or(&1) as usize;
-    Some(smooth_size(
+    Some(grid_fft_size(
         target_grid_len(osc_ms, m2, span)
             .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
             .clamp(MIN_GRID, MAX_GRID),
