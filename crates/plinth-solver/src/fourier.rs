@@ -23,11 +23,13 @@ use std::cell::RefCell;
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
+/// A planned FFT: its length, direction and algorithm.
+type Plan = (usize, FftDirection, Arc<dyn Fft<f64>>);
+
 thread_local! {
     /// The thread's FFT plans (twiddle tables), by length and direction: the many equal-size
     /// transforms of a sweep are planned once. Pure memoisation, no I/O.
-    static PLANS: RefCell<Vec<(usize, FftDirection, Arc<dyn Fft<f64>>)>> =
-        const { RefCell::new(Vec::new()) };
+    static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
 }
 
 /// An FFT of length `n` in `direction`, from the thread's plan cache.
