@@ -340,7 +340,7 @@ pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
         .and_then(Value::as_str)
         .map(str::to_string)
         .unwrap_or(format!("load {}", index + 1));
-    let spec_law: LawSpec = serde_json::from_value(law_value.clone()).ok()?;
+    let spec_law: LawSpec = plinth_solver::case::from_value_naming_fields(law_value).ok()?;
     let law = spec_law.to_time_law("law").ok()?;
     let unit = law_value
         .pointer("/table/unit")

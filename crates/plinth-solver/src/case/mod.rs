@@ -59,8 +59,9 @@ pub struct ResponsePoint {
 ///
 /// JSON syntax errors give their line and column. Everything else names the dotted path of the
 /// offending field (e.g. `stiffness[2][1]`, `loads[0].law.table.period_s`): the `kind` tag is read
-/// first and the kind's own struct is then deserialized with `serde_path_to_error`, because an
-/// internally tagged enum buffers its content and would lose both the position and the path.
+/// first (an internally tagged enum buffers its content and would lose the position), then the
+/// kind's own struct is deserialized from the case re-written by [`PathLines`], one key, value or
+/// bracket per line, so the line of serde's error is the line of the offending field.
 pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
     use serde_json::Value;
     let value: Value = serde_json::from_str(json).map_err(|e| {
@@ -87,27 +88,126 @@ pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
             ))
         }
     };
-    fn typed<T: serde::de::DeserializeOwned>(
-        map: serde_json::Map<String, Value>,
-    ) -> Result<T, InputProblem> {
-        serde_path_to_error::deserialize(Value::Object(map)).map_err(|e| {
-            let path = e.path().to_string();
-            let field = if path == "." {
-                "(case)".to_string()
-            } else {
-                path
-            };
-            InputProblem::new(field, e.inner().to_string())
-        })
-    }
+    let value = Value::Object(map);
     match kind.as_str() {
-        "general" => typed(map).map(Case::General),
-        "block" => typed(map).map(Case::Block),
-        "piles" => typed(map).map(Case::Piles),
+        "general" => from_value_naming_fields(&value).map(Case::General),
+        "block" => from_value_naming_fields(&value).map(Case::Block),
+        "piles" => from_value_naming_fields(&value).map(Case::Piles),
         other => Err(InputProblem::new(
             "kind",
             format!("unknown kind `{other}`: expected general, block or piles"),
         )),
+    }
+}
+
+/// Deserialize `value` as a `T`; an error names the dotted path of the field it is about (`(case)`
+/// for the whole value), and says what is wrong in serde's words.
+///
+/// Used for every typed read of case JSON, so each type's deserializer is compiled once, for
+/// serde_json's text reader (a path-tracking wrapper such as serde_path_to_error compiles a second
+/// copy of every one: 90 KB of the browser build).
+pub fn from_value_naming_fields<T: serde::de::DeserializeOwned>(
+    value: &serde_json::Value,
+) -> Result<T, InputProblem> {
+    let lines = PathLines::new(value);
+    serde_json::from_str(&lines.text).map_err(|e| {
+        let at = format!(" at line {} column {}", e.line(), e.column());
+        let message = e.to_string();
+        let message = message.strip_suffix(&at).unwrap_or(&message).to_string();
+        let buffered = message.starts_with("data did not match any variant");
+        let field = lines.path_of_line(e.line(), buffered).unwrap_or("(case)");
+        InputProblem::new(field, message)
+    })
+}
+
+/// A JSON value written with one scalar, key or bracket per line, and the dotted path of what each
+/// line holds: `loads[0].law` for the line that opens or closes that object and for the lines of
+/// its scalars' keys and values, `""` for the outermost brackets.
+///
+/// serde_json reports an error at the line of the token it was reading: a wrong or unknown value
+/// or key on its own line, a missing field or a short array at the closing bracket of its object
+/// or array. So the line's path is the field the error is about, with one exception: a value that
+/// matched no variant of an untagged enum (read whole before it is tried) is reported after the
+/// token that follows it, which is the closing bracket when it is its object's last field; for
+/// that error a closing line gives the path of its container's last child.
+struct PathLines {
+    text: String,
+    paths: Vec<String>,
+    /// For a closing bracket's line, the path of the last child of what it closes.
+    last_child: Vec<Option<String>>,
+}
+
+impl PathLines {
+    fn new(value: &serde_json::Value) -> Self {
+        let mut lines = PathLines {
+            text: String::new(),
+            paths: Vec::new(),
+            last_child: Vec::new(),
+        };
+        lines.write(value, "", "", "");
+        lines
+    }
+
+    /// The path of the 1-based `line` (of its last child's, for a closing line and an error in a
+    /// `buffered` value), `None` for the outermost value or beyond the text.
+    fn path_of_line(&self, line: usize, buffered: bool) -> Option<&str> {
+        let i = line.checked_sub(1)?;
+        let path = match self.last_child.get(i)? {
+            Some(child) if buffered => child,
+            _ => self.paths.get(i)?,
+        };
+        (!path.is_empty()).then_some(path.as_str())
+    }
+
+    fn line(&mut self, path: &str, parts: [&str; 3]) {
+        for part in parts {
+            self.text.push_str(part);
+        }
+        self.text.push('\n');
+        self.paths.push(path.to_string());
+        self.last_child.push(None);
+    }
+
+    /// A closing line: `line`, and the path of the last child it closes.
+    fn closing_line(&mut self, path: &str, last_child: String, parts: [&str; 3]) {
+        self.line(path, parts);
+        if let Some(slot) = self.last_child.last_mut() {
+            *slot = Some(last_child);
+        }
+    }
+
+    /// Write `value` at `path`, after `key` (`"name": ` or nothing) and before `comma`.
+    fn write(&mut self, value: &serde_json::Value, path: &str, key: &str, comma: &str) {
+        use serde_json::Value;
+        match value {
+            Value::Object(map) if !map.is_empty() => {
+                self.line(path, [key, "{", ""]);
+                let mut child = String::new();
+                for (i, (k, v)) in map.iter().enumerate() {
+                    child = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    let key = format!("{}: ", Value::String(k.clone()));
+                    let comma = if i + 1 < map.len() { "," } else { "" };
+                    self.write(v, &child, &key, comma);
+                }
+                self.closing_line(path, child, ["}", comma, ""]);
+            }
+            Value::Array(items) if !items.is_empty() => {
+                self.line(path, [key, "[", ""]);
+                let mut child = String::new();
+                for (i, v) in items.iter().enumerate() {
+                    child = format!("{path}[{i}]");
+                    let comma = if i + 1 < items.len() { "," } else { "" };
+                    self.write(v, &child, "", comma);
+                }
+                self.closing_line(path, child, ["]", comma, ""]);
+            }
+            // Scalars and empty containers, in compact JSON.
+            other => self.line(path, [key, &other.to_string(), comma]),
+        }
     }
 }
 
@@ -137,5 +237,113 @@ impl Case {
             Case::Block(c) => c.report_extras(),
             Case::Piles(c) => c.report_extras(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::{json, Value};
+
+    /// The seed's block case with `patch` applied at the JSON pointer `at`; `None` removes it.
+    fn block_with(at: &str, patch: Option<Value>) -> String {
+        let mut case: Value =
+            serde_json::from_str(crate::presets::get("paper-block-1.5m").unwrap())
+                .expect("preset is JSON");
+        let (parent, key) = at.rsplit_once('/').unwrap();
+        let parent = case.pointer_mut(parent).unwrap();
+        match (parent, patch) {
+            (Value::Object(m), Some(v)) => {
+                m.insert(key.to_string(), v);
+            }
+            (Value::Object(m), None) => {
+                m.remove(key);
+            }
+            (Value::Array(a), Some(v)) => a[key.parse::<usize>().unwrap()] = v,
+            (Value::Array(a), None) => {
+                a.remove(key.parse::<usize>().unwrap());
+            }
+            _ => unreachable!("patch inside a container"),
+        }
+        case.to_string()
+    }
+
+    #[test]
+    fn every_kind_of_parse_error_names_its_field() {
+        // (what, JSON pointer, patch, expected field, words of the message)
+        let table: [(&str, &str, Option<Value>, &str, &str); 8] = [
+            (
+                "wrong type",
+                "/block/depth",
+                Some(json!("deep")),
+                "block.depth",
+                "invalid type",
+            ),
+            (
+                "null in an array",
+                "/block/centre/1",
+                Some(Value::Null),
+                "block.centre[1]",
+                "null",
+            ),
+            (
+                "short array",
+                "/units/0/position",
+                Some(json!([0, 1])),
+                "units[0].position",
+                "length",
+            ),
+            (
+                "unknown field",
+                "/soil/shear_modulus_mpa",
+                Some(json!(49)),
+                "soil.shear_modulus_mpa",
+                "unknown field",
+            ),
+            (
+                "missing field",
+                "/block/size_x",
+                None,
+                "block",
+                "missing field `size_x`",
+            ),
+            (
+                "no untagged variant",
+                "/loads/0/point",
+                Some(json!(7)),
+                "loads[0].point",
+                "did not match",
+            ),
+            (
+                "unknown law",
+                "/loads/1/law",
+                Some(json!({"sawtooth": 1})),
+                "loads[1].law.sawtooth",
+                "unknown variant",
+            ),
+            (
+                "missing top-level field",
+                "/soil",
+                None,
+                "(case)",
+                "missing field `soil`",
+            ),
+        ];
+        for (what, at, patch, field, words) in table {
+            let problem = parse_case(&block_with(at, patch)).expect_err(what);
+            assert_eq!(problem.field, field, "{what}: {problem}");
+            assert!(problem.message.contains(words), "{what}: {problem}");
+            assert!(!problem.message.contains(" at line "), "{what}: {problem}");
+        }
+    }
+
+    #[test]
+    fn the_rewritten_case_is_the_same_json() {
+        // PathLines only re-lays the text out: the value it parses back is the one it was given.
+        let value: Value =
+            serde_json::from_str(crate::presets::get("paper-piles").unwrap()).unwrap();
+        let lines = PathLines::new(&value);
+        assert_eq!(serde_json::from_str::<Value>(&lines.text).unwrap(), value);
+        assert_eq!(lines.paths.len(), lines.text.lines().count());
     }
 }
