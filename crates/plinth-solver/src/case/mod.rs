@@ -109,6 +109,12 @@ pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
 pub fn from_value_naming_fields<T: serde::de::DeserializeOwned>(
     value: &serde_json::Value,
 ) -> Result<T, InputProblem> {
+    // The compact text first: laying the case out with its paths costs several times the parse
+    // (a path per table value), so it is done only to explain an error. Both texts are the same
+    // JSON, so they fail alike.
+    if let Ok(parsed) = serde_json::from_str(&value.to_string()) {
+        return Ok(parsed);
+    }
     let lines = PathLines::new(value);
     serde_json::from_str(&lines.text).map_err(|e| {
         let at = format!(" at line {} column {}", e.line(), e.column());
