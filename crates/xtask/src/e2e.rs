@@ -480,8 +480,9 @@ fn share_link_opens_in_a_fresh_profile(
     result
 }
 
-/// Live-edit timings on the block case (seed engine, 100-point G sweep shown), as the page
-/// reports them in `data-solve-ms` / `data-draw-ms`. Measured and reported, never asserted.
+/// Live-edit timings on the block case (seed engine, 100-point G sweep shown), then on the pile
+/// case, as the page reports them in `data-solve-ms` / `data-draw-ms`. Measured and reported,
+/// never asserted.
 fn measure_edit_timings(
     driver: &Driver,
     url: &str,
@@ -514,10 +515,31 @@ const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0
     other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
     otherSolve.push(Number(status.dataset.solveMs));
   }
+  const blockParts = status.dataset.drawParts;
+  // The same edits on the pile case (heavier: Novak's constants of every pile at every G).
+  const preset = document.getElementById('preset');
+  preset.value = 'paper-piles';
+  preset.dispatchEvent(new Event('change', {bubbles: true}));
+  const pilesSlide = [], pilesOther = [];
+  for (let i = 0; i < 21; i++) {
+    await frame();
+    const ps = document.getElementById('g-slider');
+    ps.value = String(Number(ps.min) + (i % 20 + 1) / 21 * (Number(ps.max) - Number(ps.min)));
+    ps.dispatchEvent(new Event('input', {bubbles: true}));
+    pilesSlide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  }
+  for (let i = 0; i < 11; i++) {
+    await frame();
+    const pf = document.getElementById('field-soil-poisson_ratio');
+    pf.value = String(0.28 + 0.002 * (i % 5));
+    pf.dispatchEvent(new Event('input', {bubbles: true}));
+    pilesOther.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  }
   done({slider_median_ms: med(slide), slider_solve_median_ms: med(slideSolve), other_edit_median_ms: med(other),
         other_edit_solve_median_ms: med(otherSolve), slider_samples: slide.length, other_samples: other.length,
         first_plot_ms: Number(status.dataset.firstPlotMs), slider_draw_parts_sample: parts[20],
-        last_draw_parts: status.dataset.drawParts});
+        last_draw_parts: blockParts, piles_slider_median_ms: med(pilesSlide),
+        piles_other_edit_median_ms: med(pilesOther)});
 })();";
     let v = driver.exec_async(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
