@@ -434,8 +434,10 @@ fn harmonics_fixed<const N: usize>(
     )
 }
 
-/// All harmonic solves: size-specialised for n ≤ 8 (every machine-foundation model), heap
-/// buffers otherwise.
+/// All harmonic solves: size-specialised for the rigid block's 6 DOFs (on soil or piles: the
+/// models that are swept over G, a hundred solves per edit), heap buffers otherwise. Each
+/// specialisation is about 9 KB of the browser build, so the other sizes, solved once per edit,
+/// take the general loop.
 fn solve_harmonics(
     filler: &Filler<'_>,
     spectrum: &LoadSpectrum,
@@ -444,14 +446,7 @@ fn solve_harmonics(
     n: usize,
 ) -> Result<HarmonicsOut, SolveError> {
     match n {
-        1 => harmonics_fixed::<1>(filler, spectrum, options, w0),
-        2 => harmonics_fixed::<2>(filler, spectrum, options, w0),
-        3 => harmonics_fixed::<3>(filler, spectrum, options, w0),
-        4 => harmonics_fixed::<4>(filler, spectrum, options, w0),
-        5 => harmonics_fixed::<5>(filler, spectrum, options, w0),
         6 => harmonics_fixed::<6>(filler, spectrum, options, w0),
-        7 => harmonics_fixed::<7>(filler, spectrum, options, w0),
-        8 => harmonics_fixed::<8>(filler, spectrum, options, w0),
         _ => {
             let zero = Complex64::new(0.0, 0.0);
             let mut a = vec![zero; n * n];
