@@ -378,3 +378,38 @@ fn profile_and_tip_options_reach_the_pile_constants() {
     }
     assert!(static_tip[(0, 0)] > base[(0, 0)]);
 }
+
+#[test]
+fn extras_from_an_analysis_already_solved_are_those_solved_afresh() {
+    // The page passes its own analysis's steady state for the head forces instead of solving the
+    // case a second time; both are the same linear solve, so the sections agree to round-off.
+    let p = preset();
+    let analysis = analyze_assembled(&p.assemble().unwrap(), &AnalysisOptions::full()).unwrap();
+    let given = p.report_extras_given(&analysis.steady_state);
+    let fresh = p.report_extras();
+    assert_eq!(
+        given.keys().collect::<Vec<_>>(),
+        fresh.keys().collect::<Vec<_>>()
+    );
+    fn numbers(v: &Value, out: &mut Vec<f64>) {
+        match v {
+            Value::Number(n) => out.push(n.as_f64().unwrap()),
+            Value::Array(a) => a.iter().for_each(|x| numbers(x, out)),
+            Value::Object(m) => m.values().for_each(|x| numbers(x, out)),
+            _ => {}
+        }
+    }
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    numbers(&given["pile_head_forces"], &mut a);
+    numbers(&fresh["pile_head_forces"], &mut b);
+    assert_eq!(a.len(), b.len());
+    assert!(
+        a.len() >= 4 * 6 * 6,
+        "4 piles × 6 components × 6 statistics"
+    );
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (x, y) in a.iter().zip(&b) {
+        assert_close("head force statistic", *x, *y, Tol::abs(1e-12 * scale));
+    }
+    assert_eq!(given["pile_constants"], fresh["pile_constants"]);
+}

@@ -724,8 +724,8 @@ pub fn solve(app: &mut App, with_sweep: bool) {
     match analyze_assembled(&assembled, &page_options()) {
         Ok(analysis) => {
             app.results = Some(Results {
+                extras: case.report_extras_given(&analysis.steady_state),
                 analysis,
-                extras: case.report_extras(),
                 points: assembled.points,
             });
             app.stale = false;

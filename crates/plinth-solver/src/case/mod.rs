@@ -244,6 +244,18 @@ impl Case {
             Case::Piles(c) => c.report_extras(),
         }
     }
+
+    /// [`Case::report_extras`] for a case already solved: `steady_state` is its steady state at the
+    /// reference point (an [`crate::analysis::Analysis`]'s), which the pile head forces reuse.
+    pub fn report_extras_given(
+        &self,
+        steady_state: &crate::steady_state::SteadyState,
+    ) -> serde_json::Map<String, serde_json::Value> {
+        match self {
+            Case::Piles(c) => c.report_extras_given(steady_state),
+            other => other.report_extras(),
+        }
+    }
 }
 
 #[cfg(test)]

@@ -633,8 +633,23 @@ impl PileCase {
 
     /// Kind-specific report sections: the block case's `mass_properties` (and `soil_constants`
     /// when `base_soil`), `pile_constants`, `pile_group` and `pile_head_forces`. Empty when the
-    /// case does not validate (the report then carries the problems).
+    /// case does not validate (the report then carries the problems). The head forces need the
+    /// steady state at the C.G., solved here; [`PileCase::report_extras_given`] takes one already
+    /// solved.
     pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
+        self.extras(None)
+    }
+
+    /// [`PileCase::report_extras`] with the head forces from `steady_state`, this case's steady
+    /// state at the combined C.G. (an [`crate::analysis::Analysis`]'s), instead of a second solve.
+    pub fn report_extras_given(
+        &self,
+        steady_state: &SteadyState,
+    ) -> serde_json::Map<String, serde_json::Value> {
+        self.extras(Some(steady_state))
+    }
+
+    fn extras(&self, given: Option<&SteadyState>) -> serde_json::Map<String, serde_json::Value> {
         let mut out = serde_json::Map::new();
         let Ok(v) = self.validate() else {
             return out;
@@ -708,10 +723,16 @@ impl PileCase {
             }),
         );
         // The head forces need the steady state of the C.G.
-        let mut options = AnalysisOptions::sweep();
-        options.points = false;
-        match analyze_assembled(&v.assembled, &options).and_then(|a| g.head_forces(&a.steady_state))
-        {
+        let forces = match given {
+            Some(steady_state) => g.head_forces(steady_state),
+            None => {
+                let mut options = AnalysisOptions::sweep();
+                options.points = false;
+                analyze_assembled(&v.assembled, &options)
+                    .and_then(|a| g.head_forces(&a.steady_state))
+            }
+        };
+        match forces {
             Ok(forces) => {
                 let list: Vec<Value> = g
                     .piles()
