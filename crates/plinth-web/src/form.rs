@@ -613,9 +613,9 @@ fn flat_columns(
 /// `shear_modulus` → `Shear modulus`.
 pub fn humanize(key: &str) -> String {
     let mut s = key.replace('_', " ");
-    if let Some(first) = s.get(0..1) {
-        let upper = first.to_uppercase();
-        s.replace_range(0..1, &upper);
+    // Keys are ASCII identifiers: no Unicode case tables needed (they are 4 KB of the wasm).
+    if let Some(first) = s.get_mut(0..1) {
+        first.make_ascii_uppercase();
     }
     s
 }
