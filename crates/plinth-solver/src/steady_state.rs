@@ -239,7 +239,7 @@ fn cabs1(z: Complex64) -> f64 {
 // Dense complex LU with partial pivoting (Golub & Van Loan, *Matrix Computations*, 4th ed.,
 // Alg. 3.4.1) on a row-major buffer. Written here rather than using `nalgebra::LU` so that the
 // ~100 harmonic solves of a case reuse stack buffers (no allocation per frequency), so that small
-// systems get a size-specialised copy (see `solve_harmonics`), and so that the 1-norm condition
+// the 6-DOF rigid block gets a size-specialised copy (see `solve_harmonics`), and so that the 1-norm condition
 // number comes from the same factors.
 
 /// 1-norm of the `n×n` row-major matrix in `a`.
@@ -351,7 +351,7 @@ fn inverse_norm1(
 type HarmonicsOut = (Vec<HarmonicResponse>, Vec<(f64, f64)>);
 
 /// One factorisation and solve per distinct harmonic, on caller-provided buffers of size ≥ n²
-/// and ≥ n. Inlined into size-specialised callers so that small systems run with known bounds.
+/// and ≥ n. Inlined into the size-specialised caller so that the 6-DOF block runs with known bounds.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn harmonics_loop(
