@@ -238,9 +238,9 @@ fn cabs1(z: Complex64) -> f64 {
 
 // Dense complex LU with partial pivoting (Golub & Van Loan, *Matrix Computations*, 4th ed.,
 // Alg. 3.4.1) on a row-major buffer. Written here rather than using `nalgebra::LU` so that the
-// ~100 harmonic solves of a case reuse stack buffers (no allocation per frequency), so that small
-// the 6-DOF rigid block gets a size-specialised copy (see `solve_harmonics`), and so that the 1-norm condition
-// number comes from the same factors.
+// ~100 harmonic solves of a case reuse stack buffers (no allocation per frequency), so that the
+// 6-DOF rigid block gets a size-specialised copy (see `solve_harmonics`), and so that the 1-norm
+// condition number comes from the same factors.
 
 /// 1-norm of the `n×n` row-major matrix in `a`.
 #[inline(always)]
