@@ -288,7 +288,7 @@ pub fn load_spectrum(
         }
         fundamentals.extend_from_slice(&s.fundamentals_rad_s);
     }
-    raw.sort_by(|a, b| a.0.total_cmp(&b.0));
+    crate::order::sort_by_f64_key(&mut raw, |r| r.0);
     let mut harmonics: Vec<LoadHarmonic> = Vec::new();
     let mut group_start = f64::NAN;
     for (w, i, x) in raw {

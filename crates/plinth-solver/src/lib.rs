@@ -21,6 +21,7 @@ pub mod integrate;
 pub mod load;
 pub mod mass;
 pub mod novak;
+pub mod order;
 pub mod piles;
 pub mod plane_strain;
 pub mod presets;

@@ -107,7 +107,9 @@ pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
     {
         return Err(StabilityError::NoConvergence);
     }
-    eigenvalues.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+    // Largest real part first, then largest imaginary part: two stable passes, the minor key first.
+    crate::order::sort_by_f64_key(&mut eigenvalues, |l| -l.im);
+    crate::order::sort_by_f64_key(&mut eigenvalues, |l| -l.re);
     let growth = eigenvalues
         .first()
         .map(|l| l.re)
@@ -186,8 +188,7 @@ pub fn undamped_modes(system: &LinearSystem) -> Modes {
     };
     let b = (&bt + bt.transpose()) * 0.5;
     let eig = b.symmetric_eigen();
-    let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
-    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let order = crate::order::argsort(eig.eigenvalues.as_slice());
     let lt = l.transpose();
     let mut modes = Vec::new();
     let mut non_positive = 0;

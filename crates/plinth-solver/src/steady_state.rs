@@ -501,7 +501,7 @@ pub fn common_period(
     options: &SteadyStateOptions,
 ) -> (CommonPeriod, Option<String>) {
     let mut fundamentals = spectrum.fundamentals_rad_s.clone();
-    fundamentals.sort_by(f64::total_cmp);
+    crate::order::sort_by_f64_key(&mut fundamentals, |&f| f);
     fundamentals.dedup_by(|a, b| (*a - *b).abs() <= options.merge_rel_tol * a.abs());
     if fundamentals.is_empty() {
         return (
@@ -1232,7 +1232,8 @@ fn refine_extremum(
             j += 1;
         }
     }
-    clusters.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // Best first.
+    crate::order::sort_by_f64_key(&mut clusters, |c| -c.0);
     clusters.truncate(MAX_CLUSTERS);
     for (bv, bi, first, last) in clusters {
         if bv + shortfall <= best.1 {

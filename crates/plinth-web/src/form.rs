@@ -443,7 +443,7 @@ pub fn build(doc: &Value) -> Node {
                 .unwrap_or(usize::MAX)
         };
         let mut keys: Vec<&String> = map.keys().collect();
-        keys.sort_by_key(|k| rank(k));
+        plinth_solver::order::sort_by_f64_key(&mut keys, |k| rank(k) as f64);
         for key in keys {
             if HIDDEN_KEYS.contains(&key.as_str()) {
                 continue;
