@@ -400,19 +400,25 @@ impl BlockCase {
     /// Output points: `combined C.G.`, each unit by name, `block C.G.`, `base centre A`, the
     /// block's top and base corners, then the case's `points`.
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
+        self.assemble_with_cg().map(|(assembled, _)| assembled)
+    }
+
+    /// [`BlockCase::assemble`] and the combined C.G. (m, case axes) from one validation: the pile
+    /// case needs both, at every point of its G sweep.
+    pub(crate) fn assemble_with_cg(&self) -> Result<(Assembled, Vector3<f64>), Vec<InputProblem>> {
         let v = self.validate()?;
-        let mut points: Vec<ResponsePoint> = vec![v
-            .assembly
-            .response_point("combined C.G.", v.assembly.cg_m())];
+        let cg = v.assembly.cg_m();
+        let mut points: Vec<ResponsePoint> = vec![v.assembly.response_point("combined C.G.", cg)];
         for (name, p) in v.model.named_points_m().into_iter().chain(v.user_points) {
             points.push(v.assembly.response_point(name, p));
         }
-        Ok(Assembled {
+        let assembled = Assembled {
             system: v.assembly.system,
             frequency_dependent: None,
             loads: v.loads,
             points,
-        })
+        };
+        Ok((assembled, cg))
     }
 
     /// The model in solver form (validated), for callers that want the mass properties and the

@@ -510,19 +510,15 @@ impl PileCase {
         let block_case = self.block_case();
         let mut problems = Vec::new();
         // The block part: its own validation names the same fields (version included).
-        let (assembly, assembled) = match (block_case.block_assembly(), block_case.assemble()) {
-            (Ok(a), Ok(s)) => (Some(a), Some(s)),
-            (Err(p), _) | (_, Err(p)) => {
+        let (assembled, cg) = match block_case.assemble_with_cg() {
+            Ok((s, cg)) => (Some(s), cg),
+            Err(p) => {
                 problems.extend(p);
-                (None, None)
+                (None, Vector3::zeros())
             }
         };
-        let cg = assembly
-            .as_ref()
-            .map(|a| a.cg_m())
-            .unwrap_or_else(Vector3::zeros);
         let piles = self.piles_si(cg, &mut problems);
-        let (Some(_), Some(mut assembled)) = (assembly, assembled) else {
+        let Some(mut assembled) = assembled else {
             return Err(problems);
         };
         if !problems.is_empty() {
