@@ -470,12 +470,18 @@ impl PileGroup {
                 }
             })
             .collect();
+        let transforms: Vec<Matrix6<Complex64>> = self
+            .heads
+            .iter()
+            .map(|h| h.transform.map(|v| Complex64::new(v, 0.0)))
+            .collect();
         for hr in &cg.harmonics {
             let z = self.head_impedances(hr.omega_rad_s).map_err(to_err)?;
             let x = nalgebra::Vector6::from_iterator(hr.response.iter().copied());
-            for ((h, zi), o) in self.heads.iter().zip(z).zip(out.iter_mut()) {
-                let t = h.transform.map(|v| Complex64::new(v, 0.0));
-                let f = zi * t * x;
+            for ((t, zi), o) in transforms.iter().zip(z).zip(out.iter_mut()) {
+                // The head's motion first (a vector), then its force: two matrix-vector products
+                // rather than a matrix-matrix one.
+                let f = zi * (t * x);
                 o.harmonics.push(HarmonicResponse {
                     omega_rad_s: hr.omega_rad_s,
                     multiple: hr.multiple,
