@@ -891,22 +891,24 @@ impl SteadyState {
             let name = |d: usize| self.dof_names[d].clone();
             // Two periodic signals share one complex inverse FFT (the second as the imaginary
             // part): half the transforms of one per DOF.
-            if let (Some(pair), Some(&(Some(ma), Some(mb)))) = (
-                evaluators.get(d..d + 2),
-                moments.get(d..d + 2).map(|m| (m[0], m[1])).as_ref(),
-            ) {
-                let lens = (
-                    periodic_grid_len(&pair[0], ma, span),
-                    periodic_grid_len(&pair[1], mb, span),
-                );
-                if let (Some(na), Some(nb)) = lens {
+            if let (Some(ma), Some(Some(mb))) = (moments[d], moments.get(d + 1).copied()) {
+                let (a, b) = (&evaluators[d], &evaluators[d + 1]);
+                if let (Some(na), Some(nb)) = (
+                    periodic_grid_len(a, ma, span),
+                    periodic_grid_len(b, mb, span),
+                ) {
                     let n = na.max(nb);
-                    let [a, b] = two_periodic_grids(&pair[0], &pair[1], n, &mut work);
+                    periodic_grids(a, Some(b), n, &mut work);
                     let h = span / n as f64;
-                    stats.push(stats_on_grid(&pair[0], Some(ma), &a, h, span, name(d)));
-                    stats.push(stats_on_grid(&pair[1], Some(mb), &b, h, span, name(d + 1)));
-                    work.grid = a;
-                    work.grid_b = b;
+                    stats.push(stats_on_grid(a, Some(ma), &work.grid, h, span, name(d)));
+                    stats.push(stats_on_grid(
+                        b,
+                        Some(mb),
+                        &work.grid_b,
+                        h,
+                        span,
+                        name(d + 1),
+                    ));
                     d += 2;
                     continue;
                 }
@@ -1058,29 +1060,23 @@ fn inverse_fft_in_place(work: &mut GridWork) {
     fft.process_with_scratch(&mut work.buf, &mut work.scratch);
 }
 
-/// The `n`-point grids of two real periodic signals from one inverse FFT of `X_a + i X_b`: its
-/// real part is `a`, its imaginary part `b`. Returns the work's two grid buffers, filled.
-fn two_periodic_grids(
-    a: &Evaluator<'_>,
-    b: &Evaluator<'_>,
-    n: usize,
-    work: &mut GridWork,
-) -> [Vec<f64>; 2] {
-    let zero = Complex64::new(0.0, 0.0);
+/// The `n`-point grid of the real periodic signal `a` into `work.grid`, and of `b`, if given,
+/// into `work.grid_b`, from one inverse FFT of `X_a + i X_b`: its real part is `a`, its imaginary
+/// part `b`.
+fn periodic_grids(a: &Evaluator<'_>, b: Option<&Evaluator<'_>>, n: usize, work: &mut GridWork) {
     work.buf.clear();
-    work.buf.resize(n, zero);
+    work.buf.resize(n, Complex64::new(0.0, 0.0));
     add_spectrum(a, Complex64::new(1.0, 0.0), &mut work.buf);
-    add_spectrum(b, Complex64::new(0.0, 1.0), &mut work.buf);
+    if let Some(b) = b {
+        add_spectrum(b, Complex64::new(0.0, 1.0), &mut work.buf);
+    }
     inverse_fft_in_place(work);
-    let (mut ga, mut gb) = (
-        std::mem::take(&mut work.grid),
-        std::mem::take(&mut work.grid_b),
-    );
-    ga.clear();
-    gb.clear();
-    ga.extend(work.buf.iter().map(|c| c.re));
-    gb.extend(work.buf.iter().map(|c| c.im));
-    [ga, gb]
+    work.grid.clear();
+    work.grid.extend(work.buf.iter().map(|c| c.re));
+    if b.is_some() {
+        work.grid_b.clear();
+        work.grid_b.extend(work.buf.iter().map(|c| c.im));
+    }
 }
 
 /// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`, whose
@@ -1097,12 +1093,7 @@ fn signal_stats(
     };
     let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, (osc_ms, m2), span) {
         Some(n) => {
-            work.buf.clear();
-            work.buf.resize(n, Complex64::new(0.0, 0.0));
-            add_spectrum(ev, Complex64::new(1.0, 0.0), &mut work.buf);
-            inverse_fft_in_place(work);
-            work.grid.clear();
-            work.grid.extend(work.buf.iter().map(|c| c.re));
+            periodic_grids(ev, None, n, work);
             (span / n as f64, &work.grid)
         }
         None => {
