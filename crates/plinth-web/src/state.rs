@@ -10,7 +10,7 @@ use crate::form::{self, FieldKind};
 use crate::json_path;
 use crate::units::UnitSystem;
 use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
-use plinth_solver::case::{parse_case, Case, ResponsePoint};
+use plinth_solver::case::{case_from_value, Case, ResponsePoint};
 use plinth_solver::error::SolveError;
 use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
@@ -704,7 +704,7 @@ pub fn solve(app: &mut App, with_sweep: bool) {
     }
     app.case_problems.clear();
     app.field_problems.clear();
-    let case = match parse_case(&app.doc.to_string()) {
+    let case = match case_from_value(&app.doc) {
         Ok(case) => case,
         Err(problem) => {
             app.case_problems
@@ -773,7 +773,7 @@ pub fn cross_check(app: &App) -> Result<Verification, String> {
     if app.stale {
         return Err("the input has problems; correct them first".into());
     }
-    let case = parse_case(&app.doc.to_string()).map_err(|p| p.to_string())?;
+    let case = case_from_value(&app.doc).map_err(|p| p.to_string())?;
     let assembled = case
         .assemble()
         .map_err(|p| SolveError::Invalid(p).to_string())?;
@@ -1148,7 +1148,7 @@ mod tests {
     fn the_scaled_block_sweep_equals_assembling_at_every_g() {
         for preset in ["paper-block-1.5m", "paper-block-0.3m"] {
             let app = App::new(preset);
-            let case = parse_case(&app.doc.to_string()).unwrap();
+            let case = case_from_value(&app.doc).unwrap();
             let scaled = sweep_with(&case, app.view.sweep_range_pa, true).unwrap();
             let assembled = sweep_with(&case, app.view.sweep_range_pa, false).unwrap();
             assert_eq!(scaled.g_pa, assembled.g_pa);

@@ -63,17 +63,23 @@ pub struct ResponsePoint {
 /// kind's own struct is deserialized from the case re-written by [`PathLines`], one key, value or
 /// bracket per line, so the line of serde's error is the line of the offending field.
 pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
-    use serde_json::Value;
-    let value: Value = serde_json::from_str(json).map_err(|e| {
+    let value: serde_json::Value = serde_json::from_str(json).map_err(|e| {
         InputProblem::new(
             format!("line {} column {}", e.line(), e.column()),
             e.to_string(),
         )
     })?;
-    let Value::Object(mut map) = value else {
+    case_from_value(&value)
+}
+
+/// [`parse_case`] for a case already parsed as JSON (the page keeps its document as a value):
+/// the same checks and messages, without writing it out and reading it back first.
+pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> {
+    use serde_json::Value;
+    let Value::Object(case) = value else {
         return Err(InputProblem::new("(case)", "a case must be a JSON object"));
     };
-    let kind = match map.remove("kind") {
+    let kind = match case.get("kind") {
         Some(Value::String(k)) => k,
         Some(other) => {
             return Err(InputProblem::new(
@@ -88,7 +94,12 @@ pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
             ))
         }
     };
-    let value = Value::Object(map);
+    let value = Value::Object(
+        case.iter()
+            .filter(|(k, _)| *k != "kind")
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect(),
+    );
     match kind.as_str() {
         "general" => from_value_naming_fields(&value).map(Case::General),
         "block" => from_value_naming_fields(&value).map(Case::Block),
