@@ -494,52 +494,40 @@ fn measure_edit_timings(
     let script = "
 const done = arguments[arguments.length - 1];
 const status = document.getElementById('status');
-const s = document.getElementById('g-slider');
-const f = document.getElementById('field-soil-poisson_ratio');
 const med = xs => { const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; };
 const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0)));
-(async () => {
-  const slide = [], other = [], slideSolve = [], otherSolve = [], parts = [];
-  for (let i = 0; i < 41; i++) {
+// `count` edits of the element `id`, the i-th to `value(el, i)`, one per frame; per edit the
+// total (solve + draw), the solve and the draw parts. The element is looked up at each edit,
+// since a preset change rebuilds the form.
+const edits = async (id, count, value) => {
+  const total = [], solve = [], parts = [];
+  for (let i = 0; i < count; i++) {
     await frame();
-    s.value = String(Number(s.min) + (i % 20 + 1) / 21 * (Number(s.max) - Number(s.min)));
-    s.dispatchEvent(new Event('input', {bubbles: true}));
-    slide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-    slideSolve.push(Number(status.dataset.solveMs));
+    const el = document.getElementById(id);
+    el.value = value(el, i);
+    el.dispatchEvent(new Event('input', {bubbles: true}));
+    total.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+    solve.push(Number(status.dataset.solveMs));
     parts.push(status.dataset.drawParts);
   }
-  for (let i = 0; i < 11; i++) {
-    await frame();
-    f.value = String(0.28 + 0.002 * (i % 5));
-    f.dispatchEvent(new Event('input', {bubbles: true}));
-    other.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-    otherSolve.push(Number(status.dataset.solveMs));
-  }
-  const blockParts = status.dataset.drawParts;
+  return {total, solve, parts};
+};
+const slide = (el, i) => String(Number(el.min) + (i % 20 + 1) / 21 * (Number(el.max) - Number(el.min)));
+const poisson = (el, i) => String(0.28 + 0.002 * (i % 5));
+(async () => {
+  const s = await edits('g-slider', 41, slide);
+  const o = await edits('field-soil-poisson_ratio', 11, poisson);
   // The same edits on the pile case (heavier: Novak's constants of every pile at every G).
   const preset = document.getElementById('preset');
   preset.value = 'paper-piles';
   preset.dispatchEvent(new Event('change', {bubbles: true}));
-  const pilesSlide = [], pilesOther = [];
-  for (let i = 0; i < 21; i++) {
-    await frame();
-    const ps = document.getElementById('g-slider');
-    ps.value = String(Number(ps.min) + (i % 20 + 1) / 21 * (Number(ps.max) - Number(ps.min)));
-    ps.dispatchEvent(new Event('input', {bubbles: true}));
-    pilesSlide.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-  }
-  for (let i = 0; i < 11; i++) {
-    await frame();
-    const pf = document.getElementById('field-soil-poisson_ratio');
-    pf.value = String(0.28 + 0.002 * (i % 5));
-    pf.dispatchEvent(new Event('input', {bubbles: true}));
-    pilesOther.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
-  }
-  done({slider_median_ms: med(slide), slider_solve_median_ms: med(slideSolve), other_edit_median_ms: med(other),
-        other_edit_solve_median_ms: med(otherSolve), slider_samples: slide.length, other_samples: other.length,
-        first_plot_ms: Number(status.dataset.firstPlotMs), slider_draw_parts_sample: parts[20],
-        last_draw_parts: blockParts, piles_slider_median_ms: med(pilesSlide),
-        piles_other_edit_median_ms: med(pilesOther)});
+  const ps = await edits('g-slider', 21, slide);
+  const po = await edits('field-soil-poisson_ratio', 11, poisson);
+  done({slider_median_ms: med(s.total), slider_solve_median_ms: med(s.solve), other_edit_median_ms: med(o.total),
+        other_edit_solve_median_ms: med(o.solve), slider_samples: s.total.length, other_samples: o.total.length,
+        first_plot_ms: Number(status.dataset.firstPlotMs), slider_draw_parts_sample: s.parts[20],
+        last_draw_parts: o.parts[o.parts.length - 1], piles_slider_median_ms: med(ps.total),
+        piles_other_edit_median_ms: med(po.total)});
 })();";
     let v = driver.exec_async(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
