@@ -1,119 +1,163 @@
-//! Bessel and Hankel functions of complex argument, as needed by the plane-strain soil reactions.
+//! Hankel functions of the second kind of complex argument, as needed by the plane-strain soil reactions.
 //!
-//! The soil reactions of FORMULAS.md §2.2 need `J_0, J_1, Y_0, Y_1` and the Hankel functions of
-//! the second kind `H_0^(2), H_1^(2), H_2^(2)` at `a0* = a0/√(1+2iD)`, i.e. in the fourth quadrant
-//! close to the positive real axis. All values are dimensionless.
+//! The soil reactions of FORMULAS.md §2.2 need `H_0^(2), H_1^(2), H_2^(2)` at `a0* = a0/√(1+2iD)`
+//! (times a real wave-speed ratio), i.e. in the fourth quadrant close to the positive real axis.
+//! All values are dimensionless. Two methods, each where it is accurate to a few units of the last
+//! digit (checked against the Amos TOMS 644 port `complex-bessel` in the tests):
 //!
-//! The numbers come from the `complex-bessel` crate, a pure-Rust port of D. E. Amos,
-//! *Algorithm 644*, ACM TOMS 12 (1986) 265–273 (no C or Fortran, builds for wasm32). This module
-//! only fixes the orders we need, turns the crate's errors into [`BesselError`], and offers the
-//! exponentially scaled Hankel values that the reaction *ratios* need (the scale factor cancels,
-//! so large hysteretic damping or large `a0` cannot underflow).
+//! - `|z| ≤ 2`: the ascending series of `J_0, J_1` (A&S 9.1.10) and `Y_0, Y_1` (A&S 9.1.11 with
+//!   `ψ(k+1) = −γ + H_k`, A&S 6.3.2), combined as `H^(2) = J − iY` (A&S 9.1.4). Every term is at
+//!   most `(|z|/2)^{2k}/(k!)² ≤ 1`, so nothing cancels; the loss in `J − iY` is `e^{2|Im z|} ≤ e⁴`.
+//! - `|z| > 2`: the Laplace-type integral of `K_ν` (DLMF 10.32.8, `Re ν > −½`, `|ph w| < π`)
+//!   `K_ν(w) = √(π/(2w)) e^{−w}/Γ(ν+½) ∫₀^∞ e^{−u} u^{ν−½} (1 + u/(2w))^{ν−½} du`,
+//!   taken to `H^(2)_ν(z) = (2i/π) e^{iνπ/2} K_ν(iz)` (DLMF 10.27.8). With `u = t²` the integrand
+//!   is an even, Gaussian-damped analytic function of `t` whose nearest singularity
+//!   (`t² = −2iz`) lies at distance `≥ √|z| > √2` from the real axis for `z` in the fourth quadrant,
+//!   so the trapezoidal rule converges geometrically (Trefethen & Weideman, SIAM Review 56 (2014)
+//!   385–458, Thm 5.1: error `~ e^{d² − 2πd/h}` for a strip of half-width `d`). Step `h = 1/4`
+//!   and 26 nodes give `e^{2 − 35.5} ≈ 3e-15` at `|z| = 2`, smaller beyond; the Gaussian is below
+//!   `1e-16` past `t = 6.25`. No overflow, no loss of precision for any `|z|`.
 //!
-//! Tests: Abramowitz & Stegun (1964) Table 9.1 (real argument) and Table 9.8 (`J_n(ix) = iⁿ I_n(x)`),
-//! the Wronskian `J_1 Y_0 − J_0 Y_1 = 2/(πz)` (A&S 9.1.16) and the recurrence
-//! `H_2 = (2/z) H_1 − H_0` (A&S 9.1.27) at complex `z`, and an independent power series
-//! (A&S 9.1.10) written in the test.
+//! `H_2` follows from the recurrence `H_2 = (2/z) H_1 − H_0` (A&S 9.1.27).
+//!
+//! Why our own code: these are two fixed orders on one quadrant; the general Amos port
+//! (arbitrary order, all quadrants, Airy functions) was a tenth of the page's WebAssembly.
 
 use num_complex::Complex64;
+use std::f64::consts::PI;
 use std::fmt;
 
-/// Why a Bessel or Hankel value could not be computed.
+/// Why a Hankel value could not be computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum BesselError {
-    /// The argument is zero, where `Y_n` and `H_n` are infinite.
+    /// The argument is zero, where `H_n^(2)` is infinite.
     ZeroArgument,
     /// The argument is NaN or infinite.
     NotFinite,
-    /// `|z|` is too small or too large for a finite, meaningful result (Amos' overflow or
-    /// total-precision-loss limits, `|z|` beyond about 1e9).
+    /// The argument is outside the closed fourth quadrant (`Re z ≥ 0`, `Im z ≤ 0`), where the
+    /// soil's damped wavenumbers lie and where the method is accurate.
+    OutsideFourthQuadrant,
+    /// `|z|` is so small that `H_1^(2)(z) ~ 2i/(πz)` overflows (below about 1e-308).
     OutOfRange,
-    /// Amos' series or recurrence did not converge (documented as rare; never seen here).
-    NoConvergence,
 }
 
 impl fmt::Display for BesselError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BesselError::ZeroArgument => write!(f, "Bessel/Hankel function at zero argument"),
-            BesselError::NotFinite => write!(f, "Bessel/Hankel function of a non-finite argument"),
-            BesselError::OutOfRange => write!(f, "Bessel/Hankel argument out of range"),
-            BesselError::NoConvergence => write!(f, "Bessel/Hankel evaluation did not converge"),
+            BesselError::ZeroArgument => write!(f, "Hankel function at zero argument"),
+            BesselError::NotFinite => write!(f, "Hankel function of a non-finite argument"),
+            BesselError::OutsideFourthQuadrant => write!(
+                f,
+                "Hankel function argument outside the fourth quadrant (needs Re ≥ 0, Im ≤ 0)"
+            ),
+            BesselError::OutOfRange => write!(f, "Hankel function argument too small"),
         }
     }
 }
 
 impl std::error::Error for BesselError {}
 
-fn check(z: Complex64, singular_at_zero: bool) -> Result<(), BesselError> {
-    if !z.re.is_finite() || !z.im.is_finite() {
-        return Err(BesselError::NotFinite);
-    }
-    if singular_at_zero && z.re == 0.0 && z.im == 0.0 {
-        return Err(BesselError::ZeroArgument);
-    }
-    Ok(())
-}
+/// Euler's constant γ (A&S 6.1.3).
+const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
-fn map_err(e: complex_bessel::Error) -> BesselError {
-    match e {
-        complex_bessel::Error::InvalidInput => BesselError::NotFinite,
-        complex_bessel::Error::Overflow | complex_bessel::Error::TotalPrecisionLoss => {
-            BesselError::OutOfRange
-        }
-        complex_bessel::Error::ConvergenceFailure => BesselError::NoConvergence,
-    }
-}
+/// Below this modulus the ascending series is used, above it the trapezoidal integral (see the
+/// module documentation for the error of each on its side).
+const SERIES_RADIUS: f64 = 2.0;
 
-/// `J_0(z)`, Bessel function of the first kind of order 0 (dimensionless).
-pub fn j0(z: Complex64) -> Result<Complex64, BesselError> {
-    check(z, false)?;
-    complex_bessel::besselj(0.0, z).map_err(map_err)
-}
+/// Trapezoidal step in `t` and number of nodes `t = 0, h, …, 25h` of the integral.
+const STEP: f64 = 0.25;
+const NODES: usize = 26;
 
-/// `J_1(z)`, Bessel function of the first kind of order 1 (dimensionless).
-pub fn j1(z: Complex64) -> Result<Complex64, BesselError> {
-    check(z, false)?;
-    complex_bessel::besselj(1.0, z).map_err(map_err)
-}
-
-/// `Y_0(z)`, Bessel function of the second kind of order 0 (dimensionless; `z ≠ 0`).
-pub fn y0(z: Complex64) -> Result<Complex64, BesselError> {
-    check(z, true)?;
-    complex_bessel::bessely(0.0, z).map_err(map_err)
-}
-
-/// `Y_1(z)`, Bessel function of the second kind of order 1 (dimensionless; `z ≠ 0`).
-pub fn y1(z: Complex64) -> Result<Complex64, BesselError> {
-    check(z, true)?;
-    complex_bessel::bessely(1.0, z).map_err(map_err)
-}
+/// Series terms: at `|z| ≤ 2` the `k`-th term is below `1/(k!)²`, under 1e-17 from `k = 12`.
+const SERIES_TERMS: u32 = 14;
 
 /// `[H_0^(2)(z), H_1^(2)(z), H_2^(2)(z)]`, Hankel functions of the second kind
-/// `H_n^(2) = J_n − i Y_n` (dimensionless; `z ≠ 0`).
+/// `H_n^(2) = J_n − i Y_n` (dimensionless; `z ≠ 0` in the fourth quadrant).
 ///
 /// With the time factor `e^{iωt}` these are the outgoing waves of FORMULAS.md §2.2.
 pub fn hankel2_012(z: Complex64) -> Result<[Complex64; 3], BesselError> {
-    hankel2_seq(z, complex_bessel::Scaling::Unscaled)
+    let scale = (-Complex64::i() * z).exp();
+    let h = hankel2_012_scaled(z)?;
+    let out = h.map(|v| v * scale);
+    finite(out)
 }
 
-/// `e^{iz} · [H_0^(2)(z), H_1^(2)(z), H_2^(2)(z)]` (dimensionless; `z ≠ 0`).
+/// `e^{iz} · [H_0^(2)(z), H_1^(2)(z), H_2^(2)(z)]` (dimensionless; `z ≠ 0` in the fourth quadrant).
 ///
 /// The common factor `e^{iz}` removes the exponential decay of `H^(2)` in the lower half-plane,
-/// so ratios such as `H_1/H_0` are accurate for any `|z|` the crate accepts.
+/// so ratios such as `H_1/H_0` are accurate for any `|z|`.
 pub fn hankel2_012_scaled(z: Complex64) -> Result<[Complex64; 3], BesselError> {
-    hankel2_seq(z, complex_bessel::Scaling::Exponential)
+    if !z.re.is_finite() || !z.im.is_finite() {
+        return Err(BesselError::NotFinite);
+    }
+    if z.re == 0.0 && z.im == 0.0 {
+        return Err(BesselError::ZeroArgument);
+    }
+    if z.re < 0.0 || z.im > 0.0 {
+        return Err(BesselError::OutsideFourthQuadrant);
+    }
+    let [h0, h1] = if z.norm() <= SERIES_RADIUS {
+        scaled_by_series(z)
+    } else {
+        scaled_by_integral(z)
+    };
+    finite([h0, h1, 2.0 / z * h1 - h0])
 }
 
-fn hankel2_seq(
-    z: Complex64,
-    scaling: complex_bessel::Scaling,
-) -> Result<[Complex64; 3], BesselError> {
-    check(z, true)?;
-    let mut out = [Complex64::new(0.0, 0.0); 3];
-    complex_bessel::hankel2_seq_into(0.0, z, scaling, &mut out).map_err(map_err)?;
-    Ok(out)
+fn finite(h: [Complex64; 3]) -> Result<[Complex64; 3], BesselError> {
+    if h.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+        Ok(h)
+    } else {
+        Err(BesselError::OutOfRange)
+    }
+}
+
+/// `e^{iz} [H_0^(2), H_1^(2)]` from the ascending series of `J` and `Y` (A&S 9.1.10, 9.1.11).
+fn scaled_by_series(z: Complex64) -> [Complex64; 2] {
+    let minus_q = -z * z / 4.0;
+    // k-th terms (−q)^k/(k!)² and (−q)^k/(k!(k+1)!), and the harmonic number H_k.
+    let (mut t0, mut t1, mut harmonic) = (Complex64::new(1.0, 0.0), Complex64::new(1.0, 0.0), 0.0);
+    let (mut j0, mut j1) = (t0, t1);
+    // Σ (−1)^{k+1} H_k q^k/(k!)² (A&S 9.1.13) and Σ (ψ(k+1)+ψ(k+2)) (−q)^k/(k!(k+1)!).
+    let mut y0_sum = Complex64::new(0.0, 0.0);
+    let mut y1_sum = t1 * (1.0 - 2.0 * EULER_GAMMA);
+    for k in 1..=SERIES_TERMS {
+        let k = f64::from(k);
+        harmonic += 1.0 / k;
+        t0 *= minus_q / (k * k);
+        t1 *= minus_q / (k * (k + 1.0));
+        j0 += t0;
+        j1 += t1;
+        y0_sum -= t0 * harmonic;
+        y1_sum += t1 * (2.0 * (harmonic - EULER_GAMMA) + 1.0 / (k + 1.0));
+    }
+    let half = z / 2.0;
+    let log_half = half.ln();
+    let j1 = half * j1;
+    let y0 = 2.0 / PI * ((log_half + EULER_GAMMA) * j0 + y0_sum);
+    let y1 = -2.0 / (PI * z) + 2.0 / PI * log_half * j1 - half / PI * y1_sum;
+    let scale = (Complex64::i() * z).exp();
+    let i = Complex64::i();
+    [scale * (j0 - i * y0), scale * (j1 - i * y1)]
+}
+
+/// `e^{iz} [H_0^(2), H_1^(2)]` from DLMF 10.32.8 by the trapezoidal rule in `t = √u`.
+fn scaled_by_integral(z: Complex64) -> [Complex64; 2] {
+    let w = Complex64::i() * z;
+    let inv_2w = 1.0 / (2.0 * w);
+    let (mut s0, mut s1) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+    for k in 0..NODES {
+        let t = STEP * k as f64;
+        let t2 = t * t;
+        let weight = if k == 0 { 0.5 } else { 1.0 } * (-t2).exp();
+        let root = (1.0 + t2 * inv_2w).sqrt();
+        s0 += weight / root;
+        s1 += weight * t2 * root;
+    }
+    // ∫₀^∞ = h Σ'; the factor 2 is du = 2t dt; Γ(½) = √π, Γ(3/2) = √π/2.
+    let common = 2.0 * STEP * Complex64::new(0.0, 2.0 / PI) * (PI / (2.0 * w)).sqrt() / PI.sqrt();
+    [common * s0, common * Complex64::i() * 2.0 * s1]
 }
 
 #[cfg(test)]
@@ -177,131 +221,132 @@ mod tests {
     #[test]
     fn real_argument_matches_abramowitz_stegun_table_9_1() {
         // The table is printed to 10 digits after the point: 1e-10 absolute is its rounding.
+        // On the real axis H^(2) = J − iY (A&S 9.1.4).
         let tol = Tol::abs(1.5e-10);
         for row in AS_TABLE_9_1 {
-            let z = c(row[0], 0.0);
-            assert_close("J0", j0(z).unwrap().re, row[1], tol);
-            assert_close("J1", j1(z).unwrap().re, row[2], tol);
-            assert_close("Y0", y0(z).unwrap().re, row[3], tol);
-            assert_close("Y1", y1(z).unwrap().re, row[4], tol);
-            // H^(2) = J − iY on the real axis (A&S 9.1.4).
-            let h = hankel2_012(z).unwrap();
-            assert_close("Re H0", h[0].re, row[1], tol);
-            assert_close("Im H0", h[0].im, -row[3], tol);
-            assert_close("Re H1", h[1].re, row[2], tol);
-            assert_close("Im H1", h[1].im, -row[4], tol);
+            let h = hankel2_012(c(row[0], 0.0)).unwrap();
+            assert_close("J0 = Re H0", h[0].re, row[1], tol);
+            assert_close("Y0 = -Im H0", -h[0].im, row[3], tol);
+            assert_close("J1 = Re H1", h[1].re, row[2], tol);
+            assert_close("Y1 = -Im H1", -h[1].im, row[4], tol);
         }
     }
 
     #[test]
-    fn imaginary_argument_gives_modified_bessel_table_9_8() {
-        // J_0(ix) = I_0(x), J_1(ix) = i I_1(x) (A&S 9.6.3); I_0(1), I_1(1), I_0(2), I_1(2) from
-        // A&S Table 9.8 (10 digits).
-        let tol = Tol::abs(1.5e-10);
-        for (x, i0, i1) in [
-            (1.0, 1.266_065_877_8, 0.565_159_104_0),
-            (2.0, 2.279_585_302_3, 1.590_636_854_6),
+    fn negative_imaginary_axis_gives_modified_bessel_k_of_table_9_8() {
+        // H_0^(2)(−ix) = (2i/π) K_0(x), H_1^(2)(−ix) = −(2/π) K_1(x) (DLMF 10.27.8);
+        // K_0, K_1 at x = 1, 2 from A&S Table 9.8 and at x = 5 from e^x K_n(x) there
+        // (10 digits; re-checked with mpmath 1.3). 1e-10 relative is the table's rounding.
+        for (x, k0, k1) in [
+            (1.0, 0.421_024_438_2, 0.601_907_230_2),
+            (2.0, 0.113_893_872_7, 0.139_865_881_8),
+            (5.0, 0.003_691_098_334, 0.004_044_613_445),
         ] {
-            let z = c(0.0, x);
-            let a = j0(z).unwrap();
-            let b = j1(z).unwrap();
-            assert_close("Re J0(ix)", a.re, i0, tol);
-            assert_close("Im J0(ix)", a.im, 0.0, tol);
-            assert_close("Re J1(ix)", b.re, 0.0, tol);
-            assert_close("Im J1(ix)", b.im, i1, tol);
+            let h = hankel2_012(c(0.0, -x)).unwrap();
+            let tol0 = Tol {
+                rel: 1e-9,
+                abs: 1e-12,
+            };
+            assert_close("Re H0(-ix)", h[0].re, 0.0, Tol::abs(1e-12));
+            assert_close("Im H0(-ix)", h[0].im, 2.0 / PI * k0, tol0);
+            assert_close("Re H1(-ix)", h[1].re, -2.0 / PI * k1, tol0);
+            assert_close("Im H1(-ix)", h[1].im, 0.0, Tol::abs(1e-12));
         }
     }
 
-    /// Arguments like the soil's a0* = a0/√(1+2iD): fourth quadrant, small to large modulus.
+    /// Arguments like the soil's a0* = a0/√(1+2iD), times the wave-speed ratios 1 and 1/η,
+    /// from very small to very large modulus, plus the two edges of the quadrant.
     fn soil_like_arguments() -> Vec<Complex64> {
         let mut zs = Vec::new();
-        for a0 in [0.01, 0.1, 0.3, 1.0, 3.0, 8.0, 20.0, 60.0] {
-            for d in [0.0, 0.05, 0.2, 0.5] {
-                zs.push(c(a0, 0.0) / c(1.0, 2.0 * d).sqrt());
+        for a0 in [
+            1e-4, 0.01, 0.1, 0.3, 1.0, 1.9, 2.1, 3.0, 8.0, 20.0, 60.0, 400.0, 1e4,
+        ] {
+            for d in [0.0, 0.02, 0.05, 0.2, 0.5, 2.0] {
+                for ratio in [1.0, 0.5] {
+                    zs.push(c(a0 * ratio, 0.0) / c(1.0, 2.0 * d).sqrt());
+                }
             }
+            zs.push(c(0.0, -a0));
+            zs.push(Complex64::from_polar(a0, -1.2));
         }
-        zs.push(c(2.0, 1.5));
-        zs.push(c(-1.5, 0.7));
         zs
     }
 
     #[test]
-    fn wronskian_holds_at_complex_arguments() {
-        // A&S 9.1.16: J_1 Y_0 − J_0 Y_1 = 2/(πz). Amos is accurate normwise, so compare with a
-        // relative tolerance scaled by the sizes of the products involved.
+    fn scaled_values_agree_with_the_amos_algorithm() {
+        // complex-bessel is a port of D. E. Amos, ACM TOMS 644 (1986): an independent method
+        // (uniform asymptotic expansions, Miller recurrence, Wronskian normalisation). Both are
+        // accurate to about 1e-15 relative here; 1e-13 allows for Amos' own stated precision.
+        let scaled = complex_bessel::Scaling::Exponential;
         for z in soil_like_arguments() {
-            let (a0, a1, b0, b1) = (
-                j0(z).unwrap(),
-                j1(z).unwrap(),
-                y0(z).unwrap(),
-                y1(z).unwrap(),
-            );
-            let w = a1 * b0 - a0 * b1;
-            let expected = 2.0 / (PI * z);
-            let scale = (a1 * b0).norm() + (a0 * b1).norm();
-            let tol = Tol::abs(1e-13 * scale);
-            assert_close("Re W", w.re, expected.re, tol);
-            assert_close("Im W", w.im, expected.im, tol);
-        }
-    }
-
-    #[test]
-    fn hankel_is_j_minus_i_y_and_obeys_recurrence() {
-        for z in soil_like_arguments() {
-            let h = hankel2_012(z).unwrap();
-            let i = c(0.0, 1.0);
-            let h0 = j0(z).unwrap() - i * y0(z).unwrap();
-            let h1 = j1(z).unwrap() - i * y1(z).unwrap();
-            let tol0 = Tol::abs(1e-13 * (h[0].norm() + y0(z).unwrap().norm()));
-            let tol1 = Tol::abs(1e-13 * (h[1].norm() + y1(z).unwrap().norm()));
-            assert_close("Re H0", h[0].re, h0.re, tol0);
-            assert_close("Im H0", h[0].im, h0.im, tol0);
-            assert_close("Re H1", h[1].re, h1.re, tol1);
-            assert_close("Im H1", h[1].im, h1.im, tol1);
-            // A&S 9.1.27: H_2 = (2/z) H_1 − H_0.
-            let rec = 2.0 / z * h[1] - h[0];
-            let tol2 = Tol::abs(1e-13 * (rec.norm() + h[0].norm()));
-            assert_close("Re H2", h[2].re, rec.re, tol2);
-            assert_close("Im H2", h[2].im, rec.im, tol2);
-            // Scaled values differ by exactly e^{iz}.
-            let s = hankel2_012_scaled(z).unwrap();
-            let f = (i * z).exp();
+            let mut amos = [Complex64::new(0.0, 0.0); 3];
+            complex_bessel::hankel2_seq_into(0.0, z, scaled, &mut amos).unwrap();
+            let ours = hankel2_012_scaled(z).unwrap();
             for n in 0..3 {
-                let tol = Tol::abs(1e-13 * s[n].norm());
-                assert_close("Re scaled", s[n].re, (f * h[n]).re, tol);
-                assert_close("Im scaled", s[n].im, (f * h[n]).im, tol);
+                let tol = Tol {
+                    rel: 1e-13,
+                    abs: 1e-13 * amos[n].norm(),
+                };
+                let name = format!("H{n}(z = {z})");
+                assert_close(&format!("Re {name}"), ours[n].re, amos[n].re, tol);
+                assert_close(&format!("Im {name}"), ours[n].im, amos[n].im, tol);
             }
         }
     }
 
     #[test]
-    fn small_argument_agrees_with_independent_power_series() {
-        // A&S 9.1.10: J_n(z) = (z/2)^n Σ_k (−z²/4)^k / (k! (n+k)!), summed here to 40 terms,
-        // which converges to machine precision for |z| ≤ 3.
-        fn series(n: i32, z: Complex64) -> Complex64 {
-            let q = -z * z / 4.0;
-            let mut term = (z / 2.0).powi(n) / (1..=n).map(f64::from).product::<f64>();
-            let mut sum = term;
-            for k in 1..40 {
-                term = term * q / (f64::from(k) * f64::from(n + k));
-                sum += term;
+    fn series_and_integral_agree_where_they_meet() {
+        // The two methods are independent formulas (A&S 9.1.10-11 vs DLMF 10.32.8). From the
+        // switch |z| = 2 to 3 both are valid (14 series terms reach 1e-17 at |z| = 3); the series
+        // loses up to e^{2|Im z|} to cancellation in J − iY, the integral ~1e-15.
+        for r in [2.0, 2.5, 3.0] {
+            for phase in [0.0, -0.3, -0.8, -1.3, -PI / 2.0] {
+                let z = Complex64::from_polar(r, phase);
+                let (s, i) = (scaled_by_series(z), scaled_by_integral(z));
+                for n in 0..2 {
+                    let tol = Tol::abs(2e-14 * (2.0 * z.im.abs()).exp() * i[n].norm());
+                    assert_close("Re", s[n].re, i[n].re, tol);
+                    assert_close("Im", s[n].im, i[n].im, tol);
+                }
             }
-            sum
-        }
-        for z in [c(0.3, -0.1), c(1.0, -0.4), c(2.5, -1.0), c(3.0, 0.0)] {
-            let tol = Tol::abs(1e-14);
-            assert_close("Re J0", j0(z).unwrap().re, series(0, z).re, tol);
-            assert_close("Im J0", j0(z).unwrap().im, series(0, z).im, tol);
-            assert_close("Re J1", j1(z).unwrap().re, series(1, z).re, tol);
-            assert_close("Im J1", j1(z).unwrap().im, series(1, z).im, tol);
         }
     }
 
     #[test]
-    fn zero_and_non_finite_arguments_are_errors_not_panics() {
-        assert_eq!(y0(c(0.0, 0.0)), Err(BesselError::ZeroArgument));
+    fn unscaled_values_differ_by_exactly_the_scale_factor() {
+        for z in [c(0.5, -0.1), c(3.0, -0.4), c(12.0, -1.0)] {
+            let (h, s) = (hankel2_012(z).unwrap(), hankel2_012_scaled(z).unwrap());
+            let f = (Complex64::i() * z).exp();
+            for n in 0..3 {
+                let tol = Tol::abs(1e-14 * s[n].norm());
+                assert_close("Re", (f * h[n]).re, s[n].re, tol);
+                assert_close("Im", (f * h[n]).im, s[n].im, tol);
+            }
+        }
+    }
+
+    #[test]
+    fn bad_arguments_are_errors_not_panics() {
         assert_eq!(hankel2_012(c(0.0, 0.0)), Err(BesselError::ZeroArgument));
-        assert_eq!(j0(c(f64::NAN, 0.0)), Err(BesselError::NotFinite));
-        assert_close("J0(0)", j0(c(0.0, 0.0)).unwrap().re, 1.0, Tol::abs(0.0));
+        assert_eq!(
+            hankel2_012_scaled(c(f64::NAN, 0.0)),
+            Err(BesselError::NotFinite)
+        );
+        assert_eq!(
+            hankel2_012_scaled(c(1.0, f64::INFINITY)),
+            Err(BesselError::NotFinite)
+        );
+        assert_eq!(
+            hankel2_012_scaled(c(1.0, 0.5)),
+            Err(BesselError::OutsideFourthQuadrant)
+        );
+        assert_eq!(
+            hankel2_012_scaled(c(-1.0, -0.5)),
+            Err(BesselError::OutsideFourthQuadrant)
+        );
+        assert_eq!(
+            hankel2_012_scaled(c(1e-310, 0.0)),
+            Err(BesselError::OutOfRange)
+        );
     }
 }

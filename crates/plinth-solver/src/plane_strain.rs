@@ -192,15 +192,15 @@ mod tests {
     #[test]
     fn elastic_vertical_matches_the_real_form_with_j_and_y() {
         // FORMULAS.md §2.2 elastic form: S_w1 = 2π a0 (J1J0 + Y1Y0)/(J0² + Y0²),
-        // S_w2 = 4/(J0² + Y0²); it uses the unscaled J and Y, an independent path through the
-        // crate. 1e-12 relative: both are double-precision evaluations of the same number.
+        // S_w2 = 4/(J0² + Y0²); it uses J and Y from the Amos TOMS 644 port (complex-bessel), an
+        // independent method. 1e-12 relative: both are double-precision evaluations of the same number.
         for a0 in [0.05, 0.3, 1.0, 2.5, 7.0] {
             let z = Complex64::new(a0, 0.0);
             let (j0, j1, y0, y1) = (
-                bessel::j0(z).unwrap().re,
-                bessel::j1(z).unwrap().re,
-                bessel::y0(z).unwrap().re,
-                bessel::y1(z).unwrap().re,
+                complex_bessel::besselj(0.0, z).unwrap().re,
+                complex_bessel::besselj(1.0, z).unwrap().re,
+                complex_bessel::bessely(0.0, z).unwrap().re,
+                complex_bessel::bessely(1.0, z).unwrap().re,
             );
             let den = j0 * j0 + y0 * y0;
             let s = vertical(a0, 0.0).unwrap();
