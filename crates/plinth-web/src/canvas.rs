@@ -7,14 +7,13 @@
 //!   and the CSS size, not the bitmap's: a chart scaled by CSS was drawn at the wrong size, and an
 //!   off-screen canvas, which has no box, at zero). Here the size is the bitmap's own
 //!   `width` × `height`, which is what the drawing calls address.
-//! - **Text size.** plotters asks the font backend, which on the web measures every tick label
-//!   and caption by appending a `<span>` to the page and reading its offset size: one forced
-//!   layout per text, dozens per chart. Here the canvas context measures it (`measureText`),
+//! - **Text size.** Its default asks the text style to lay itself out, and plotters' own font
+//!   backend on the web measures every text by appending a `<span>` to the page and reading its
+//!   offset size: one forced layout per text, dozens per chart. Here the canvas context measures it (`measureText`),
 //!   with the same font string the canvas draws it with, so the measure is also the right one.
 
-use plotters::prelude::*;
 use plotters_backend::{
-    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingErrorKind,
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
 };
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;

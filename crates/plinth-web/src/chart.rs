@@ -1,22 +1,40 @@
-//! Chart specifications built from results, and drawing them on any plotters backend.
+//! Chart specifications built from results, and drawing them on any plotters drawing backend.
 //!
-//! Pure: the page draws on a canvas, the native tests draw into an SVG string.
+//! Pure: the page draws through plotters-canvas (`crate::canvas`), the native tests into an SVG
+//! string through plotters-svg. The layout (title, axes, ticks, grid, curves, legend) is drawn
+//! here with the backend's primitives rather than by plotters' chart builder: the charts need a
+//! fraction of it, and its generic coordinate, mesh and element machinery was a tenth of the
+//! page's WebAssembly.
 
-use plotters::coord::ranged1d::ValueFormatter;
-use plotters::coord::Shift;
-use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters_backend::text_anchor::{HPos, Pos, VPos};
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+    FontFamily, FontTransform,
+};
+
+/// A colour, 8 bits per channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rgb(pub u8, pub u8, pub u8);
 
 /// Okabe–Ito colour-blind-safe palette (Okabe & Ito 2008, "Color Universal Design").
-pub const PALETTE: [RGBColor; 7] = [
-    RGBColor(0, 114, 178),   // blue
-    RGBColor(213, 94, 0),    // vermillion
-    RGBColor(0, 158, 115),   // bluish green
-    RGBColor(204, 121, 167), // reddish purple
-    RGBColor(230, 159, 0),   // orange
-    RGBColor(86, 180, 233),  // sky blue
-    RGBColor(0, 0, 0),       // black
+pub const PALETTE: [Rgb; 7] = [
+    Rgb(0, 114, 178),   // blue
+    Rgb(213, 94, 0),    // vermillion
+    Rgb(0, 158, 115),   // bluish green
+    Rgb(204, 121, 167), // reddish purple
+    Rgb(230, 159, 0),   // orange
+    Rgb(86, 180, 233),  // sky blue
+    Rgb(0, 0, 0),       // black
 ];
+
+const WHITE: Rgb = Rgb(255, 255, 255);
+const BLACK: Rgb = Rgb(0, 0, 0);
+/// Major grid lines.
+const GRID: Rgb = Rgb(225, 225, 225);
+/// Marker lines (e.g. the current G).
+const MARKER: Rgb = Rgb(110, 110, 110);
+/// The legend's border.
+const LEGEND_BORDER: Rgb = Rgb(200, 200, 200);
 
 /// How a series is drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,12 +75,13 @@ pub struct ChartSpec {
     pub series: Vec<Series>,
     /// Vertical marker lines `(x, label)`, e.g. the current soil G.
     pub markers: Vec<(f64, String)>,
-    /// Logarithmic x axis.
-    pub log_x: bool,
     /// Results are from the last valid input, not the current one.
     pub stale: bool,
-    /// Axis ranges to use instead of the data bounds (e.g. an equal-scale plan view).
+    /// Axis ranges to use instead of the data bounds.
     pub fixed_bounds: Option<((f64, f64), (f64, f64))>,
+    /// One data unit is the same length on both axes (a plan view): the range of the axis with
+    /// fewer pixels per unit is kept and the other widened about its centre.
+    pub equal_scale: bool,
 }
 
 impl ChartSpec {
@@ -78,9 +97,9 @@ impl ChartSpec {
             y_label: y_label.into(),
             series: Vec::new(),
             markers: Vec::new(),
-            log_x: false,
             stale: false,
             fixed_bounds: None,
+            equal_scale: false,
         }
     }
 
@@ -129,177 +148,593 @@ impl ChartSpec {
         } else {
             0.0
         };
-        (if self.log_x { x } else { pad(x, x_pad) }, pad(y, 0.06))
+        (pad(x, x_pad), pad(y, 0.06))
     }
 }
 
-/// Draw `spec` filling `area`.
-/// Where data coordinates land on the drawing (pixels), for overlays drawn without plotters.
+/// Where data coordinates land on the drawing (pixels), for overlays drawn after the chart.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PixelMap {
-    /// Two x values in data units and their pixel columns.
+    /// The x range's ends in data units and their pixel columns.
     pub x: [(f64, i32); 2],
-    /// Pixel rows of the plotting area's top and bottom.
-    pub y_px: (i32, i32),
+    /// The y range's ends in data units and their pixel rows (`y[1]`, the top, is the larger value).
+    pub y: [(f64, i32); 2],
 }
 
 impl PixelMap {
-    /// Pixel column of data value `x` (linear axes).
+    /// Pixel column of data value `x`.
     pub fn x_px(&self, x: f64) -> f64 {
-        let [(d0, p0), (d1, p1)] = self.x;
-        p0 as f64 + (x - d0) / (d1 - d0) * (p1 - p0) as f64
+        along(self.x, x)
+    }
+
+    /// Pixel row of data value `y`.
+    pub fn y_px(&self, y: f64) -> f64 {
+        along(self.y, y)
+    }
+
+    /// Pixel rows of the plotting area's top and bottom.
+    pub fn top_bottom(&self) -> (i32, i32) {
+        (self.y[1].1, self.y[0].1)
     }
 }
 
-/// Draw `spec` filling `area`; returns where the data range landed.
-pub fn draw<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    spec: &ChartSpec,
-) -> Result<PixelMap, String> {
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| format!("chart `{}`: {e}", spec.title);
-    area.fill(&WHITE).map_err(err)?;
-    let ((x0, x1), (y0, y1)) = spec.bounds();
-    let title = if spec.stale {
-        format!("{} (stale: last valid input)", spec.title)
-    } else {
-        spec.title.clone()
-    };
-    let mut builder = ChartBuilder::on(area);
-    builder
-        .caption(title, ("sans-serif", 15))
-        .margin(8)
-        .x_label_area_size(34)
-        .y_label_area_size(62);
-    if spec.log_x && x0 > 0.0 && x1 > x0 {
-        let mut chart = builder
-            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
-            .map_err(err)?;
-        mesh_and_series(&mut chart, spec).map_err(err)
-    } else {
-        let mut chart = builder.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
-        mesh_and_series(&mut chart, spec).map_err(err)
-    }
+fn along([(d0, p0), (d1, p1)]: [(f64, i32); 2], v: f64) -> f64 {
+    p0 as f64 + (v - d0) / (d1 - d0) * (p1 - p0) as f64
 }
 
-fn mesh_and_series<'a, DB, X>(
-    chart: &mut ChartContext<'a, DB, Cartesian2d<X, plotters::coord::types::RangedCoordf64>>,
-    spec: &ChartSpec,
-) -> Result<PixelMap, DrawingAreaErrorKind<DB::ErrorType>>
-where
-    DB: DrawingBackend + 'a,
-    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
-{
-    let ((x0, x1), (y0, y1)) = spec.bounds();
-    // A tick computed as 0 + round-off (e.g. -2.78e-17) reads 0.
-    let (x_span, y_span) = ((x1 - x0).abs(), (y1 - y0).abs());
-    chart
-        .configure_mesh()
-        .x_desc(spec.x_label.as_str())
-        .y_desc(spec.y_label.as_str())
-        .x_labels(7)
-        .y_labels(6)
-        .y_label_formatter(&|v| short(snap_to_zero(*v, y_span)))
-        .x_label_formatter(&|v| short(snap_to_zero(*v, x_span)))
-        // No minor grid: each minor line is one more canvas stroke, and the major grid suffices.
-        .light_line_style(TRANSPARENT)
-        .bold_line_style(RGBColor(225, 225, 225))
-        .draw()?;
-    // Legend entries: (text, colour, swatch line width).
-    let mut legend: Vec<(&str, RGBColor, u32)> = Vec::new();
-    for (x, label) in &spec.markers {
-        // Solid thin lines: a dashed line costs one canvas stroke per dash.
-        let grey = RGBColor(110, 110, 110);
-        chart.draw_series(LineSeries::new([(*x, y0), (*x, y1)], grey.stroke_width(1)))?;
-        legend.push((label.as_str(), grey, 1));
+/// Pixels: outer margin, the band for the x tick labels and description, the band for the y ones.
+const MARGIN: i32 = 8;
+const X_LABEL_AREA: i32 = 34;
+const Y_LABEL_AREA: i32 = 62;
+/// Font sizes (px) of the title and of every other text.
+const TITLE_SIZE: f64 = 15.0;
+const LABEL_SIZE: f64 = 12.0;
+/// Tick mark length and the gap between a tick and its label (px).
+const TICK: i32 = 4;
+/// How many ticks to aim for on each axis.
+const X_TICKS: usize = 7;
+const Y_TICKS: usize = 6;
+
+/// Draw `spec` filling the backend's drawing; returns where the data range landed.
+pub fn draw<DB: DrawingBackend>(backend: &mut DB, spec: &ChartSpec) -> Result<PixelMap, String> {
+    let (w, h) = backend.get_size();
+    Chart::new(spec, w as i32, h as i32)
+        .draw(backend)
+        .map_err(|e| format!("chart `{}`: {e}", spec.title))
+}
+
+type DrawResult<E> = Result<(), DrawingErrorKind<E>>;
+
+/// The laid-out chart: the plotting rectangle and the data range it shows.
+struct Chart<'a> {
+    spec: &'a ChartSpec,
+    width: i32,
+    height: i32,
+    /// Plotting rectangle in pixels: left, top, right, bottom.
+    left: i32,
+    top: i32,
+    right: i32,
+    bottom: i32,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
+impl<'a> Chart<'a> {
+    fn new(spec: &'a ChartSpec, width: i32, height: i32) -> Self {
+        let top = MARGIN + (TITLE_SIZE * 1.2).ceil() as i32 + 6;
+        let (left, right, bottom) = (
+            MARGIN + Y_LABEL_AREA,
+            (width - MARGIN).max(MARGIN + Y_LABEL_AREA + 1),
+            (height - MARGIN - X_LABEL_AREA).max(top + 1),
+        );
+        let (mut x, mut y) = spec.bounds();
+        if spec.equal_scale {
+            // Data units per pixel on each axis; the coarser one sets the scale of both.
+            let (ux, uy) = (
+                (x.1 - x.0) / f64::from(right - left),
+                (y.1 - y.0) / f64::from(bottom - top),
+            );
+            let u = ux.max(uy);
+            let widen = |(lo, hi): (f64, f64), pixels: i32| {
+                let half = u * f64::from(pixels) / 2.0;
+                let mid = (lo + hi) / 2.0;
+                (mid - half, mid + half)
+            };
+            x = widen(x, right - left);
+            y = widen(y, bottom - top);
+        }
+        Chart {
+            spec,
+            width,
+            height,
+            left,
+            top,
+            right,
+            bottom,
+            x,
+            y,
+        }
     }
-    for s in &spec.series {
-        let color = PALETTE[s.color % PALETTE.len()];
-        match s.style {
-            Style::Line => chart.draw_series(LineSeries::new(
-                flat_as_two_points(&s.points).iter().copied(),
-                color.stroke_width(1),
-            ))?,
-            Style::Dashed => chart.draw_series(DashedLineSeries::new(
-                s.points.iter().copied(),
-                6,
-                4,
-                color.stroke_width(2),
-            ))?,
-            Style::Dots => {
-                chart.draw_series(s.points.iter().map(|&p| Circle::new(p, 2, color.filled())))?
-            }
-            // All stems in one path (down to the axis and back between them): one stroke.
-            Style::Stems => chart.draw_series(LineSeries::new(
-                s.points
-                    .iter()
-                    .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)]),
-                color.stroke_width(2),
-            ))?,
+
+    /// Pixel position of a data point (not rounded).
+    fn to_px(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (
+            f64::from(self.left)
+                + (x - self.x.0) / (self.x.1 - self.x.0) * f64::from(self.right - self.left),
+            f64::from(self.bottom)
+                - (y - self.y.0) / (self.y.1 - self.y.0) * f64::from(self.bottom - self.top),
+        )
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+    ) -> Result<PixelMap, DrawingErrorKind<DB::ErrorType>> {
+        b.draw_rect((0, 0), (self.width, self.height), &Pen::fill(WHITE), true)?;
+        let title = if self.spec.stale {
+            format!("{} (stale: last valid input)", self.spec.title)
+        } else {
+            self.spec.title.clone()
         };
-        legend.push((s.label.as_str(), color, 2));
+        b.draw_text(
+            &title,
+            &Font::new(TITLE_SIZE, HPos::Center, VPos::Top),
+            (self.width / 2, MARGIN),
+        )?;
+        self.axes(b)?;
+        // Legend entries: (text, colour, swatch line width).
+        let mut legend: Vec<(&str, Rgb, u32)> = Vec::new();
+        for (x, label) in &self.spec.markers {
+            // Solid thin lines: a dashed line costs one canvas stroke per dash.
+            let px = self.to_px((*x, 0.0)).0;
+            if (f64::from(self.left)..=f64::from(self.right)).contains(&px) {
+                let px = px.round() as i32;
+                b.draw_line((px, self.top), (px, self.bottom), &Pen::line(MARKER, 1))?;
+            }
+            legend.push((label.as_str(), MARKER, 1));
+        }
+        for s in &self.spec.series {
+            let color = PALETTE[s.color % PALETTE.len()];
+            match s.style {
+                Style::Line => {
+                    self.polyline(b, &flat_as_two_points(&s.points), Pen::line(color, 1), None)?
+                }
+                Style::Dashed => {
+                    self.polyline(b, &s.points, Pen::line(color, 2), Some((6.0, 4.0)))?
+                }
+                Style::Dots => {
+                    for &p in &s.points {
+                        let (px, py) = self.to_px(p);
+                        if self.contains((px, py)) {
+                            b.draw_circle(
+                                (px.round() as i32, py.round() as i32),
+                                2,
+                                &Pen::fill(color),
+                                true,
+                            )?;
+                        }
+                    }
+                }
+                // All stems in one path (down to the axis and back between them): one stroke.
+                Style::Stems => {
+                    let path: Vec<(f64, f64)> = s
+                        .points
+                        .iter()
+                        .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)])
+                        .collect();
+                    self.polyline(b, &path, Pen::line(color, 2), None)?;
+                }
+            }
+            legend.push((s.label.as_str(), color, 2));
+        }
+        if !self.spec.series.is_empty() {
+            self.legend(b, &legend)?;
+        }
+        Ok(PixelMap {
+            x: [(self.x.0, self.left), (self.x.1, self.right)],
+            y: [(self.y.0, self.bottom), (self.y.1, self.top)],
+        })
     }
-    if !spec.series.is_empty() {
-        draw_legend(&chart.plotting_area().strip_coord_spec(), &legend)?;
+
+    fn contains(&self, (px, py): (f64, f64)) -> bool {
+        (f64::from(self.left) - 0.5..=f64::from(self.right) + 0.5).contains(&px)
+            && (f64::from(self.top) - 0.5..=f64::from(self.bottom) + 0.5).contains(&py)
     }
-    let ((x0, x1), (y0, y1)) = spec.bounds();
-    let (px0, top) = chart.backend_coord(&(x0, y1));
-    let (px1, bottom) = chart.backend_coord(&(x1, y0));
-    Ok(PixelMap {
-        x: [(x0, px0), (x1, px1)],
-        y_px: (top, bottom),
+
+    /// Grid, frame, ticks, tick labels and axis descriptions.
+    fn axes<DB: DrawingBackend>(&self, b: &mut DB) -> DrawResult<DB::ErrorType> {
+        let ((xs, x_step), (ys, y_step)) = (ticks(self.x, X_TICKS), ticks(self.y, Y_TICKS));
+        let grid = Pen::line(GRID, 1);
+        let x_px: Vec<i32> = xs
+            .iter()
+            .map(|&x| self.to_px((x, 0.0)).0.round() as i32)
+            .collect();
+        let y_px: Vec<i32> = ys
+            .iter()
+            .map(|&y| self.to_px((0.0, y)).1.round() as i32)
+            .collect();
+        for &px in &x_px {
+            b.draw_line((px, self.top), (px, self.bottom), &grid)?;
+        }
+        for &py in &y_px {
+            b.draw_line((self.left, py), (self.right, py), &grid)?;
+        }
+        let ink = Pen::line(BLACK, 1);
+        b.draw_line((self.left, self.top), (self.left, self.bottom), &ink)?;
+        b.draw_line((self.left, self.bottom), (self.right, self.bottom), &ink)?;
+        let below = Font::new(LABEL_SIZE, HPos::Center, VPos::Top);
+        let x_labels = tick_labels(&xs, x_step);
+        for ((label, &px), last) in x_labels
+            .iter()
+            .zip(&x_px)
+            .zip((0..xs.len()).map(|i| i + 1 == xs.len()))
+        {
+            b.draw_line((px, self.bottom), (px, self.bottom + TICK), &ink)?;
+            // The last label ends at the canvas edge rather than past it.
+            let mut at = px;
+            if last {
+                let (w, _) = b.estimate_text_size(label, &below)?;
+                at = at.min(self.width - 1 - (w as i32 + 1) / 2);
+            }
+            b.draw_text(label, &below, (at, self.bottom + TICK + 2))?;
+        }
+        let left_of = Font::new(LABEL_SIZE, HPos::Right, VPos::Center);
+        for (label, &py) in tick_labels(&ys, y_step).iter().zip(&y_px) {
+            b.draw_line((self.left - TICK, py), (self.left, py), &ink)?;
+            b.draw_text(label, &left_of, (self.left - TICK - 3, py))?;
+        }
+        let x_desc = Font::new(LABEL_SIZE, HPos::Center, VPos::Bottom);
+        b.draw_text(
+            &self.spec.x_label,
+            &x_desc,
+            ((self.left + self.right) / 2, self.height - MARGIN / 2),
+        )?;
+        let mut y_desc = Font::new(LABEL_SIZE, HPos::Center, VPos::Top);
+        y_desc.transform = FontTransform::Rotate270;
+        b.draw_text(
+            &self.spec.y_label,
+            &y_desc,
+            (MARGIN / 2, (self.top + self.bottom) / 2),
+        )
+    }
+
+    /// `points` as a line clipped to the plotting area, solid or dashed `(on, off)` in pixels.
+    /// Consecutive points on the same pixel are drawn once.
+    fn polyline<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+        points: &[(f64, f64)],
+        pen: Pen,
+        dash: Option<(f64, f64)>,
+    ) -> DrawResult<DB::ErrorType> {
+        let bounds = (
+            f64::from(self.left),
+            f64::from(self.top),
+            f64::from(self.right),
+            f64::from(self.bottom),
+        );
+        let mut run: Vec<BackendCoord> = Vec::new();
+        let mut dasher = dash.map(Dasher::new);
+        let flush = |run: &mut Vec<BackendCoord>, b: &mut DB| -> DrawResult<DB::ErrorType> {
+            if run.len() > 1 {
+                b.draw_path(run.drain(..), &pen)?;
+            }
+            run.clear();
+            Ok(())
+        };
+        let px: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(|&p| self.to_px(p))
+            .collect();
+        for pair in px.windows(2) {
+            let Some((a, c, cut_after)) = clip(pair[0], pair[1], bounds) else {
+                flush(&mut run, b)?;
+                continue;
+            };
+            if let Some(d) = dasher.as_mut() {
+                d.segment(a, c, |p, q| b.draw_line(round(p), round(q), &pen))?;
+                continue;
+            }
+            let (ra, rc) = (round(a), round(c));
+            if run.last() != Some(&ra) {
+                flush(&mut run, b)?;
+                run.push(ra);
+            }
+            if run.last() != Some(&rc) {
+                run.push(rc);
+            }
+            if cut_after {
+                flush(&mut run, b)?;
+            }
+        }
+        flush(&mut run, b)
+    }
+
+    /// The legend box in the upper right of the plotting area: a swatch and a text per entry.
+    fn legend<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+        entries: &[(&str, Rgb, u32)],
+    ) -> DrawResult<DB::ErrorType> {
+        /// Pixels: padding inside the box, the swatch's length and the gap before its text.
+        const PAD: i32 = 6;
+        const SWATCH: i32 = 16;
+        const GAP: i32 = 6;
+        let font = Font::new(LABEL_SIZE, HPos::Left, VPos::Center);
+        let mut sizes = Vec::with_capacity(entries.len());
+        for (text, _, _) in entries {
+            let (w, h) = b.estimate_text_size(text, &font)?;
+            sizes.push((w as i32, h.max(12) as i32 + 2));
+        }
+        let text_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
+        let w = PAD + SWATCH + GAP + text_w + PAD;
+        let h = PAD + sizes.iter().map(|s| s.1).sum::<i32>() + PAD;
+        let (x, y) = (self.right - w - 4, self.top + 4);
+        let mut backdrop = Pen::fill(WHITE);
+        backdrop.color.alpha = 0.85;
+        b.draw_rect((x, y), (x + w, y + h), &backdrop, true)?;
+        b.draw_rect((x, y), (x + w, y + h), &Pen::line(LEGEND_BORDER, 1), false)?;
+        let mut top = y + PAD;
+        for ((text, color, width), (_, line_h)) in entries.iter().zip(&sizes) {
+            let mid = top + line_h / 2;
+            b.draw_line(
+                (x + PAD, mid),
+                (x + PAD + SWATCH, mid),
+                &Pen::line(*color, *width),
+            )?;
+            b.draw_text(text, &font, (x + PAD + SWATCH + GAP, mid))?;
+            top += line_h;
+        }
+        Ok(())
+    }
+}
+
+/// A position in pixels, before rounding.
+type Point = (f64, f64);
+
+fn round((x, y): Point) -> BackendCoord {
+    (x.round() as i32, y.round() as i32)
+}
+
+/// The part of segment `a`–`c` inside the rectangle `(left, top, right, bottom)`
+/// (Liang & Barsky, "A new concept and method for line clipping", ACM TOG 3 (1984) 1–22), and
+/// whether the segment leaves the rectangle at its end (so the line must not continue from there).
+fn clip(
+    a: Point,
+    c: Point,
+    (left, top, right, bottom): (f64, f64, f64, f64),
+) -> Option<(Point, Point, bool)> {
+    let (dx, dy) = (c.0 - a.0, c.1 - a.1);
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for (p, q) in [
+        (-dx, a.0 - left),
+        (dx, right - a.0),
+        (-dy, a.1 - top),
+        (dy, bottom - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+        }
+    }
+    (t0 <= t1).then(|| {
+        let at = |t: f64| (a.0 + t * dx, a.1 + t * dy);
+        (at(t0), at(t1), t1 < 1.0)
     })
 }
 
-/// The legend box in the upper right of the plotting area: a swatch and a text per entry.
-///
-/// Drawn here rather than by plotters' series labels, which size their text through the font
-/// backend directly (on the web: a DOM element per line, measured with a forced page layout);
-/// this measures through the drawing backend, which the page answers from the canvas itself.
-fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    entries: &[(&str, RGBColor, u32)],
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    /// Pixels: padding inside the box, the swatch's length and the gap before its text.
-    const PAD: i32 = 6;
-    const SWATCH: i32 = 16;
-    const GAP: i32 = 6;
-    let style = ("sans-serif", 12)
-        .into_font()
-        .color(&BLACK)
-        .pos(Pos::new(HPos::Left, VPos::Center));
-    let mut sizes = Vec::with_capacity(entries.len());
-    for (text, _, _) in entries {
-        let (w, h) = area.estimate_text_size(text, &style)?;
-        sizes.push((w as i32, h.max(12) as i32 + 2));
+/// Cuts a line into dashes that continue from one segment to the next.
+struct Dasher {
+    on: f64,
+    off: f64,
+    /// Distance into the current on+off period.
+    phase: f64,
+}
+
+impl Dasher {
+    fn new((on, off): (f64, f64)) -> Self {
+        Dasher {
+            on,
+            off,
+            phase: 0.0,
+        }
     }
-    let text_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
-    let w = PAD + SWATCH + GAP + text_w + PAD;
-    let h = PAD + sizes.iter().map(|s| s.1).sum::<i32>() + PAD;
-    let (area_w, _) = area.dim_in_pixel();
-    let (x, y) = (area_w as i32 - w - 4, 4);
-    area.draw(&Rectangle::new(
-        [(x, y), (x + w, y + h)],
-        WHITE.mix(0.85).filled(),
-    ))?;
-    area.draw(&Rectangle::new(
-        [(x, y), (x + w, y + h)],
-        RGBColor(200, 200, 200),
-    ))?;
-    let mut top = y + PAD;
-    for ((text, color, width), (_, line_h)) in entries.iter().zip(&sizes) {
-        let mid = top + line_h / 2;
-        area.draw(&PathElement::new(
-            [(x + PAD, mid), (x + PAD + SWATCH, mid)],
-            color.stroke_width(*width),
-        ))?;
-        area.draw(&Text::new(
-            *text,
-            (x + PAD + SWATCH + GAP, mid),
-            style.clone(),
-        ))?;
-        top += line_h;
+
+    fn segment<E>(
+        &mut self,
+        a: (f64, f64),
+        c: (f64, f64),
+        mut dash: impl FnMut((f64, f64), (f64, f64)) -> Result<(), E>,
+    ) -> Result<(), E> {
+        let length = (c.0 - a.0).hypot(c.1 - a.1);
+        if length == 0.0 {
+            return Ok(());
+        }
+        let at = |s: f64| {
+            (
+                a.0 + (c.0 - a.0) * s / length,
+                a.1 + (c.1 - a.1) * s / length,
+            )
+        };
+        let period = self.on + self.off;
+        let mut s = 0.0;
+        while s < length {
+            let left_in_phase = if self.phase < self.on {
+                self.on - self.phase
+            } else {
+                period - self.phase
+            };
+            let step = left_in_phase.min(length - s);
+            if self.phase < self.on {
+                dash(at(s), at(s + step))?;
+            }
+            s += step;
+            self.phase = (self.phase + step) % period;
+        }
+        Ok(())
     }
-    Ok(())
+}
+
+/// Tick values inside `(lo, hi)`: multiples of 1, 2 or 5 × 10ⁿ, the step whose count of
+/// intervals is nearest `target`, and that step.
+pub fn ticks((lo, hi): (f64, f64), target: usize) -> (Vec<f64>, f64) {
+    let span = hi - lo;
+    if !(span > 0.0 && span.is_finite()) {
+        return (vec![lo], 0.0);
+    }
+    let raw = span / target.max(1) as f64;
+    let decade = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .min_by(|a, b| {
+            let miss = |step: f64| (span / step - target as f64).abs();
+            miss(*a).total_cmp(&miss(*b))
+        })
+        .unwrap_or(decade);
+    let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
+    // k · step, not a running sum: no accumulated round-off, and 0 is exactly 0.
+    ((first..=last).map(|k| k as f64 * step).collect(), step)
+}
+
+/// Labels of the ticks `values` spaced by `step`, all in one notation: as many decimals as the
+/// step has (ticks 0.02 apart read 0.02, 0.04, not 0.0200), in exponent form when the largest
+/// is 1e5 or more or all are below 1e-3.
+pub fn tick_labels(values: &[f64], step: f64) -> Vec<String> {
+    let largest = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let exponent_of = |v: f64| v.abs().log10().floor() as i32;
+    let step_exponent = if step > 0.0 {
+        exponent_of(step)
+    } else {
+        exponent_of(largest) - 2
+    };
+    let scientific = !(1e-3..1e5).contains(&largest);
+    values
+        .iter()
+        .map(|&v| {
+            let v = snap_to_zero(v, step * 1e6);
+            if v == 0.0 {
+                "0".to_string()
+            } else if scientific {
+                let digits = (exponent_of(largest) - step_exponent).clamp(0, 6) as usize;
+                format!("{v:.digits$e}")
+            } else {
+                let digits = (-step_exponent).clamp(0, 9) as usize;
+                format!("{v:.digits$}")
+            }
+        })
+        .collect()
+}
+
+/// A line or fill colour with its width, as the backend takes it.
+#[derive(Clone, Copy)]
+struct Pen {
+    color: BackendColor,
+    width: u32,
+}
+
+impl Pen {
+    fn line(Rgb(r, g, b): Rgb, width: u32) -> Self {
+        Pen {
+            color: BackendColor {
+                alpha: 1.0,
+                rgb: (r, g, b),
+            },
+            width,
+        }
+    }
+
+    fn fill(color: Rgb) -> Self {
+        Pen::line(color, 1)
+    }
+}
+
+impl BackendStyle for Pen {
+    fn color(&self) -> BackendColor {
+        self.color
+    }
+
+    fn stroke_width(&self) -> u32 {
+        self.width
+    }
+}
+
+/// A sans-serif text style: size (px), anchor and rotation. Canvas and SVG draw text themselves; the
+/// approximate layout box is only for a backend that asks for one without measuring.
+pub struct Font {
+    size: f64,
+    anchor: Pos,
+    transform: FontTransform,
+}
+
+impl Font {
+    /// Upright sans-serif text of `size` px anchored at its `h`, `v` point.
+    pub fn new(size: f64, h: HPos, v: VPos) -> Self {
+        Font {
+            size,
+            anchor: Pos::new(h, v),
+            transform: FontTransform::None,
+        }
+    }
+}
+
+/// Never raised: [`Font`] measures by an estimate and leaves rasterising to the backend.
+#[derive(Debug)]
+pub struct NoFontError;
+
+impl std::fmt::Display for NoFontError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("no font error")
+    }
+}
+
+impl std::error::Error for NoFontError {}
+
+impl BackendTextStyle for Font {
+    type FontError = NoFontError;
+
+    fn size(&self) -> f64 {
+        self.size
+    }
+
+    fn transform(&self) -> FontTransform {
+        self.transform.clone()
+    }
+
+    fn anchor(&self) -> Pos {
+        self.anchor
+    }
+
+    fn family(&self) -> FontFamily<'_> {
+        FontFamily::SansSerif
+    }
+
+    /// About 0.55 em per character and 1.2 em per line: sans-serif's average advance.
+    fn layout_box(&self, text: &str) -> Result<((i32, i32), (i32, i32)), NoFontError> {
+        let width = 0.55 * self.size * text.chars().count() as f64;
+        Ok((
+            (0, 0),
+            (width.ceil() as i32, (1.2 * self.size).ceil() as i32),
+        ))
+    }
+
+    fn draw<E, F: FnMut(i32, i32, BackendColor) -> Result<(), E>>(
+        &self,
+        _text: &str,
+        _pos: BackendCoord,
+        _draw: F,
+    ) -> Result<Result<(), E>, NoFontError> {
+        Ok(Ok(()))
+    }
 }
 
 /// A line whose values are all equal (a DOF that does not move) drawn from its two ends: the same
@@ -324,26 +759,13 @@ pub fn snap_to_zero(v: f64, span: f64) -> f64 {
     }
 }
 
-/// Axis numbers: 3 significant digits, exponent form outside 1e-3..1e5.
-pub fn short(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 {
-        "0".into()
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.2e}")
-    } else {
-        let digits = (2 - a.log10().floor() as i32).clamp(0, 6) as usize;
-        format!("{v:.digits$}")
-    }
-}
-
-/// Render `spec` into an SVG string (native tests and chart export).
+/// Render `spec` into an SVG string (tests; not linked into the page, which never calls it).
 pub fn to_svg(spec: &ChartSpec, width: u32, height: u32) -> Result<String, String> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        draw(&root, spec)?;
-        root.present().map_err(|e| e.to_string())?;
+        let mut backend = plotters_svg::SVGBackend::with_string(&mut svg, (width, height));
+        draw(&mut backend, spec)?;
+        backend.present().map_err(|e| e.to_string())?;
     }
     Ok(svg)
 }
@@ -351,6 +773,7 @@ pub fn to_svg(spec: &ChartSpec, width: u32, height: u32) -> Result<String, Strin
 #[cfg(test)]
 mod tests {
     use super::*;
+    use plinth_solver::tolerance::{assert_close, Tol};
 
     fn sine_spec() -> ChartSpec {
         let mut spec = ChartSpec::new("p_o at the C.G.", "t (s)", "p (µm)");
@@ -456,5 +879,121 @@ mod tests {
         let mut spec = sine_spec();
         spec.stale = true;
         assert!(to_svg(&spec, 300, 200).unwrap().contains("stale"));
+    }
+
+    #[test]
+    fn ticks_are_round_numbers_evenly_inside_the_range() {
+        // (range, target count, expected ticks): steps of 1, 2 or 5 × 10ⁿ, about `target` intervals.
+        let cases: [((f64, f64), usize, &[f64]); 4] = [
+            ((0.0, 1.0), 7, &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]),
+            ((-0.24, 0.07), 6, &[-0.2, -0.15, -0.1, -0.05, 0.0, 0.05]),
+            ((3.2e7, 9.8e7), 7, &[4e7, 5e7, 6e7, 7e7, 8e7, 9e7]),
+            ((-3.0, 3.0), 6, &[-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0]),
+        ];
+        for (range, target, expected) in cases {
+            let (got, _) = ticks(range, target);
+            assert_eq!(got.len(), expected.len(), "{range:?}: {got:?}");
+            for (g, e) in got.iter().zip(expected) {
+                assert!(
+                    (g - e).abs() <= 1e-12 * e.abs().max(1.0),
+                    "{range:?}: {got:?}"
+                );
+            }
+        }
+        assert_eq!(
+            ticks((2.0, 2.0), 6).0,
+            vec![2.0],
+            "a degenerate range has its one value"
+        );
+    }
+
+    #[test]
+    fn an_equal_scale_chart_has_one_length_per_unit_on_both_axes() {
+        let mut spec = ChartSpec::new("plan", "x (m)", "y (m)");
+        spec.fixed_bounds = Some(((0.0, 10.0), (0.0, 4.0)));
+        spec.equal_scale = true;
+        let mut svg = String::new();
+        let map = {
+            let mut b = plotters_svg::SVGBackend::with_string(&mut svg, (420, 300));
+            draw(&mut b, &spec).unwrap()
+        };
+        let per_unit = |[(d0, p0), (d1, p1)]: [(f64, i32); 2]| (p1 - p0) as f64 / (d1 - d0);
+        // Pixel rows grow downwards, so y's pixels per unit is negative.
+        assert_close(
+            "px per m",
+            -per_unit(map.y),
+            per_unit(map.x),
+            Tol::rel(1e-12),
+        );
+        // The whole requested range is still shown.
+        assert!(map.x[0].0 <= 0.0 && map.x[1].0 >= 10.0);
+        assert!(map.y[0].0 <= 0.0 && map.y[1].0 >= 4.0);
+    }
+
+    #[test]
+    fn segments_are_clipped_to_the_plotting_rectangle() {
+        let rect = (0.0, 0.0, 10.0, 10.0);
+        assert_eq!(
+            clip((1.0, 1.0), (9.0, 9.0), rect),
+            Some(((1.0, 1.0), (9.0, 9.0), false))
+        );
+        assert_eq!(
+            clip((-5.0, 5.0), (15.0, 5.0), rect),
+            Some(((0.0, 5.0), (10.0, 5.0), true))
+        );
+        assert_eq!(
+            clip((5.0, 5.0), (5.0, 20.0), rect),
+            Some(((5.0, 5.0), (5.0, 10.0), true))
+        );
+        assert_eq!(clip((11.0, 0.0), (20.0, 5.0), rect), None);
+        assert_eq!(clip((-1.0, -1.0), (-1.0, 20.0), rect), None);
+    }
+
+    #[test]
+    fn dashes_continue_across_segments() {
+        // 6 on, 4 off along 100 px drawn as two segments of 45 and 55: 10 dashes of 6 px, one of
+        // them split at the joint.
+        let mut d = Dasher::new((6.0, 4.0));
+        let mut on = 0.0;
+        let mut count = 0;
+        for (a, c) in [((0.0, 0.0), (45.0, 0.0)), ((45.0, 0.0), (100.0, 0.0))] {
+            d.segment::<()>(a, c, |p, q| {
+                on += q.0 - p.0;
+                count += 1;
+                Ok(())
+            })
+            .unwrap();
+        }
+        assert_close("inked length", on, 60.0, Tol::abs(1e-9));
+        assert_eq!(count, 11);
+    }
+
+    #[test]
+    fn tick_labels_have_the_decimals_of_their_step_in_one_notation() {
+        let cases: [((f64, f64), usize, &[&str]); 5] = [
+            (
+                (0.0, 0.015),
+                7,
+                &[
+                    "0", "0.002", "0.004", "0.006", "0.008", "0.010", "0.012", "0.014",
+                ],
+            ),
+            ((-47.0, 5.0), 6, &["-40", "-30", "-20", "-10", "0"]),
+            ((-3.3, 3.9), 7, &["-3", "-2", "-1", "0", "1", "2", "3"]),
+            (
+                (3.2e7, 9.8e7),
+                7,
+                &["4e7", "5e7", "6e7", "7e7", "8e7", "9e7"],
+            ),
+            (
+                (0.0, 2.6e-4),
+                6,
+                &["0", "5.0e-5", "1.0e-4", "1.5e-4", "2.0e-4", "2.5e-4"],
+            ),
+        ];
+        for (range, target, expected) in cases {
+            let (values, step) = ticks(range, target);
+            assert_eq!(tick_labels(&values, step), expected, "{range:?}");
+        }
     }
 }

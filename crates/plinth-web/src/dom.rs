@@ -8,7 +8,7 @@ use crate::json_path::dom_id;
 use crate::state::{self, App, Measure, Msg};
 use crate::units::{Quantity, UnitSystem};
 use crate::views::{self, Table};
-use plotters::prelude::IntoDrawingArea;
+use plotters_backend::DrawingBackend;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
@@ -1169,18 +1169,17 @@ fn draw_sweep(app: &App) {
             };
             image.set_width(canvas.width());
             image.set_height(canvas.height());
-            let Some(backend) = Canvas::new(image.clone()) else {
+            let Some(mut backend) = Canvas::new(image.clone()) else {
                 return;
             };
-            let root = backend.into_drawing_area();
-            let map = match crate::chart::draw(&root, &spec) {
+            let map = match crate::chart::draw(&mut backend, &spec) {
                 Ok(map) => map,
                 Err(e) => {
                     web_sys::console::warn_1(&JsValue::from_str(&e));
                     return;
                 }
             };
-            let _ = root.present();
+            let _ = backend.present();
             SWEEP_CACHE.with(|c| *c.borrow_mut() = Some((key, image.clone(), map)));
             (image, map)
         }
@@ -1199,7 +1198,8 @@ fn draw_sweep(app: &App) {
     let _ = ctx.draw_image_with_html_canvas_element(&image, 0.0, 0.0);
     for (x, label) in markers {
         let px = map.x_px(x);
-        let (top, bottom) = (map.y_px.0 as f64, map.y_px.1 as f64);
+        let (top, bottom) = map.top_bottom();
+        let (top, bottom) = (f64::from(top), f64::from(bottom));
         ctx.save();
         ctx.set_stroke_style_str("rgb(90,90,90)");
         ctx.set_line_width(1.0);
@@ -1236,14 +1236,13 @@ fn draw_chart(id: &str, spec: Option<&crate::chart::ChartSpec>) {
     if let Some(f) = figure {
         let _ = f.remove_attribute("hidden");
     }
-    let Some(backend) = Canvas::new(canvas) else {
+    let Some(mut backend) = Canvas::new(canvas) else {
         return;
     };
-    let root = backend.into_drawing_area();
-    if let Err(e) = crate::chart::draw(&root, spec) {
+    if let Err(e) = crate::chart::draw(&mut backend, spec) {
         web_sys::console::warn_1(&JsValue::from_str(&e));
     }
-    let _ = root.present();
+    let _ = backend.present();
 }
 
 /// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.

@@ -496,11 +496,12 @@ pub fn plan_chart(app: &App) -> Option<ChartSpec> {
             });
         }
     }
-    // Equal scale on both axes: widen the shorter span (the canvas is drawn square).
+    // Equal scale on both axes, with a margin round the layout; the chart widens the axis
+    // with more pixels per metre to the other's scale.
     let ((x0, x1), (y0, y1)) = spec.bounds();
-    let half = (x1 - x0).max(y1 - y0) / 2.0 * 1.08;
-    let (mx, my) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-    spec.fixed_bounds = Some(((mx - half, mx + half), (my - half, my + half)));
+    let margin = 0.04 * (x1 - x0).max(y1 - y0);
+    spec.fixed_bounds = Some(((x0 - margin, x1 + margin), (y0 - margin, y1 + margin)));
+    spec.equal_scale = true;
     spec.stale = app.stale;
     Some(spec)
 }

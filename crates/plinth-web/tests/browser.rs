@@ -62,7 +62,8 @@ async fn type_into(id: &str, text: &str) {
 
 #[wasm_bindgen_test]
 fn the_chart_backend_measures_on_its_canvas_and_draws_off_screen() {
-    use plotters::prelude::*;
+    use plotters_backend::text_anchor::{HPos, VPos};
+    use plotters_backend::DrawingBackend;
     let canvas: HtmlCanvasElement = document()
         .create_element("canvas")
         .unwrap()
@@ -71,11 +72,11 @@ fn the_chart_backend_measures_on_its_canvas_and_draws_off_screen() {
     canvas.set_width(320);
     canvas.set_height(200);
     // Not in the page: no layout box, yet the backend's size is the bitmap's.
-    let backend = plinth_web::canvas::Canvas::new(canvas.clone()).unwrap();
+    let mut backend = plinth_web::canvas::Canvas::new(canvas.clone()).unwrap();
     assert_eq!(backend.get_size(), (320, 200));
     // Text sizes are the canvas's own measure, in the font string it draws with.
     let text = "displacement (µm)";
-    let style = TextStyle::from(("sans-serif", 12).into_font());
+    let style = plinth_web::chart::Font::new(12.0, HPos::Left, VPos::Top);
     let (w, h) = backend.estimate_text_size(text, &style).unwrap();
     let ctx: web_sys::CanvasRenderingContext2d = canvas
         .get_context("2d")
@@ -97,9 +98,8 @@ fn the_chart_backend_measures_on_its_canvas_and_draws_off_screen() {
         color: 0,
         style: plinth_web::chart::Style::Line,
     });
-    let root = backend.into_drawing_area();
-    plinth_web::chart::draw(&root, &spec).unwrap();
-    root.present().unwrap();
+    plinth_web::chart::draw(&mut backend, &spec).unwrap();
+    backend.present().unwrap();
     let pixels = ctx.get_image_data(0.0, 0.0, 320.0, 200.0).unwrap().data();
     for (qx, qy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
         let inked = (0..100)
