@@ -10,6 +10,29 @@ use std::time::{Duration, Instant};
 /// W3C WebDriver's key for element references.
 const ELEMENT_KEY: &str = "element-6066-11e4-a52e-4f735466cecf";
 
+/// Issue 6's size target for the page's WebAssembly: 300 KB gzipped (`gzip -9`), in bytes.
+const WASM_GZIP_BUDGET_BYTES: u64 = 300_000;
+
+/// Raw and `gzip -9` sizes of the page's wasm in `dist/` (the one `*_bg.wasm` trunk wrote).
+fn wasm_size(dist: &std::path::Path) -> Result<(u64, u64), String> {
+    let wasm = std::fs::read_dir(dist)
+        .map_err(|e| format!("cannot list {}: {e}", dist.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| p.to_string_lossy().ends_with("_bg.wasm"))
+        .ok_or("dist/ holds no *_bg.wasm")?;
+    let raw = std::fs::metadata(&wasm).map_err(|e| e.to_string())?.len();
+    let out = Command::new("gzip")
+        .args(["-9", "-c"])
+        .arg(&wasm)
+        .stderr(Stdio::inherit())
+        .output()
+        .map_err(|e| format!("gzip: {e}"))?;
+    if !out.status.success() {
+        return Err("gzip -9 failed".into());
+    }
+    Ok((raw, out.stdout.len() as u64))
+}
+
 /// Run every scenario against `dist/` (which `trunk build` must have produced).
 pub fn run_all(tc: &Toolchain) -> Result<(), String> {
     step("end-to-end tests (dist/ on loopback, headless Chromium via chromedriver)");
@@ -19,6 +42,20 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
     }
     let artifacts = root().join("target").join("e2e");
     std::fs::create_dir_all(&artifacts).map_err(|e| e.to_string())?;
+    let mut failures = Vec::new();
+    match wasm_size(&dist) {
+        Ok((raw, gz)) if gz <= WASM_GZIP_BUDGET_BYTES => println!(
+            "    ok   the page's wasm is {raw} B, {gz} B gzipped (budget {WASM_GZIP_BUDGET_BYTES} B)"
+        ),
+        Ok((raw, gz)) => {
+            let e = format!(
+                "the page's wasm is {gz} B gzipped ({raw} B raw), over the {WASM_GZIP_BUDGET_BYTES} B budget"
+            );
+            println!("    FAIL {e}");
+            failures.push(e);
+        }
+        Err(e) => failures.push(format!("wasm size: {e}")),
+    }
     // A sub-path proves the site uses relative URLs only.
     let server = crate::static_server::start(&dist, 0, "/plinth/")?;
     let driver = Driver::start(tc, "profile")?;
@@ -57,7 +94,6 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             layout_wide_and_narrow,
         ),
     ];
-    let mut failures = Vec::new();
     for (name, scenario) in scenarios {
         let start = Instant::now();
         match scenario(&driver, &server.url) {

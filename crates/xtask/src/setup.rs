@@ -34,7 +34,7 @@ const DEBIAN_RUST_PACKAGES: &[&str] = &[
     "lld-22",
 ];
 /// Bump when the std build flags below change: forces a rebuild of the wasm32 std.
-const STD_RECIPE_VERSION: &str = "plinth-std-recipe-1";
+const STD_RECIPE_VERSION: &str = "plinth-std-recipe-2";
 const DEBIAN_TOOLCHAIN: &str = "debweb";
 
 /// What later steps need to know about the machine.
@@ -289,8 +289,11 @@ edition = "2021"
 
 [workspace]
 
+# Size-optimised: the page's wasm links std by LTO and is built at opt-level "z" (Cargo.toml's
+# wasm-release profile; 5 KB of its gzipped size); compiler_builtins (libm, memcpy) and the
+# allocator stay at 3, they are on every edit's path.
 [profile.release]
-opt-level = 3
+opt-level = "z"
 codegen-units = 1
 debug = 0
 debug-assertions = false
@@ -301,6 +304,10 @@ incremental = false
 
 [profile.release.package.compiler_builtins]
 codegen-units = 10000
+opt-level = 3
+
+[profile.release.package.dlmalloc]
+opt-level = 3
 "#,
     )
     .map_err(|e| e.to_string())?;
