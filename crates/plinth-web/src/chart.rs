@@ -567,13 +567,15 @@ impl Dasher {
         };
         let period = self.on + self.off;
         let mut s = 0.0;
-        while s < length {
+        // Steps of at least 1e-6 px and a stop 1e-9 px short of the end: round-off in the
+        // phase can never stall the walk (segments are clipped to the canvas, at most ~1e4 px).
+        while s < length - 1e-9 {
             let left_in_phase = if self.phase < self.on {
                 self.on - self.phase
             } else {
                 period - self.phase
             };
-            let step = left_in_phase.min(length - s);
+            let step = left_in_phase.max(1e-6).min(length - s);
             if self.phase < self.on {
                 dash(at(s), at(s + step))?;
             }
@@ -602,6 +604,11 @@ pub fn ticks((lo, hi): (f64, f64), target: usize) -> (Vec<f64>, f64) {
         })
         .unwrap_or(decade);
     let (first, last) = ((lo / step).ceil() as i64, (hi / step).floor() as i64);
+    // A span so small that its step underflows (or any other float surprise) gets no ticks
+    // rather than an endless loop.
+    if !(step > 0.0 && step.is_finite()) || last.saturating_sub(first) > 10 * target as i64 {
+        return (vec![lo], 0.0);
+    }
     // k · step, not a running sum: no accumulated round-off, and 0 is exactly 0.
     ((first..=last).map(|k| k as f64 * step).collect(), step)
 }
@@ -900,6 +907,9 @@ mod tests {
                 );
             }
         }
+        // Subnormal spans (a DOF that barely moves) cannot loop for ever.
+        assert!(ticks((0.0, 5e-324), 6).0.len() <= 61);
+        assert!(ticks((1e-310, 3e-310), 7).0.len() <= 71);
         assert_eq!(
             ticks((2.0, 2.0), 6).0,
             vec![2.0],
@@ -994,6 +1004,40 @@ mod tests {
         for (range, target, expected) in cases {
             let (values, step) = ticks(range, target);
             assert_eq!(tick_labels(&values, step), expected, "{range:?}");
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    proptest::proptest! {
+        #[test]
+        fn any_finite_data_draws_inside_the_plotting_area(
+            points in proptest::collection::vec((-1e6f64..1e6, -1e300f64..1e300), 0..40),
+            dashed in proptest::bool::ANY,
+            bound in proptest::option::of((-10f64..10.0, 0.1f64..10.0)),
+        ) {
+            // Fixed bounds narrower than the data exercise the clipping; any data at all must draw.
+            let mut spec = ChartSpec::new("random", "x", "y");
+            spec.series.push(Series {
+                label: "s".into(),
+                points,
+                color: 0,
+                style: if dashed { Style::Dashed } else { Style::Line },
+            });
+            if let Some((lo, span)) = bound {
+                spec.fixed_bounds = Some(((lo, lo + span), (lo, lo + span)));
+            }
+            let (w, h) = (400, 300);
+            let svg = to_svg(&spec, w, h).unwrap();
+            // Every vertex of every curve (polylines and dashes) lies on the canvas.
+            for tag in svg.split('<').filter(|t| t.starts_with("polyline") || t.starts_with("line ")) {
+                let numbers: Vec<f64> = tag
+                    .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+                    .filter_map(|n| n.parse().ok())
+                    .collect();
+                for v in numbers {
+                    proptest::prop_assert!((-1.0..=f64::from(w.max(h)) + 1.0).contains(&v), "{tag}");
+                }
+            }
         }
     }
 }
