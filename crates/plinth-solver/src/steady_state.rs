@@ -286,14 +286,15 @@ fn lu_factor(a: &mut [Complex64], perm: &mut [usize], n: usize) -> bool {
         let inv = 1.0 / a[k * n + k];
         // Keep the reciprocal pivot on the diagonal: the solves then multiply instead of divide.
         a[k * n + k] = inv;
-        let (top, bottom) = a.split_at_mut((k + 1) * n);
-        let row_k = &top[k * n..];
-        for row in bottom.chunks_exact_mut(n) {
-            let l = row[k] * inv;
-            row[k] = l;
+        // Plain indices rather than row slices: in the size-optimised browser build a sub-slice
+        // is a function call, an index only a compare.
+        for i in k + 1..n {
+            let l = a[i * n + k] * inv;
+            a[i * n + k] = l;
             if l.re != 0.0 || l.im != 0.0 {
-                for (x, u) in row[k + 1..].iter_mut().zip(&row_k[k + 1..]) {
-                    *x -= l * u;
+                for j in k + 1..n {
+                    let u = a[k * n + j];
+                    a[i * n + j] -= l * u;
                 }
             }
         }
@@ -309,20 +310,18 @@ fn lu_solve(a: &[Complex64], perm: &[usize], n: usize, b: &mut [Complex64], tmp:
         tmp[i] = b[perm[i]];
     }
     for i in 0..n {
-        let row = &a[i * n..i * n + i];
         let mut s = tmp[i];
-        for (l, x) in row.iter().zip(&tmp[..i]) {
-            s -= l * x;
+        for j in 0..i {
+            s -= a[i * n + j] * tmp[j];
         }
         tmp[i] = s;
     }
     for i in (0..n).rev() {
-        let row = &a[i * n..(i + 1) * n];
         let mut s = tmp[i];
-        for (u, x) in row[i + 1..].iter().zip(&tmp[i + 1..]) {
-            s -= u * x;
+        for j in i + 1..n {
+            s -= a[i * n + j] * tmp[j];
         }
-        tmp[i] = s * row[i];
+        tmp[i] = s * a[i * n + i];
     }
     b.copy_from_slice(tmp);
 }
