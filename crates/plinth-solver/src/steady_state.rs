@@ -1201,15 +1201,24 @@ fn refine_extremum(
     } else {
         0
     };
+    // `start + j` wrapped into 0..n (start ≤ n, j < n): a subtraction, not a division per point.
+    let at = |j: usize| {
+        let i = start + j;
+        if i >= n {
+            i - n
+        } else {
+            i
+        }
+    };
     let mut j = 0;
     while j < n {
-        let idx = (start + j) % n;
+        let idx = at(j);
         if g(idx) >= threshold {
             let first = idx;
             let (mut bv, mut bi, mut last) = (g(idx), idx, idx);
             j += 1;
-            while j < n && g((start + j) % n) >= threshold {
-                let k = (start + j) % n;
+            while j < n && g(at(j)) >= threshold {
+                let k = at(j);
                 if g(k) > bv {
                     bv = g(k);
                     bi = k;
