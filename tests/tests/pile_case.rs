@@ -413,3 +413,60 @@ fn extras_from_an_analysis_already_solved_are_those_solved_afresh() {
     }
     assert_eq!(given["pile_constants"], fresh["pile_constants"]);
 }
+
+#[test]
+fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
+    // `sweep_models` assembles once and redoes only the pile group and the base soil per G
+    // (springs ∝ G, dashpots ∝ √G); assembling the whole case with G set is the reference. Both
+    // impedance modes, with and without the soil under the base. 1e-12 of each matrix's largest
+    // entry: the same formulas evaluated in another order.
+    let gs = [0.4e7 * KGF_N, 0.5e7 * KGF_N, 2.3e7 * KGF_N, 1.1e8];
+    for (mode, base) in [
+        ("constant", false),
+        ("constant", true),
+        ("frequency_dependent", false),
+        ("frequency_dependent", true),
+    ] {
+        let mut v = preset_json();
+        v["piles"]["impedance"] = mode.into();
+        v["piles"]["base_soil"] = base.into();
+        let case = case_from(&v);
+        let models = case.sweep_models(&gs).unwrap();
+        for (&g, model) in gs.iter().zip(&models) {
+            let model = model.as_ref().expect("a model at every positive G");
+            let mut at_g = case.clone();
+            at_g.soil.shear_modulus = g;
+            let reference = at_g.assemble().unwrap();
+            let what = format!("{mode}, base soil {base}, G = {g:.3e} Pa");
+            for (name, ours, theirs) in [
+                ("M", &model.system.mass, &reference.system.mass),
+                ("C", &model.system.damping, &reference.system.damping),
+                ("K", &model.system.stiffness, &reference.system.stiffness),
+            ] {
+                let tol = Tol::abs(1e-12 * theirs.amax());
+                for (a, b) in ours.iter().zip(theirs.iter()) {
+                    assert_close(&format!("{name} ({what})"), *a, *b, tol);
+                }
+            }
+            assert_eq!(model.system.dof_names, reference.system.dof_names);
+            match (&model.frequency_dependent, &reference.frequency_dependent) {
+                (None, None) => {}
+                (Some(ours), Some(theirs)) => {
+                    use plinth_solver::system::DynamicStiffness;
+                    for omega in [0.0, 52.4, 600.0] {
+                        let (za, zb) = (ours.at(omega), theirs.at(omega));
+                        let tol = Tol::abs(1e-12 * zb.iter().map(|z| z.norm()).fold(0.0, f64::max));
+                        for (a, b) in za.iter().zip(zb.iter()) {
+                            assert_close(&format!("Re Z ({what}, ω {omega})"), a.re, b.re, tol);
+                            assert_close(&format!("Im Z ({what}, ω {omega})"), a.im, b.im, tol);
+                        }
+                    }
+                }
+                _ => panic!("{what}: frequency dependence differs"),
+            }
+        }
+    }
+    // A non-positive G has no model; the rest of the sweep still has.
+    let models = preset().sweep_models(&[-1.0, 0.0, 2e7]).unwrap();
+    assert!(models[0].is_none() && models[1].is_none() && models[2].is_some());
+}

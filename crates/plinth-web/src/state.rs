@@ -814,7 +814,8 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
 /// The sweep; with `scale_block_soil`, a block on soil is assembled once and scaled: every soil
 /// spring of seed Table A1.1 is proportional to G and every dashpot `D·2√(k m)` to √G (the mass
 /// ratios, and so the damping ratios D, do not involve G), so `K(G) = K(G₀)·G/G₀` and
-/// `C(G) = C(G₀)·√(G/G₀)` exactly. Tested against assembling at every G.
+/// `C(G) = C(G₀)·√(G/G₀)` exactly; a pile case is validated once and per G only its pile group
+/// and base soil are redone (`PileCase::sweep_models`). Tested against assembling at every G.
 fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<Sweep> {
     let mut case = case.clone();
     let g0 = *shear_modulus_mut(&mut case)?;
@@ -831,12 +832,28 @@ fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<
         && matches!(case, Case::Block(_))
         && first.frequency_dependent.is_none()
         && g0 > 0.0;
+    let gs: Vec<f64> = (0..SWEEP_POINTS)
+        .map(|i| range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64)
+        .collect();
+    // A pile case is validated once and only its G-dependent parts redone per point.
+    let pile_models = match &case {
+        Case::Piles(p) if scale_block_soil => p.sweep_models(&gs).ok(),
+        _ => None,
+    };
     let mut scaled = first.system.clone();
     let mut g_pa = Vec::with_capacity(SWEEP_POINTS);
     let mut stats = Vec::with_capacity(SWEEP_POINTS);
-    for i in 0..SWEEP_POINTS {
-        let g = range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64;
-        let state = if scalable {
+    for (i, &g) in gs.iter().enumerate() {
+        let state = if let Some(models) = &pile_models {
+            let Some(model) = &models[i] else {
+                continue;
+            };
+            let z = match &model.frequency_dependent {
+                Some(dynamic) => Stiffness::Dynamic(dynamic),
+                None => Stiffness::Linear(&model.system),
+            };
+            solve_spectrum(z, &model.system.dof_names, &spectrum, &options.steady_state)
+        } else if scalable {
             if g <= 0.0 {
                 continue;
             }
@@ -1145,8 +1162,9 @@ mod tests {
     /// The sweep point at the current G equals the full analysis at that G (same solver, two
     /// paths through the state): 1e-9 relative is round-off of the refined extrema.
     #[test]
-    fn the_scaled_block_sweep_equals_assembling_at_every_g() {
-        for preset in ["paper-block-1.5m", "paper-block-0.3m"] {
+    fn the_shortcut_sweeps_equal_assembling_at_every_g() {
+        // The pile case's shortcut (validated once, pile group and base soil per G) likewise.
+        for preset in ["paper-block-1.5m", "paper-block-0.3m", "paper-piles"] {
             let app = App::new(preset);
             let case = case_from_value(&app.doc).unwrap();
             let scaled = sweep_with(&case, app.view.sweep_range_pa, true).unwrap();

@@ -241,10 +241,23 @@ fn default_a0() -> f64 {
 const PLAN_TOL_M: f64 = 1e-9;
 
 /// The validated pile model with the block's assembly.
+/// A pile case at one soil G, as a sweep solves it ([`PileCase::sweep_models`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepModel {
+    /// M, C, K at the combined C.G. (at the reference `a0` for frequency-dependent piles).
+    pub system: LinearSystem,
+    /// `Z(ω)` at each harmonic when the piles' impedances are frequency dependent.
+    pub frequency_dependent: Option<PileFoundation>,
+}
+
 struct Validated {
     block_case: BlockCase,
     assembled: Assembled,
     group: PileGroup,
+    /// The soil under the base at the C.G. (zero when not included), and the mass matrix there.
+    base_stiffness: Matrix6<f64>,
+    base_damping: Matrix6<f64>,
+    mass: Matrix6<f64>,
     /// Dotted path of the JSON entry each pile comes from.
     origins: Vec<String>,
     base_included: bool,
@@ -591,6 +604,9 @@ impl PileCase {
             block_case,
             assembled,
             group,
+            base_stiffness: base_k,
+            base_damping: base_c,
+            mass,
             origins,
             base_included: self.piles.base_soil,
         })
@@ -602,6 +618,61 @@ impl PileCase {
     /// corners, the case's `points`), then every pile head (`<name> head`).
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
         self.validate().map(|v| v.assembled)
+    }
+
+    /// This case's model at each soil shear modulus in `shear_moduli_pa` (Pa), everything else as
+    /// given: what a sweep over G solves. The case is validated and its block part assembled
+    /// once; per G only what depends on G is redone: the pile group (Novak's constants depend on
+    /// `E_p/G`) and the soil under the base, whose springs (seed Table A1.1) are proportional to G
+    /// and whose dashpots `D·2√(k m)` to `√G` (the damping ratios D involve ρ and ν, not G).
+    /// `None` at a G ≤ 0 or where the piles' constants cannot be computed. The models are those
+    /// of [`PileCase::assemble`] with the soil's G set to each value (tested).
+    pub fn sweep_models(
+        &self,
+        shear_moduli_pa: &[f64],
+    ) -> Result<Vec<Option<SweepModel>>, Vec<InputProblem>> {
+        let v = self.validate()?;
+        let g0 = self.soil.shear_modulus;
+        Ok(shear_moduli_pa
+            .iter()
+            .map(|&g| {
+                if !(g > 0.0 && g.is_finite()) {
+                    return None;
+                }
+                let ratio = g / g0;
+                let base_k = v.base_stiffness * ratio;
+                let base_c = v.base_damping * ratio.sqrt();
+                let soil = PileSoilProperties {
+                    shear_modulus_pa: g,
+                    ..*v.group.soil()
+                };
+                let group = PileGroup::new(
+                    v.group.piles().to_vec(),
+                    soil,
+                    v.group.cg_m(),
+                    v.group.mode(),
+                    v.group.reference_a0(),
+                )
+                .ok()?;
+                let system = LinearSystem {
+                    dof_names: v.assembled.system.dof_names.clone(),
+                    mass: v.assembled.system.mass.clone(),
+                    damping: to_dmatrix(&(base_c + group.damping_at_cg())),
+                    stiffness: to_dmatrix(&(base_k + group.stiffness_at_cg())),
+                };
+                let frequency_dependent = (group.mode() == ImpedanceMode::FrequencyDependent)
+                    .then_some(PileFoundation {
+                        group,
+                        mass: v.mass,
+                        base_stiffness: base_k,
+                        base_damping: base_c,
+                    });
+                Some(SweepModel {
+                    system,
+                    frequency_dependent,
+                })
+            })
+            .collect())
     }
 
     /// The validated pile group (Novak's constants, head matrices, transforms to the C.G.).
