@@ -205,7 +205,7 @@ pub fn draw<DB: DrawingBackend>(backend: &mut DB, spec: &ChartSpec) -> Result<Pi
 
 type DrawResult<E> = Result<(), DrawingErrorKind<E>>;
 
-/// The laid-out chart: the plotting rectangle and the data range it shows.
+/// The laid-out chart: the plotting rectangle and where the data range lands on it.
 struct Chart<'a> {
     spec: &'a ChartSpec,
     width: i32,
@@ -215,8 +215,8 @@ struct Chart<'a> {
     top: i32,
     right: i32,
     bottom: i32,
-    x: (f64, f64),
-    y: (f64, f64),
+    /// The data ranges on the rectangle's edges.
+    map: PixelMap,
 }
 
 impl<'a> Chart<'a> {
@@ -251,19 +251,16 @@ impl<'a> Chart<'a> {
             top,
             right,
             bottom,
-            x,
-            y,
+            map: PixelMap {
+                x: [(x.0, left), (x.1, right)],
+                y: [(y.0, bottom), (y.1, top)],
+            },
         }
     }
 
     /// Pixel position of a data point (not rounded).
     fn to_px(&self, (x, y): (f64, f64)) -> (f64, f64) {
-        (
-            f64::from(self.left)
-                + (x - self.x.0) / (self.x.1 - self.x.0) * f64::from(self.right - self.left),
-            f64::from(self.bottom)
-                - (y - self.y.0) / (self.y.1 - self.y.0) * f64::from(self.bottom - self.top),
-        )
+        (self.map.x_px(x), self.map.y_px(y))
     }
 
     fn draw<DB: DrawingBackend>(
@@ -330,10 +327,7 @@ impl<'a> Chart<'a> {
         if !self.spec.series.is_empty() {
             self.legend(b, &legend)?;
         }
-        Ok(PixelMap {
-            x: [(self.x.0, self.left), (self.x.1, self.right)],
-            y: [(self.y.0, self.bottom), (self.y.1, self.top)],
-        })
+        Ok(self.map)
     }
 
     fn contains(&self, (px, py): (f64, f64)) -> bool {
@@ -343,7 +337,9 @@ impl<'a> Chart<'a> {
 
     /// Grid, frame, ticks, tick labels and axis descriptions.
     fn axes<DB: DrawingBackend>(&self, b: &mut DB) -> DrawResult<DB::ErrorType> {
-        let ((xs, x_step), (ys, y_step)) = (ticks(self.x, X_TICKS), ticks(self.y, Y_TICKS));
+        let [(x0, _), (x1, _)] = self.map.x;
+        let [(y0, _), (y1, _)] = self.map.y;
+        let ((xs, x_step), (ys, y_step)) = (ticks((x0, x1), X_TICKS), ticks((y0, y1), Y_TICKS));
         let grid = Pen::line(GRID, 1);
         let x_px: Vec<i32> = xs
             .iter()
