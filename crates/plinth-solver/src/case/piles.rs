@@ -240,24 +240,53 @@ fn default_a0() -> f64 {
 /// Tolerance for "inside the block's plan" (m): round-off of typed coordinates.
 const PLAN_TOL_M: f64 = 1e-9;
 
-/// The validated pile model with the block's assembly.
-/// A pile case at one soil G, as a sweep solves it ([`PileCase::sweep_models`]).
+/// A pile case's dynamic model at one soil G: what [`PileCase::assemble`] puts in its
+/// [`Assembled`], and what a sweep solves at each G ([`PileCase::sweep_models`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct SweepModel {
+pub struct PileModel {
     /// M, C, K at the combined C.G. (at the reference `a0` for frequency-dependent piles).
     pub system: LinearSystem,
     /// `Z(ω)` at each harmonic when the piles' impedances are frequency dependent.
     pub frequency_dependent: Option<PileFoundation>,
 }
 
+impl PileModel {
+    /// The block of mass matrix `mass` (DOFs `dof_names`) on the piles of `group`, plus the soil
+    /// under the base `base_k`, `base_c` at the C.G. (zero when not included).
+    fn new(
+        group: &PileGroup,
+        dof_names: &[String],
+        mass: &DMatrix<f64>,
+        base_k: Matrix6<f64>,
+        base_c: Matrix6<f64>,
+    ) -> Self {
+        let frequency_dependent =
+            (group.mode() == ImpedanceMode::FrequencyDependent).then(|| PileFoundation {
+                group: group.clone(),
+                mass: to_matrix6(mass),
+                base_stiffness: base_k,
+                base_damping: base_c,
+            });
+        PileModel {
+            system: LinearSystem {
+                dof_names: dof_names.to_vec(),
+                mass: mass.clone(),
+                damping: to_dmatrix(&(base_c + group.damping_at_cg())),
+                stiffness: to_dmatrix(&(base_k + group.stiffness_at_cg())),
+            },
+            frequency_dependent,
+        }
+    }
+}
+
+/// The validated pile model with the block's assembly.
 struct Validated {
     block_case: BlockCase,
     assembled: Assembled,
     group: PileGroup,
-    /// The soil under the base at the C.G. (zero when not included), and the mass matrix there.
+    /// The soil under the base at the C.G. (zero when not included).
     base_stiffness: Matrix6<f64>,
     base_damping: Matrix6<f64>,
-    mass: Matrix6<f64>,
     /// Dotted path of the JSON entry each pile comes from.
     origins: Vec<String>,
     base_included: bool,
@@ -570,20 +599,16 @@ impl PileCase {
         } else {
             (Matrix6::zeros(), Matrix6::zeros())
         };
-        let mass = to_matrix6(&assembled.system.mass);
-        assembled.system = LinearSystem {
-            dof_names: assembled.system.dof_names.clone(),
-            mass: assembled.system.mass.clone(),
-            damping: to_dmatrix(&(base_c + group.damping_at_cg())),
-            stiffness: to_dmatrix(&(base_k + group.stiffness_at_cg())),
-        };
-        if group.mode() == ImpedanceMode::FrequencyDependent {
-            assembled.frequency_dependent = Some(Box::new(PileFoundation {
-                group: group.clone(),
-                mass,
-                base_stiffness: base_k,
-                base_damping: base_c,
-            }));
+        let model = PileModel::new(
+            &group,
+            &assembled.system.dof_names,
+            &assembled.system.mass,
+            base_k,
+            base_c,
+        );
+        assembled.system = model.system;
+        if let Some(foundation) = model.frequency_dependent {
+            assembled.frequency_dependent = Some(Box::new(foundation));
         }
         // Pile heads as output points.
         let heads: Vec<_> = group
@@ -606,7 +631,6 @@ impl PileCase {
             group,
             base_stiffness: base_k,
             base_damping: base_c,
-            mass,
             origins,
             base_included: self.piles.base_soil,
         })
@@ -630,7 +654,7 @@ impl PileCase {
     pub fn sweep_models(
         &self,
         shear_moduli_pa: &[f64],
-    ) -> Result<Vec<Option<SweepModel>>, Vec<InputProblem>> {
+    ) -> Result<Vec<Option<PileModel>>, Vec<InputProblem>> {
         let v = self.validate()?;
         let g0 = self.soil.shear_modulus;
         Ok(shear_moduli_pa
@@ -654,23 +678,13 @@ impl PileCase {
                     v.group.reference_a0(),
                 )
                 .ok()?;
-                let system = LinearSystem {
-                    dof_names: v.assembled.system.dof_names.clone(),
-                    mass: v.assembled.system.mass.clone(),
-                    damping: to_dmatrix(&(base_c + group.damping_at_cg())),
-                    stiffness: to_dmatrix(&(base_k + group.stiffness_at_cg())),
-                };
-                let frequency_dependent = (group.mode() == ImpedanceMode::FrequencyDependent)
-                    .then_some(PileFoundation {
-                        group,
-                        mass: v.mass,
-                        base_stiffness: base_k,
-                        base_damping: base_c,
-                    });
-                Some(SweepModel {
-                    system,
-                    frequency_dependent,
-                })
+                Some(PileModel::new(
+                    &group,
+                    &v.assembled.system.dof_names,
+                    &v.assembled.system.mass,
+                    base_k,
+                    base_c,
+                ))
             })
             .collect())
     }
