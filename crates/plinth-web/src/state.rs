@@ -811,12 +811,12 @@ pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
     sweep_with(case, range, true)
 }
 
-/// The sweep; with `scale_block_soil`, a block on soil is assembled once and scaled: every soil
+/// The sweep; with `shortcuts`, a block on soil is assembled once and scaled: every soil
 /// spring of seed Table A1.1 is proportional to G and every dashpot `D·2√(k m)` to √G (the mass
 /// ratios, and so the damping ratios D, do not involve G), so `K(G) = K(G₀)·G/G₀` and
 /// `C(G) = C(G₀)·√(G/G₀)` exactly; a pile case is validated once and per G only its pile group
 /// and base soil are redone (`PileCase::sweep_models`). Tested against assembling at every G.
-fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<Sweep> {
+fn sweep_with(case: &Case, range: (f64, f64), shortcuts: bool) -> Option<Sweep> {
     let mut case = case.clone();
     let g0 = *shear_modulus_mut(&mut case)?;
     let options = AnalysisOptions::sweep_dofs_only();
@@ -828,7 +828,7 @@ fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<
         options.steady_state.merge_rel_tol,
     )
     .ok()?;
-    let scalable = scale_block_soil
+    let scalable = shortcuts
         && matches!(case, Case::Block(_))
         && first.frequency_dependent.is_none()
         && g0 > 0.0;
@@ -837,7 +837,7 @@ fn sweep_with(case: &Case, range: (f64, f64), scale_block_soil: bool) -> Option<
         .collect();
     // A pile case is validated once and only its G-dependent parts redone per point.
     let pile_models = match &case {
-        Case::Piles(p) if scale_block_soil => p.sweep_models(&gs).ok(),
+        Case::Piles(p) if shortcuts => p.sweep_models(&gs).ok(),
         _ => None,
     };
     let mut scaled = first.system.clone();
