@@ -43,18 +43,22 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
     let artifacts = root().join("target").join("e2e");
     std::fs::create_dir_all(&artifacts).map_err(|e| e.to_string())?;
     let mut failures = Vec::new();
-    match wasm_size(&dist) {
-        Ok((raw, gz)) if gz <= WASM_GZIP_BUDGET_BYTES => println!(
-            "    ok   the page's wasm is {raw} B, {gz} B gzipped (budget {WASM_GZIP_BUDGET_BYTES} B)"
-        ),
-        Ok((raw, gz)) => {
-            let e = format!(
-                "the page's wasm is {gz} B gzipped ({raw} B raw), over the {WASM_GZIP_BUDGET_BYTES} B budget"
-            );
-            println!("    FAIL {e}");
-            failures.push(e);
+    let size = wasm_size(&dist).and_then(|(raw, gz)| {
+        let line = format!(
+            "the page's wasm is {raw} B, {gz} B gzipped (budget {WASM_GZIP_BUDGET_BYTES} B)"
+        );
+        if gz <= WASM_GZIP_BUDGET_BYTES {
+            Ok(line)
+        } else {
+            Err(format!("{line}: over budget"))
         }
-        Err(e) => failures.push(format!("wasm size: {e}")),
+    });
+    match size {
+        Ok(line) => println!("    ok   {line}"),
+        Err(e) => {
+            println!("    FAIL wasm size: {e}");
+            failures.push(format!("wasm size: {e}"));
+        }
     }
     // A sub-path proves the site uses relative URLs only.
     let server = crate::static_server::start(&dist, 0, "/plinth/")?;
