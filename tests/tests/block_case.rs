@@ -6,6 +6,7 @@ use plinth_solver::block::SoilInertiaAxes;
 use plinth_solver::case::{parse_case, Case};
 use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::report::report_sections;
 use serde_json::{json, Value};
 use std::collections::HashMap;
 
@@ -104,7 +105,7 @@ fn report_extras_match_the_reference_constants() {
     }
     for name in ["paper-block-1.5m", "paper-block-0.3m"] {
         let r = |q: &str| reference[&(name.to_string(), q.to_string())];
-        let extras = block_case(&preset_json(name)).report_extras();
+        let extras = report_sections(&Case::Block(block_case(&preset_json(name))), None);
         let mp = &extras["mass_properties"];
         assert_close(
             "total mass",
@@ -297,7 +298,7 @@ fn output_points_follow_eq_1() {
     }
     // the engine is the origin of the case coordinates: its position relative to the C.G. is −cg
     let engine = a.points.iter().find(|p| p.name == "engine").unwrap();
-    let extras = case.report_extras();
+    let extras = report_sections(&case, None);
     for i in 0..3 {
         let cg_i = extras["mass_properties"]["cg_m"][i].as_f64().unwrap();
         assert_close(
@@ -381,7 +382,7 @@ fn validation_names_every_bad_field_at_once() {
     let err = parse_case(&w.to_string()).unwrap_err();
     assert!(err.message.contains("shear_modulos"), "{err}");
     // the report of an invalid case has no block extras
-    assert!(block_case(&v).report_extras().is_empty());
+    assert!(report_sections(&Case::Block(block_case(&v)), None).is_empty());
 }
 
 #[test]

@@ -4,13 +4,16 @@
 use nalgebra::{DVector, Matrix6, Vector6};
 use num_complex::Complex64;
 use plinth_solver::analysis::{analyze, analyze_assembled, AnalysisOptions};
+use plinth_solver::assemble::{assemble_case, Foundation};
 use plinth_solver::case::piles::PileCase;
 use plinth_solver::case::{parse_case, Case};
 use plinth_solver::integrate::{verify, IntegratorOptions};
 use plinth_solver::novak;
 use plinth_solver::piles::ImpedanceMode;
 use plinth_solver::presets;
+use plinth_solver::sweep::pile_model_at;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::report::report_sections;
 use serde_json::Value;
 
 /// 1 kgf = 9.80665 N (standard gravity, the seed's kgf).
@@ -66,7 +69,7 @@ fn preset_states_the_seed_data() {
 #[test]
 fn report_lists_pile_constants_as_the_issue_asks() {
     let p = preset();
-    let extras = p.report_extras();
+    let extras = report_sections(&Case::Piles(p.clone()), None);
     let list = extras["pile_constants"].as_array().unwrap();
     assert_eq!(list.len(), 4);
     // Independent path: Novak's constants straight from the dimensionless parameters.
@@ -301,7 +304,14 @@ fn base_soil_adds_the_block_case_springs() {
     v["piles"]["base_soil"] = true.into();
     let with = case_from(&v);
     let piles_only = preset().assemble().unwrap();
-    let block = with.block_case().assemble().unwrap();
+    // The block part alone: the same case as a block on soil.
+    let mut block_only = v.clone();
+    block_only["kind"] = "block".into();
+    block_only.as_object_mut().unwrap().remove("piles");
+    let block = parse_case(&block_only.to_string())
+        .unwrap()
+        .assemble()
+        .unwrap();
     let both = with.assemble().unwrap();
     for i in 0..6 {
         for j in 0..6 {
@@ -310,7 +320,7 @@ fn base_soil_adds_the_block_case_springs() {
             assert_close("K", both.system.stiffness[(i, j)], sum, tol);
         }
     }
-    assert!(with.report_extras().contains_key("soil_constants"));
+    assert!(report_sections(&Case::Piles(with.clone()), None).contains_key("soil_constants"));
 }
 
 #[test]
@@ -385,8 +395,8 @@ fn extras_from_an_analysis_already_solved_are_those_solved_afresh() {
     // case a second time; both are the same linear solve, so the sections agree to round-off.
     let p = preset();
     let analysis = analyze_assembled(&p.assemble().unwrap(), &AnalysisOptions::full()).unwrap();
-    let given = p.report_extras_given(&analysis.steady_state);
-    let fresh = p.report_extras();
+    let given = report_sections(&Case::Piles(p.clone()), Some(&analysis.steady_state));
+    let fresh = report_sections(&Case::Piles(p.clone()), None);
     assert_eq!(
         given.keys().collect::<Vec<_>>(),
         fresh.keys().collect::<Vec<_>>()
@@ -416,7 +426,7 @@ fn extras_from_an_analysis_already_solved_are_those_solved_afresh() {
 
 #[test]
 fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
-    // `sweep_models` assembles once and redoes only the pile group and the base soil per G
+    // The sweep's pile shortcut (`sweep::pile_model_at`) assembles once and redoes only the pile group and the base soil per G
     // (springs ∝ G, dashpots ∝ √G); assembling the whole case with G set is the reference. Both
     // impedance modes, with and without the soil under the base. 1e-12 of each matrix's largest
     // entry: the same formulas evaluated in another order.
@@ -431,9 +441,13 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
         v["piles"]["impedance"] = mode.into();
         v["piles"]["base_soil"] = base.into();
         let case = case_from(&v);
-        let models = case.sweep_models(&gs).unwrap();
-        for (&g, model) in gs.iter().zip(&models) {
-            let model = model.as_ref().expect("a model at every positive G");
+        let first = assemble_case(&Case::Piles(case.clone())).unwrap();
+        let Foundation::Piles(piled) = &first.foundation else {
+            panic!("a pile case assembles piles")
+        };
+        for &g in &gs {
+            let model = pile_model_at(&first, piled, case.soil.shear_modulus, g)
+                .expect("a model at every positive G");
             let mut at_g = case.clone();
             at_g.soil.shear_modulus = g;
             let reference = at_g.assemble().unwrap();
@@ -466,7 +480,16 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
             }
         }
     }
-    // A non-positive G has no model; the rest of the sweep still has.
-    let models = preset().sweep_models(&[-1.0, 0.0, 2e7]).unwrap();
+    // A non-positive G has no model (the sweep then solves the case as given, which names the
+    // field); the rest of the sweep still has.
+    let first = assemble_case(&Case::Piles(preset())).unwrap();
+    let Foundation::Piles(piled) = &first.foundation else {
+        panic!("a pile case assembles piles")
+    };
+    let g0 = preset().soil.shear_modulus;
+    let models: Vec<_> = [-1.0, 0.0, 2e7]
+        .iter()
+        .map(|&g| pile_model_at(&first, piled, g0, g))
+        .collect();
     assert!(models[0].is_none() && models[1].is_none() && models[2].is_some());
 }

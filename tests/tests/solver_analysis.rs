@@ -2,9 +2,9 @@
 
 use nalgebra::{DMatrix, DVector};
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
-use plinth_solver::case::Assembled;
 use plinth_solver::load::{HarmonicTerm, LoadComponent, TimeLaw};
 use plinth_solver::stability::{stability, undamped_modes, Modes, StabilityClass};
+use plinth_solver::system::Assembled;
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
 use std::f64::consts::TAU;

@@ -19,12 +19,16 @@
 //! `CASE.json` may be `-` for standard input. Units are SI (m, rad, s).
 
 use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
-use plinth_solver::case::{parse_case, Assembled, Case};
+use plinth_solver::assemble::{assemble, AssembledCase};
+use plinth_solver::case::{parse_case, validate, Case, ValidCase};
 use plinth_solver::error::{InputProblem, SolveError};
-use plinth_solver::integrate::{verify, IntegratorOptions, VerificationMethod};
+use plinth_solver::integrate::{verify, IntegratorOptions, Verification, VerificationMethod};
 use plinth_solver::presets;
+use plinth_solver::report::report;
 use plinth_solver::steady_state::AmplitudeStats;
-use serde_json::{json, Value};
+use plinth_solver::sweep::{sweep, PathError, PointFailure, SweepOptions};
+use plinth_solver::system::Assembled;
+use serde_json::Value;
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -195,9 +199,12 @@ fn parse(text: &str) -> Result<Case, Failure> {
     parse_case(text).map_err(|p| Failure::Case(problem_lines(&[p])))
 }
 
-fn assemble(case: &Case) -> Result<Assembled, Failure> {
-    case.assemble()
-        .map_err(|p| Failure::Case(problem_lines(&p)))
+fn validated(case: &Case) -> Result<ValidCase, Failure> {
+    validate(case).map_err(|p| Failure::Case(problem_lines(&p)))
+}
+
+fn assembled(valid: &ValidCase) -> Result<AssembledCase, Failure> {
+    assemble(valid).map_err(|p| Failure::Case(problem_lines(&p)))
 }
 
 /// Shortest round-trip decimal form of a number.
@@ -231,7 +238,7 @@ fn run_verify(
     assembled: &Assembled,
     analysis: &Analysis,
     max_harmonics: Option<usize>,
-) -> Option<Value> {
+) -> Option<Verification> {
     if assembled.frequency_dependent.is_some() {
         eprintln!("verify: not available: the supports are frequency dependent, which the time integrator does not model");
         return None;
@@ -253,167 +260,13 @@ fn run_verify(
                 "verify: time integration ({method}, DOPRI5, {} steps) differs from the Fourier result by at most {:.3e} (absolute, m or rad), {:.3e} relative to each DOF's max |x|",
                 v.steps, v.max_abs_difference, v.max_rel_difference
             );
-            Some(json!({
-                "method": method,
-                "max_abs_difference": v.max_abs_difference,
-                "max_rel_difference": v.max_rel_difference,
-                "steps": v.steps,
-            }))
+            Some(v)
         }
         Err(e) => {
             eprintln!("verify: not available: {e}");
             None
         }
     }
-}
-
-fn matrix_rows(m: &nalgebra::DMatrix<f64>) -> Value {
-    Value::Array(
-        (0..m.nrows())
-            .map(|i| Value::Array((0..m.ncols()).map(|j| json!(m[(i, j)])).collect()))
-            .collect(),
-    )
-}
-
-fn report(case: &Case, a: &Analysis, verification: Option<Value>) -> Value {
-    let st = a.stability.as_ref();
-    let mut out = serde_json::Map::new();
-    out.insert("name".into(), json!(case.name()));
-    out.insert(
-        "format_version".into(),
-        json!(plinth_solver::case::FORMAT_VERSION),
-    );
-    out.insert("dof_names".into(), json!(a.system.dof_names));
-    out.insert("stable".into(), json!(st.map(|s| s.is_stable())));
-    out.insert("stability".into(), json!(st.map(|s| s.describe())));
-    out.insert(
-        "growth_rate_per_s".into(),
-        json!(st.map(|s| s.growth_rate_per_s)),
-    );
-    out.insert(
-        "eigenvalues".into(),
-        Value::Array(
-            st.map(|s| s.eigenvalues.iter().map(|l| json!([l.re, l.im])).collect())
-                .unwrap_or_default(),
-        ),
-    );
-    let modes = a.modes.clone().unwrap_or_default();
-    out.insert(
-        "natural_frequencies_hz".into(),
-        json!(modes.iter().map(|m| m.freq_hz).collect::<Vec<_>>()),
-    );
-    out.insert("modes".into(), json!(modes));
-    out.insert("warnings".into(), json!(a.warnings));
-    out.insert("period".into(), json!(a.steady_state.period));
-    out.insert(
-        "static_response".into(),
-        json!(a.steady_state.static_response.iter().collect::<Vec<_>>()),
-    );
-    out.insert("amplitudes".into(), json!(a.amplitudes));
-    out.insert(
-        "points".into(),
-        Value::Array(
-            a.points
-                .iter()
-                .map(|p| {
-                    json!({
-                        "name": p.name,
-                        "position_m": p.position_m,
-                        "amplitudes": p.amplitudes,
-                    })
-                })
-                .collect(),
-        ),
-    );
-    out.insert(
-        "harmonics".into(),
-        Value::Array(
-            a.steady_state
-                .harmonics
-                .iter()
-                .map(|h| {
-                    json!({
-                        "omega_rad_s": h.omega_rad_s,
-                        "freq_hz": h.omega_rad_s / std::f64::consts::TAU,
-                        "multiple": h.multiple,
-                        "rcond": h.rcond,
-                    })
-                })
-                .collect(),
-        ),
-    );
-    if let Some(needed) = &a.harmonics_needed {
-        let acc = AnalysisOptions::full().harmonics_accuracy.unwrap_or(0.0);
-        // (the CLI always uses the full analysis' accuracy for this section)
-        out.insert(
-            "harmonics_needed".into(),
-            json!({
-                "relative_accuracy": acc,
-                "per_dof": a.system.dof_names.iter().zip(needed).map(|(d, k)| json!({"dof": d, "harmonics": k})).collect::<Vec<_>>(),
-                "load_tables": a.load_tables,
-            }),
-        );
-    }
-    out.insert(
-        "matrices".into(),
-        json!({
-            "mass": matrix_rows(&a.system.mass),
-            "damping": matrix_rows(&a.system.damping),
-            "stiffness": matrix_rows(&a.system.stiffness),
-        }),
-    );
-    if let Some(v) = verification {
-        out.insert("verification".into(), v);
-    }
-    for (k, v) in case.report_extras() {
-        out.insert(k, v);
-    }
-    Value::Object(out)
-}
-
-/// Set the number at a dotted path (`soil.shear_modulus`, `stiffness[0][1]`, `units.2.mass`).
-fn set_path(root: &mut Value, path: &str, x: f64) -> Result<(), Failure> {
-    let mut keys: Vec<String> = Vec::new();
-    for part in path.split('.') {
-        let mut rest = part;
-        let name_end = rest.find('[').unwrap_or(rest.len());
-        if name_end > 0 {
-            keys.push(rest[..name_end].to_string());
-        }
-        rest = &rest[name_end..];
-        while let Some(stripped) = rest.strip_prefix('[') {
-            let close = stripped
-                .find(']')
-                .ok_or_else(|| Failure::Usage(format!("--param `{path}`: unclosed `[`")))?;
-            keys.push(stripped[..close].to_string());
-            rest = &stripped[close + 1..];
-        }
-        if !rest.is_empty() {
-            return Err(Failure::Usage(format!(
-                "--param `{path}`: cannot read `{part}`"
-            )));
-        }
-    }
-    if keys.is_empty() {
-        return Err(Failure::Usage("--param needs a path".into()));
-    }
-    let mut cur = root;
-    for (depth, key) in keys.iter().enumerate() {
-        let so_far = keys[..=depth].join(".");
-        cur = match cur {
-            Value::Object(map) => map.get_mut(key),
-            Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
-            _ => None,
-        }
-        .ok_or_else(|| Failure::Case(format!("error: {path}: the case has no field `{so_far}`")))?;
-    }
-    if !cur.is_number() {
-        return Err(Failure::Case(format!(
-            "error: {path}: is not a number in this case (it is {cur}), so it cannot be swept"
-        )));
-    }
-    *cur = json!(x);
-    Ok(())
 }
 
 fn run(args: &[String]) -> Result<String, Failure> {
@@ -458,20 +311,21 @@ fn run(args: &[String]) -> Result<String, Failure> {
             let flags = parse_flags(&rest[1..], &allowed)?;
             let text = read_case_text(path)?;
             if cmd == "sweep" {
-                return sweep(&text, &flags);
+                return run_sweep(&text, &flags);
             }
             let case = parse(&text)?;
-            let assembled = assemble(&case)?;
+            let model = assembled(&validated(&case)?)?;
+            let assembled = &model.assembled;
             let mut opts = AnalysisOptions::full();
             flags.apply(&mut opts);
             opts.time_history_points =
                 (cmd == "solve").then_some(flags.points.unwrap_or(DEFAULT_POINTS));
-            let analysis = analyze_assembled(&assembled, &opts)?;
+            let analysis = analyze_assembled(assembled, &opts)?;
             for w in &analysis.warnings {
                 eprintln!("warning: {w}");
             }
             let verification = if flags.verify {
-                run_verify(&assembled, &analysis, opts.steady_state.max_table_harmonics)
+                run_verify(assembled, &analysis, opts.steady_state.max_table_harmonics)
             } else {
                 None
             };
@@ -503,10 +357,15 @@ fn run(args: &[String]) -> Result<String, Failure> {
                     }
                 }
                 _ => {
-                    let v = report(&case, &analysis, verification);
-                    out = serde_json::to_string_pretty(&v).map_err(|e| {
-                        Failure::Case(format!("error: cannot write the report: {e}"))
-                    })?;
+                    // The CLI always states the full analysis' accuracy for the harmonics needed.
+                    let accuracy = AnalysisOptions::full().harmonics_accuracy.unwrap_or(0.0);
+                    let r = report(&case, &model, &analysis, accuracy, verification.as_ref());
+                    // Through a JSON value: its keys come out sorted.
+                    out = serde_json::to_value(&r)
+                        .and_then(|v| serde_json::to_string_pretty(&v))
+                        .map_err(|e| {
+                            Failure::Case(format!("error: cannot write the report: {e}"))
+                        })?;
                     out.push('\n');
                 }
             }
@@ -523,7 +382,7 @@ fn run(args: &[String]) -> Result<String, Failure> {
     Ok(out)
 }
 
-fn sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
+fn run_sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
     let param = flags
         .param
         .as_deref()
@@ -539,30 +398,32 @@ fn sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
             e.column()
         ))
     })?;
-    // Validate the unmodified case first, so its own problems are reported as such.
+    // Parse the unmodified case first, so its own problems are reported as such.
     parse(text)?;
-    let mut opts = AnalysisOptions::sweep_dofs_only();
-    flags.apply(&mut opts);
+    let mut analysis = AnalysisOptions::sweep_dofs_only();
+    flags.apply(&mut analysis);
+    // Every point solved as its own case: each line is `plinth amplitudes` of the edited case.
+    let options = SweepOptions {
+        analysis,
+        shortcuts: false,
+    };
+    let points = sweep(&base, None, param, values, &options).map_err(|e| match e {
+        PathError::Malformed(why) => Failure::Usage(format!("--param {why}")),
+        other => Failure::Case(format!("error: {other}")),
+    })?;
     let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
     let mut warned = std::collections::BTreeSet::new();
-    for &x in values {
-        let mut v = base.clone();
-        set_path(&mut v, param, x)?;
-        let case_text = v.to_string();
-        let case = parse(&case_text).map_err(|f| match f {
-            Failure::Case(m) => Failure::Case(format!("{m}\n(with {param} = {x})")),
-            u => u,
+    for point in points {
+        let x = point.value;
+        let analysis = point.outcome.map_err(|f| {
+            let m = match f {
+                PointFailure::Invalid(p) => problem_lines(&p),
+                PointFailure::Solve(e) => format!("error: {e}"),
+            };
+            Failure::Case(format!("{m}\n(with {param} = {x})"))
         })?;
-        let assembled = case
-            .assemble()
-            .map_err(|p| Failure::Case(format!("{}\n(with {param} = {x})", problem_lines(&p))))?;
-        let analysis =
-            analyze_assembled(&assembled, &opts).map_err(|e| match Failure::from(e) {
-                Failure::Case(m) => Failure::Case(format!("{m}\n(with {param} = {x})")),
-                u => u,
-            })?;
         for w in &analysis.warnings {
-            if warned.insert(w.clone()) {
+            if warned.insert(w.to_string()) {
                 eprintln!("warning ({param} = {x}): {w}");
             }
         }

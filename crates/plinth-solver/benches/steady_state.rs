@@ -6,13 +6,14 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use plinth_solver::analysis::{analyze, analyze_assembled, AnalysisOptions};
-use plinth_solver::case::{parse_case, Assembled, Case};
+use plinth_solver::case::{parse_case, Case};
 use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegrationMode, IntegratorOptions};
 use plinth_solver::presets;
 use plinth_solver::steady_state::{
     solve_spectrum, steady_state_linear, SteadyState, SteadyStateOptions, Stiffness,
 };
+use plinth_solver::system::Assembled;
 use std::time::Duration;
 
 const CASE: &str = "paper-block-1.5m";

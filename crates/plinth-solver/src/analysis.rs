@@ -5,16 +5,18 @@
 //! ([`crate::steady_state`]) → amplitudes and the response at the case's points (seed Eq. 1).
 //! Everything optional can be skipped for fast parameter sweeps.
 
-use crate::case::{Assembled, Case};
+use crate::case::Case;
 use crate::error::SolveError;
-use crate::fourier::{harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum};
+use crate::fourier::{
+    harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum, LoadSpectrum,
+};
 use crate::load::TimeLaw;
 use crate::rigid::RIGID_DOF_NAMES;
 use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
 use crate::steady_state::{
     solve_spectrum, AmplitudeStats, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
 };
-use crate::system::LinearSystem;
+use crate::system::{Assembled, LinearSystem};
 use std::f64::consts::TAU;
 
 /// What to compute. There is no `Default`: [`AnalysisOptions::full`] and
@@ -181,16 +183,30 @@ pub fn analyze_assembled(
     assembled: &Assembled,
     options: &AnalysisOptions,
 ) -> Result<Analysis, SolveError> {
-    let system = &assembled.system;
-    let n = system.n_dof();
-    let mut warnings = Vec::new();
     let spectrum = load_spectrum(
         &assembled.loads,
-        n,
+        assembled.system.n_dof(),
         options.steady_state.max_table_harmonics,
         options.steady_state.merge_rel_tol,
     )?;
+    let z = match &assembled.frequency_dependent {
+        Some(d) => Stiffness::Dynamic(d.as_ref()),
+        None => Stiffness::Linear(&assembled.system),
+    };
+    analyze_spectrum(assembled, &assembled.system, z, &spectrum, options)
+}
 
+/// [`analyze_assembled`] with the load spectrum already computed and the supports given apart:
+/// `system` (M, C, K) and `z` (its dynamic stiffness) stand in for `assembled`'s, whose loads and
+/// points are used. A sweep over the soil G computes the spectrum once: G does not move the loads.
+pub(crate) fn analyze_spectrum(
+    assembled: &Assembled,
+    system: &LinearSystem,
+    z: Stiffness<'_>,
+    spectrum: &LoadSpectrum,
+    options: &AnalysisOptions,
+) -> Result<Analysis, SolveError> {
+    let mut warnings = Vec::new();
     let (stab, modes) = if options.eigen {
         let stab = match stability(system) {
             Ok(s) => {
@@ -275,11 +291,7 @@ pub fn analyze_assembled(
         (None, None)
     };
 
-    let z = match &assembled.frequency_dependent {
-        Some(d) => Stiffness::Dynamic(d.as_ref()),
-        None => Stiffness::Linear(system),
-    };
-    let steady = solve_spectrum(z, &system.dof_names, &spectrum, &options.steady_state)?;
+    let steady = solve_spectrum(z, &system.dof_names, spectrum, &options.steady_state)?;
     warnings.extend(steady.warnings.iter().cloned());
 
     let amplitudes = options.amplitudes.then(|| steady.amplitudes());

@@ -8,11 +8,11 @@
 //! A load at point P becomes `Tᵀ(P) · (unit force or moment)` at the C.G.: the same force and the
 //! moment `M + r × F`. The motion of any point P is `T(P) · X`.
 
-use crate::case::ResponsePoint;
 use crate::mass::{prism_inertia, MassProperties, Part};
 use crate::rigid::{point_transform, RIGID_DOF_NAMES};
 use crate::soil::{soil_constants, ModeConstants, Soil};
 use crate::system::LinearSystem;
+use crate::system::ResponsePoint;
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
@@ -98,6 +98,8 @@ pub struct BlockModel {
 /// The assembled block: properties shown to the engineer and the 6-DOF system at the C.G.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlockAssembly {
+    /// Every rigid part: the units, then the block.
+    pub parts: Vec<Part>,
     /// Mass properties with the full inertia tensor (products kept, whatever the option).
     pub mass_properties: MassProperties,
     /// Whether the mass matrix dropped the products of inertia.
@@ -169,7 +171,8 @@ impl BlockModel {
     /// Assemble M, C, K at the combined C.G. Returns `None` only when the total mass is not
     /// positive (the case validation rules that out).
     pub fn assemble(&self) -> Option<BlockAssembly> {
-        let mp = MassProperties::of_parts(&self.parts())?;
+        let parts = self.parts();
+        let mp = MassProperties::of_parts(&parts)?;
         let used = if self.neglect_products_of_inertia {
             mp.without_products()
         } else {
@@ -204,6 +207,7 @@ impl BlockModel {
             stiffness: to_dmatrix(&transfer_diagonal(k_a, a)),
         };
         Some(BlockAssembly {
+            parts,
             mass_properties: mp,
             products_of_inertia_neglected: self.neglect_products_of_inertia,
             base_from_cg_m: a,

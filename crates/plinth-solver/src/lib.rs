@@ -12,6 +12,7 @@
 //! `Re(X e^{iωt})` with `X = a − i b`.
 
 pub mod analysis;
+pub mod assemble;
 pub mod bessel;
 pub mod block;
 pub mod case;
@@ -25,9 +26,11 @@ pub mod order;
 pub mod piles;
 pub mod plane_strain;
 pub mod presets;
+pub mod report;
 pub mod rigid;
 pub mod soil;
 pub mod stability;
 pub mod steady_state;
+pub mod sweep;
 pub mod system;
 pub mod tolerance;

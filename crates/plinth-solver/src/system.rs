@@ -1,5 +1,6 @@
 //! The linear system `M x'' + C x' + K x = F(t)` and its dynamic stiffness per frequency.
 
+use crate::load::LoadComponent;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -49,4 +50,29 @@ impl DynamicStiffness for LinearSystem {
             )
         })
     }
+}
+
+/// What a case becomes: matrices at the reference point, loads there, and output maps.
+pub struct Assembled {
+    /// M, C, K (at the combined C.G. for rigid bodies). For frequency-dependent supports these are
+    /// the matrices at the reference frequency, used for modes and stability.
+    pub system: LinearSystem,
+    /// When the supports are frequency dependent, `Z(ω)` to use at each harmonic instead of
+    /// `system`'s `K − ω²M + iωC`.
+    pub frequency_dependent: Option<Box<dyn DynamicStiffness>>,
+    /// The load components, already moved to the reference point.
+    pub loads: Vec<LoadComponent>,
+    /// Named output points: each maps the DOF vector to the point's 6 motions.
+    pub points: Vec<ResponsePoint>,
+}
+
+/// A named point whose motion is a linear map of the DOFs (seed Eq. 1 for a rigid body).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResponsePoint {
+    /// Name, e.g. `engine`, `block top corner (+x,+y)`, `bearing 1`.
+    pub name: String,
+    /// Position relative to the reference point (m).
+    pub position_m: [f64; 3],
+    /// `rows × n_dof` map: motion at the point = `map · X` (rows p, q, r, θx, θy, θz).
+    pub map: DMatrix<f64>,
 }

@@ -11,7 +11,7 @@ use plinth_solver::case::law::CLOSING_WITHOUT_STEP_REL_TOL;
 use serde_json::Value;
 
 /// Path of the soil shear modulus (Pa): the slider's field and the sweep's parameter.
-pub const SHEAR_MODULUS_PATH: &str = "soil.shear_modulus";
+pub use plinth_solver::sweep::SHEAR_MODULUS_PATH;
 
 /// How a field is edited.
 #[derive(Clone, Copy, Debug, PartialEq)]

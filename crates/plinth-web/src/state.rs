@@ -10,12 +10,15 @@ use crate::form::{self, FieldKind};
 use crate::json_path;
 use crate::units::UnitSystem;
 use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
-use plinth_solver::case::{case_from_value, Case, ResponsePoint};
+use plinth_solver::assemble::assemble;
+use plinth_solver::case::piles::GridSpec;
+use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::error::SolveError;
-use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
+use plinth_solver::report::Sections;
 use plinth_solver::steady_state::AmplitudeStats;
-use plinth_solver::steady_state::{solve_spectrum, Stiffness};
+use plinth_solver::sweep::{sweep, SweepOptions};
+use plinth_solver::system::ResponsePoint;
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -68,8 +71,8 @@ pub struct View {
 pub struct Results {
     /// Everything the solver computed for the current case.
     pub analysis: Analysis,
-    /// Kind-specific report sections (mass properties, soil or pile constants).
-    pub extras: serde_json::Map<String, Value>,
+    /// Kind-specific report sections (mass properties, soil or pile constants, head forces).
+    pub sections: Sections,
     /// The case's named output points (their response is mapped from the DOFs when shown).
     pub points: Vec<ResponsePoint>,
 }
@@ -654,38 +657,66 @@ pub fn resize_general(doc: &Value, text: &str) -> Result<Value, String> {
     Ok(doc)
 }
 
-/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m).
+/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m): the
+/// solver's grid ([`GridSpec::positions`], with its limits), written out as a layout.
 fn pile_grid(rows: &str, columns: &str, spacing_x: &str, spacing_y: &str) -> Result<Value, String> {
-    let count = |text: &str, what: &str| -> Result<usize, String> {
+    // Each text read on its own, so that every problem is said at once: a text that is not a
+    // number is named here, the solver's rules name the rest.
+    let mut problems: Vec<String> = Vec::new();
+    let mut count = |text: &str, what: &str| -> u32 {
         match crate::units::parse_number(text) {
-            Ok(v) if (1.0..=50.0).contains(&v) && v.fract() == 0.0 => Ok(v as usize),
-            Ok(v) => Err(format!(
-                "{what} must be a whole number from 1 to 50 (got {v})"
-            )),
-            Err(e) => Err(format!("{what} {e}")),
+            Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX) => v as u32,
+            Ok(v) => {
+                problems.push(format!("{what} must be a whole number (got {v})"));
+                1
+            }
+            Err(e) => {
+                problems.push(format!("{what} {e}"));
+                1
+            }
         }
     };
-    let spacing = |text: &str, what: &str| -> Result<f64, String> {
-        match crate::units::parse_number(text) {
-            Ok(v) if v > 0.0 => Ok(v),
-            Ok(v) => Err(format!("{what} must be positive (got {v} m)")),
-            Err(e) => Err(format!("{what} {e}")),
-        }
+    let (rows, columns) = (count(rows, "rows"), count(columns, "columns"));
+    let mut spacing = |text: &str, what: &str| -> f64 {
+        crate::units::parse_number(text).unwrap_or_else(|e| {
+            problems.push(format!("{what} {e}"));
+            1.0
+        })
     };
-    let (r, c) = (count(rows, "rows")?, count(columns, "columns")?);
-    let (sx, sy) = (
-        spacing(spacing_x, "spacing along x")?,
-        spacing(spacing_y, "spacing along y")?,
+    let (spacing_x, spacing_y) = (
+        spacing(spacing_x, "spacing along x"),
+        spacing(spacing_y, "spacing along y"),
     );
-    let mut layout = Vec::with_capacity(r * c);
-    for i in 0..r {
-        for j in 0..c {
-            let x = (j as f64 - (c as f64 - 1.0) / 2.0) * sx;
-            let y = (i as f64 - (r as f64 - 1.0) / 2.0) * sy;
-            layout.push(serde_json::json!({ "position": [x, y] }));
-        }
+    let grid = GridSpec {
+        rows,
+        columns,
+        spacing_x,
+        spacing_y,
+        centre: [0.0, 0.0],
+    };
+    let mut rules = Vec::new();
+    let positions = grid.positions(&mut rules);
+    let words = |field: &str| match field {
+        "piles.grid.rows" => "rows",
+        "piles.grid.columns" => "columns",
+        "piles.grid.spacing_x" => "spacing along x",
+        "piles.grid.spacing_y" => "spacing along y",
+        _ => "the grid",
+    };
+    problems.extend(
+        rules
+            .iter()
+            .map(|p| format!("{}: {}", words(&p.field), p.message)),
+    );
+    if !problems.is_empty() {
+        return Err(problems.join("; "));
     }
-    Ok(Value::Array(layout))
+    Ok(Value::Array(
+        positions
+            .into_iter()
+            .map(|position| serde_json::json!({ "position": position }))
+            .collect(),
+    ))
 }
 
 /// Drafts and problems under a list whose rows moved no longer belong to their paths.
@@ -713,7 +744,8 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             return;
         }
     };
-    let assembled = match case.assemble() {
+    // Validated once per edit; the analysis and the sweep start from it.
+    let assembled = match validate(&case).and_then(|valid| Ok((assemble(&valid)?, valid))) {
         Ok(a) => a,
         Err(problems) => {
             record_error(app, SolveError::Invalid(problems));
@@ -721,12 +753,13 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             return;
         }
     };
-    match analyze_assembled(&assembled, &page_options()) {
+    let (assembled, valid) = assembled;
+    match analyze_assembled(&assembled.assembled, &page_options()) {
         Ok(analysis) => {
             app.results = Some(Results {
-                extras: case.report_extras_given(&analysis.steady_state),
+                sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
                 analysis,
-                points: assembled.points,
+                points: assembled.assembled.points,
             });
             app.stale = false;
         }
@@ -737,7 +770,7 @@ pub fn solve(app: &mut App, with_sweep: bool) {
         }
     }
     if with_sweep {
-        app.sweep = sweep(&case, app.view.sweep_range_pa);
+        app.sweep = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, true);
     }
 }
 
@@ -793,99 +826,29 @@ pub fn cross_check(app: &App) -> Result<Verification, String> {
     .map_err(|e| e.to_string())
 }
 
-/// The case's soil shear modulus (Pa), for the kinds that have soil.
-fn shear_modulus_mut(case: &mut Case) -> Option<&mut f64> {
-    match case {
-        Case::Block(b) => Some(&mut b.soil.shear_modulus),
-        Case::Piles(p) => Some(&mut p.soil.shear_modulus),
-        _ => None,
-    }
-}
-
 /// Amplitudes of the DOFs at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with
-/// soil. The curve does not depend on the current G, so the slider never recomputes it. The loads
-/// (and so their spectrum at the C.G.) do not depend on G either: the spectrum is computed once and
-/// each point is K, C at that G (scaled from one assembly for a block on soil, assembled for piles)
-/// plus one solve per harmonic and the DOF amplitudes.
-pub fn sweep(case: &Case, range: (f64, f64)) -> Option<Sweep> {
-    sweep_with(case, range, true)
-}
-
-/// The sweep; with `shortcuts`, a block on soil is assembled once and scaled: every soil
-/// spring of seed Table A1.1 is proportional to G and every dashpot `D·2√(k m)` to √G (the mass
-/// ratios, and so the damping ratios D, do not involve G), so `K(G) = K(G₀)·G/G₀` and
-/// `C(G) = C(G₀)·√(G/G₀)` exactly; a pile case is validated once and per G only its pile group
-/// and base soil are redone (`PileCase::sweep_models`). Tested against assembling at every G.
-fn sweep_with(case: &Case, range: (f64, f64), shortcuts: bool) -> Option<Sweep> {
-    let mut case = case.clone();
-    let g0 = *shear_modulus_mut(&mut case)?;
-    let options = AnalysisOptions::sweep_dofs_only();
-    let first = case.assemble().ok()?;
-    let spectrum = load_spectrum(
-        &first.loads,
-        first.system.n_dof(),
-        options.steady_state.max_table_harmonics,
-        options.steady_state.merge_rel_tol,
-    )
-    .ok()?;
-    let scalable = shortcuts
-        && matches!(case, Case::Block(_))
-        && first.frequency_dependent.is_none()
-        && g0 > 0.0;
+/// soil (the solver's sweep, with its exact shortcuts when `shortcuts`). The curve does not depend
+/// on the current G, so the slider never recomputes it. Points that cannot be solved are left out.
+fn g_sweep(
+    doc: &Value,
+    valid: &plinth_solver::case::ValidCase,
+    range: (f64, f64),
+    shortcuts: bool,
+) -> Option<Sweep> {
     let gs: Vec<f64> = (0..SWEEP_POINTS)
         .map(|i| range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64)
         .collect();
-    // A pile case is validated once and only its G-dependent parts redone per point.
-    let pile_models = match &case {
-        Case::Piles(p) if shortcuts => p.sweep_models(&gs).ok(),
-        _ => None,
+    let options = SweepOptions {
+        analysis: AnalysisOptions::sweep_dofs_only(),
+        shortcuts,
     };
-    let mut scaled = first.system.clone();
-    let mut g_pa = Vec::with_capacity(SWEEP_POINTS);
-    let mut stats = Vec::with_capacity(SWEEP_POINTS);
-    for (i, &g) in gs.iter().enumerate() {
-        let state = if let Some(models) = &pile_models {
-            let Some(model) = &models[i] else {
-                continue;
-            };
-            let z = match &model.frequency_dependent {
-                Some(dynamic) => Stiffness::Dynamic(dynamic),
-                None => Stiffness::Linear(&model.system),
-            };
-            solve_spectrum(z, &model.system.dof_names, &spectrum, &options.steady_state)
-        } else if scalable {
-            if g <= 0.0 {
-                continue;
-            }
-            scaled.stiffness = &first.system.stiffness * (g / g0);
-            scaled.damping = &first.system.damping * (g / g0).sqrt();
-            solve_spectrum(
-                Stiffness::Linear(&scaled),
-                &scaled.dof_names,
-                &spectrum,
-                &options.steady_state,
-            )
-        } else {
-            if let Some(slot) = shear_modulus_mut(&mut case) {
-                *slot = g;
-            }
-            let Ok(assembled) = case.assemble() else {
-                continue;
-            };
-            let z = match &assembled.frequency_dependent {
-                Some(dynamic) => Stiffness::Dynamic(dynamic.as_ref()),
-                None => Stiffness::Linear(&assembled.system),
-            };
-            solve_spectrum(
-                z,
-                &assembled.system.dof_names,
-                &spectrum,
-                &options.steady_state,
-            )
-        };
-        if let Ok(state) = state {
-            g_pa.push(g);
-            stats.push(state.amplitudes());
+    let points = sweep(doc, Some(valid), form::SHEAR_MODULUS_PATH, &gs, &options).ok()?;
+    let mut g_pa = Vec::with_capacity(points.len());
+    let mut stats = Vec::with_capacity(points.len());
+    for p in points {
+        if let Ok(Some(amplitudes)) = p.outcome.map(|a| a.amplitudes) {
+            g_pa.push(p.value);
+            stats.push(amplitudes);
         }
     }
     (!g_pa.is_empty()).then_some(Sweep { g_pa, stats })
@@ -916,7 +879,12 @@ mod tests {
     fn a_unit_gets_and_loses_its_own_inertia() {
         let mut app = App::new("paper-block-1.5m");
         let tensor = |app: &App| {
-            app.results.as_ref().unwrap().extras["mass_properties"]["inertia_tensor_kg_m2"].clone()
+            let sections = &app.results.as_ref().unwrap().sections;
+            sections
+                .mass_properties
+                .as_ref()
+                .unwrap()
+                .inertia_tensor_kg_m2
         };
         let before = tensor(&app);
         update(
@@ -954,7 +922,7 @@ mod tests {
         }
         assert!(!app.stale, "{:?}", app.field_problems);
         let after = tensor(&app);
-        let ixx = |t: &Value| t[0][0].as_f64().unwrap();
+        let ixx = |t: &[[f64; 3]; 3]| t[0][0];
         assert_close(
             "I_xx grows by the unit's own",
             ixx(&after) - ixx(&before),
@@ -1167,8 +1135,9 @@ mod tests {
         for preset in ["paper-block-1.5m", "paper-block-0.3m", "paper-piles"] {
             let app = App::new(preset);
             let case = case_from_value(&app.doc).unwrap();
-            let scaled = sweep_with(&case, app.view.sweep_range_pa, true).unwrap();
-            let assembled = sweep_with(&case, app.view.sweep_range_pa, false).unwrap();
+            let valid = validate(&case).unwrap();
+            let scaled = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, true).unwrap();
+            let assembled = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, false).unwrap();
             assert_eq!(scaled.g_pa, assembled.g_pa);
             for (a, b) in scaled
                 .stats

@@ -48,6 +48,20 @@ pub enum Quantity {
     Count,
     /// A matrix entry of a general system (model units).
     Plain,
+    /// A translational spring (N/m).
+    Stiffness,
+    /// A rotational spring (N·m/rad).
+    RotationalStiffness,
+    /// A sliding–rocking cross spring (N/rad).
+    CouplingStiffness,
+    /// A translational dashpot (N·s/m).
+    Dashpot,
+    /// A rotational dashpot (N·m·s/rad).
+    RotationalDashpot,
+    /// A sliding–rocking cross dashpot (N·s/rad).
+    CouplingDashpot,
+    /// A wave velocity (m/s).
+    Velocity,
 }
 
 impl Quantity {
@@ -74,6 +88,19 @@ impl Quantity {
             (Hz, _) => ("Hz", 1.0),
             (Count, _) => ("", 1.0),
             (Plain, _) => ("", 1.0),
+            (Stiffness, UnitSystem::Si) => ("kN/m", 1e3),
+            (Stiffness, UnitSystem::Kgf) => ("kgf/m", KGF_N),
+            (RotationalStiffness, UnitSystem::Si) => ("kN·m/rad", 1e3),
+            (RotationalStiffness, UnitSystem::Kgf) => ("kgf·m/rad", KGF_N),
+            (CouplingStiffness, UnitSystem::Si) => ("kN/rad", 1e3),
+            (CouplingStiffness, UnitSystem::Kgf) => ("kgf/rad", KGF_N),
+            (Dashpot, UnitSystem::Si) => ("kN·s/m", 1e3),
+            (Dashpot, UnitSystem::Kgf) => ("kgf·s/m", KGF_N),
+            (RotationalDashpot, UnitSystem::Si) => ("kN·m·s/rad", 1e3),
+            (RotationalDashpot, UnitSystem::Kgf) => ("kgf·m·s/rad", KGF_N),
+            (CouplingDashpot, UnitSystem::Si) => ("kN·s/rad", 1e3),
+            (CouplingDashpot, UnitSystem::Kgf) => ("kgf·s/rad", KGF_N),
+            (Velocity, _) => ("m/s", 1.0),
         }
     }
 

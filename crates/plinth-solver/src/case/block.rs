@@ -37,16 +37,14 @@
 //! position `plinth report` shows under `mass_properties`.
 
 use super::law::{check_format_version, LawSpec};
-use super::{Assembled, ResponsePoint};
 use crate::block::SoilInertiaAxes;
-use crate::block::{BlockAssembly, BlockGeometry, BlockModel, LoadDirection};
+use crate::block::{BlockGeometry, BlockModel, LoadDirection};
 use crate::error::InputProblem;
-use crate::load::LoadComponent;
-use crate::mass::{Part, DEFAULT_CONCRETE_DENSITY_KG_M3};
-use crate::soil::{Soil, SoilMode};
+use crate::load::TimeLaw;
+use crate::mass::{MassProperties, Part, DEFAULT_CONCRETE_DENSITY_KG_M3};
+use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
-use serde_json::{json, Value};
 
 /// A block-on-soil case (seed Eqs. 1–5, Appendix 1); see the module doc for the JSON form.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -211,294 +209,221 @@ fn check_inertia(j: &[[f64; 3]; 3], field: &str, problems: &mut Vec<InputProblem
     }
 }
 
-/// A validated case: the model, its assembly, and the loads and points in case coordinates.
-struct Validated {
-    model: BlockModel,
-    assembly: BlockAssembly,
-    loads: Vec<LoadComponent>,
-    user_points: Vec<(String, Vector3<f64>)>,
+/// A block case after validation: the model in SI and the loads and points in case coordinates,
+/// ready to assemble ([`crate::assemble`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidBlock {
+    /// Units, block, soil and the modelling options.
+    pub model: BlockModel,
+    /// Mass, combined C.G. and inertia tensor of units and block (products of inertia included).
+    pub mass_properties: MassProperties,
+    /// The load components where they act.
+    pub loads: Vec<PlacedLoad>,
+    /// The case's extra output points `(name, position in m)`.
+    pub points: Vec<(String, Vector3<f64>)>,
+}
+
+/// A load component at its point of application (case coordinates).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlacedLoad {
+    /// Its name (given, or `<direction> at <point>`).
+    pub name: String,
+    /// Where it acts (m).
+    pub point_m: Vector3<f64>,
+    /// Force along or moment about an axis.
+    pub direction: LoadDirection,
+    /// Its time law (N or N·m).
+    pub law: TimeLaw,
+}
+
+/// The fields a block case and a pile case share, borrowed: what [`validate_block`] reads.
+pub(crate) struct BlockParts<'a> {
+    pub version: u32,
+    pub units: &'a [UnitSpec],
+    pub block: &'a BlockSpec,
+    pub soil: &'a SoilSpec,
+    pub neglect_products_of_inertia: bool,
+    pub loads: &'a [LoadSpec],
+    pub points: &'a [PointSpec],
 }
 
 impl BlockCase {
-    /// Validate every field and build the model (every problem at once).
-    fn validate(&self) -> Result<Validated, Vec<InputProblem>> {
-        let mut problems = Vec::new();
-        check_format_version(self.version, "version", &mut problems);
-
-        for (i, u) in self.units.iter().enumerate() {
-            let f = format!("units[{i}]");
-            if u.name.trim().is_empty() {
-                problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
-            } else if self.units[..i].iter().any(|o| o.name == u.name) {
-                problems.push(InputProblem::new(
-                    format!("{f}.name"),
-                    format!("the unit name {:?} is used twice", u.name),
-                ));
-            }
-            positive(u.mass, &format!("{f}.mass"), "kg", &mut problems);
-            finite3(&u.position, &format!("{f}.position"), &mut problems);
-            if let Some(j) = &u.inertia {
-                check_inertia(j, &format!("{f}.inertia"), &mut problems);
-            }
-        }
-
-        let b = &self.block;
-        positive(b.size_x, "block.size_x", "m", &mut problems);
-        positive(b.size_y, "block.size_y", "m", &mut problems);
-        positive(b.depth, "block.depth", "m", &mut problems);
-        finite3(&b.centre, "block.centre", &mut problems);
-        let block_mass = match (b.mass, b.density) {
-            (Some(_), Some(_)) => {
-                problems.push(InputProblem::new(
-                    "block.density",
-                    "give the block's mass or its density, not both",
-                ));
-                f64::NAN
-            }
-            (Some(m), None) => {
-                positive(m, "block.mass", "kg", &mut problems);
-                m
-            }
-            (None, d) => {
-                let d = d.unwrap_or(DEFAULT_CONCRETE_DENSITY_KG_M3);
-                positive(d, "block.density", "kg/m³", &mut problems);
-                d * b.size_x * b.size_y * b.depth
-            }
-        };
-
-        let s = &self.soil;
-        positive(s.shear_modulus, "soil.shear_modulus", "Pa", &mut problems);
-        positive(s.density, "soil.density", "kg/m³", &mut problems);
-        if !(s.poisson_ratio.is_finite() && (0.0..0.5).contains(&s.poisson_ratio)) {
-            problems.push(InputProblem::new(
-                "soil.poisson_ratio",
-                format!(
-                    "must be at least 0 and less than 0.5 (got {}); the formulas of seed Table A1.1 need 1 − ν > 0 and 7 − 8ν > 0",
-                    s.poisson_ratio
-                ),
-            ));
-        }
-
-        // Loads: points and laws.
-        let mut load_points = Vec::with_capacity(self.loads.len());
-        let mut laws = Vec::with_capacity(self.loads.len());
-        for (i, l) in self.loads.iter().enumerate() {
-            let f = format!("loads[{i}]");
-            let (label, point) = match &l.point {
-                None => match self.units.first() {
-                    Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
-                    None => ("block centre".to_string(), Some(Vector3::from(b.centre))),
-                },
-                Some(PointRef::Unit(name)) => match self.units.iter().find(|u| &u.name == name) {
-                    Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
-                    None => {
-                        let known: Vec<&str> = self.units.iter().map(|u| u.name.as_str()).collect();
-                        problems.push(InputProblem::new(
-                            format!("{f}.point"),
-                            format!("no unit is named {name:?} (units: {known:?})"),
-                        ));
-                        (name.clone(), None)
-                    }
-                },
-                Some(PointRef::Coordinates(c)) => {
-                    finite3(c, &format!("{f}.point"), &mut problems);
-                    (
-                        format!("({}, {}, {})", c[0], c[1], c[2]),
-                        Some(Vector3::from(*c)),
-                    )
-                }
-            };
-            let name = l.name.clone().unwrap_or_else(|| {
-                let d = serde_json::to_value(l.direction)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_string))
-                    .unwrap_or_default();
-                format!("{d} at {label}")
-            });
-            load_points.push((name, point));
-            match l.law.to_time_law(&format!("{f}.law")) {
-                Ok(law) => laws.push(Some(law)),
-                Err(p) => {
-                    problems.extend(p);
-                    laws.push(None);
-                }
-            }
-        }
-
-        let mut user_points = Vec::with_capacity(self.points.len());
-        for (i, p) in self.points.iter().enumerate() {
-            let f = format!("points[{i}]");
-            if p.name.trim().is_empty() {
-                problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
-            }
-            finite3(&p.position, &format!("{f}.position"), &mut problems);
-            user_points.push((p.name.clone(), Vector3::from(p.position)));
-        }
-
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-
-        let model = BlockModel {
-            units: self
-                .units
-                .iter()
-                .map(|u| Part {
-                    name: u.name.clone(),
-                    mass_kg: u.mass,
-                    position_m: Vector3::from(u.position),
-                    inertia_kg_m2: u
-                        .inertia
-                        .map(|j| Matrix3::from_fn(|r, c| 0.5 * (j[r][c] + j[c][r])))
-                        .unwrap_or_else(Matrix3::zeros),
-                })
-                .collect(),
-            block: BlockGeometry {
-                size_x_m: b.size_x,
-                size_y_m: b.size_y,
-                depth_m: b.depth,
-                centre_m: Vector3::from(b.centre),
-                mass_kg: block_mass,
-            },
-            soil: Soil {
-                shear_modulus_pa: s.shear_modulus,
-                poisson_ratio: s.poisson_ratio,
-                density_kg_m3: s.density,
-            },
+    /// Check every field and build the model in SI, or list every problem at once.
+    pub fn validate(&self) -> Result<ValidBlock, Vec<InputProblem>> {
+        validate_block(BlockParts {
+            version: self.version,
+            units: &self.units,
+            block: &self.block,
+            soil: &self.soil,
             neglect_products_of_inertia: self.neglect_products_of_inertia,
-            soil_inertia_axes: s.inertia_axes,
-        };
-        let Some(assembly) = model.assemble() else {
-            return Err(vec![InputProblem::new(
-                "block.mass",
-                "the total mass must be positive",
-            )]);
-        };
-        let loads = self
-            .loads
-            .iter()
-            .zip(load_points)
-            .zip(laws)
-            .filter_map(|((l, (name, point)), law)| {
-                Some(LoadComponent {
-                    name,
-                    pattern: assembly.load_pattern(point?, l.direction),
-                    law: law?,
-                })
-            })
-            .collect();
-        Ok(Validated {
-            model,
-            assembly,
-            loads,
-            user_points,
+            loads: &self.loads,
+            points: &self.points,
         })
     }
+}
 
-    /// Build M, C, K, the loads and the output points, or list every problem with the input.
-    ///
-    /// Output points: `combined C.G.`, each unit by name, `block C.G.`, `base centre A`, the
-    /// block's top and base corners, then the case's `points`.
-    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
-        self.assemble_with_cg().map(|(assembled, _)| assembled)
-    }
+/// Validate the block part of a block or pile case (every problem at once).
+pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputProblem>> {
+    let mut problems = Vec::new();
+    check_format_version(c.version, "version", &mut problems);
 
-    /// [`BlockCase::assemble`] and the combined C.G. (m, case axes) from one validation: the pile
-    /// case needs both, at every point of its G sweep.
-    pub(crate) fn assemble_with_cg(&self) -> Result<(Assembled, Vector3<f64>), Vec<InputProblem>> {
-        let v = self.validate()?;
-        let cg = v.assembly.cg_m();
-        let mut points: Vec<ResponsePoint> = vec![v.assembly.response_point("combined C.G.", cg)];
-        for (name, p) in v.model.named_points_m().into_iter().chain(v.user_points) {
-            points.push(v.assembly.response_point(name, p));
+    for (i, u) in c.units.iter().enumerate() {
+        let f = format!("units[{i}]");
+        if u.name.trim().is_empty() {
+            problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
+        } else if c.units[..i].iter().any(|o| o.name == u.name) {
+            problems.push(InputProblem::new(
+                format!("{f}.name"),
+                format!("the unit name {:?} is used twice", u.name),
+            ));
         }
-        let assembled = Assembled {
-            system: v.assembly.system,
-            frequency_dependent: None,
-            loads: v.loads,
-            points,
-        };
-        Ok((assembled, cg))
+        positive(u.mass, &format!("{f}.mass"), "kg", &mut problems);
+        finite3(&u.position, &format!("{f}.position"), &mut problems);
+        if let Some(j) = &u.inertia {
+            check_inertia(j, &format!("{f}.inertia"), &mut problems);
+        }
     }
 
-    /// The model in solver form (validated), for callers that want the mass properties and the
-    /// soil constants as numbers rather than JSON.
-    pub fn block_assembly(&self) -> Result<BlockAssembly, Vec<InputProblem>> {
-        self.validate().map(|v| v.assembly)
+    let b = c.block;
+    positive(b.size_x, "block.size_x", "m", &mut problems);
+    positive(b.size_y, "block.size_y", "m", &mut problems);
+    positive(b.depth, "block.depth", "m", &mut problems);
+    finite3(&b.centre, "block.centre", &mut problems);
+    let block_mass = match (b.mass, b.density) {
+        (Some(_), Some(_)) => {
+            problems.push(InputProblem::new(
+                "block.density",
+                "give the block's mass or its density, not both",
+            ));
+            f64::NAN
+        }
+        (Some(m), None) => {
+            positive(m, "block.mass", "kg", &mut problems);
+            m
+        }
+        (None, d) => {
+            let d = d.unwrap_or(DEFAULT_CONCRETE_DENSITY_KG_M3);
+            positive(d, "block.density", "kg/m³", &mut problems);
+            d * b.size_x * b.size_y * b.depth
+        }
+    };
+
+    let s = c.soil;
+    positive(s.shear_modulus, "soil.shear_modulus", "Pa", &mut problems);
+    positive(s.density, "soil.density", "kg/m³", &mut problems);
+    if !(s.poisson_ratio.is_finite() && (0.0..0.5).contains(&s.poisson_ratio)) {
+        problems.push(InputProblem::new(
+            "soil.poisson_ratio",
+            format!(
+                "must be at least 0 and less than 0.5 (got {}); the formulas of seed Table A1.1 need 1 − ν > 0 and 7 − 8ν > 0",
+                s.poisson_ratio
+            ),
+        ));
     }
 
-    /// Kind-specific report sections: `mass_properties` (mass, C.G., inertia tensor),
-    /// `soil_constants` (per mode: equivalent radius, k, mass ratio, damping ratio, c).
-    /// Empty when the case does not validate (the report then carries the problems).
-    pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
-        let mut out = serde_json::Map::new();
-        let Ok(v) = self.validate() else {
-            return out;
+    // Loads: points and laws.
+    let mut loads = Vec::with_capacity(c.loads.len());
+    for (i, l) in c.loads.iter().enumerate() {
+        let f = format!("loads[{i}]");
+        let (label, point) = match &l.point {
+            None => match c.units.first() {
+                Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
+                None => ("block centre".to_string(), Some(Vector3::from(b.centre))),
+            },
+            Some(PointRef::Unit(name)) => match c.units.iter().find(|u| &u.name == name) {
+                Some(u) => (u.name.clone(), Some(Vector3::from(u.position))),
+                None => {
+                    let known: Vec<&str> = c.units.iter().map(|u| u.name.as_str()).collect();
+                    problems.push(InputProblem::new(
+                        format!("{f}.point"),
+                        format!("no unit is named {name:?} (units: {known:?})"),
+                    ));
+                    (name.clone(), None)
+                }
+            },
+            Some(PointRef::Coordinates(p)) => {
+                finite3(p, &format!("{f}.point"), &mut problems);
+                (
+                    format!("({}, {}, {})", p[0], p[1], p[2]),
+                    Some(Vector3::from(*p)),
+                )
+            }
         };
-        let a = &v.assembly;
-        let mp = &a.mass_properties;
-        let rows3 = |m: &Matrix3<f64>| -> Value {
-            (0..3)
-                .map(|r| (0..3).map(|c| m[(r, c)]).collect::<Vec<f64>>())
-                .collect::<Vec<_>>()
-                .into()
-        };
-        let used = if a.products_of_inertia_neglected {
-            Matrix3::from_diagonal(&mp.inertia_kg_m2.diagonal())
-        } else {
-            mp.inertia_kg_m2
-        };
-        let parts: Vec<Value> = v
-            .model
-            .parts()
-            .iter()
-            .map(|p| {
-                json!({
-                    "name": p.name,
-                    "mass_kg": p.mass_kg,
-                    "position_m": [p.position_m.x, p.position_m.y, p.position_m.z],
-                })
-            })
-            .collect();
-        out.insert(
-            "mass_properties".into(),
-            json!({
-                "total_mass_kg": mp.total_mass_kg,
-                "cg_m": [mp.cg_m.x, mp.cg_m.y, mp.cg_m.z],
-                "inertia_tensor_kg_m2": rows3(&mp.inertia_kg_m2),
-                "products_of_inertia": if a.products_of_inertia_neglected { "neglected" } else { "kept" },
-                "mass_matrix_inertia_kg_m2": rows3(&used),
-                "base_centre_from_cg_m": [a.base_from_cg_m.x, a.base_from_cg_m.y, a.base_from_cg_m.z],
-                "parts": parts,
-            }),
-        );
-        let modes: Vec<Value> = a
-            .soil_constants
-            .iter()
-            .map(|c| {
-                let translation = matches!(
-                    c.mode,
-                    SoilMode::HorizontalX | SoilMode::HorizontalY | SoilMode::Vertical
-                );
-                json!({
-                    "mode": c.mode,
-                    "equivalent_radius_m": c.equivalent_radius_m,
-                    "inertia": c.inertia,
-                    "inertia_unit": if translation { "kg" } else { "kg·m²" },
-                    "stiffness": c.stiffness,
-                    "stiffness_unit": if translation { "N/m" } else { "N·m/rad" },
-                    "mass_ratio": c.mass_ratio,
-                    "damping_ratio": c.damping_ratio,
-                    "dashpot": c.dashpot,
-                    "dashpot_unit": if translation { "N·s/m" } else { "N·m·s/rad" },
-                })
-            })
-            .collect();
-        out.insert("soil_constants".into(), Value::Array(modes));
-        out.insert(
-            "soil_inertia_axes".into(),
-            serde_json::to_value(a.soil_inertia_axes).unwrap_or(Value::Null),
-        );
-        out
+        let name = l.name.clone().unwrap_or_else(|| {
+            let d = serde_json::to_value(l.direction)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default();
+            format!("{d} at {label}")
+        });
+        match l.law.to_time_law(&format!("{f}.law")) {
+            Ok(law) => {
+                if let Some(point_m) = point {
+                    loads.push(PlacedLoad {
+                        name,
+                        point_m,
+                        direction: l.direction,
+                        law,
+                    });
+                }
+            }
+            Err(p) => problems.extend(p),
+        }
     }
+
+    let mut points = Vec::with_capacity(c.points.len());
+    for (i, p) in c.points.iter().enumerate() {
+        let f = format!("points[{i}]");
+        if p.name.trim().is_empty() {
+            problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
+        }
+        finite3(&p.position, &format!("{f}.position"), &mut problems);
+        points.push((p.name.clone(), Vector3::from(p.position)));
+    }
+
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+
+    let model = BlockModel {
+        units: c
+            .units
+            .iter()
+            .map(|u| Part {
+                name: u.name.clone(),
+                mass_kg: u.mass,
+                position_m: Vector3::from(u.position),
+                inertia_kg_m2: u
+                    .inertia
+                    .map(|j| Matrix3::from_fn(|r, c| 0.5 * (j[r][c] + j[c][r])))
+                    .unwrap_or_else(Matrix3::zeros),
+            })
+            .collect(),
+        block: BlockGeometry {
+            size_x_m: b.size_x,
+            size_y_m: b.size_y,
+            depth_m: b.depth,
+            centre_m: Vector3::from(b.centre),
+            mass_kg: block_mass,
+        },
+        soil: Soil {
+            shear_modulus_pa: s.shear_modulus,
+            poisson_ratio: s.poisson_ratio,
+            density_kg_m3: s.density,
+        },
+        neglect_products_of_inertia: c.neglect_products_of_inertia,
+        soil_inertia_axes: s.inertia_axes,
+    };
+    let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {
+        return Err(vec![InputProblem::new(
+            "block.mass",
+            "the total mass must be positive",
+        )]);
+    };
+    Ok(ValidBlock {
+        model,
+        mass_properties,
+        loads,
+        points,
+    })
 }

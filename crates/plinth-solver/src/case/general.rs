@@ -14,7 +14,6 @@
 //! ([`super::law::LawSpec`]).
 
 use super::law::{check_format_version, LawSpec};
-use super::Assembled;
 use crate::error::InputProblem;
 use crate::load::LoadComponent;
 use crate::system::LinearSystem;
@@ -108,8 +107,8 @@ impl GeneralCase {
             .unwrap_or_else(|| (1..=self.mass.len()).map(|i| format!("x{i}")).collect())
     }
 
-    /// Build M, C, K, the loads and the output points, or list every problem with the input.
-    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
+    /// Check every field and build M, C, K and the loads, or list every problem at once.
+    pub fn validate(&self) -> Result<ValidGeneral, Vec<InputProblem>> {
         let mut problems = Vec::new();
         check_format_version(self.version, "version", &mut problems);
         let names = self.names();
@@ -167,21 +166,23 @@ impl GeneralCase {
         if !problems.is_empty() {
             return Err(problems);
         }
-        Ok(Assembled {
+        Ok(ValidGeneral {
             system: LinearSystem {
                 dof_names: names,
                 mass,
                 damping,
                 stiffness,
             },
-            frequency_dependent: None,
             loads,
-            points: Vec::new(),
         })
     }
+}
 
-    /// Kind-specific report sections: none for a general system (its matrices are reported anyway).
-    pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
-        serde_json::Map::new()
-    }
+/// A general case after validation: its matrices and its loads on the DOFs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidGeneral {
+    /// M, C, K and the DOF names.
+    pub system: LinearSystem,
+    /// The load components (patterns on the DOFs).
+    pub loads: Vec<LoadComponent>,
 }

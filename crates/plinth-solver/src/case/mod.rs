@@ -2,7 +2,7 @@
 //!
 //! A case is one JSON object whose `kind` says which model it holds (`general`, `block`,
 //! `piles`). Units are SI throughout. Unknown fields are errors that name the field.
-//! Each kind lives in its own module and turns into an [`Assembled`] problem for the solver.
+//! Each kind lives in its own module and turns into an [`crate::system::Assembled`] problem for the solver.
 
 pub mod block;
 pub mod general;
@@ -10,9 +10,6 @@ pub mod law;
 pub mod piles;
 
 use crate::error::InputProblem;
-use crate::load::LoadComponent;
-use crate::system::{DynamicStiffness, LinearSystem};
-use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 /// Current version of the case format; written by every export and checked on import.
@@ -28,31 +25,6 @@ pub enum Case {
     Block(block::BlockCase),
     /// A rigid block on piles (seed Eq. 6, Appendix 2).
     Piles(piles::PileCase),
-}
-
-/// What a case becomes: matrices at the reference point, loads there, and output maps.
-pub struct Assembled {
-    /// M, C, K (at the combined C.G. for rigid bodies). For frequency-dependent supports these are
-    /// the matrices at the reference frequency, used for modes and stability.
-    pub system: LinearSystem,
-    /// When the supports are frequency dependent, `Z(ω)` to use at each harmonic instead of
-    /// `system`'s `K − ω²M + iωC`.
-    pub frequency_dependent: Option<Box<dyn DynamicStiffness>>,
-    /// The load components, already moved to the reference point.
-    pub loads: Vec<LoadComponent>,
-    /// Named output points: each maps the DOF vector to the point's 6 motions.
-    pub points: Vec<ResponsePoint>,
-}
-
-/// A named point whose motion is a linear map of the DOFs (seed Eq. 1 for a rigid body).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ResponsePoint {
-    /// Name, e.g. `engine`, `block top corner (+x,+y)`, `bearing 1`.
-    pub name: String,
-    /// Position relative to the reference point (m).
-    pub position_m: [f64; 3],
-    /// `rows × n_dof` map: motion at the point = `map · X` (rows p, q, r, θx, θy, θz).
-    pub map: DMatrix<f64>,
 }
 
 /// Parse a case from JSON text, with errors that name the field.
@@ -238,35 +210,45 @@ impl Case {
         }
     }
 
-    /// Build the problem the solver works on, or list every problem with the input.
-    pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
-        match self {
-            Case::General(c) => c.assemble(),
-            Case::Block(c) => c.assemble(),
-            Case::Piles(c) => c.assemble(),
-        }
+    /// Check every field, or list every problem at once: [`validate`].
+    pub fn validate(&self) -> Result<ValidCase, Vec<InputProblem>> {
+        validate(self)
     }
+}
 
-    /// Kind-specific sections of `plinth report`.
-    pub fn report_extras(&self) -> serde_json::Map<String, serde_json::Value> {
-        match self {
-            Case::General(c) => c.report_extras(),
-            Case::Block(c) => c.report_extras(),
-            Case::Piles(c) => c.report_extras(),
-        }
-    }
+/// A case that passed validation: its model in SI, ready to assemble ([`crate::assemble`]).
+/// Holds the case it came from, which the sweeps' generic path edits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidCase {
+    /// The case as given.
+    pub case: Case,
+    /// Its validated model.
+    pub model: ValidModel,
+}
 
-    /// [`Case::report_extras`] for a case already solved: `steady_state` is its steady state at the
-    /// reference point (an [`crate::analysis::Analysis`]'s), which the pile head forces reuse.
-    pub fn report_extras_given(
-        &self,
-        steady_state: &crate::steady_state::SteadyState,
-    ) -> serde_json::Map<String, serde_json::Value> {
-        match self {
-            Case::Piles(c) => c.report_extras_given(steady_state),
-            other => other.report_extras(),
-        }
-    }
+/// The validated model of each kind.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ValidModel {
+    /// A general n-DOF system.
+    General(general::ValidGeneral),
+    /// A rigid block on soil.
+    Block(block::ValidBlock),
+    /// A rigid block on piles.
+    Piles(piles::ValidPiles),
+}
+
+/// Check every field of `case` and build its model in SI, or list every problem at once, each
+/// naming its field. A page edit or a CLI command validates its case once, here.
+pub fn validate(case: &Case) -> Result<ValidCase, Vec<InputProblem>> {
+    let model = match case {
+        Case::General(c) => ValidModel::General(c.validate()?),
+        Case::Block(c) => ValidModel::Block(c.validate()?),
+        Case::Piles(c) => ValidModel::Piles(c.validate()?),
+    };
+    Ok(ValidCase {
+        case: case.clone(),
+        model,
+    })
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! What the page shows, computed from the state: chart specs and tables (pure, no web-sys).
 
+pub mod sections;
+
 use crate::chart::{ChartSpec, Series, Style};
-use crate::json_path;
 use crate::state::App;
 use crate::units::{format_number, Quantity};
 use plinth_solver::case::law::LawSpec;
@@ -463,38 +464,24 @@ pub fn plan_chart(app: &App) -> Option<ChartSpec> {
             style: Style::Dots,
         });
     }
-    if let Some(piles) = json_path::get(&app.doc, "piles.layout").and_then(Value::as_array) {
+    // Where the model puts them: the assembled pile group's heads (grid included, positions
+    // relative to the C.G. resolved), and the combined C.G. of the mass properties.
+    let sections = app.results.as_ref().map(|r| &r.sections);
+    if let Some(piles) = sections.and_then(|s| s.pile_constants.as_ref()) {
         spec.series.push(Series {
             label: "pile heads".into(),
-            points: piles
-                .iter()
-                .filter_map(|p| {
-                    xy(p, "position")
-                        .or_else(|| Some((p.get("x")?.as_f64()?, p.get("y")?.as_f64()?)))
-                })
-                .collect(),
+            points: piles.iter().map(|p| (p.head_m[0], p.head_m[1])).collect(),
             color: 0,
             style: Style::Dots,
         });
     }
-    if let Some(cg) = app
-        .results
-        .as_ref()
-        .and_then(|r| r.extras.get("mass_properties"))
-        .and_then(|m| m.get("cg").or_else(|| m.get("cg_m")))
-        .and_then(Value::as_array)
-    {
-        if let (Some(x), Some(y)) = (
-            cg.first().and_then(Value::as_f64),
-            cg.get(1).and_then(Value::as_f64),
-        ) {
-            spec.series.push(Series {
-                label: "combined C.G.".into(),
-                points: vec![(x, y)],
-                color: 2,
-                style: Style::Dots,
-            });
-        }
+    if let Some(mp) = sections.and_then(|s| s.mass_properties.as_ref()) {
+        spec.series.push(Series {
+            label: "combined C.G.".into(),
+            points: vec![(mp.cg_m[0], mp.cg_m[1])],
+            color: 2,
+            style: Style::Dots,
+        });
     }
     // Equal scale on both axes, with a margin round the layout; the chart widens the axis
     // with more pixels per metre to the other's scale.
@@ -605,111 +592,12 @@ pub fn matrix_tables(app: &App) -> Vec<Table> {
 }
 
 /// Kind-specific report sections (mass properties, soil or pile constants, pile-head forces) as
-/// tables: scalars of an object in one table, lists of records as tables, nested parts in their
-/// own titled tables.
+/// tables for people ([`sections`]).
 pub fn extra_tables(app: &App) -> Vec<Table> {
-    let Some(results) = &app.results else {
-        return Vec::new();
-    };
-    let mut tables = Vec::new();
-    for (key, value) in &results.extras {
-        tables_of(&crate::form::humanize(key), value, &mut tables);
-    }
-    tables
-}
-
-fn is_leaf(v: &Value) -> bool {
-    match v {
-        Value::Array(xs) => xs.iter().all(|x| !x.is_object() && !x.is_array()),
-        Value::Object(_) => false,
-        _ => true,
-    }
-}
-
-fn tables_of(title: &str, value: &Value, out: &mut Vec<Table>) {
-    match value {
-        Value::Object(map) => {
-            let rows: Vec<Vec<String>> = map
-                .iter()
-                .filter(|(_, v)| is_leaf(v))
-                .map(|(k, v)| vec![k.clone(), cell(Some(v))])
-                .collect();
-            if !rows.is_empty() {
-                out.push(Table {
-                    title: title.to_string(),
-                    header: vec!["quantity".into(), "value (SI)".into()],
-                    rows,
-                });
-            }
-            for (k, v) in map.iter().filter(|(_, v)| !is_leaf(v)) {
-                tables_of(&format!("{title} › {}", crate::form::humanize(k)), v, out);
-            }
-        }
-        Value::Array(items)
-            if !items.is_empty()
-                && items
-                    .iter()
-                    .all(|it| it.as_object().is_some_and(|o| o.values().all(is_leaf))) =>
-        {
-            let header: Vec<String> = items[0]
-                .as_object()
-                .map(|o| o.keys().cloned().collect())
-                .unwrap_or_default();
-            let rows = items
-                .iter()
-                .map(|it| header.iter().map(|h| cell(it.get(h))).collect())
-                .collect();
-            out.push(Table {
-                title: title.to_string(),
-                header,
-                rows,
-            });
-        }
-        Value::Array(items) if items.iter().all(|x| x.is_array()) && !items.is_empty() => {
-            let rows = items
-                .iter()
-                .map(|r| {
-                    r.as_array()
-                        .map(|xs| xs.iter().map(|x| cell(Some(x))).collect())
-                        .unwrap_or_default()
-                })
-                .collect();
-            out.push(Table {
-                title: title.to_string(),
-                header: Vec::new(),
-                rows,
-            });
-        }
-        Value::Array(items) => {
-            for (i, item) in items.iter().enumerate() {
-                let name = item
-                    .get("name")
-                    .or_else(|| item.get("pile"))
-                    .map(|v| cell(Some(v)))
-                    .unwrap_or_else(|| (i + 1).to_string());
-                tables_of(&format!("{title} › {name}"), item, out);
-            }
-        }
-        other => out.push(Table {
-            title: title.to_string(),
-            header: vec!["value".into()],
-            rows: vec![vec![cell(Some(other))]],
-        }),
-    }
-}
-
-fn cell(v: Option<&Value>) -> String {
-    match v {
-        Some(Value::Number(n)) => n.as_f64().map(format_number).unwrap_or_default(),
-        Some(Value::String(s)) => s.clone(),
-        Some(Value::Array(xs)) if xs.iter().all(Value::is_number) => xs
-            .iter()
-            .map(|x| x.as_f64().map(format_number).unwrap_or_default())
-            .collect::<Vec<_>>()
-            .join(", "),
-        Some(other) => other.to_string(),
-        None => String::new(),
-    }
+    app.results
+        .as_ref()
+        .map(|r| sections::tables(&r.sections, app.units))
+        .unwrap_or_default()
 }
 
 /// Stability and warnings in plain words, most important first.

@@ -1,0 +1,276 @@
+//! Sweeps: one analysis per value of any numeric field of a case, with exact shortcuts for the soil G.
+//!
+//! The plain path sets the field in the case's JSON document, then parses, validates, assembles
+//! and analyses the case as a user editing it would: each point is exactly `plinth amplitudes` of
+//! the edited case. For the soil shear modulus `soil.shear_modulus` two shortcuts, both exact
+//! algebra on the same model (tested against the plain path):
+//! * a block on soil is assembled once and scaled: every spring of seed Table A1.1 is
+//!   proportional to G and every dashpot `D·2√(k m)` to √G (the mass ratios, and so the damping
+//!   ratios D, do not involve G), so `K(G) = K(G₀)·G/G₀` and `C(G) = C(G₀)·√(G/G₀)`;
+//! * a block on piles is validated and assembled once; per G only the pile group (Novak's
+//!   constants depend on `E_p/G`) and the soil under the base (scaled as above) are redone.
+//!
+//! Neither moves the loads, so their spectrum is computed once. A value the shortcut cannot take
+//! (G ≤ 0, piles whose constants fail) goes the plain way, which names the problem.
+
+use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
+use crate::assemble::{assemble, AssembledCase, Foundation, PileModel, PiledBlock};
+use crate::case::{case_from_value, validate, ValidCase, ValidModel};
+use crate::error::{InputProblem, SolveError};
+use crate::fourier::load_spectrum;
+use crate::piles::{PileGroup, PileSoilProperties};
+use crate::steady_state::Stiffness;
+use crate::system::LinearSystem;
+use serde_json::Value;
+
+/// The field the shortcuts know: the soil's shear modulus G (Pa).
+pub const SHEAR_MODULUS_PATH: &str = "soil.shear_modulus";
+
+/// How to sweep. No `Default`: the caller decides.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepOptions {
+    /// What each point computes.
+    pub analysis: AnalysisOptions,
+    /// Take the exact shortcuts for `soil.shear_modulus` (results equal the plain path's to
+    /// round-off, about 1e-10 relative); `false` solves every point as its own case (what the CLI
+    /// does, so that each line equals `plinth amplitudes` of the edited case bit for bit).
+    pub shortcuts: bool,
+}
+
+/// Why a point of the sweep has no result.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PointFailure {
+    /// The case with this value is not valid (every problem, each naming its field).
+    Invalid(Vec<InputProblem>),
+    /// It is valid but cannot be solved.
+    Solve(SolveError),
+}
+
+/// One point of a sweep.
+#[derive(Clone, Debug)]
+pub struct SweepPoint {
+    /// The swept field's value (SI).
+    pub value: f64,
+    /// The analysis at that value, or why there is none.
+    pub outcome: Result<Analysis, PointFailure>,
+}
+
+/// Why a sweep could not start: the path does not name a number of the case.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PathError {
+    /// The path is not of the dotted form (`soil.shear_modulus`, `stiffness[0][1]`): what is
+    /// wrong, e.g. "`a[2`: unclosed `[`", or "needs a path" for an empty one.
+    Malformed(String),
+    /// The case has no field there (the path up to the first missing step).
+    Missing {
+        /// The whole path asked for.
+        path: String,
+        /// Its part up to the first step the case does not have.
+        missing: String,
+    },
+    /// The field is there but is not a number.
+    NotANumber {
+        /// The path.
+        path: String,
+        /// What the case holds there, as JSON.
+        found: String,
+    },
+}
+
+impl std::fmt::Display for PathError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PathError::Malformed(why) => write!(f, "{why}"),
+            PathError::Missing { path, missing } => {
+                write!(f, "{path}: the case has no field `{missing}`")
+            }
+            PathError::NotANumber { path, found } => write!(
+                f,
+                "{path}: is not a number in this case (it is {found}), so it cannot be swept"
+            ),
+        }
+    }
+}
+
+/// Analyse the case of document `doc` at each of `values` of the number at `path`, everything
+/// else as given. `valid` is `doc`'s case validated, when it is valid as given: the shortcuts
+/// start from it (a case invalid as given may be valid at the swept values, the plain way).
+pub fn sweep(
+    doc: &Value,
+    valid: Option<&ValidCase>,
+    path: &str,
+    values: &[f64],
+    options: &SweepOptions,
+) -> Result<Vec<SweepPoint>, PathError> {
+    let keys = path_keys(path)?;
+    number_at(doc, path, &keys)?;
+    let plain = |value: f64| SweepPoint {
+        value,
+        outcome: plain_point(doc, &keys, value, &options.analysis),
+    };
+    let Some(valid) = valid.filter(|_| options.shortcuts && path == SHEAR_MODULUS_PATH) else {
+        return Ok(values.iter().map(|&v| plain(v)).collect());
+    };
+    let Ok(first) = assemble(valid) else {
+        return Ok(values.iter().map(|&v| plain(v)).collect());
+    };
+    let Ok(spectrum) = load_spectrum(
+        &first.assembled.loads,
+        first.assembled.system.n_dof(),
+        options.analysis.steady_state.max_table_harmonics,
+        options.analysis.steady_state.merge_rel_tol,
+    ) else {
+        return Ok(values.iter().map(|&v| plain(v)).collect());
+    };
+    let g0 = match &valid.model {
+        ValidModel::Block(b) => b.model.soil.shear_modulus_pa,
+        ValidModel::Piles(p) => p.soil.shear_modulus_pa,
+        ValidModel::General(_) => return Ok(values.iter().map(|&v| plain(v)).collect()),
+    };
+    let analyse = |system: &LinearSystem, z: Stiffness<'_>| {
+        analyze_spectrum(&first.assembled, system, z, &spectrum, &options.analysis)
+            .map_err(PointFailure::Solve)
+    };
+    let mut scaled = first.assembled.system.clone();
+    Ok(values
+        .iter()
+        .map(|&g| {
+            if !(g.is_finite() && g > 0.0) {
+                return plain(g);
+            }
+            let outcome = match &first.foundation {
+                Foundation::Block(_) => {
+                    let base = &first.assembled.system;
+                    scaled.stiffness = &base.stiffness * (g / g0);
+                    scaled.damping = &base.damping * (g / g0).sqrt();
+                    analyse(&scaled, Stiffness::Linear(&scaled))
+                }
+                Foundation::Piles(piled) => match pile_model_at(&first, piled, g0, g) {
+                    Some(model) => {
+                        let z = match &model.frequency_dependent {
+                            Some(dynamic) => Stiffness::Dynamic(dynamic),
+                            None => Stiffness::Linear(&model.system),
+                        };
+                        analyse(&model.system, z)
+                    }
+                    None => return plain(g),
+                },
+                Foundation::General => return plain(g),
+            };
+            SweepPoint { value: g, outcome }
+        })
+        .collect())
+}
+
+/// The pile case assembled as `first` (its piles `piled`, soil G `g0`) with the soil's G set to
+/// `g` (Pa): what [`sweep`]'s shortcut solves. `None` where the piles' constants cannot be
+/// computed. Public so that tests compare it with assembling the case at `g`.
+pub fn pile_model_at(
+    first: &AssembledCase,
+    piled: &PiledBlock,
+    g0: f64,
+    g: f64,
+) -> Option<PileModel> {
+    let ratio = g / g0;
+    let group = PileGroup::new(
+        piled.group.piles().to_vec(),
+        PileSoilProperties {
+            shear_modulus_pa: g,
+            ..*piled.group.soil()
+        },
+        piled.group.cg_m(),
+        piled.group.mode(),
+        piled.group.reference_a0(),
+    )
+    .ok()?;
+    let system = &first.assembled.system;
+    Some(PileModel::new(
+        &group,
+        &system.dof_names,
+        &system.mass,
+        piled.base_stiffness * ratio,
+        piled.base_damping * ratio.sqrt(),
+    ))
+}
+
+/// One point the plain way: the document with the value set, parsed, validated, assembled and
+/// analysed.
+fn plain_point(
+    doc: &Value,
+    keys: &[String],
+    value: f64,
+    options: &AnalysisOptions,
+) -> Result<Analysis, PointFailure> {
+    let mut doc = doc.clone();
+    if let Some(slot) = slot_mut(&mut doc, keys) {
+        *slot = Value::from(value);
+    }
+    let case = case_from_value(&doc).map_err(|p| PointFailure::Invalid(vec![p]))?;
+    let valid = validate(&case).map_err(PointFailure::Invalid)?;
+    let assembled = assemble(&valid).map_err(PointFailure::Invalid)?;
+    analyze_assembled(&assembled.assembled, options).map_err(|e| match e {
+        SolveError::Invalid(p) => PointFailure::Invalid(p),
+        other => PointFailure::Solve(other),
+    })
+}
+
+/// The steps of a dotted path: object keys, and array indices written `[i]` or `.i`.
+fn path_keys(path: &str) -> Result<Vec<String>, PathError> {
+    let mut keys: Vec<String> = Vec::new();
+    for part in path.split('.') {
+        let mut rest = part;
+        let name_end = rest.find('[').unwrap_or(rest.len());
+        if name_end > 0 {
+            keys.push(rest[..name_end].to_string());
+        }
+        rest = &rest[name_end..];
+        while let Some(stripped) = rest.strip_prefix('[') {
+            let close = stripped
+                .find(']')
+                .ok_or_else(|| PathError::Malformed(format!("`{path}`: unclosed `[`")))?;
+            keys.push(stripped[..close].to_string());
+            rest = &stripped[close + 1..];
+        }
+        if !rest.is_empty() {
+            return Err(PathError::Malformed(format!(
+                "`{path}`: cannot read `{part}`"
+            )));
+        }
+    }
+    if keys.is_empty() {
+        return Err(PathError::Malformed("needs a path".into()));
+    }
+    Ok(keys)
+}
+
+fn slot_mut<'a>(root: &'a mut Value, keys: &[String]) -> Option<&'a mut Value> {
+    keys.iter().try_fold(root, |cur, key| match cur {
+        Value::Object(map) => map.get_mut(key),
+        Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
+        _ => None,
+    })
+}
+
+/// Check that `doc` holds a number at `keys`.
+fn number_at(doc: &Value, path: &str, keys: &[String]) -> Result<(), PathError> {
+    let mut cur = doc;
+    for (depth, key) in keys.iter().enumerate() {
+        cur = match cur {
+            Value::Object(map) => map.get(key),
+            Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get(i)),
+            _ => None,
+        }
+        .ok_or_else(|| PathError::Missing {
+            path: path.to_string(),
+            missing: keys[..=depth].join("."),
+        })?;
+    }
+    if cur.is_number() {
+        Ok(())
+    } else {
+        Err(PathError::NotANumber {
+            path: path.to_string(),
+            found: cur.to_string(),
+        })
+    }
+}

@@ -1,0 +1,508 @@
+//! The report's kind-specific sections as tables for people: words, units in the headings, values in the chosen units.
+//!
+//! Mass properties, the soil's springs and dashpots, the piles (where, Novak's constants, head
+//! springs and dashpots), the pile group at the C.G. and the pile head forces, each from the
+//! solver's typed [`Sections`].
+
+use super::Table;
+use crate::units::{format_number, Quantity, UnitSystem};
+use plinth_solver::novak::{AxialTip, SoilProfile};
+use plinth_solver::piles::{ImpedanceMode, PileTip};
+use plinth_solver::report::{HeadForces, MassPropertiesReport, PileGroupReport, Sections};
+use plinth_solver::report::{PileConstantsRow, SoilConstantsRow};
+use plinth_solver::soil::SoilMode;
+
+/// Every section present, as tables.
+pub fn tables(sections: &Sections, units: UnitSystem) -> Vec<Table> {
+    let mut out = Vec::new();
+    if let Some(mp) = &sections.mass_properties {
+        mass_tables(mp, units, &mut out);
+    }
+    if let Some(rows) = &sections.soil_constants {
+        soil_tables(rows, units, &mut out);
+    }
+    if let Some(piles) = &sections.pile_constants {
+        pile_tables(piles, units, &mut out);
+    }
+    if let Some(group) = &sections.pile_group {
+        group_tables(group, units, &mut out);
+    }
+    if let Some(forces) = &sections.pile_head_forces {
+        out.push(head_force_table(forces, units));
+    }
+    out
+}
+
+/// `label (unit)` in `units`.
+fn head(label: &str, q: Quantity, units: UnitSystem) -> String {
+    let unit = q.unit(units).0;
+    if unit.is_empty() || unit == "–" {
+        label.to_string()
+    } else {
+        format!("{label} ({unit})")
+    }
+}
+
+/// An SI value in `units`.
+fn val(q: Quantity, si: f64, units: UnitSystem) -> String {
+    q.format(si, units)
+}
+
+fn xyz(label: &str, v: [f64; 3], units: UnitSystem) -> Vec<Vec<String>> {
+    ["x", "y", "z"]
+        .iter()
+        .zip(v)
+        .map(|(axis, x)| {
+            vec![
+                format!("{label}, {axis}"),
+                val(Quantity::Length, x, units),
+                Quantity::Length.unit(units).0.to_string(),
+            ]
+        })
+        .collect()
+}
+
+fn mass_tables(mp: &MassPropertiesReport, units: UnitSystem, out: &mut Vec<Table>) {
+    let mut rows = vec![vec![
+        "total mass of units and block".to_string(),
+        val(Quantity::Mass, mp.total_mass_kg, units),
+        Quantity::Mass.unit(units).0.to_string(),
+    ]];
+    rows.extend(xyz("combined C.G.", mp.cg_m, units));
+    rows.extend(xyz(
+        "centre of the base from the combined C.G.",
+        mp.base_centre_from_cg_m,
+        units,
+    ));
+    rows.push(vec![
+        "products of inertia in the mass matrix".into(),
+        mp.products_of_inertia.to_string(),
+        String::new(),
+    ]);
+    out.push(Table {
+        title: "Mass properties (seed Eq. 4)".into(),
+        header: vec!["quantity".into(), "value".into(), "unit".into()],
+        rows,
+    });
+    let inertia = |title: &str, m: &[[f64; 3]; 3]| Table {
+        title: format!("{title} ({})", Quantity::Inertia.unit(units).0),
+        header: ["", "x", "y", "z"].map(String::from).to_vec(),
+        rows: ["x", "y", "z"]
+            .iter()
+            .zip(m)
+            .map(|(axis, row)| {
+                std::iter::once(axis.to_string())
+                    .chain(row.iter().map(|&v| val(Quantity::Inertia, v, units)))
+                    .collect()
+            })
+            .collect(),
+    };
+    out.push(inertia(
+        "Inertia tensor about the combined C.G., products J_xy = −Σ m x y included",
+        &mp.inertia_tensor_kg_m2,
+    ));
+    if mp.products_of_inertia == "neglected" {
+        out.push(inertia(
+            "Inertia used in the mass matrix (products dropped, as seed Eq. 5)",
+            &mp.mass_matrix_inertia_kg_m2,
+        ));
+    }
+    out.push(Table {
+        title: "Rigid parts: machine units and the block".into(),
+        header: vec![
+            "part".into(),
+            head("mass", Quantity::Mass, units),
+            head("C.G. x", Quantity::Length, units),
+            head("C.G. y", Quantity::Length, units),
+            head("C.G. z", Quantity::Length, units),
+        ],
+        rows: mp
+            .parts
+            .iter()
+            .map(|p| {
+                let mut row = vec![p.name.clone(), val(Quantity::Mass, p.mass_kg, units)];
+                row.extend(p.position_m.map(|x| val(Quantity::Length, x, units)));
+                row
+            })
+            .collect(),
+    });
+}
+
+/// The soil mode in words.
+pub fn soil_mode(mode: SoilMode) -> &'static str {
+    match mode {
+        SoilMode::HorizontalX => "sliding along x",
+        SoilMode::HorizontalY => "sliding along y",
+        SoilMode::Vertical => "vertical",
+        SoilMode::RockingX => "rocking about x",
+        SoilMode::RockingY => "rocking about y",
+        SoilMode::Torsion => "torsion about z",
+    }
+}
+
+fn soil_tables(rows: &[SoilConstantsRow], units: UnitSystem, out: &mut Vec<Table>) {
+    for (title, translation, inertia, spring, dashpot) in [
+        (
+            "Soil under the base, sliding and vertical modes (seed Table A1.1)",
+            true,
+            ("mass m", Quantity::Mass),
+            Quantity::Stiffness,
+            Quantity::Dashpot,
+        ),
+        (
+            "Soil under the base, rocking and torsion modes (seed Table A1.1)",
+            false,
+            ("mass moment of inertia", Quantity::Inertia),
+            Quantity::RotationalStiffness,
+            Quantity::RotationalDashpot,
+        ),
+    ] {
+        out.push(Table {
+            title: title.into(),
+            header: vec![
+                "mode".into(),
+                head("equivalent radius r₀", Quantity::Length, units),
+                head(inertia.0, inertia.1, units),
+                head("spring", spring, units),
+                "mass ratio B".into(),
+                "damping ratio D".into(),
+                head("dashpot", dashpot, units),
+            ],
+            rows: rows
+                .iter()
+                .filter(|r| r.is_translation() == translation)
+                .map(|r| {
+                    vec![
+                        soil_mode(r.mode).to_string(),
+                        val(Quantity::Length, r.equivalent_radius_m, units),
+                        val(inertia.1, r.inertia, units),
+                        val(spring, r.stiffness, units),
+                        format_number(r.mass_ratio),
+                        format_number(r.damping_ratio),
+                        val(dashpot, r.dashpot, units),
+                    ]
+                })
+                .collect(),
+        });
+    }
+}
+
+/// A bending tip condition in words.
+pub fn pile_tip(tip: PileTip) -> &'static str {
+    match tip {
+        PileTip::Hinged => "hinged",
+        PileTip::Fixed => "fixed",
+        PileTip::Free => "free",
+        PileTip::Static => "static load (hinged, no pile inertia)",
+    }
+}
+
+/// A vertical tip condition in words.
+pub fn axial_tip(tip: AxialTip) -> &'static str {
+    match tip {
+        AxialTip::Floating => "floating",
+        AxialTip::EndBearing => "end bearing",
+    }
+}
+
+/// Where a pile was given, in words: `piles.layout[2]` → "layout, row 3".
+fn given_in(origin: &str) -> String {
+    match origin
+        .strip_prefix("piles.layout[")
+        .and_then(|r| r.strip_suffix(']'))
+        .and_then(|i| i.parse::<usize>().ok())
+    {
+        Some(i) => format!("layout, row {}", i + 1),
+        None if origin == "piles.grid" => "grid".into(),
+        None => origin.into(),
+    }
+}
+
+fn pile_tables(piles: &[PileConstantsRow], units: UnitSystem, out: &mut Vec<Table>) {
+    let l = Quantity::Length;
+    out.push(Table {
+        title: "Piles: where they are and what they are".into(),
+        header: vec![
+            "pile".into(),
+            "given in".into(),
+            head("head x", l, units),
+            head("head y", l, units),
+            head("head z", l, units),
+            head("radius r₀", l, units),
+            head("length L", l, units),
+            "L/r₀".into(),
+            "E_p/G".into(),
+            "bending tip".into(),
+            "vertical tip".into(),
+        ],
+        rows: piles
+            .iter()
+            .map(|p| {
+                let mut row = vec![p.name.clone(), given_in(&p.from)];
+                row.extend(p.head_m.map(|x| val(l, x, units)));
+                row.extend([
+                    val(l, p.radius_m, units),
+                    val(l, p.length_m, units),
+                    format_number(p.slenderness_l_over_r0),
+                    format_number(p.modulus_ratio_ep_over_g),
+                    pile_tip(p.tip).into(),
+                    axial_tip(p.axial_tip).into(),
+                ]);
+                row
+            })
+            .collect(),
+    });
+    out.push(Table {
+        title: "Novak's constants at a₀ (stiffness f·,1 and damping f·,2; f9 < 0, seed Table A2.1)"
+            .into(),
+        header: [
+            "pile", "a₀", "f7,1", "f7,2", "f9,1", "f9,2", "f11,1", "f11,2", "f18,1", "f18,2",
+            "fT,1", "fT,2",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: piles
+            .iter()
+            .map(|p| {
+                let c = &p.constants;
+                std::iter::once(p.name.clone())
+                    .chain(
+                        [
+                            c.a0, c.f7_1, c.f7_2, c.f9_1, c.f9_2, c.f11_1, c.f11_2, c.f18_1,
+                            c.f18_2, c.ft_1, c.ft_2,
+                        ]
+                        .map(format_number),
+                    )
+                    .collect()
+            })
+            .collect(),
+    });
+    let (k, kr, kc) = (
+        Quantity::Stiffness,
+        Quantity::RotationalStiffness,
+        Quantity::CouplingStiffness,
+    );
+    out.push(Table {
+        title: "Pile head springs, global axes".into(),
+        header: vec![
+            "pile".into(),
+            head("k_x", k, units),
+            head("k_y", k, units),
+            head("k_z", k, units),
+            head("s_x", kr, units),
+            head("s_y", kr, units),
+            head("s_z", kr, units),
+            head("k_x,θy", kc, units),
+            head("k_y,θx", kc, units),
+        ],
+        rows: piles
+            .iter()
+            .map(|p| {
+                let s = &p.head_stiffness;
+                vec![
+                    p.name.clone(),
+                    val(k, s.k_x_n_m, units),
+                    val(k, s.k_y_n_m, units),
+                    val(k, s.k_z_n_m, units),
+                    val(kr, s.s_x_nm_rad, units),
+                    val(kr, s.s_y_nm_rad, units),
+                    val(kr, s.s_z_nm_rad, units),
+                    val(kc, s.k_x_theta_y_n_rad, units),
+                    val(kc, s.k_y_theta_x_n_rad, units),
+                ]
+            })
+            .collect(),
+    });
+    let (c, cr, cc) = (
+        Quantity::Dashpot,
+        Quantity::RotationalDashpot,
+        Quantity::CouplingDashpot,
+    );
+    out.push(Table {
+        title: "Pile head dashpots, global axes".into(),
+        header: vec![
+            "pile".into(),
+            head("c_x", c, units),
+            head("c_y", c, units),
+            head("c_z", c, units),
+            head("h_x", cr, units),
+            head("h_y", cr, units),
+            head("h_z", cr, units),
+            head("c_x,θy", cc, units),
+            head("c_y,θx", cc, units),
+        ],
+        rows: piles
+            .iter()
+            .map(|p| {
+                let d = &p.head_damping;
+                vec![
+                    p.name.clone(),
+                    val(c, d.c_x_ns_m, units),
+                    val(c, d.c_y_ns_m, units),
+                    val(c, d.c_z_ns_m, units),
+                    val(cr, d.h_x_nms_rad, units),
+                    val(cr, d.h_y_nms_rad, units),
+                    val(cr, d.h_z_nms_rad, units),
+                    val(cc, d.c_x_theta_y_ns_rad, units),
+                    val(cc, d.c_y_theta_x_ns_rad, units),
+                ]
+            })
+            .collect(),
+    });
+}
+
+/// The DOF order of the 6 × 6 matrices at the C.G., and the kind of each.
+const RIGID: [(&str, bool); 6] = [
+    ("p", true),
+    ("q", true),
+    ("r", true),
+    ("θx", false),
+    ("θy", false),
+    ("θz", false),
+];
+
+fn group_tables(g: &PileGroupReport, units: UnitSystem, out: &mut Vec<Table>) {
+    out.push(Table {
+        title: "Pile group".into(),
+        header: vec!["quantity".into(), "value".into(), "unit".into()],
+        rows: vec![
+            vec![
+                "impedances".into(),
+                match g.impedance {
+                    ImpedanceMode::Constant => "constant (Novak's constants at a₀, the seed's)",
+                    ImpedanceMode::FrequencyDependent => "frequency dependent (at every harmonic)",
+                }
+                .into(),
+                String::new(),
+            ],
+            vec![
+                "reference a₀ (modes, stability, static part)".into(),
+                format_number(g.reference_a0),
+                String::new(),
+            ],
+            vec![
+                "soil profile".into(),
+                match g.soil_profile {
+                    SoilProfile::Homogeneous => "homogeneous",
+                    SoilProfile::Parabolic => "parabolic (G at the tip)",
+                }
+                .into(),
+                String::new(),
+            ],
+            vec![
+                "soil damping ratio".into(),
+                format_number(g.soil_damping_ratio),
+                String::new(),
+            ],
+            vec![
+                "soil shear-wave velocity V_s".into(),
+                val(Quantity::Velocity, g.soil_shear_wave_velocity_m_s, units),
+                Quantity::Velocity.unit(units).0.into(),
+            ],
+            vec![
+                "soil under the base also a support".into(),
+                if g.base_soil_included { "yes" } else { "no" }.into(),
+                String::new(),
+            ],
+        ],
+    });
+    for (title, m, springs) in [
+        (
+            "Piles' stiffness at the combined C.G.",
+            &g.stiffness_at_cg,
+            true,
+        ),
+        (
+            "Piles' damping at the combined C.G.",
+            &g.damping_at_cg,
+            false,
+        ),
+    ] {
+        out.push(matrix6(title, m, springs, units));
+    }
+}
+
+/// A 6 × 6 support matrix at the C.G., each entry in its own unit (the row's and column's kinds).
+fn matrix6(title: &str, m: &[[f64; 6]; 6], springs: bool, units: UnitSystem) -> Table {
+    let quantity = |row: bool, col: bool| match (springs, row, col) {
+        (true, true, true) => Quantity::Stiffness,
+        (true, false, false) => Quantity::RotationalStiffness,
+        (true, _, _) => Quantity::CouplingStiffness,
+        (false, true, true) => Quantity::Dashpot,
+        (false, false, false) => Quantity::RotationalDashpot,
+        (false, _, _) => Quantity::CouplingDashpot,
+    };
+    let unit = |q: Quantity| q.unit(units).0;
+    Table {
+        title: format!(
+            "{title}: {} between translations, {} between rotations, {} across",
+            unit(quantity(true, true)),
+            unit(quantity(false, false)),
+            unit(quantity(true, false)),
+        ),
+        header: std::iter::once(String::new())
+            .chain(RIGID.iter().map(|(n, _)| n.to_string()))
+            .collect(),
+        rows: RIGID
+            .iter()
+            .zip(m)
+            .map(|((name, tr), row)| {
+                std::iter::once(name.to_string())
+                    .chain(
+                        RIGID
+                            .iter()
+                            .zip(row)
+                            .map(|((_, tc), &v)| val(quantity(*tr, *tc), v, units)),
+                    )
+                    .collect()
+            })
+            .collect(),
+    }
+}
+
+fn head_force_table(forces: &HeadForces, units: UnitSystem) -> Table {
+    let title = "Pile head forces: what the cap applies to each head (global axes, z up; Fz > 0 pulls the pile up; dynamic loads only, no dead weight)".to_string();
+    let header = vec![
+        "pile".into(),
+        "component".into(),
+        "mean".into(),
+        "min".into(),
+        "max".into(),
+        "max |F| (includes the mean)".into(),
+        "half peak-to-peak (about the mean)".into(),
+        "RMS".into(),
+    ];
+    match forces {
+        HeadForces::Computed { piles, .. } => Table {
+            title,
+            header,
+            rows: piles
+                .iter()
+                .flat_map(|p| {
+                    p.components.iter().map(|c| {
+                        let q = if c.component.starts_with('F') {
+                            Quantity::Force
+                        } else {
+                            Quantity::Moment
+                        };
+                        vec![
+                            p.name.clone(),
+                            head(&c.component, q, units),
+                            val(q, c.mean, units),
+                            val(q, c.min, units),
+                            val(q, c.max, units),
+                            val(q, c.max_abs, units),
+                            val(q, c.half_peak_to_peak, units),
+                            val(q, c.rms, units),
+                        ]
+                    })
+                })
+                .collect(),
+        },
+        HeadForces::Failed { error } => Table {
+            title,
+            header: vec!["not computed".into()],
+            rows: vec![vec![error.clone()]],
+        },
+    }
+}
