@@ -2,11 +2,11 @@
 """Independent reference for the block-on-soil presets (issue 4): steady-state amplitudes at the C.G.
 
 This is a second implementation of the same formulas as `plinth-solver` (seed paper Eqs. 1-5,
-Table A1.1, Appendix 3; FORMULAS.md §1.1, §1.2, §1.8), written by its own code path so that the
+Table A1.1, Appendix 3; docs/theory.md §1.1, §1.2, §1.8), written by its own code path so that the
 Rust test `tests/tests/block_reference.rs` can compare the two within 0.5 %:
 
 * mass properties by explicit sums over the units (not the parallel-axis tensor helper);
-* the 6x6 stiffness and damping matrices from the printed entries of FORMULAS.md §1.8 written out
+* the 6x6 stiffness and damping matrices from the printed entries of docs/theory.md §1.8 written out
   term by term (not T^T K_A T);
 * loads moved to the C.G. by an explicit cross product;
 * Fourier coefficients of each table by explicit cosine/sine sums (trigonometric interpolation of
@@ -92,7 +92,7 @@ def mass_properties(block_mass, block_centre, depth, keep_products):
 
 
 def soil_constants(g_pa, m_tot, ix, iy, iz):
-    """Seed Table A1.1 with the equivalent radii of FORMULAS.md §1.1; returns k and c per mode."""
+    """Seed Table A1.1 with the equivalent radii of docs/theory.md §1.1; returns k and c per mode."""
     nu, rho = SOIL_NU, SOIL_DENSITY
     r_t = math.sqrt(PLAN_X * PLAN_Y / math.pi)
     r_rx = (PLAN_X * PLAN_Y**3 / (3 * math.pi)) ** 0.25  # rocking about x: plane y-z, a = PLAN_Y
@@ -121,7 +121,7 @@ def soil_constants(g_pa, m_tot, ix, iy, iz):
 
 
 def coupled(kx, ky, kz, sx, sy, sz, xa, ya, za):
-    """FORMULAS.md §1.8, the upper triangle written out (the same pattern for C with c, h)."""
+    """docs/theory.md §1.8, the upper triangle written out (the same pattern for C with c, h)."""
     k = np.zeros((6, 6))
     k[0, 0], k[0, 4], k[0, 5] = kx, kx * za, -kx * ya
     k[1, 1], k[1, 3], k[1, 5] = ky, -ky * za, ky * xa

@@ -207,7 +207,7 @@ fn the_1_5m_block_product_of_inertia_and_its_effect_on_p_o() {
 
 #[test]
 fn richart_base_axes_add_m_d_squared_to_the_soil_inertias() {
-    // FORMULAS.md §1.2: Richart's inertia is about the rocking axis through the base,
+    // docs/theory.md §1.2: Richart's inertia is about the rocking axis through the base,
     // I_0 = I_cg + m d² (parallel-axis theorem). Springs do not change; B and D do.
     let mut v = preset_json("paper-block-1.5m");
     let cg_axes = block_case(&v).block_assembly().unwrap();

@@ -46,7 +46,7 @@ fn asymmetric(loads: Value) -> Value {
 fn static_settlement_under_the_weight_is_w_over_kz() {
     // Each part's weight at its own C.G.: the soil's only vertical force is k_z r_A, so
     // r_A = −W/k_z whatever the eccentricity (vertical equilibrium). k_z = 4 G r0/(1−ν) with
-    // r0 = √(ab/π) (seed Table A1.1, FORMULAS.md §1.1), typed here again.
+    // r0 = √(ab/π) (seed Table A1.1, docs/theory.md §1.1), typed here again.
     let block_mass = 2400.0 * 2.4 * 3.6 * 1.2;
     let loads = json!([
         {"point": "motor", "direction": "fz", "law": {"constant": -2500.0 * G_N}},
@@ -102,7 +102,7 @@ fn uncoupled_vertical_and_torsional_frequencies() {
 
 #[test]
 fn sliding_rocking_frequencies_solve_the_classical_equation() {
-    // FORMULAS.md §1.8 (Richart et al. 1970 §10; Prakash & Puri 1988): the coupled x–θy modes
+    // docs/theory.md §1.8 (Richart et al. 1970 §10; Prakash & Puri 1988): the coupled x–θy modes
     // satisfy ω⁴ − ω²(ω_x² + ω_ψ²)/γ + ω_x² ω_ψ²/γ = 0 with ω_x² = k_x/m, ω_ψ² = k_ψ/I_0,
     // I_0 = I_cg + m z_c², γ = I_cg/I_0.
     let c = case(&symmetric(4.0e7));

@@ -132,7 +132,7 @@ fn report_lists_pile_constants_as_the_issue_asks() {
 fn symmetric_layout_leaves_q_r_theta_x_at_rest() {
     // The loads (F_x, M_y, M_z at the engine, x = 0) and the layout are symmetric about the
     // x–z plane through the C.G.'s x; with the piles symmetric about the C.G. the support matrix
-    // has no q–p, r–p or θx–θy coupling (FORMULAS.md §3.1), and the units sit at x = 0, so
+    // has no q–p, r–p or θx–θy coupling (docs/theory.md §3.1), and the units sit at x = 0, so
     // q, r and θx are not excited at all.
     let a = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
     let amps = a.amplitudes.unwrap();

@@ -1,10 +1,10 @@
 //! Novak's single-pile constants against the reference tables in `tests/data/piles/`.
 //!
-//! * `COMPUTED` rows (FORMULAS.md §2.5.2, [C]): an independent finite-element computation of the
+//! * `COMPUTED` rows (docs/theory.md §2.5.2, [C]): an independent finite-element computation of the
 //!   same theory (0.05 r0 elements), printed to 4 decimals. They must agree closely; see
 //!   [`COMPUTED_TOL`].
-//! * `RECALLED_UNVERIFIED` rows (FORMULAS.md §2.5.1, [U]): Novak & El Sharnouby (1983) Table 2 as
-//!   recalled from textbook reproductions, never checked against a scan. As FORMULAS.md asks,
+//! * `RECALLED_UNVERIFIED` rows (docs/theory.md §2.5.1, [U]): Novak & El Sharnouby (1983) Table 2 as
+//!   recalled from textbook reproductions, never checked against a scan. As docs/theory.md asks,
 //!   they are a soft check only: 10 % on the stiffness constants f_{i,1} and 25 % on the damping
 //!   constants f_{i,2}.
 //!
@@ -19,7 +19,7 @@ const VERTICAL: &str = include_str!("../data/piles/novak_f_constants_vertical.cs
 const TORSION: &str = include_str!("../data/piles/novak_f_constants_torsion.csv");
 
 /// The tables print 4 decimals (rounding 5e-5) and their FE model "reproduces the closed forms to
-/// 4 digits" (FORMULAS.md §2.3). So: 1e-4 absolute (two units of rounding) plus 1e-3 relative
+/// 4 digits" (docs/theory.md §2.3). So: 1e-4 absolute (two units of rounding) plus 1e-3 relative
 /// (its discretisation, which matters only for the larger constants). Errors of the model itself
 /// (a wrong tip condition, sign or normalisation) change the constants by several percent.
 const COMPUTED_TOL: Tol = Tol {
@@ -27,12 +27,12 @@ const COMPUTED_TOL: Tol = Tol {
     abs: 1e-4,
 };
 
-/// FORMULAS.md §2.5.1: 10 % on stiffness constants of the recalled (unverified) table.
+/// docs/theory.md §2.5.1: 10 % on stiffness constants of the recalled (unverified) table.
 const RECALLED_STIFFNESS_TOL: Tol = Tol::rel(0.10);
-/// FORMULAS.md §2.5.1: 25 % on damping constants of the recalled (unverified) table.
+/// docs/theory.md §2.5.1: 25 % on damping constants of the recalled (unverified) table.
 const RECALLED_DAMPING_TOL: Tol = Tol::rel(0.25);
 
-/// Novak's usual density ratio ρ/ρ_p = 0.7 (FORMULAS.md §2.3).
+/// Novak's usual density ratio ρ/ρ_p = 0.7 (docs/theory.md §2.3).
 const DENSITY_RATIO: f64 = 1.0 / 0.7;
 
 struct Table {
@@ -208,9 +208,9 @@ fn torsion_constants_match_the_computed_table() {
 
 #[test]
 fn horizontal_constants_are_near_the_recalled_novak_el_sharnouby_table() {
-    // RECALLED_UNVERIFIED (FORMULAS.md §2.5.1): 10 % on stiffness, 25 % on damping. "Long pile":
+    // RECALLED_UNVERIFIED (docs/theory.md §2.5.1): 10 % on stiffness, 25 % on damping. "Long pile":
     // homogeneous rows against a pile long enough to be semi-infinite (L/R = 1e4), parabolic rows
-    // at L/R = 50, as in FORMULAS.md's cross-check (the parabolic constants still drift ~7 %
+    // at L/R = 50, as in docs/theory.md's cross-check (the parabolic constants still drift ~7 %
     // between L/R = 30 and 100).
     let table = Table::parse(HORIZONTAL);
     let mut checked = 0;

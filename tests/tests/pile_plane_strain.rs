@@ -1,6 +1,6 @@
 //! Plane-strain soil reactions against the computed table `tests/data/piles/planestrain_soil_reactions.csv`.
 //!
-//! The table (FORMULAS.md §2.2, status [C]) was computed independently of this crate when the
+//! The table (docs/theory.md §2.2, status [C]) was computed independently of this crate when the
 //! reference folder was written; it holds elastic values (D = 0), rounded to 4 decimals. Its
 //! `*2` columns are Im S itself (not divided by a0).
 
@@ -11,7 +11,7 @@ const TABLE: &str = include_str!("../data/piles/planestrain_soil_reactions.csv")
 
 /// The table is rounded to 4 decimals: half a unit in the last place is 5e-5. Allow 1e-4 so that
 /// a rounding of the independent computation itself (double rounding) still passes, while any
-/// real error (a wrong sign placement changes S_u by whole units, FORMULAS.md §2.2) fails.
+/// real error (a wrong sign placement changes S_u by whole units, docs/theory.md §2.2) fails.
 const TABLE_TOL: Tol = Tol::abs(1e-4);
 
 #[test]
@@ -46,7 +46,7 @@ fn reactions_match_the_computed_table() {
         let st = plane_strain::torsion(a0, 0.0).unwrap();
         assert_close(&format!("S_t1 at a0={a0}"), st.re, v[3], TABLE_TOL);
         assert_close(&format!("S_t2 at a0={a0}"), st.im, v[4], TABLE_TOL);
-        // Columns for ν = 0.25, 0.33, 0.40, 0.45; "0.33" is ν = 1/3 (FORMULAS.md §2.2 lists
+        // Columns for ν = 0.25, 0.33, 0.40, 0.45; "0.33" is ν = 1/3 (docs/theory.md §2.2 lists
         // ν = 1/3; with 0.33 itself S_u differs by 4e-3 to 8e-2 and the check fails).
         for (k, nu) in [(5, 0.25), (7, 1.0 / 3.0), (9, 0.40), (11, 0.45)] {
             let su = plane_strain::horizontal(a0, nu, 0.0).unwrap();

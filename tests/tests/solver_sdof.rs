@@ -37,7 +37,7 @@ fn cosine(omega_rad_s: f64, amplitude: f64) -> TimeLaw {
 }
 
 /// Check the response to `F0 cos ωt` against `x = (F0/k) · D · cos(ωt − φ)` with
-/// `D = 1/√((1−r²)² + (2ζr)²)` and `tan φ = 2ζr/(1−r²)` (FORMULAS.md §1.3; Richart et al. 1970
+/// `D = 1/√((1−r²)² + (2ζr)²)` and `tan φ = 2ζr/(1−r²)` (docs/theory.md §1.3; Richart et al. 1970
 /// ch. 10; any vibration text).
 #[track_caller]
 fn check_sdof(r: f64, zeta: f64) {
@@ -102,7 +102,7 @@ fn sdof_magnification_and_phase_over_frequency_ratio_and_damping() {
 
 #[test]
 fn sdof_resonant_peak_matches_closed_form() {
-    // Peak of D over r: D_max = 1/(2ζ√(1−ζ²)) at r = √(1−2ζ²) (FORMULAS.md §1.3).
+    // Peak of D over r: D_max = 1/(2ζ√(1−ζ²)) at r = √(1−2ζ²) (docs/theory.md §1.3).
     for zeta in [0.02_f64, 0.1, 0.3] {
         let r_peak = (1.0_f64 - 2.0 * zeta * zeta).sqrt();
         let (m, k) = (1.0, 1.0);

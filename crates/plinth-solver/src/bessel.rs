@@ -1,6 +1,6 @@
 //! Hankel functions of the second kind of complex argument, as needed by the plane-strain soil reactions.
 //!
-//! The soil reactions of FORMULAS.md §2.2 need `H_0^(2), H_1^(2), H_2^(2)` at `a0* = a0/√(1+2iD)`
+//! The soil reactions of docs/theory.md §2.2 need `H_0^(2), H_1^(2), H_2^(2)` at `a0* = a0/√(1+2iD)`
 //! (times a real wave-speed ratio), i.e. in the fourth quadrant close to the positive real axis.
 //! All values are dimensionless. Two methods, each where it is accurate to a few units of the last
 //! digit (checked against the Amos TOMS 644 port `complex-bessel` in the tests):
@@ -75,7 +75,7 @@ const SERIES_TERMS: u32 = 14;
 /// `[H_0^(2)(z), H_1^(2)(z), H_2^(2)(z)]`, Hankel functions of the second kind
 /// `H_n^(2) = J_n − i Y_n` (dimensionless; `z ≠ 0` in the fourth quadrant).
 ///
-/// With the time factor `e^{iωt}` these are the outgoing waves of FORMULAS.md §2.2.
+/// With the time factor `e^{iωt}` these are the outgoing waves of docs/theory.md §2.2.
 pub fn hankel2_012(z: Complex64) -> Result<[Complex64; 3], BesselError> {
     let scale = (-Complex64::i() * z).exp();
     let h = hankel2_012_scaled(z)?;

@@ -4,7 +4,7 @@
 //! the combined C.G. ([`crate::mass`]); the soil acts at point A, the centre of the base contact
 //! area, as six uncoupled springs and dashpots ([`crate::soil`]), moved to the C.G. by
 //! `K = Tᵀ K_A T`, `C = Tᵀ C_A T` with `T` the rigid-body transform of seed Eq. 1
-//! ([`crate::rigid::point_transform`]; FORMULAS.md §1.8 lists the typos of the printed Eq. 5).
+//! ([`crate::rigid::point_transform`]; docs/theory.md §1.8 lists the typos of the printed Eq. 5).
 //! A load at point P becomes `Tᵀ(P) · (unit force or moment)` at the C.G.: the same force and the
 //! moment `M + r × F`. The motion of any point P is `T(P) · X`.
 
@@ -67,7 +67,7 @@ impl BlockGeometry {
     }
 }
 
-/// Which axes the rocking and torsion mass ratios use (FORMULAS.md §1.2, "Which inertia is meant").
+/// Which axes the rocking and torsion mass ratios use (docs/theory.md §1.2, "Which inertia is meant").
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SoilInertiaAxes {
@@ -148,7 +148,7 @@ impl LoadDirection {
 }
 
 /// `Tᵀ K_A T`: a diagonal 6×6 support matrix at offset `a` from the C.G. moved to the C.G.
-/// (seed Eqs. 3–5 re-derived in FORMULAS.md §1.8).
+/// (seed Eqs. 3–5 re-derived in docs/theory.md §1.8).
 pub fn transfer_diagonal(diag: Vector6<f64>, a: Vector3<f64>) -> Matrix6<f64> {
     let t = point_transform(a);
     t.transpose() * Matrix6::from_diagonal(&diag) * t
@@ -275,7 +275,7 @@ mod tests {
     #[test]
     fn stiffness_matches_the_printed_eq_5() {
         // Seed Eq. 5, stiffness matrix, typed as printed. Its last row lacks the (θz, θz) entry,
-        // which is taken from FORMULAS.md §1.8: s_z + k_x y_A² + k_y x_A².
+        // which is taken from docs/theory.md §1.8: s_z + k_x y_A² + k_y x_A².
         let (k, a) = springs();
         let (kx, ky, kz, sx, sy, sz) = (k[0], k[1], k[2], k[3], k[4], k[5]);
         let (x, y, z) = (a.x, a.y, a.z);
@@ -304,7 +304,7 @@ mod tests {
     #[test]
     fn damping_matches_the_printed_eq_5_with_its_typo_corrected() {
         // Seed Eq. 5, damping matrix: only rows 1–4 are printed. Row 4 prints −c_y x_A in
-        // column 2; FORMULAS.md §1.8 lists it as a typo for −c_y z_A (symmetry with row 2).
+        // column 2; docs/theory.md §1.8 lists it as a typo for −c_y z_A (symmetry with row 2).
         let (c, a) = springs();
         let (cx, cy, cz, hx) = (c[0], c[1], c[2], c[3]);
         let (x, y, z) = (a.x, a.y, a.z);

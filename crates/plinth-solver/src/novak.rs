@@ -1,6 +1,6 @@
 //! Novak's single-pile stiffness and damping constants f_7, f_9, f_11, f_18, f_T computed from theory.
 //!
-//! # Model (FORMULAS.md §2.3, after Novak 1974, *Can. Geotech. J.* 11:574–598, and Novak &
+//! # Model (docs/theory.md §2.3, after Novak 1974, *Can. Geotech. J.* 11:574–598, and Novak &
 //! El Sharnouby 1983, *J. Geotech. Eng.* ASCE 109(7):961–974)
 //!
 //! The pile is a linear elastic rod (vertical, torsion) or Euler–Bernoulli beam (lateral) of
@@ -19,7 +19,7 @@
 //! The dimensionless head impedances are then the head forces of these problems for unit head
 //! motion: `f11` (force per unit translation, rotation held), `f7` (moment per unit rotation,
 //! translation held), `f9` (the coupling), `f18` (vertical), `f_T` (torsion). In SI
-//! (seed Table A2.1, FORMULAS.md §2.1): `k_x = E_p I Re f11 / r0³`, `k_ψ = E_p I Re f7 / r0`,
+//! (seed Table A2.1, docs/theory.md §2.1): `k_x = E_p I Re f11 / r0³`, `k_ψ = E_p I Re f7 / r0`,
 //! `k_xψ = E_p I Re f9 / r0²`, `k_z = E_p A Re f18 / r0`, `k_T = G_p J Re f_T / r0`, and
 //! `f_{i,1} = Re f_i`, `f_{i,2} = Im f_i / a0` so that `c = (scale/r0) · r0 f_{i,2}/V_s`.
 //!
@@ -35,18 +35,18 @@
 //!   "tip fixed" (its f2, f4, f6).
 //! * Vertical and torsion ([`AxialTip`]): end-bearing (tip fixed on a rigid stratum) or floating:
 //!   the tip rests on the soil at the tip as a rigid disk on a half-space, with the Lysmer
-//!   reaction `K_b = G_b r0 (4 + 3.4 i a0)/(1−ν)` (FORMULAS.md §1.2, §2.3) for the vertical and
-//!   the static Reissner–Sagoci torsion `16 G_b r0³/3` for torsion (FORMULAS.md §2.3: "the tip
+//!   reaction `K_b = G_b r0 (4 + 3.4 i a0)/(1−ν)` (docs/theory.md §1.2, §2.3) for the vertical and
+//!   the static Reissner–Sagoci torsion `16 G_b r0³/3` for torsion (docs/theory.md §2.3: "the tip
 //!   reaction is static only"). Both are multiplied by `1 + 2iD` for hysteretic soil.
 //!
 //! # Methods (documented choice)
 //!
 //! * Homogeneous soil: the **exact** solution of the ODEs. Vertical and torsion use the closed
-//!   forms of FORMULAS.md §2.3 with an overflow-free `tanh`. Bending solves a 4×4 complex system
+//!   forms of docs/theory.md §2.3 with an overflow-free `tanh`. Bending solves a 4×4 complex system
 //!   for the coefficients of `e^{−μ_k ζ}` and `e^{−μ_k (ℓ−ζ)}` (`μ⁴ = −k_u`, `Re μ_k > 0`),
 //!   whose terms are all bounded by 1, so it stays accurate for long piles where a transfer
 //!   matrix would overflow.
-//! * Parabolic soil (`G(z) = G_L √(z/L)`, FORMULAS.md §2.4, normalised at the tip): a
+//! * Parabolic soil (`G(z) = G_L √(z/L)`, docs/theory.md §2.4, normalised at the tip): a
 //!   **finite-element** model — Hermite cubic elements for the beam and for the rods, consistent ("mass-like")
 //!   Winkler matrices integrated with 4-point Gauss–Legendre, elements graded from 0.02 r0 at
 //!   the head to at most 0.5 r0 (and 0.3/|wavenumber|), and static condensation element by
@@ -57,7 +57,7 @@
 //!
 //! [`PileSoil::pile_inertia`] `= false` drops the pile's inertia terms (`a0² ρ_p/ρ`) while the
 //! soil reaction is still evaluated at the given `a0`: the plane-strain soil has no static
-//! stiffness (S → 0 as a0 → 0, FORMULAS.md §2.2), so, as in Novak's charts, a small finite `a0`
+//! stiffness (S → 0 as a0 → 0, docs/theory.md §2.2), so, as in Novak's charts, a small finite `a0`
 //! stands in for slow loading. This is what this crate computes for that column (tip hinged).
 
 use crate::plane_strain::{self, ReactionError};
@@ -66,7 +66,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Variation of the soil shear modulus with depth along the pile (FORMULAS.md §2.4).
+/// Variation of the soil shear modulus with depth along the pile (docs/theory.md §2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SoilProfile {
@@ -77,7 +77,7 @@ pub enum SoilProfile {
     Parabolic,
 }
 
-/// Support of the pile tip in bending (the head is always restrained; FORMULAS.md §2.1).
+/// Support of the pile tip in bending (the head is always restrained; docs/theory.md §2.1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum BendingTip {
@@ -458,7 +458,7 @@ fn exact_homogeneous(pile: &PileSoil, a0: f64) -> Result<HeadImpedances, Reactio
     })
 }
 
-/// Modulus factor `g(ζ) = G(z)/G` and local `a0(ζ)` of the profile (FORMULAS.md §2.4).
+/// Modulus factor `g(ζ) = G(z)/G` and local `a0(ζ)` of the profile (docs/theory.md §2.4).
 fn profile_at(profile: SoilProfile, a0: f64, zeta: f64, len: f64) -> (f64, f64) {
     match profile {
         SoilProfile::Homogeneous => (1.0, a0),
@@ -711,7 +711,7 @@ mod tests {
 
     #[test]
     fn long_piles_reach_the_semi_infinite_closed_forms() {
-        // FORMULAS.md §2.3 (Hetényi's semi-infinite beam on a Winkler medium):
+        // docs/theory.md §2.3 (Hetényi's semi-infinite beam on a Winkler medium):
         // f11 = 4(λr0)³, f7 = 2λr0, f9 = −2(λr0)², (λr0)⁴ = (G/E_p)[S_u − π a0² ρ_p/ρ]/π;
         // f18 = f_T = Λr0 for an infinitely long rod. At L/r0 = 1e5 the tip terms e^{−λL} are
         // below 1e-100, so the exact finite solution must equal the closed forms to rounding.
@@ -735,7 +735,7 @@ mod tests {
 
     #[test]
     fn sample_values_printed_in_formulas_md() {
-        // FORMULAS.md §2.5.2, "Sample computed values, homogeneous, ν = 0.25, semi-infinite"
+        // docs/theory.md §2.5.2, "Sample computed values, homogeneous, ν = 0.25, semi-infinite"
         // (printed to 4 decimals: 1e-4 absolute covers the rounding).
         let rows = [
             (10_000.0, [0.2140, 0.1535, -0.0218, -0.0329, 0.0042, 0.0104]),
@@ -771,7 +771,7 @@ mod tests {
         // The FE model (used for the parabolic profile) against the exact solution, on short and
         // long piles, all tips, with the mesh the parabolic profile uses (elements ≤ 0.5 r0 and
         // 0.3/|wavenumber|): the discretisation error is O((kh)⁴) ≈ 1e-6 here; 1e-5 relative is
-        // 10× tighter than the "4 digits" FORMULAS.md §2.3 quotes for such a model.
+        // 10× tighter than the "4 digits" docs/theory.md §2.3 quotes for such a model.
         for (tip, axial) in [
             (BendingTip::Hinged, AxialTip::Floating),
             (BendingTip::Fixed, AxialTip::EndBearing),

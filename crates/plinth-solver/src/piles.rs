@@ -1,7 +1,7 @@
 //! Pile-supported block: pile-head 6x6 impedances moved to the C.G. and summed over the layout.
 //!
 //! Each pile's head impedance comes from Novak's constants ([`crate::novak`]) with the scales of
-//! seed Table A2.1 (FORMULAS.md §2.1), in the global axes at the head, DOF order
+//! seed Table A2.1 (docs/theory.md §2.1), in the global axes at the head, DOF order
 //! `p q r θx θy θz`:
 //!
 //! ```text
@@ -17,13 +17,13 @@
 //!
 //! Every head matrix is moved to the combined C.G. with the rigid-body transform of seed Eq. 1,
 //! `Tᵀ Z T` ([`crate::rigid::point_transform`]), and the piles are summed: the seed's method
-//! (Eq. 6, with the typos FORMULAS.md §1.8 lists; no pile–soil–pile interaction, FORMULAS.md §3.1).
+//! (Eq. 6, with the typos docs/theory.md §1.8 lists; no pile–soil–pile interaction, docs/theory.md §3.1).
 //!
 //! Two impedance modes ([`ImpedanceMode`]): Novak's constants at one reference `a0` (default 0.3)
 //! as a constant spring and dashpot, or the constants evaluated at every load harmonic's
 //! `a0 = ω r0/V_s` ([`PileFoundation`] implements [`DynamicStiffness`]). At `ω = 0` both use the
 //! real part at the reference `a0`: the plane-strain soil has no static stiffness of its own
-//! (FORMULAS.md §2.2), so, as in Novak's practice, the stiffness at the small reference `a0`
+//! (docs/theory.md §2.2), so, as in Novak's practice, the stiffness at the small reference `a0`
 //! stands for the static one.
 
 use crate::error::SolveError;
@@ -565,7 +565,7 @@ mod tests {
     #[test]
     fn head_matrix_follows_table_a2_1() {
         // Seed Table A2.1: k_x = E_p I f11,1/r0³, k_z = E_p A f18,1/r0, s = E_p I f7,1/r0,
-        // s_z = G_p J fT,1/r0 (its printed f_T,2 is a typo, FORMULAS.md §2.1), k_xy = E_p I f9,1/r0²,
+        // s_z = G_p J fT,1/r0 (its printed f_T,2 is a typo, docs/theory.md §2.1), k_xy = E_p I f9,1/r0²,
         // k_yx = −k_xy; c_x = E_p I f11,2/(r0² V_s), c_z = E_p A f18,2/V_s, h = E_p I f7,2/V_s,
         // c_xy = E_p I f9,2/(r0 V_s), h_z = G_p J fT,2/V_s.
         let p = pile("p", 0.0, 0.0, 0.0);
@@ -597,7 +597,7 @@ mod tests {
 
     #[test]
     fn group_sum_equals_brute_force_assembly() {
-        // Brute force: the pile entries of FORMULAS.md §1.8 ("Pile (per pile i)") written out,
+        // Brute force: the pile entries of docs/theory.md §1.8 ("Pile (per pile i)") written out,
         // summed over an irregular layout, against Σ Tᵀ K T.
         let piles = vec![
             pile("a", 0.7, 2.1, -1.1),
@@ -664,7 +664,7 @@ mod tests {
     #[test]
     fn symmetric_layout_decouples_and_matches_section_3_1() {
         // Four equal piles at (±a, ±b) about the C.G., heads z_c below it: the only couplings
-        // left are sliding–rocking (p–θy, q–θx); FORMULAS.md §3.1 gives the sums.
+        // left are sliding–rocking (p–θy, q–θx); docs/theory.md §3.1 gives the sums.
         let (a, b, zc) = (0.65, 2.6425, 1.2);
         let piles: Vec<Pile> = [(a, b), (-a, b), (-a, -b), (a, -b)]
             .iter()
@@ -717,7 +717,7 @@ mod tests {
 
     #[test]
     fn printed_eq6_entries_that_are_right() {
-        // Seed Eq. 6, entries not on FORMULAS.md §1.8's typo list: row 1 col 6 −Σ k_x y_i,
+        // Seed Eq. 6, entries not on docs/theory.md §1.8's typo list: row 1 col 6 −Σ k_x y_i,
         // row 2 col 6 Σ k_y x_i, row 3 cols 4, 5: Σ k_z y_i, −Σ k_z x_i, row 4 col 5 −Σ x_i y_i k_z.
         let piles = vec![pile("a", 0.5, 1.5, -1.0), pile("b", -0.9, 0.4, -1.0)];
         let g = PileGroup::new(

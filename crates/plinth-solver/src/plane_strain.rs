@@ -7,7 +7,7 @@
 //! stiffness and `S_2` the (radiation plus material) damping part. The argument is the
 //! dimensionless frequency `a0 = ω r0 / V_s`, `V_s = √(G/ρ)`.
 //!
-//! Formulas (FORMULAS.md §2.2, re-derived there from the wave potentials; Novak 1974,
+//! Formulas (docs/theory.md §2.2, re-derived there from the wave potentials; Novak 1974,
 //! *Can. Geotech. J.* 11:574–598; Novak, Nogami & Aboul-Ella 1978, *J. Eng. Mech. Div.* ASCE
 //! 104(EM4):953–959), with `H_n = H_n^(2)`, hysteretic damping ratio `D`, `G* = G(1+2iD)`,
 //! `a = a0* = a0/√(1+2iD)`, `η = V_p/V_s = √((2−2ν)/(1−2ν))` and `b = a/η`:
@@ -24,7 +24,7 @@
 //! or large `D`.
 //!
 //! At `a0 = 0` the functions return the limits: `S_w = S_u = 0` (there is no static
-//! plane-strain stiffness; the approach is logarithmic, FORMULAS.md §2.2) and
+//! plane-strain stiffness; the approach is logarithmic, docs/theory.md §2.2) and
 //! `S_t = 4π(1+2iD)` (the exact static torsion of a cylinder).
 
 use crate::bessel::{self, BesselError};
@@ -191,7 +191,7 @@ mod tests {
 
     #[test]
     fn elastic_vertical_matches_the_real_form_with_j_and_y() {
-        // FORMULAS.md §2.2 elastic form: S_w1 = 2π a0 (J1J0 + Y1Y0)/(J0² + Y0²),
+        // docs/theory.md §2.2 elastic form: S_w1 = 2π a0 (J1J0 + Y1Y0)/(J0² + Y0²),
         // S_w2 = 4/(J0² + Y0²); it uses J and Y from the Amos TOMS 644 port (complex-bessel), an
         // independent method. 1e-12 relative: both are double-precision evaluations of the same number.
         for a0 in [0.05, 0.3, 1.0, 2.5, 7.0] {
@@ -216,7 +216,7 @@ mod tests {
 
     #[test]
     fn high_frequency_dashpot_asymptotes() {
-        // FORMULAS.md §2.2: S_w2/a0 → 2π, S_t2/a0 → 2π, S_u2/a0 → π(1+η). The Hankel expansion
+        // docs/theory.md §2.2: S_w2/a0 → 2π, S_t2/a0 → 2π, S_u2/a0 → π(1+η). The Hankel expansion
         // (A&S 9.2.7–9.2.10) gives corrections of order 1/a0² in the ratios, so at a0 = 400 they
         // are below 1e-5; 1e-4 relative leaves room.
         let a0 = 400.0;
@@ -227,14 +227,14 @@ mod tests {
             let eta = wave_speed_ratio(nu);
             let s = horizontal(a0, nu, 0.0).unwrap();
             assert_close("S_u2/a0", s.im / a0, PI * (1.0 + eta), tol);
-            // The numbers printed in FORMULAS.md (8.58, 10.84) to their 3 significant digits.
+            // The numbers printed in docs/theory.md (8.58, 10.84) to their 3 significant digits.
             assert_close("π(1+η) printed", PI * (1.0 + eta), expected, Tol::rel(5e-4));
         }
     }
 
     #[test]
     fn static_torsion_is_four_pi_times_complex_modulus() {
-        // Exact static torsion of a cylinder in an infinite medium: 4π G r0² (FORMULAS.md §2.2);
+        // Exact static torsion of a cylinder in an infinite medium: 4π G r0² (docs/theory.md §2.2);
         // the a0² correction at a0 = 1e-4 is ~1e-8 relative.
         for d in [0.0, 0.05, 0.3] {
             let s = torsion(1e-4, d).unwrap();

@@ -1,13 +1,13 @@
 //! Soil springs and dashpots under a rigid rectangular block (seed Appendix 1, Table A1.1).
 //!
 //! The base is replaced by the rigid circular footing of equivalent radius `r0` for each mode
-//! (Richart, Hall & Woods 1970, ch. 10; FORMULAS.md §1.1) and each mode gets the lumped spring,
+//! (Richart, Hall & Woods 1970, ch. 10; docs/theory.md §1.1) and each mode gets the lumped spring,
 //! mass ratio, damping ratio and dashpot of the seed's Table A1.1 (after Kameswara Rao 1977:
 //! Lysmer & Richart 1966 for vertical, Hall 1967 for sliding and rocking, Reissner–Sagoci and
-//! Richart et al. 1970 for torsion; FORMULAS.md §1.2).
+//! Richart et al. 1970 for torsion; docs/theory.md §1.2).
 //!
 //! Mass ratios use the mass density ρ (kg/m³): the seed's `m g / γ` with γ a unit weight is
-//! `m / ρ` in SI (FORMULAS.md §0). The dashpot is defined through the damping ratio,
+//! `m / ρ` in SI (docs/theory.md §0). The dashpot is defined through the damping ratio,
 //! `c = D · 2√(k m)` (translation) or `D · 2√(s I)` (rotation), seed Appendix 1 ("c_c = 2(km)^½,
 //! 2(kI)^½").
 
@@ -56,7 +56,7 @@ impl SoilMode {
 
 /// The equivalent radius of a rectangular base `size_x_m × size_y_m` for one mode (m).
 ///
-/// FORMULAS.md §1.1 (Richart, Hall & Woods 1970, ch. 10), with `a` the side in the plane of
+/// docs/theory.md §1.1 (Richart, Hall & Woods 1970, ch. 10), with `a` the side in the plane of
 /// rotation and `b` the side along the axis of rotation:
 /// translation `√(ab/π)` (equal area); rocking `(b a³/(3π))^¼` (equal second moment of area
 /// about the rocking axis); torsion `(ab(a² + b²)/(6π))^¼` (equal polar moment).
@@ -92,7 +92,7 @@ pub struct ModeConstants {
     pub dashpot: f64,
 }
 
-/// Spring, mass ratio, damping ratio and dashpot of one mode (seed Table A1.1; FORMULAS.md §1.2).
+/// Spring, mass ratio, damping ratio and dashpot of one mode (seed Table A1.1; docs/theory.md §1.2).
 ///
 /// `inertia` is the total mass `m` (kg) for the translations and the mass moment of inertia
 /// about the mode's axis (kg·m²) for rocking and torsion.
@@ -105,7 +105,7 @@ pub struct ModeConstants {
 /// | torsion | `16 G r0³/3` | `I/(ρ r0⁵)` | `0.50/(1+2B)` |
 ///
 /// The seed prints 0.288 for sliding; the exact ratio implied by Hall's dashpot `18.4(1−ν)…`
-/// is 0.2875 (FORMULAS.md §1.2). The seed's value is used.
+/// is 0.2875 (docs/theory.md §1.2). The seed's value is used.
 pub fn mode_constants(
     mode: SoilMode,
     soil: &Soil,
@@ -196,7 +196,7 @@ mod tests {
 
     #[test]
     fn square_base_radii() {
-        // FORMULAS.md §1.1 check: a square of side B gives 0.5642 B (translation) and 0.5707 B
+        // docs/theory.md §1.1 check: a square of side B gives 0.5642 B (translation) and 0.5707 B
         // (rocking and torsion, which coincide for a square); four printed digits.
         let b = 3.0;
         let four_digits = Tol::rel(1e-4);
@@ -237,7 +237,7 @@ mod tests {
 
     #[test]
     fn dashpots_match_the_closed_forms_of_richart() {
-        // FORMULAS.md §1.2: defining c through D reproduces Lysmer's c_z = 3.4 r0² √(ρG)/(1−ν)
+        // docs/theory.md §1.2: defining c through D reproduces Lysmer's c_z = 3.4 r0² √(ρG)/(1−ν)
         // exactly, Hall's c_x = 18.4(1−ν) r0² √(ρG)/(7−8ν) up to the table's rounding of
         // 0.2875 to 0.288 (0.17 %), and c_ψ = 0.80 r0⁴ √(ρG)/((1−ν)(1+B)) exactly.
         let (lx, ly, m, ix) = (2.0, 5.985, 50_640.0, 2.0e5);

@@ -1,4 +1,4 @@
-//! Idempotent toolchain setup for wasm builds, following `../shared/TOOLCHAIN.md` (§2 decision logic).
+//! Idempotent toolchain setup for wasm builds, following `docs/setup.md` (§2 decision logic).
 //!
 //! Route (i): the active toolchain already has a working wasm32 std — use it.
 //! Route (ii): Debian with apt, as root — install Debian's `rustc-web` and `rust-web-src`, link them
@@ -19,7 +19,7 @@ use std::time::Instant;
 
 /// trunk version verified with the Debian 1.96 compiler (0.22 needs rustc ≥ 1.96.1).
 const TRUNK_VERSION: &str = "0.21.14";
-/// wasm-pack version verified in TOOLCHAIN.md §5.
+/// wasm-pack version verified in docs/setup.md §5.
 const WASM_PACK_VERSION: &str = "0.15.1";
 /// binaryen from npm; Trunk.toml pins `wasm_opt = "version_132"` to match.
 const BINARYEN_NPM: &str = "binaryen@132.0.0";
@@ -154,7 +154,7 @@ fn wasm_std(path: &OsString, tools_dir: &Path) -> Result<Option<String>, String>
     }
 }
 
-/// TOOLCHAIN.md §2.1: compile a one-line crate for wasm32 to metadata (about 0.1 s, no network).
+/// docs/setup.md §2.1: compile a one-line crate for wasm32 to metadata (about 0.1 s, no network).
 /// Writes to a real temporary file, never `/dev/null` (§8: rustc as root replaces it).
 fn probe_wasm_std(path: &OsString, tools_dir: &Path, toolchain: Option<&str>) -> bool {
     let dir = tools_dir.join("probe");
@@ -271,7 +271,7 @@ fn debian_route(path: &OsString, tools_dir: &Path) -> Result<String, String> {
     Ok(DEBIAN_TOOLCHAIN.into())
 }
 
-/// TOOLCHAIN.md §3.2–3.3: a dependency-free builder crate with `-Zbuild-std`, offline, std's own
+/// docs/setup.md §3.2–3.3: a dependency-free builder crate with `-Zbuild-std`, offline, std's own
 /// dependencies taken from the `vendor/` directory that rust-web-src ships; then swap the result in.
 fn build_debian_std(path: &OsString, tools_dir: &Path, dest: &Path) -> Result<(), String> {
     println!("    building the wasm32 std from /usr/lib/rustlib/src (once; about a minute)");
@@ -346,7 +346,7 @@ opt-level = 3
         .map_err(|e| format!("cargo (debweb) for the std build: {e}"))?;
     if !status.success() {
         return Err("building the wasm32 std failed (see the cargo output above); if it names a \
-                    missing package, rust-web-src's vendor/ is pruned differently than TOOLCHAIN.md assumes"
+                    missing package, rust-web-src's vendor/ is pruned differently than docs/setup.md assumes"
             .into());
     }
     let deps = builder.join("target/wasm32-unknown-unknown/release/deps");
@@ -426,7 +426,7 @@ fn ensure_cargo_tool(
     }
 }
 
-/// binaryen 132 from npm into target/plinth-tools (TOOLCHAIN.md §5); Debian's 108 breaks output.
+/// binaryen 132 from npm into target/plinth-tools (docs/setup.md §5); Debian's 108 breaks output.
 fn ensure_wasm_opt(path: &OsString, tools_dir: &Path) -> Result<(), String> {
     let local = tools_dir.join("node_modules/.bin/wasm-opt");
     let version =
@@ -516,7 +516,7 @@ fn apt_install(path: &OsString, packages: &[&str]) -> Result<(), String> {
             .map(|s| s.success())
             .unwrap_or(false)
     };
-    // A new machine's package lists can be empty or old (TOOLCHAIN.md §3.1).
+    // A new machine's package lists can be empty or old (docs/setup.md §3.1).
     if !apt(&["update", "-q"]) {
         return Err("apt-get update failed: are Debian's package servers reachable?".into());
     }

@@ -230,7 +230,7 @@ fn default_profile() -> SoilProfile {
     SoilProfile::Homogeneous
 }
 
-/// Novak's charts are drawn for a0 = 0.3 (FORMULAS.md §2.3, §2.5).
+/// Novak's charts are drawn for a0 = 0.3 (docs/theory.md §2.3, §2.5).
 pub const DEFAULT_REFERENCE_A0: f64 = 0.3;
 
 fn default_a0() -> f64 {
