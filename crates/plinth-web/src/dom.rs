@@ -1274,7 +1274,7 @@ fn render_outputs(app: &App, only_g: bool) {
         ["block", "units", "piles"].map(|k| app.doc.get(k).cloned()),
         app.results
             .as_ref()
-            .and_then(|r| r.extras.get("mass_properties").cloned()),
+            .and_then(|r| r.sections.mass_properties.clone()),
     );
     if !only_g && SHOWN_LOADS.with(|k| *k.borrow() != Some(load_key.clone())) {
         draw_chart(
@@ -1319,7 +1319,10 @@ fn render_outputs(app: &App, only_g: bool) {
 }
 
 type LoadKey = (Option<serde_json::Value>, usize, bool);
-type PlanKey = ([Option<serde_json::Value>; 3], Option<serde_json::Value>);
+type PlanKey = (
+    [Option<serde_json::Value>; 3],
+    Option<plinth_solver::report::MassPropertiesReport>,
+);
 
 type SweepKey = (Option<state::Sweep>, crate::chart::ChartSpec);
 
