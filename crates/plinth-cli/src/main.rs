@@ -23,7 +23,7 @@ use plinth_solver::case::{parse_case, Assembled, Case};
 use plinth_solver::error::{InputProblem, SolveError};
 use plinth_solver::integrate::{verify, IntegratorOptions, VerificationMethod};
 use plinth_solver::presets;
-use plinth_solver::steady_state::AmplitudeStats;
+use plinth_solver::signal::AmplitudeStats;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::io::{Read, Write};

@@ -10,9 +10,10 @@ use crate::error::SolveError;
 use crate::fourier::{harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum};
 use crate::load::TimeLaw;
 use crate::rigid::RIGID_DOF_NAMES;
+use crate::signal::AmplitudeStats;
 use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
 use crate::steady_state::{
-    solve_spectrum, AmplitudeStats, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
+    solve_spectrum, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
 };
 use crate::system::LinearSystem;
 use std::f64::consts::TAU;

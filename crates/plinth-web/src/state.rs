@@ -14,7 +14,7 @@ use plinth_solver::case::{case_from_value, Case, ResponsePoint};
 use plinth_solver::error::SolveError;
 use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
-use plinth_solver::steady_state::AmplitudeStats;
+use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::steady_state::{solve_spectrum, Stiffness};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};

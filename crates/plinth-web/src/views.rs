@@ -7,7 +7,8 @@ use crate::units::{format_number, Quantity};
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;
-use plinth_solver::steady_state::{AmplitudeStats, SteadyState};
+use plinth_solver::signal::AmplitudeStats;
+use plinth_solver::steady_state::SteadyState;
 use serde_json::Value;
 
 /// Points of the time-history chart over one period.

@@ -1,0 +1,459 @@
+//! Amplitude statistics of periodic (or quasi-periodic) signals: mean, extrema, RMS.
+//!
+//! A signal is `mean + Σ Re(c_k e^{iω_k t})` (one DOF of a [`crate::steady_state::SteadyState`]).
+//! Its extrema are bracketed on a grid (an inverse FFT when periodic, from
+//! [`crate::fourier`]'s plan cache) and refined by Newton's method; the RMS is exact (Parseval).
+
+use crate::fourier::fft_inverse;
+use num_complex::Complex64;
+use serde::Serialize;
+
+/// Amplitude statistics of one DOF over the period (or window).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AmplitudeStats {
+    /// DOF name.
+    pub dof: String,
+    /// Mean (m or rad): the static part.
+    pub mean: f64,
+    /// Minimum over the period (m or rad), located to ~1e-12 relative by Newton refinement.
+    pub min: f64,
+    /// Maximum over the period (m or rad).
+    pub max: f64,
+    /// `max(|min|, |max|)` (m or rad).
+    pub max_abs: f64,
+    /// `(max − min) / 2` (m or rad).
+    pub half_peak_to_peak: f64,
+    /// Root mean square `√(mean² + Σ |X_k|²/2)` (m or rad): exact over the common period by
+    /// orthogonality (Parseval), and the long-time RMS of a quasi-periodic response.
+    pub rms: f64,
+    /// Time of the minimum (s).
+    pub t_min_s: f64,
+    /// Time of the maximum (s).
+    pub t_max_s: f64,
+}
+
+/// Value, first and second time derivative of one DOF at `t` from its harmonics.
+pub(crate) struct Evaluator<'a> {
+    pub(crate) mean: f64,
+    pub(crate) coeffs: &'a [Complex64],
+    pub(crate) omegas: &'a [f64],
+    pub(crate) multiples: Option<&'a [u64]>,
+    pub(crate) fundamental: f64,
+}
+
+impl Evaluator<'_> {
+    pub(crate) fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let (mut x, mut v, mut a) = (self.mean, 0.0, 0.0);
+        match self.multiples {
+            Some(mults) => {
+                let step = Complex64::from_polar(1.0, self.fundamental * t);
+                let mut rot = Complex64::new(1.0, 0.0);
+                let mut m_cur = 0u64;
+                for ((c, &w), &m) in self.coeffs.iter().zip(self.omegas).zip(mults) {
+                    while m_cur < m {
+                        rot *= step;
+                        m_cur += 1;
+                    }
+                    let e = c * rot;
+                    x += e.re;
+                    v -= w * e.im;
+                    a -= w * w * e.re;
+                }
+            }
+            None => {
+                for (c, &w) in self.coeffs.iter().zip(self.omegas) {
+                    let e = c * Complex64::from_polar(1.0, w * t);
+                    x += e.re;
+                    v -= w * e.im;
+                    a -= w * w * e.re;
+                }
+            }
+        }
+        (x, v, a)
+    }
+}
+
+/// The FFT size of a periodic grid of about `n` points: the power of two nearest to `n` by ratio
+/// (within a factor √2 either way), the length the solver's radix-4 FFT takes directly
+/// ([`crate::fourier`]). Any size gives exact samples (each harmonic goes to bin `m mod size`), and
+/// the extrema are refined from whatever grid is used; the size only trades grid cost against
+/// clusters to refine.
+fn grid_fft_size(n: usize) -> usize {
+    let up = n.max(1).next_power_of_two();
+    if up as f64 > std::f64::consts::SQRT_2 * n as f64 {
+        up / 2
+    } else {
+        up
+    }
+}
+
+/// Most grid points per period of the highest harmonic used to bracket extrema before refining
+/// them, before rounding to a power of two (finer grids gain nothing: the refinement is exact).
+const GRID_POINTS_PER_SHORTEST_PERIOD: usize = 8;
+
+/// The bound on a grid's shortfall below the true extremum is kept at or below this fraction of
+/// the signal's oscillating RMS when choosing the grid (dimensionless). Smaller means a finer grid
+/// and fewer clusters to refine; 2 % keeps both cheap.
+const GRID_SHORTFALL_FRACTION: f64 = 0.02;
+/// Fewest grid points over a period or window.
+const MIN_GRID: usize = 16;
+/// Most grid points over a period (FFT) or a window (direct sums).
+const MAX_GRID: usize = 1 << 17;
+/// Most clusters refined per extremum (each costs a few evaluations).
+const MAX_CLUSTERS: usize = 64;
+/// Relative size of a Newton step's predicted gain below which an extremum's value is converged:
+/// a few units of f64 round-off (2.2e-16) in the sum of harmonics.
+const VALUE_ROUND_OFF: f64 = 1e-15;
+
+/// Reused buffers of the amplitude statistics.
+#[derive(Default)]
+struct GridWork {
+    buf: Vec<Complex64>,
+    scratch: Vec<Complex64>,
+    grid: Vec<f64>,
+    grid_b: Vec<f64>,
+}
+
+/// The [`AmplitudeStats`] of every signal of `evaluators` over `[0, span)`, named `names` (one
+/// per signal); the method is described at [`crate::steady_state::SteadyState::amplitudes`].
+pub(crate) fn amplitude_stats(
+    evaluators: &[Evaluator<'_>],
+    names: &[String],
+    span: f64,
+) -> Vec<AmplitudeStats> {
+    let moments: Vec<Option<(f64, f64)>> =
+        evaluators.iter().map(|ev| grid_moments(ev, span)).collect();
+    let mut work = GridWork::default();
+    let mut stats = Vec::with_capacity(evaluators.len());
+    let mut d = 0;
+    while d < evaluators.len() {
+        let name = |d: usize| names[d].clone();
+        // Two periodic signals share one complex inverse FFT (the second as the imaginary
+        // part): half the transforms of one per DOF.
+        if let (Some(ma), Some(Some(mb))) = (moments[d], moments.get(d + 1).copied()) {
+            let (a, b) = (&evaluators[d], &evaluators[d + 1]);
+            if let (Some(na), Some(nb)) = (
+                periodic_grid_len(a, ma, span),
+                periodic_grid_len(b, mb, span),
+            ) {
+                let n = na.max(nb);
+                periodic_grids(a, Some(b), n, &mut work);
+                let h = span / n as f64;
+                stats.push(stats_on_grid(a, Some(ma), &work.grid, h, span, name(d)));
+                stats.push(stats_on_grid(
+                    b,
+                    Some(mb),
+                    &work.grid_b,
+                    h,
+                    span,
+                    name(d + 1),
+                ));
+                d += 2;
+                continue;
+            }
+        }
+        stats.push(signal_stats(
+            &evaluators[d],
+            moments[d],
+            span,
+            &mut work,
+            name(d),
+        ));
+        d += 1;
+    }
+    stats
+}
+
+/// The oscillating mean square `Σ|X_k|²/2` of a signal and `Σ|X_k| ω_k²`, the bound on `|x''|`
+/// that sets its grid; `None` for a signal that does not move (or an empty span).
+fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<(f64, f64)> {
+    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
+    // |X| as √(re² + im²), not `norm` (hypot, several times slower): responses in metres and
+    // radians are far from where their squares could overflow or underflow.
+    let m2: f64 = ev
+        .coeffs
+        .iter()
+        .zip(ev.omegas)
+        .map(|(c, w)| c.norm_sqr().sqrt() * w * w)
+        .sum();
+    (osc_ms > 0.0 && m2 > 0.0 && span > 0.0).then_some((osc_ms, m2))
+}
+
+/// Grid points over `span` that keep a grid value's shortfall below a nearby extremum within
+/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`).
+fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
+    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
+    (span / h_target).ceil().min(MAX_GRID as f64) as usize
+}
+
+/// The FFT size of a periodic signal's grid, from its [`grid_moments`]; `None` when it is not
+/// periodic.
+fn periodic_grid_len(ev: &Evaluator<'_>, (osc_ms, m2): (f64, f64), span: f64) -> Option<usize> {
+    let mults = ev.multiples?;
+    let k_max = *mults.last().unwrap_or(&1) as usize;
+    Some(grid_fft_size(
+        target_grid_len(osc_ms, m2, span)
+            .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
+            .clamp(MIN_GRID, MAX_GRID),
+    ))
+}
+
+/// Add `scale · x` to the `n`-bin spectrum `buf` of the periodic signal `x` (mean in bin 0, each
+/// harmonic split between bins `m` and `n − m`), so an inverse FFT gives `scale · x(j span/n)`.
+fn add_spectrum(ev: &Evaluator<'_>, scale: Complex64, buf: &mut [Complex64]) {
+    let n = buf.len();
+    buf[0] += scale * ev.mean;
+    for (c, &m) in ev.coeffs.iter().zip(ev.multiples.unwrap_or(&[])) {
+        let m = (m % n as u64) as usize;
+        let half = c * 0.5;
+        buf[m] += scale * half;
+        buf[(n - m) % n] += scale * half.conj();
+    }
+}
+
+/// The inverse FFT of `buf` in place.
+fn inverse_fft_in_place(work: &mut GridWork) {
+    let zero = Complex64::new(0.0, 0.0);
+    let fft = fft_inverse(work.buf.len());
+    work.scratch.clear();
+    work.scratch.resize(fft.get_inplace_scratch_len(), zero);
+    fft.process_with_scratch(&mut work.buf, &mut work.scratch);
+}
+
+/// The `n`-point grid of the real periodic signal `a` into `work.grid`, and of `b`, if given,
+/// into `work.grid_b`, from one inverse FFT of `X_a + i X_b`: its real part is `a`, its imaginary
+/// part `b`.
+fn periodic_grids(a: &Evaluator<'_>, b: Option<&Evaluator<'_>>, n: usize, work: &mut GridWork) {
+    work.buf.clear();
+    work.buf.resize(n, Complex64::new(0.0, 0.0));
+    add_spectrum(a, Complex64::new(1.0, 0.0), &mut work.buf);
+    if let Some(b) = b {
+        add_spectrum(b, Complex64::new(0.0, 1.0), &mut work.buf);
+    }
+    inverse_fft_in_place(work);
+    work.grid.clear();
+    work.grid.extend(work.buf.iter().map(|c| c.re));
+    if b.is_some() {
+        work.grid_b.clear();
+        work.grid_b.extend(work.buf.iter().map(|c| c.im));
+    }
+}
+
+/// Statistics of one signal `mean + Σ Re(c_k e^{iω_k t})` over `[0, span)`, whose
+/// [`grid_moments`] are `moments`.
+fn signal_stats(
+    ev: &Evaluator<'_>,
+    moments: Option<(f64, f64)>,
+    span: f64,
+    work: &mut GridWork,
+    name: String,
+) -> AmplitudeStats {
+    let Some((osc_ms, m2)) = moments else {
+        return stats_on_grid(ev, None, &[], 0.0, span, name);
+    };
+    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, (osc_ms, m2), span) {
+        Some(n) => {
+            periodic_grids(ev, None, n, work);
+            (span / n as f64, &work.grid)
+        }
+        None => {
+            let n = target_grid_len(osc_ms, m2, span).clamp(MIN_GRID, MAX_GRID);
+            let dt = span / (n - 1) as f64;
+            work.grid.clear();
+            work.grid.resize(n, ev.mean);
+            for (c, &w) in ev.coeffs.iter().zip(ev.omegas) {
+                let step = Complex64::from_polar(1.0, w * dt);
+                let mut rot = Complex64::new(1.0, 0.0);
+                for (j, g) in work.grid.iter_mut().enumerate() {
+                    if j % 64 == 0 {
+                        // Re-anchor the recurrence to keep round-off at the 1e-15 level.
+                        rot = Complex64::from_polar(1.0, w * j as f64 * dt);
+                    }
+                    *g += (c * rot).re;
+                    rot *= step;
+                }
+            }
+            (dt, &work.grid)
+        }
+    };
+    stats_on_grid(ev, moments, grid, h, span, name)
+}
+
+/// The statistics of a signal from its samples `grid[j] = x(j h)` (periodic when the evaluator
+/// has multiples), extrema refined; `moments` are its [`grid_moments`], `None` when it does not
+/// move (the grid is then not read).
+fn stats_on_grid(
+    ev: &Evaluator<'_>,
+    moments: Option<(f64, f64)>,
+    grid: &[f64],
+    h: f64,
+    span: f64,
+    name: String,
+) -> AmplitudeStats {
+    let mean = ev.mean;
+    let rms = (mean * mean + ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
+    let Some((_, m2)) = moments.filter(|_| !grid.is_empty()) else {
+        return AmplitudeStats {
+            dof: name,
+            mean,
+            min: mean,
+            max: mean,
+            max_abs: mean.abs(),
+            half_peak_to_peak: 0.0,
+            rms,
+            t_min_s: 0.0,
+            t_max_s: 0.0,
+        };
+    };
+    let periodic = ev.multiples.is_some();
+    let shortfall = h * h / 8.0 * m2;
+    let (t_max, max) = refine_extremum(ev, grid, h, periodic, span, shortfall, 1.0);
+    let (t_min, min_neg) = refine_extremum(ev, grid, h, periodic, span, shortfall, -1.0);
+    let min = -min_neg;
+    AmplitudeStats {
+        dof: name,
+        mean,
+        min,
+        max,
+        max_abs: max.abs().max(min.abs()),
+        half_peak_to_peak: (max - min) / 2.0,
+        rms,
+        t_min_s: t_min,
+        t_max_s: t_max,
+    }
+}
+
+/// Refine the largest value of `sign · x(t)` from grid samples `grid[j] = x(j h)`; returns
+/// `(t, sign · x)`.
+///
+/// A true maximum at `t*` has a grid point within `h/2`, whose value is at least
+/// `x(t*) − shortfall`; so only clusters of consecutive grid values within `shortfall` of the
+/// grid maximum can hold it, and a cluster whose best value plus `shortfall` does not beat the
+/// best refined value so far is skipped (branch and bound).
+fn refine_extremum(
+    ev: &Evaluator<'_>,
+    grid: &[f64],
+    h: f64,
+    periodic: bool,
+    span: f64,
+    shortfall: f64,
+    sign: f64,
+) -> (f64, f64) {
+    let n = grid.len();
+    let g = |j: usize| sign * grid[j];
+    let (mut j_best, mut v_best) = (0usize, f64::NEG_INFINITY);
+    for j in 0..n {
+        if g(j) > v_best {
+            v_best = g(j);
+            j_best = j;
+        }
+    }
+    let mut best = (j_best as f64 * h, v_best);
+    if n < 3 {
+        return best;
+    }
+    let threshold = v_best - shortfall;
+    // Clusters: runs of consecutive grid points at or above the threshold, as
+    // (best value, best index, first index, last index); a run may wrap when periodic.
+    let mut clusters: Vec<(f64, usize, usize, usize)> = Vec::new();
+    let start = if periodic {
+        // Start scanning just after a point below the threshold so no run is split.
+        (0..n).find(|&j| g(j) < threshold).map_or(0, |j| j + 1)
+    } else {
+        0
+    };
+    // `start + j` wrapped into 0..n (start ≤ n, j < n): a subtraction, not a division per point.
+    let at = |j: usize| {
+        let i = start + j;
+        if i >= n {
+            i - n
+        } else {
+            i
+        }
+    };
+    let mut j = 0;
+    while j < n {
+        let idx = at(j);
+        if g(idx) >= threshold {
+            let first = idx;
+            let (mut bv, mut bi, mut last) = (g(idx), idx, idx);
+            j += 1;
+            while j < n && g(at(j)) >= threshold {
+                let k = at(j);
+                if g(k) > bv {
+                    bv = g(k);
+                    bi = k;
+                }
+                last = k;
+                j += 1;
+            }
+            clusters.push((bv, bi, first, last));
+        } else {
+            j += 1;
+        }
+    }
+    // Best first.
+    crate::order::sort_by_f64_key(&mut clusters, |c| -c.0);
+    clusters.truncate(MAX_CLUSTERS);
+    for (bv, bi, first, last) in clusters {
+        if bv + shortfall <= best.1 {
+            continue;
+        }
+        // Search interval: the cluster widened by one step (unwrapped times when periodic).
+        let t_first = first as f64 * h;
+        let mut t_last = last as f64 * h;
+        if t_last < t_first {
+            t_last += span;
+        }
+        let mut t_b = bi as f64 * h;
+        if t_b < t_first {
+            t_b += span;
+        }
+        let (lo, hi) = if periodic {
+            (t_first - h, t_last + h)
+        } else {
+            ((t_first - h).max(0.0), (t_last + h).min(span))
+        };
+        // Start at the vertex of the parabola through the best point and its neighbours.
+        let mut t = t_b;
+        let (l, r) = if periodic {
+            (Some((bi + n - 1) % n), Some((bi + 1) % n))
+        } else {
+            (bi.checked_sub(1), (bi + 1 < n).then_some(bi + 1))
+        };
+        if let (Some(l), Some(r)) = (l, r) {
+            let denom = g(l) - 2.0 * g(bi) + g(r);
+            if denom < 0.0 {
+                t += (0.5 * h * (g(l) - g(r)) / denom).clamp(-h, h);
+            }
+        }
+        t = t.clamp(lo, hi);
+        for _ in 0..12 {
+            let (x, v, a) = ev.eval(t);
+            let (x, v, a) = (sign * x, sign * v, sign * a);
+            if x > best.1 {
+                best = (t, x);
+            }
+            let step = if a < 0.0 {
+                -v / a
+            } else {
+                0.25 * h * v.signum()
+            };
+            // Near the peak a Newton step gains about v²/(2|a|): once that is below round-off of
+            // the value, further steps cannot change it (the time is then known to ~1e-8 of the
+            // span, far inside what any output needs).
+            if a < 0.0 && 0.5 * v * step <= VALUE_ROUND_OFF * (x.abs() + shortfall) {
+                break;
+            }
+            let t_new = (t + step.clamp(-h, h)).clamp(lo, hi);
+            if (t_new - t).abs() <= 1e-13 * span {
+                break;
+            }
+            t = t_new;
+        }
+    }
+    if periodic {
+        best.0 = best.0.rem_euclid(span);
+    }
+    best
+}
