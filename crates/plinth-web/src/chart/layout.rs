@@ -1,0 +1,441 @@
+//! Laying out a chart on the drawing and drawing its parts: title, grid, axes and tick labels,
+//! curves, markers and the legend.
+
+use super::backend_style::{Font, Pen};
+use super::clip::{clip, flat_as_two_points, round, Dasher};
+use super::ticks::{tick_labels, ticks};
+use super::{ChartSpec, PixelMap, Rgb, Style, PALETTE};
+use plotters_backend::text_anchor::{HPos, VPos};
+use plotters_backend::{BackendCoord, DrawingBackend, DrawingErrorKind, FontTransform};
+
+const WHITE: Rgb = Rgb(255, 255, 255);
+const BLACK: Rgb = Rgb(0, 0, 0);
+/// Major grid lines.
+const GRID: Rgb = Rgb(225, 225, 225);
+/// Marker lines (e.g. the current G).
+const MARKER: Rgb = Rgb(110, 110, 110);
+/// The legend's border.
+const LEGEND_BORDER: Rgb = Rgb(200, 200, 200);
+
+/// Pixels: outer margin, the band for the x tick labels and description, the band for the y ones.
+const MARGIN: i32 = 8;
+const X_LABEL_AREA: i32 = 34;
+const Y_LABEL_AREA: i32 = 62;
+/// Font sizes (px) of the title and of every other text.
+const TITLE_SIZE: f64 = 15.0;
+const LABEL_SIZE: f64 = 12.0;
+/// Tick mark length and the gap between a tick and its label (px).
+const TICK: i32 = 4;
+/// How many ticks to aim for on each axis.
+const X_TICKS: usize = 7;
+const Y_TICKS: usize = 6;
+
+type DrawResult<E> = Result<(), DrawingErrorKind<E>>;
+
+/// The laid-out chart: the plotting rectangle and where the data range lands on it.
+pub(super) struct Chart<'a> {
+    spec: &'a ChartSpec,
+    width: i32,
+    height: i32,
+    /// Plotting rectangle in pixels: left, top, right, bottom.
+    left: i32,
+    top: i32,
+    right: i32,
+    bottom: i32,
+    /// The data ranges on the rectangle's edges.
+    map: PixelMap,
+}
+
+impl<'a> Chart<'a> {
+    pub(super) fn new(spec: &'a ChartSpec, width: i32, height: i32) -> Self {
+        let top = MARGIN + (TITLE_SIZE * 1.2).ceil() as i32 + 6;
+        let (left, right, bottom) = (
+            MARGIN + Y_LABEL_AREA,
+            (width - MARGIN).max(MARGIN + Y_LABEL_AREA + 1),
+            (height - MARGIN - X_LABEL_AREA).max(top + 1),
+        );
+        let (mut x, mut y) = spec.bounds();
+        if spec.equal_scale {
+            // Data units per pixel on each axis; the coarser one sets the scale of both.
+            let (ux, uy) = (
+                (x.1 - x.0) / f64::from(right - left),
+                (y.1 - y.0) / f64::from(bottom - top),
+            );
+            let u = ux.max(uy);
+            let widen = |(lo, hi): (f64, f64), pixels: i32| {
+                let half = u * f64::from(pixels) / 2.0;
+                let mid = (lo + hi) / 2.0;
+                (mid - half, mid + half)
+            };
+            x = widen(x, right - left);
+            y = widen(y, bottom - top);
+        }
+        Chart {
+            spec,
+            width,
+            height,
+            left,
+            top,
+            right,
+            bottom,
+            map: PixelMap {
+                x: [(x.0, left), (x.1, right)],
+                y: [(y.0, bottom), (y.1, top)],
+            },
+        }
+    }
+
+    /// Pixel position of a data point (not rounded).
+    fn to_px(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        (self.map.x_px(x), self.map.y_px(y))
+    }
+
+    pub(super) fn draw<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+    ) -> Result<PixelMap, DrawingErrorKind<DB::ErrorType>> {
+        b.draw_rect((0, 0), (self.width, self.height), &Pen::fill(WHITE), true)?;
+        let title = if self.spec.stale {
+            format!("{} (stale: last valid input)", self.spec.title)
+        } else {
+            self.spec.title.clone()
+        };
+        b.draw_text(
+            &title,
+            &Font::new(TITLE_SIZE, HPos::Center, VPos::Top),
+            (self.width / 2, MARGIN),
+        )?;
+        self.axes(b)?;
+        // Legend entries: (text, colour, swatch line width).
+        let mut legend: Vec<(&str, Rgb, u32)> = Vec::new();
+        for (x, label) in &self.spec.markers {
+            // Solid thin lines: a dashed line costs one canvas stroke per dash.
+            let px = self.to_px((*x, 0.0)).0;
+            if (f64::from(self.left)..=f64::from(self.right)).contains(&px) {
+                let px = px.round() as i32;
+                b.draw_line((px, self.top), (px, self.bottom), &Pen::line(MARKER, 1))?;
+            }
+            legend.push((label.as_str(), MARKER, 1));
+        }
+        for s in &self.spec.series {
+            let color = PALETTE[s.color % PALETTE.len()];
+            match s.style {
+                Style::Line => {
+                    self.polyline(b, &flat_as_two_points(&s.points), Pen::line(color, 1), None)?
+                }
+                Style::Dashed => {
+                    self.polyline(b, &s.points, Pen::line(color, 2), Some((6.0, 4.0)))?
+                }
+                Style::Dots => {
+                    for &p in &s.points {
+                        let (px, py) = self.to_px(p);
+                        if self.contains((px, py)) {
+                            b.draw_circle(
+                                (px.round() as i32, py.round() as i32),
+                                2,
+                                &Pen::fill(color),
+                                true,
+                            )?;
+                        }
+                    }
+                }
+                // All stems in one path (down to the axis and back between them): one stroke.
+                Style::Stems => {
+                    let path: Vec<(f64, f64)> = s
+                        .points
+                        .iter()
+                        .flat_map(|&(x, y)| [(x, 0.0), (x, y), (x, 0.0)])
+                        .collect();
+                    self.polyline(b, &path, Pen::line(color, 2), None)?;
+                }
+            }
+            legend.push((s.label.as_str(), color, 2));
+        }
+        if !self.spec.series.is_empty() {
+            self.legend(b, &legend)?;
+        }
+        Ok(self.map)
+    }
+
+    fn contains(&self, (px, py): (f64, f64)) -> bool {
+        (f64::from(self.left) - 0.5..=f64::from(self.right) + 0.5).contains(&px)
+            && (f64::from(self.top) - 0.5..=f64::from(self.bottom) + 0.5).contains(&py)
+    }
+
+    /// Grid, frame, ticks, tick labels and axis descriptions.
+    fn axes<DB: DrawingBackend>(&self, b: &mut DB) -> DrawResult<DB::ErrorType> {
+        let [(x0, _), (x1, _)] = self.map.x;
+        let [(y0, _), (y1, _)] = self.map.y;
+        let ((xs, x_step), (ys, y_step)) = (ticks((x0, x1), X_TICKS), ticks((y0, y1), Y_TICKS));
+        let grid = Pen::line(GRID, 1);
+        let x_px: Vec<i32> = xs
+            .iter()
+            .map(|&x| self.to_px((x, 0.0)).0.round() as i32)
+            .collect();
+        let y_px: Vec<i32> = ys
+            .iter()
+            .map(|&y| self.to_px((0.0, y)).1.round() as i32)
+            .collect();
+        for &px in &x_px {
+            b.draw_line((px, self.top), (px, self.bottom), &grid)?;
+        }
+        for &py in &y_px {
+            b.draw_line((self.left, py), (self.right, py), &grid)?;
+        }
+        let ink = Pen::line(BLACK, 1);
+        b.draw_line((self.left, self.top), (self.left, self.bottom), &ink)?;
+        b.draw_line((self.left, self.bottom), (self.right, self.bottom), &ink)?;
+        let below = Font::new(LABEL_SIZE, HPos::Center, VPos::Top);
+        let x_labels = tick_labels(&xs, x_step);
+        for ((label, &px), last) in x_labels
+            .iter()
+            .zip(&x_px)
+            .zip((0..xs.len()).map(|i| i + 1 == xs.len()))
+        {
+            b.draw_line((px, self.bottom), (px, self.bottom + TICK), &ink)?;
+            // The last label ends at the canvas edge rather than past it.
+            let mut at = px;
+            if last {
+                let (w, _) = b.estimate_text_size(label, &below)?;
+                at = at.min(self.width - 1 - (w as i32 + 1) / 2);
+            }
+            b.draw_text(label, &below, (at, self.bottom + TICK + 2))?;
+        }
+        let left_of = Font::new(LABEL_SIZE, HPos::Right, VPos::Center);
+        for (label, &py) in tick_labels(&ys, y_step).iter().zip(&y_px) {
+            b.draw_line((self.left - TICK, py), (self.left, py), &ink)?;
+            b.draw_text(label, &left_of, (self.left - TICK - 3, py))?;
+        }
+        let x_desc = Font::new(LABEL_SIZE, HPos::Center, VPos::Bottom);
+        b.draw_text(
+            &self.spec.x_label,
+            &x_desc,
+            ((self.left + self.right) / 2, self.height - MARGIN / 2),
+        )?;
+        let mut y_desc = Font::new(LABEL_SIZE, HPos::Center, VPos::Top);
+        y_desc.transform = FontTransform::Rotate270;
+        b.draw_text(
+            &self.spec.y_label,
+            &y_desc,
+            (MARGIN / 2, (self.top + self.bottom) / 2),
+        )
+    }
+
+    /// `points` as a line clipped to the plotting area, solid or dashed `(on, off)` in pixels.
+    /// Consecutive points on the same pixel are drawn once.
+    fn polyline<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+        points: &[(f64, f64)],
+        pen: Pen,
+        dash: Option<(f64, f64)>,
+    ) -> DrawResult<DB::ErrorType> {
+        let bounds = (
+            f64::from(self.left),
+            f64::from(self.top),
+            f64::from(self.right),
+            f64::from(self.bottom),
+        );
+        let mut run: Vec<BackendCoord> = Vec::new();
+        let mut dasher = dash.map(Dasher::new);
+        let flush = |run: &mut Vec<BackendCoord>, b: &mut DB| -> DrawResult<DB::ErrorType> {
+            if run.len() > 1 {
+                b.draw_path(run.drain(..), &pen)?;
+            }
+            run.clear();
+            Ok(())
+        };
+        let px: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .map(|&p| self.to_px(p))
+            .collect();
+        for pair in px.windows(2) {
+            let Some((a, c, cut_after)) = clip(pair[0], pair[1], bounds) else {
+                flush(&mut run, b)?;
+                continue;
+            };
+            if let Some(d) = dasher.as_mut() {
+                d.segment(a, c, |p, q| b.draw_line(round(p), round(q), &pen))?;
+                continue;
+            }
+            let (ra, rc) = (round(a), round(c));
+            if run.last() != Some(&ra) {
+                flush(&mut run, b)?;
+                run.push(ra);
+            }
+            if run.last() != Some(&rc) {
+                run.push(rc);
+            }
+            if cut_after {
+                flush(&mut run, b)?;
+            }
+        }
+        flush(&mut run, b)
+    }
+
+    /// The legend box in the upper right of the plotting area: a swatch and a text per entry.
+    fn legend<DB: DrawingBackend>(
+        &self,
+        b: &mut DB,
+        entries: &[(&str, Rgb, u32)],
+    ) -> DrawResult<DB::ErrorType> {
+        /// Pixels: padding inside the box, the swatch's length and the gap before its text.
+        const PAD: i32 = 6;
+        const SWATCH: i32 = 16;
+        const GAP: i32 = 6;
+        let font = Font::new(LABEL_SIZE, HPos::Left, VPos::Center);
+        let mut sizes = Vec::with_capacity(entries.len());
+        for (text, _, _) in entries {
+            let (w, h) = b.estimate_text_size(text, &font)?;
+            sizes.push((w as i32, h.max(12) as i32 + 2));
+        }
+        let text_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
+        let w = PAD + SWATCH + GAP + text_w + PAD;
+        let h = PAD + sizes.iter().map(|s| s.1).sum::<i32>() + PAD;
+        let (x, y) = (self.right - w - 4, self.top + 4);
+        let mut backdrop = Pen::fill(WHITE);
+        backdrop.color.alpha = 0.85;
+        b.draw_rect((x, y), (x + w, y + h), &backdrop, true)?;
+        b.draw_rect((x, y), (x + w, y + h), &Pen::line(LEGEND_BORDER, 1), false)?;
+        let mut top = y + PAD;
+        for ((text, color, width), (_, line_h)) in entries.iter().zip(&sizes) {
+            let mid = top + line_h / 2;
+            b.draw_line(
+                (x + PAD, mid),
+                (x + PAD + SWATCH, mid),
+                &Pen::line(*color, *width),
+            )?;
+            b.draw_text(text, &font, (x + PAD + SWATCH + GAP, mid))?;
+            top += line_h;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chart::{draw, to_svg, Series};
+    use plinth_solver::tolerance::{assert_close, Tol};
+
+    fn sine_spec() -> ChartSpec {
+        let mut spec = ChartSpec::new("p_o at the C.G.", "t (s)", "p (µm)");
+        spec.series.push(Series {
+            label: "p".into(),
+            points: (0..100)
+                .map(|i| (i as f64 * 0.01, (i as f64 * 0.2).sin()))
+                .collect(),
+            color: 0,
+            style: Style::Line,
+        });
+        spec.markers.push((0.5, "G now".into()));
+        spec
+    }
+
+    #[test]
+    fn svg_has_title_axes_and_the_curve() {
+        let svg = to_svg(&sine_spec(), 640, 360).unwrap();
+        assert!(svg.contains("p_o at the C.G."));
+        assert!(svg.contains("t (s)"));
+        assert!(
+            svg.contains("<polyline"),
+            "the curve is drawn as a polyline"
+        );
+        assert!(svg.contains("rgb(0,114,178)") || svg.contains("#0072B2"));
+    }
+
+    #[test]
+    fn the_legend_names_every_series_and_marker_inside_the_plot() {
+        let mut spec = sine_spec();
+        spec.series.push(Series {
+            label: "time integration".into(),
+            points: vec![(0.0, 0.0), (1.0, 0.5)],
+            color: 1,
+            style: Style::Dashed,
+        });
+        let svg = to_svg(&spec, 640, 360).unwrap();
+        // A text element per entry (the SVG backend writes the text on its own line), after the
+        // curves, so drawn over them.
+        let curve = svg.find("<polyline").unwrap();
+        for label in ["\np\n", "\nG now\n", "\ntime integration\n"] {
+            let at = svg
+                .find(label)
+                .unwrap_or_else(|| panic!("{label} in the legend"));
+            assert!(at > curve, "{label} drawn before the curves");
+        }
+        // The box: a translucent white fill and a grey border.
+        assert!(
+            svg.contains("opacity=\"0.85\" fill=\"#FFFFFF\""),
+            "legend background"
+        );
+        assert!(
+            svg.contains("fill=\"none\" stroke=\"#C8C8C8\""),
+            "legend border"
+        );
+    }
+
+    #[test]
+    fn stale_charts_say_so() {
+        let mut spec = sine_spec();
+        spec.stale = true;
+        assert!(to_svg(&spec, 300, 200).unwrap().contains("stale"));
+    }
+
+    #[test]
+    fn an_equal_scale_chart_has_one_length_per_unit_on_both_axes() {
+        let mut spec = ChartSpec::new("plan", "x (m)", "y (m)");
+        spec.fixed_bounds = Some(((0.0, 10.0), (0.0, 4.0)));
+        spec.equal_scale = true;
+        let mut svg = String::new();
+        let map = {
+            let mut b = plotters_svg::SVGBackend::with_string(&mut svg, (420, 300));
+            draw(&mut b, &spec).unwrap()
+        };
+        let per_unit = |[(d0, p0), (d1, p1)]: [(f64, i32); 2]| (p1 - p0) as f64 / (d1 - d0);
+        // Pixel rows grow downwards, so y's pixels per unit is negative.
+        assert_close(
+            "px per m",
+            -per_unit(map.y),
+            per_unit(map.x),
+            Tol::rel(1e-12),
+        );
+        // The whole requested range is still shown.
+        assert!(map.x[0].0 <= 0.0 && map.x[1].0 >= 10.0);
+        assert!(map.y[0].0 <= 0.0 && map.y[1].0 >= 4.0);
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    proptest::proptest! {
+        #[test]
+        fn any_finite_data_draws_inside_the_plotting_area(
+            points in proptest::collection::vec((-1e6f64..1e6, -1e300f64..1e300), 0..40),
+            dashed in proptest::bool::ANY,
+            bound in proptest::option::of((-10f64..10.0, 0.1f64..10.0)),
+        ) {
+            // Fixed bounds narrower than the data exercise the clipping; any data at all must draw.
+            let mut spec = ChartSpec::new("random", "x", "y");
+            spec.series.push(Series {
+                label: "s".into(),
+                points,
+                color: 0,
+                style: if dashed { Style::Dashed } else { Style::Line },
+            });
+            if let Some((lo, span)) = bound {
+                spec.fixed_bounds = Some(((lo, lo + span), (lo, lo + span)));
+            }
+            let (w, h) = (400, 300);
+            let svg = to_svg(&spec, w, h).unwrap();
+            // Every vertex of every curve (polylines and dashes) lies on the canvas.
+            for tag in svg.split('<').filter(|t| t.starts_with("polyline") || t.starts_with("line ")) {
+                let numbers: Vec<f64> = tag
+                    .split(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'))
+                    .filter_map(|n| n.parse().ok())
+                    .collect();
+                for v in numbers {
+                    proptest::prop_assert!((-1.0..=f64::from(w.max(h)) + 1.0).contains(&v), "{tag}");
+                }
+            }
+        }
+    }
+}
