@@ -25,7 +25,7 @@ use plinth_solver::error::{InputProblem, SolveError};
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification, VerificationMethod};
 use plinth_solver::presets;
 use plinth_solver::report::report;
-use plinth_solver::steady_state::AmplitudeStats;
+use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::sweep::{sweep, PathError, PointFailure, SweepOptions};
 use plinth_solver::system::Assembled;
 use serde_json::Value;

@@ -12,9 +12,10 @@ use crate::fourier::{
 };
 use crate::load::TimeLaw;
 use crate::rigid::RIGID_DOF_NAMES;
+use crate::signal::AmplitudeStats;
 use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
 use crate::steady_state::{
-    solve_spectrum, AmplitudeStats, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
+    solve_spectrum, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
 };
 use crate::system::{Assembled, LinearSystem};
 use std::f64::consts::TAU;

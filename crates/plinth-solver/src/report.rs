@@ -14,9 +14,10 @@ use crate::integrate::{Verification, VerificationMethod};
 use crate::mass::Part;
 use crate::novak::{AxialTip, PileConstants, SoilProfile};
 use crate::piles::{ImpedanceMode, PileTip};
+use crate::signal::AmplitudeStats;
 use crate::soil::{ModeConstants, SoilMode};
 use crate::stability::Mode;
-use crate::steady_state::{AmplitudeStats, CommonPeriod, SteadyState};
+use crate::steady_state::{CommonPeriod, SteadyState};
 use nalgebra::{DMatrix, Matrix3, Matrix6};
 use serde::Serialize;
 

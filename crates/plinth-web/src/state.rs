@@ -16,7 +16,7 @@ use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::error::SolveError;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
 use plinth_solver::report::Sections;
-use plinth_solver::steady_state::AmplitudeStats;
+use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::sweep::{sweep, SweepOptions};
 use plinth_solver::system::ResponsePoint;
 use serde_json::Value;
