@@ -3,7 +3,7 @@
 
 This is a second implementation of the same formulas as `plinth-solver` (seed paper Eqs. 1-5,
 Table A1.1, Appendix 3; FORMULAS.md §1.1, §1.2, §1.8), written by its own code path so that the
-Rust test `tests/tests/block_reference.rs` can compare the two within 0.5 %:
+Rust test `tests/tests/all/block_reference.rs` can compare the two within 0.5 %:
 
 * mass properties by explicit sums over the units (not the parallel-axis tensor helper);
 * the 6x6 stiffness and damping matrices from the printed entries of FORMULAS.md §1.8 written out

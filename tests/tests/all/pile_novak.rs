@@ -14,9 +14,9 @@ use plinth_solver::novak::{self, AxialTip, BendingTip, PileConstants, PileSoil, 
 use plinth_solver::tolerance::{assert_close, Tol};
 use std::collections::HashMap;
 
-const HORIZONTAL: &str = include_str!("../data/piles/novak_f_constants_horizontal.csv");
-const VERTICAL: &str = include_str!("../data/piles/novak_f_constants_vertical.csv");
-const TORSION: &str = include_str!("../data/piles/novak_f_constants_torsion.csv");
+const HORIZONTAL: &str = include_str!("../../data/piles/novak_f_constants_horizontal.csv");
+const VERTICAL: &str = include_str!("../../data/piles/novak_f_constants_vertical.csv");
+const TORSION: &str = include_str!("../../data/piles/novak_f_constants_torsion.csv");
 
 /// The tables print 4 decimals (rounding 5e-5) and their FE model "reproduces the closed forms to
 /// 4 digits" (FORMULAS.md §2.3). So: 1e-4 absolute (two units of rounding) plus 1e-3 relative

@@ -7,7 +7,7 @@
 use plinth_solver::plane_strain;
 use plinth_solver::tolerance::{assert_close, Tol};
 
-const TABLE: &str = include_str!("../data/piles/planestrain_soil_reactions.csv");
+const TABLE: &str = include_str!("../../data/piles/planestrain_soil_reactions.csv");
 
 /// The table is rounded to 4 decimals: half a unit in the last place is 5e-5. Allow 1e-4 so that
 /// a rounding of the independent computation itself (double rounding) still passes, while any

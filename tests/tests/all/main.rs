@@ -1,0 +1,19 @@
+//! The workspace-level tests, one module per subject, in one test binary (the solver is linked
+//! once, not once per file). Shared helpers live in the `plinth_tests` library (`tests/src`).
+//!
+//! A new module must be declared here: a file in this folder that is not is never compiled.
+
+mod block_case;
+mod block_physics;
+mod block_reference;
+mod pile_case;
+mod pile_novak;
+mod pile_plane_strain;
+mod solver_analysis;
+mod solver_case_format;
+mod solver_integrator;
+mod solver_laws;
+mod solver_paper_3dof;
+mod solver_properties;
+mod solver_sdof;
+mod tidy;
