@@ -1,1 +1,8 @@
-//! Workspace-level test harness: the tolerance helper and the case-file loader shared by every test.
+//! Workspace-level test harness: what the tests in `tests/tests/all` share. The tolerance helper
+//! is not here: it is `plinth_solver::tolerance::{assert_close, Tol}`, for every test.
+//!
+//! * [`data`]: the files under `tests/data` (and the workspace's own files), by path.
+//! * [`csv`]: a small CSV reader for the reference tables, by column name.
+
+pub mod csv;
+pub mod data;

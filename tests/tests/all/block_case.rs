@@ -6,6 +6,7 @@ use plinth_solver::block::SoilInertiaAxes;
 use plinth_solver::case::{parse_case, Case};
 use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::data;
 use serde_json::{json, Value};
 use std::collections::HashMap;
 
@@ -14,23 +15,6 @@ const SAME_FORMULA: Tol = Tol {
     rel: 1e-9,
     abs: 1e-9,
 };
-
-fn data(name: &str) -> String {
-    let path = format!("{}/data/block/{name}", env!("CARGO_MANIFEST_DIR"));
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
-/// Numeric columns of a CSV file, comment and header lines skipped.
-fn csv_columns(name: &str) -> Vec<Vec<f64>> {
-    let rows: Vec<Vec<f64>> = data(name)
-        .lines()
-        .filter(|l| l.starts_with(|c: char| c.is_ascii_digit()))
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
-    (0..rows[0].len())
-        .map(|c| rows.iter().map(|r| r[c]).collect())
-        .collect()
-}
 
 fn preset_json(name: &str) -> Value {
     serde_json::from_str(presets::get(name).unwrap()).unwrap()
@@ -48,17 +32,19 @@ fn presets_hold_the_seed_tables_as_printed() {
     // tests/data/block/seed_table_a3_*.csv were extracted from the seed's text (Tables A3.2 and
     // A3.3, closing rows included, issue 4's two readings applied); the presets must hold exactly
     // those values in kgf / kgf·m, at 5° steps, 1000 rpm, periods 90° and 720°.
-    let a32 = csv_columns("seed_table_a3_2.csv");
-    let a33 = csv_columns("seed_table_a3_3.csv");
-    assert_eq!(a32[0].len(), 19);
-    assert_eq!(a33[0].len(), 145);
+    let a32 = data::csv("block/seed_table_a3_2.csv");
+    let a33 = data::csv("block/seed_table_a3_3.csv");
+    assert_eq!(a32.len(), 19);
+    assert_eq!(a33.len(), 145);
+    let (f_ex, m_ey) = (a32.f64_column("f_ex_kgf"), a32.f64_column("m_ey_kgf_m"));
+    let m_ez = a33.f64_column("m_ez_kgf_m");
     for name in ["paper-block-1.5m", "paper-block-0.3m"] {
         let v = preset_json(name);
         let loads = v["loads"].as_array().unwrap();
         let expect = [
-            ("F_ex", "fx", 90.0, &a32[1]),
-            ("M_ey", "my", 90.0, &a32[2]),
-            ("M_ez", "mz", 720.0, &a33[1]),
+            ("F_ex", "fx", 90.0, &f_ex),
+            ("M_ey", "my", 90.0, &m_ey),
+            ("M_ez", "mz", 720.0, &m_ez),
         ];
         assert_eq!(loads.len(), 3);
         for (l, (lname, dir, period, values)) in loads.iter().zip(expect) {
@@ -94,13 +80,11 @@ fn report_extras_match_the_reference_constants() {
     // tests/data/block/reference_constants.csv from tests/reference/block_reference.py: explicit
     // sums for the mass properties and Table A1.1 typed again for the soil constants.
     let mut reference: HashMap<(String, String), f64> = HashMap::new();
-    for line in data("reference_constants.csv")
-        .lines()
-        .skip_while(|l| l.starts_with('#'))
-        .skip(1)
-    {
-        let f: Vec<&str> = line.split(',').collect();
-        reference.insert((f[0].into(), f[1].into()), f[2].parse().unwrap());
+    for row in data::csv("block/reference_constants.csv").rows() {
+        reference.insert(
+            (row.str("preset").into(), row.str("quantity").into()),
+            row.f64("value"),
+        );
     }
     for name in ["paper-block-1.5m", "paper-block-0.3m"] {
         let r = |q: &str| reference[&(name.to_string(), q.to_string())];
@@ -387,8 +371,7 @@ fn validation_names_every_bad_field_at_once() {
 #[test]
 fn the_documented_block_example_runs() {
     // docs/case-format.md, section "Kind `block`": its JSON example must parse, assemble and solve.
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/case-format.md");
-    let doc = std::fs::read_to_string(path).unwrap();
+    let doc = data::workspace_text("docs/case-format.md");
     let section = &doc[doc.find("## Kind `block`").expect("block section")..];
     let start = section.find("```json\n").unwrap() + "```json\n".len();
     let end = start + section[start..].find("```").unwrap();

@@ -10,6 +10,7 @@ use plinth_solver::analysis::{analyze, AnalysisOptions};
 use plinth_solver::case::parse_case;
 use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::data;
 use serde_json::Value;
 
 /// 1 kgf in N (CGPM 1901), to turn the CSV's kgf/m² moduli into Pa.
@@ -36,24 +37,16 @@ struct Row {
 }
 
 fn reference_rows() -> Vec<Row> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/data/block/reference_amplitudes.csv"
-    );
-    let text = std::fs::read_to_string(path).expect("reference CSV");
-    text.lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("preset"))
-        .map(|l| {
-            let f: Vec<&str> = l.split(',').collect();
-            Row {
-                preset: f[0].to_string(),
-                g_kgf_m2: f[1].parse().unwrap(),
-                products_kept: f[2] == "kept",
-                dof: f[3].to_string(),
-                max_abs: f[4].parse().unwrap(),
-                half_peak_to_peak: f[5].parse().unwrap(),
-                mean: f[6].parse().unwrap(),
-            }
+    data::csv("block/reference_amplitudes.csv")
+        .rows()
+        .map(|r| Row {
+            preset: r.str("preset").to_string(),
+            g_kgf_m2: r.f64("shear_modulus_kgf_m2"),
+            products_kept: r.str("products_of_inertia") == "kept",
+            dof: r.str("dof").to_string(),
+            max_abs: r.f64("peak"),
+            half_peak_to_peak: r.f64("half_range"),
+            mean: r.f64("mean"),
         })
         .collect()
 }

@@ -12,11 +12,12 @@
 
 use plinth_solver::novak::{self, AxialTip, BendingTip, PileConstants, PileSoil, SoilProfile};
 use plinth_solver::tolerance::{assert_close, Tol};
-use std::collections::HashMap;
+use plinth_tests::csv::Row;
+use plinth_tests::data;
 
-const HORIZONTAL: &str = include_str!("../../data/piles/novak_f_constants_horizontal.csv");
-const VERTICAL: &str = include_str!("../../data/piles/novak_f_constants_vertical.csv");
-const TORSION: &str = include_str!("../../data/piles/novak_f_constants_torsion.csv");
+const HORIZONTAL: &str = "piles/novak_f_constants_horizontal.csv";
+const VERTICAL: &str = "piles/novak_f_constants_vertical.csv";
+const TORSION: &str = "piles/novak_f_constants_torsion.csv";
 
 /// The tables print 4 decimals (rounding 5e-5) and their FE model "reproduces the closed forms to
 /// 4 digits" (FORMULAS.md §2.3). So: 1e-4 absolute (two units of rounding) plus 1e-3 relative
@@ -35,42 +36,8 @@ const RECALLED_DAMPING_TOL: Tol = Tol::rel(0.25);
 /// Novak's usual density ratio ρ/ρ_p = 0.7 (FORMULAS.md §2.3).
 const DENSITY_RATIO: f64 = 1.0 / 0.7;
 
-struct Table {
-    rows: Vec<HashMap<String, String>>,
-}
-
-impl Table {
-    fn parse(text: &str) -> Self {
-        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-        let header: Vec<String> = lines
-            .next()
-            .unwrap()
-            .split(',')
-            .map(str::to_owned)
-            .collect();
-        let rows = lines
-            .map(|l| {
-                let cells: Vec<&str> = l.split(',').collect();
-                assert_eq!(cells.len(), header.len(), "row {l}");
-                header
-                    .iter()
-                    .cloned()
-                    .zip(cells.iter().map(|c| c.trim().to_owned()))
-                    .collect()
-            })
-            .collect();
-        Table { rows }
-    }
-}
-
-fn num(row: &HashMap<String, String>, key: &str) -> f64 {
-    row[key]
-        .parse()
-        .unwrap_or_else(|_| panic!("{key} = {:?} is not a number", row[key]))
-}
-
-fn profile(row: &HashMap<String, String>) -> SoilProfile {
-    match row["soil_profile"].as_str() {
+fn profile(row: &Row) -> SoilProfile {
+    match row.str("soil_profile") {
         "homogeneous" => SoilProfile::Homogeneous,
         "parabolic" => SoilProfile::Parabolic,
         other => panic!("unknown profile {other}"),
@@ -111,18 +78,18 @@ fn lateral_columns(c: &PileConstants) -> [(&'static str, f64, bool); 6] {
 
 #[test]
 fn horizontal_constants_match_the_computed_table() {
-    let table = Table::parse(HORIZONTAL);
+    let table = data::csv(HORIZONTAL);
     let mut checked = 0;
-    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
-        assert_eq!(num(row, "a0_used"), 0.3);
+    for row in table.rows().filter(|r| r.str("status") == "COMPUTED") {
+        assert_eq!(row.f64("a0_used"), 0.3);
         let mut p = pile(
-            profile(row),
-            num(row, "nu"),
-            num(row, "Ep_over_Gs"),
-            num(row, "Ep_over_Gs") / 2.5,
-            num(row, "L_over_R"),
+            profile(&row),
+            row.f64("nu"),
+            row.f64("Ep_over_Gs"),
+            row.f64("Ep_over_Gs") / 2.5,
+            row.f64("L_over_R"),
         );
-        p.bending_tip = match row["tip_condition"].as_str() {
+        p.bending_tip = match row.str("tip_condition") {
             "pinned" => BendingTip::Hinged,
             "fixed" => BendingTip::Fixed,
             "free" => BendingTip::Free,
@@ -132,13 +99,13 @@ fn horizontal_constants_match_the_computed_table() {
         for (col, got, _) in lateral_columns(&c) {
             let what = format!(
                 "{col} ({} nu={} Ep/G={} L/R={} {})",
-                row["soil_profile"],
-                row["nu"],
-                row["Ep_over_Gs"],
-                row["L_over_R"],
-                row["tip_condition"]
+                row.str("soil_profile"),
+                row.str("nu"),
+                row.str("Ep_over_Gs"),
+                row.str("L_over_R"),
+                row.str("tip_condition")
             );
-            check(&what, got, num(row, col), COMPUTED_TOL);
+            check(&what, got, row.f64(col), COMPUTED_TOL);
         }
         checked += 1;
     }
@@ -147,19 +114,19 @@ fn horizontal_constants_match_the_computed_table() {
 
 #[test]
 fn vertical_constants_match_the_computed_table() {
-    let table = Table::parse(VERTICAL);
+    let table = data::csv(VERTICAL);
     let mut checked = 0;
-    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
-        assert_eq!(num(row, "a0_used"), 0.3);
-        let ep_g = num(row, "Ep_over_Gs");
+    for row in table.rows().filter(|r| r.str("status") == "COMPUTED") {
+        assert_eq!(row.f64("a0_used"), 0.3);
+        let ep_g = row.f64("Ep_over_Gs");
         let mut p = pile(
-            profile(row),
-            num(row, "nu"),
+            profile(&row),
+            row.f64("nu"),
             ep_g,
             ep_g / 2.5,
-            num(row, "L_over_R"),
+            row.f64("L_over_R"),
         );
-        p.axial_tip = match row["tip"].as_str() {
+        p.axial_tip = match row.str("tip") {
             "floating" => AxialTip::Floating,
             "end_bearing" => AxialTip::EndBearing,
             other => panic!("unknown tip {other}"),
@@ -168,11 +135,15 @@ fn vertical_constants_match_the_computed_table() {
         let what = |col: &str| {
             format!(
                 "{col} ({} {} nu={} Ep/G={} L/R={})",
-                row["soil_profile"], row["tip"], row["nu"], row["Ep_over_Gs"], row["L_over_R"]
+                row.str("soil_profile"),
+                row.str("tip"),
+                row.str("nu"),
+                row.str("Ep_over_Gs"),
+                row.str("L_over_R")
             )
         };
-        check(&what("f18_1"), c.f18_1, num(row, "f18_1"), COMPUTED_TOL);
-        check(&what("f18_2"), c.f18_2, num(row, "f18_2"), COMPUTED_TOL);
+        check(&what("f18_1"), c.f18_1, row.f64("f18_1"), COMPUTED_TOL);
+        check(&what("f18_2"), c.f18_2, row.f64("f18_2"), COMPUTED_TOL);
         checked += 1;
     }
     assert_eq!(checked, 972);
@@ -180,14 +151,14 @@ fn vertical_constants_match_the_computed_table() {
 
 #[test]
 fn torsion_constants_match_the_computed_table() {
-    let table = Table::parse(TORSION);
+    let table = data::csv(TORSION);
     let mut checked = 0;
-    for row in table.rows.iter().filter(|r| r["status"] == "COMPUTED") {
-        assert_eq!(num(row, "a0_used"), 0.3);
-        let gp_g = num(row, "Gp_over_Gs");
+    for row in table.rows().filter(|r| r.str("status") == "COMPUTED") {
+        assert_eq!(row.f64("a0_used"), 0.3);
+        let gp_g = row.f64("Gp_over_Gs");
         // ν does not enter torsion; E_p/G only matters for the other modes.
-        let mut p = pile(profile(row), 0.3, 2.5 * gp_g, gp_g, num(row, "L_over_R"));
-        p.axial_tip = match row["tip"].as_str() {
+        let mut p = pile(profile(&row), 0.3, 2.5 * gp_g, gp_g, row.f64("L_over_R"));
+        p.axial_tip = match row.str("tip") {
             "floating" => AxialTip::Floating,
             "end_bearing" => AxialTip::EndBearing,
             other => panic!("unknown tip {other}"),
@@ -196,11 +167,14 @@ fn torsion_constants_match_the_computed_table() {
         let what = |col: &str| {
             format!(
                 "{col} ({} {} Gp/G={} L/R={})",
-                row["soil_profile"], row["tip"], row["Gp_over_Gs"], row["L_over_R"]
+                row.str("soil_profile"),
+                row.str("tip"),
+                row.str("Gp_over_Gs"),
+                row.str("L_over_R")
             )
         };
-        check(&what("fT_1"), c.ft_1, num(row, "fT_1"), COMPUTED_TOL);
-        check(&what("fT_2"), c.ft_2, num(row, "fT_2"), COMPUTED_TOL);
+        check(&what("fT_1"), c.ft_1, row.f64("fT_1"), COMPUTED_TOL);
+        check(&what("fT_2"), c.ft_2, row.f64("fT_2"), COMPUTED_TOL);
         checked += 1;
     }
     assert_eq!(checked, 324);
@@ -212,20 +186,19 @@ fn horizontal_constants_are_near_the_recalled_novak_el_sharnouby_table() {
     // homogeneous rows against a pile long enough to be semi-infinite (L/R = 1e4), parabolic rows
     // at L/R = 50, as in FORMULAS.md's cross-check (the parabolic constants still drift ~7 %
     // between L/R = 30 and 100).
-    let table = Table::parse(HORIZONTAL);
+    let table = data::csv(HORIZONTAL);
     let mut checked = 0;
     for row in table
-        .rows
-        .iter()
-        .filter(|r| r["status"] == "RECALLED_UNVERIFIED")
+        .rows()
+        .filter(|r| r.str("status") == "RECALLED_UNVERIFIED")
     {
-        let prof = profile(row);
+        let prof = profile(&row);
         let slenderness = match prof {
             SoilProfile::Homogeneous => 1e4,
             SoilProfile::Parabolic => 50.0,
         };
-        let ep_g = num(row, "Ep_over_Gs");
-        let p = pile(prof, num(row, "nu"), ep_g, ep_g / 2.5, slenderness);
+        let ep_g = row.f64("Ep_over_Gs");
+        let p = pile(prof, row.f64("nu"), ep_g, ep_g / 2.5, slenderness);
         let c = novak::constants(&p, 0.3).unwrap();
         for (col, got, damping) in lateral_columns(&c) {
             let tol = if damping {
@@ -235,9 +208,11 @@ fn horizontal_constants_are_near_the_recalled_novak_el_sharnouby_table() {
             };
             let what = format!(
                 "recalled (unverified) {col} ({} nu={} Ep/G={})",
-                row["soil_profile"], row["nu"], row["Ep_over_Gs"]
+                row.str("soil_profile"),
+                row.str("nu"),
+                row.str("Ep_over_Gs")
             );
-            check(&what, got, num(row, col), tol);
+            check(&what, got, row.f64(col), tol);
         }
         checked += 1;
     }

@@ -6,8 +6,7 @@
 
 use plinth_solver::plane_strain;
 use plinth_solver::tolerance::{assert_close, Tol};
-
-const TABLE: &str = include_str!("../../data/piles/planestrain_soil_reactions.csv");
+use plinth_tests::data;
 
 /// The table is rounded to 4 decimals: half a unit in the last place is 5e-5. Allow 1e-4 so that
 /// a rounding of the independent computation itself (double rounding) still passes, while any
@@ -16,10 +15,9 @@ const TABLE_TOL: Tol = Tol::abs(1e-4);
 
 #[test]
 fn reactions_match_the_computed_table() {
-    let mut lines = TABLE.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let table = data::csv("piles/planestrain_soil_reactions.csv");
     assert_eq!(
-        header,
+        table.header(),
         [
             "a0",
             "Sw1",
@@ -37,26 +35,49 @@ fn reactions_match_the_computed_table() {
         ]
     );
     let mut rows = 0;
-    for line in lines.filter(|l| !l.trim().is_empty()) {
-        let v: Vec<f64> = line.split(',').map(|s| s.trim().parse().unwrap()).collect();
-        let a0 = v[0];
+    for row in table.rows() {
+        let a0 = row.f64("a0");
         let sw = plane_strain::vertical(a0, 0.0).unwrap();
-        assert_close(&format!("S_w1 at a0={a0}"), sw.re, v[1], TABLE_TOL);
-        assert_close(&format!("S_w2 at a0={a0}"), sw.im, v[2], TABLE_TOL);
+        assert_close(
+            &format!("S_w1 at a0={a0}"),
+            sw.re,
+            row.f64("Sw1"),
+            TABLE_TOL,
+        );
+        assert_close(
+            &format!("S_w2 at a0={a0}"),
+            sw.im,
+            row.f64("Sw2"),
+            TABLE_TOL,
+        );
         let st = plane_strain::torsion(a0, 0.0).unwrap();
-        assert_close(&format!("S_t1 at a0={a0}"), st.re, v[3], TABLE_TOL);
-        assert_close(&format!("S_t2 at a0={a0}"), st.im, v[4], TABLE_TOL);
+        assert_close(
+            &format!("S_t1 at a0={a0}"),
+            st.re,
+            row.f64("St1"),
+            TABLE_TOL,
+        );
+        assert_close(
+            &format!("S_t2 at a0={a0}"),
+            st.im,
+            row.f64("St2"),
+            TABLE_TOL,
+        );
         // Columns for ν = 0.25, 0.33, 0.40, 0.45; "0.33" is ν = 1/3 (FORMULAS.md §2.2 lists
         // ν = 1/3; with 0.33 itself S_u differs by 4e-3 to 8e-2 and the check fails).
-        for (k, nu) in [(5, 0.25), (7, 1.0 / 3.0), (9, 0.40), (11, 0.45)] {
+        for (column, nu) in [
+            ("0.25", 0.25),
+            ("0.33", 1.0 / 3.0),
+            ("0.40", 0.40),
+            ("0.45", 0.45),
+        ] {
             let su = plane_strain::horizontal(a0, nu, 0.0).unwrap();
-            assert_close(&format!("S_u1 at a0={a0}, nu={nu}"), su.re, v[k], TABLE_TOL);
-            assert_close(
-                &format!("S_u2 at a0={a0}, nu={nu}"),
-                su.im,
-                v[k + 1],
-                TABLE_TOL,
+            let (re, im) = (
+                row.f64(&format!("Su1_nu{column}")),
+                row.f64(&format!("Su2_nu{column}")),
             );
+            assert_close(&format!("S_u1 at a0={a0}, nu={nu}"), su.re, re, TABLE_TOL);
+            assert_close(&format!("S_u2 at a0={a0}, nu={nu}"), su.im, im, TABLE_TOL);
         }
         rows += 1;
     }

@@ -6,17 +6,13 @@ use plinth_solver::case::{parse_case, Case};
 use plinth_solver::error::SolveError;
 use plinth_solver::steady_state::PeriodKind;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::data;
 use serde_json::Value;
 use std::f64::consts::{PI, TAU};
 
-fn data(name: &str) -> String {
-    let path = format!("{}/data/general/{name}", env!("CARGO_MANIFEST_DIR"));
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
 #[test]
 fn crank_angle_table_case_matches_its_closed_form() {
-    let case = parse_case(&data("sdof_crank_table.json")).unwrap();
+    let case = parse_case(&data::text("general/sdof_crank_table.json")).unwrap();
     assert!(matches!(case, Case::General(_)));
     let a = analyze(&case, &AnalysisOptions::full()).unwrap();
     let (m, c, k) = (1000.0, 2.0e4, 4.0e7);
@@ -53,7 +49,7 @@ fn crank_angle_table_case_matches_its_closed_form() {
 
 #[test]
 fn invalid_cases_name_their_fields() {
-    let spec: Value = serde_json::from_str(&data("invalid_cases.json")).unwrap();
+    let spec = data::json("general/invalid_cases.json");
     let base = spec["base"].as_object().unwrap().clone();
     // The base case itself is valid.
     let ok = parse_case(&Value::Object(base.clone()).to_string()).unwrap();
@@ -85,7 +81,7 @@ fn invalid_cases_name_their_fields() {
 
 #[test]
 fn dof_names_default_to_x1_to_xn() {
-    let case = parse_case(&data("sdof_crank_table.json")).unwrap();
+    let case = parse_case(&data::text("general/sdof_crank_table.json")).unwrap();
     let Case::General(g) = &case else {
         panic!("general")
     };

@@ -9,6 +9,7 @@ use plinth_solver::steady_state::{
 };
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::data;
 use std::f64::consts::TAU;
 
 fn three_dof(c_skew: f64) -> LinearSystem {
@@ -174,21 +175,12 @@ fn energy_balance_over_a_period() {
     );
 }
 
-fn read_table(path: &str, column: usize) -> Vec<f64> {
-    let text = std::fs::read_to_string(path).unwrap();
-    text.lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("crank"))
-        .map(|l| l.split(',').nth(column).unwrap().trim().parse().unwrap())
-        .collect()
-}
-
 #[test]
 fn seed_engine_tables_merge_into_72_distinct_harmonics() {
     // Seed Appendix 3: F_ex over 90° and M_ez over 720°, 5° steps at 1000 rpm, closing rows
     // repeated (dropped here as the case format does).
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/data/block/");
-    let f_ex = read_table(&format!("{dir}seed_table_a3_2.csv"), 1);
-    let m_ez = read_table(&format!("{dir}seed_table_a3_3.csv"), 1);
+    let f_ex = data::csv("block/seed_table_a3_2.csv").f64_column("f_ex_kgf");
+    let m_ez = data::csv("block/seed_table_a3_3.csv").f64_column("m_ez_kgf_m");
     assert_eq!((f_ex.len(), m_ez.len()), (19, 145));
     let seconds_per_degree = 60.0 / (1000.0 * 360.0);
     let loads = vec![

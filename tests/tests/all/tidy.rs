@@ -1,13 +1,7 @@
 //! Tidy rules: the architecture's invariants (ARCHITECTURE.md) checked on the source tree itself.
 
+use plinth_tests::data::{read, workspace};
 use std::path::{Path, PathBuf};
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("tests/ sits in the workspace")
-        .to_path_buf()
-}
 
 /// Every `.rs` file under `dir`, recursively (build output excluded).
 fn rust_files(dir: &Path) -> Vec<PathBuf> {
@@ -27,10 +21,6 @@ fn rust_files(dir: &Path) -> Vec<PathBuf> {
         }
     }
     out
-}
-
-fn read(path: &Path) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 #[test]
