@@ -3,6 +3,8 @@
 //!
 //! * [`data`]: the files under `tests/data` (and the workspace's own files), by path.
 //! * [`csv`]: a small CSV reader for the reference tables, by column name.
+//! * [`cases`]: the presets as cases or as JSON to patch, patched JSON parsed back.
 
+pub mod cases;
 pub mod csv;
 pub mod data;

@@ -4,8 +4,8 @@
 use plinth_solver::analysis::{analyze, AnalysisOptions};
 use plinth_solver::block::SoilInertiaAxes;
 use plinth_solver::case::{parse_case, Case};
-use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::cases::{block_case, preset_json};
 use plinth_tests::data;
 use serde_json::{json, Value};
 use std::collections::HashMap;
@@ -15,17 +15,6 @@ const SAME_FORMULA: Tol = Tol {
     rel: 1e-9,
     abs: 1e-9,
 };
-
-fn preset_json(name: &str) -> Value {
-    serde_json::from_str(presets::get(name).unwrap()).unwrap()
-}
-
-fn block_case(v: &Value) -> plinth_solver::case::block::BlockCase {
-    match parse_case(&v.to_string()).unwrap_or_else(|e| panic!("{e}")) {
-        Case::Block(b) => b,
-        _ => panic!("not a block case"),
-    }
-}
 
 #[test]
 fn presets_hold_the_seed_tables_as_printed() {

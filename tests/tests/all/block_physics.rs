@@ -4,12 +4,12 @@
 //! symmetric layout, the time integrator, and the scaling of the static response with G.
 
 use plinth_solver::analysis::{analyze, AnalysisOptions};
-use plinth_solver::case::{parse_case, Case};
+use plinth_solver::case::Case;
 use plinth_solver::integrate::{verify, IntegratorOptions};
-use plinth_solver::presets;
 use plinth_solver::stability::{undamped_modes, Modes};
 use plinth_solver::steady_state::{steady_state_linear, SteadyStateOptions};
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::cases::{parse, preset, preset_json};
 use proptest::prelude::*;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
@@ -22,10 +22,6 @@ const SOLVE: Tol = Tol {
     rel: 1e-9,
     abs: 1e-18,
 };
-
-fn case(v: &Value) -> Case {
-    parse_case(&v.to_string()).unwrap_or_else(|e| panic!("{e}"))
-}
 
 /// An asymmetric layout: units off the block's axes, one with its own inertia tensor.
 fn asymmetric(loads: Value) -> Value {
@@ -53,7 +49,7 @@ fn static_settlement_under_the_weight_is_w_over_kz() {
         {"point": "pump", "direction": "fz", "law": {"constant": -1800.0 * G_N}},
         {"point": [0.1, 0.2, -0.6], "direction": "fz", "law": {"constant": -block_mass * G_N}}
     ]);
-    let c = case(&asymmetric(loads));
+    let c = parse(&asymmetric(loads));
     let a = analyze(&c, &AnalysisOptions::sweep()).unwrap();
     let base = a.points.iter().find(|p| p.name == "base centre A").unwrap();
     let r_a = base.steady_state.static_response[2];
@@ -79,7 +75,7 @@ fn uncoupled_vertical_and_torsional_frequencies() {
     // A directly under the C.G.: vertical and torsion decouple, ω_z = √(k_z/m) and
     // ω_θ = √(s_z/I_z) (Richart et al. 1970 ch. 10; seed Table A1.1 springs typed again).
     let g = 4.0e7;
-    let c = case(&symmetric(g));
+    let c = parse(&symmetric(g));
     let asm = c.assemble().unwrap();
     let Modes::Found { modes, .. } = undamped_modes(&asm.system) else {
         panic!("modes")
@@ -105,7 +101,7 @@ fn sliding_rocking_frequencies_solve_the_classical_equation() {
     // FORMULAS.md §1.8 (Richart et al. 1970 §10; Prakash & Puri 1988): the coupled x–θy modes
     // satisfy ω⁴ − ω²(ω_x² + ω_ψ²)/γ + ω_x² ω_ψ²/γ = 0 with ω_x² = k_x/m, ω_ψ² = k_ψ/I_0,
     // I_0 = I_cg + m z_c², γ = I_cg/I_0.
-    let c = case(&symmetric(4.0e7));
+    let c = parse(&symmetric(4.0e7));
     let Case::Block(b) = &c else { panic!() };
     let asm = b.block_assembly().unwrap();
     let m = asm.mass_properties.total_mass_kg;
@@ -137,7 +133,7 @@ fn symmetric_layout_leaves_q_r_theta_x_unloaded() {
     // The seed's presets: everything at x = 0 and loads F_ex, M_ey, M_ez only, so the set
     // (p, θy, θz) decouples from (q, r, θx) in M, C and K, and the latter carry no response.
     for name in ["paper-block-1.5m", "paper-block-0.3m"] {
-        let c = parse_case(presets::get(name).unwrap()).unwrap();
+        let c = preset(name);
         let asm = c.assemble().unwrap();
         let (a_set, b_set) = ([0usize, 4, 5], [1usize, 2, 3]);
         for i in a_set {
@@ -167,11 +163,11 @@ fn symmetric_layout_leaves_q_r_theta_x_unloaded() {
 fn static_response_scales_as_one_over_g() {
     // K ∝ G (every spring of Table A1.1 is linear in G) and M does not depend on G, so the
     // static part K⁻¹F₀ ∝ 1/G exactly: mean · G is the same over the seed's sweep 0.1e7–1e7 kgf/m².
-    let mut json: Value = serde_json::from_str(presets::get("paper-block-1.5m").unwrap()).unwrap();
+    let mut json = preset_json("paper-block-1.5m");
     let mut reference: Option<Vec<f64>> = None;
     for g_kgf in [0.1e7, 0.2e7, 0.4e7, 0.6e7, 0.8e7, 1.0e7] {
         json["soil"]["shear_modulus"] = Value::from(g_kgf * G_N);
-        let a = analyze(&case(&json), &AnalysisOptions::sweep()).unwrap();
+        let a = analyze(&parse(&json), &AnalysisOptions::sweep()).unwrap();
         let scaled: Vec<f64> = a
             .amplitudes
             .unwrap()
@@ -197,9 +193,9 @@ fn preset_steady_state_agrees_with_the_time_integrator() {
     // local rel_tol 1e-9 the measured difference is ~4e-10 of the amplitude; 1e-7 leaves margin
     // for the accumulation of local errors over the settling time.
     for name in ["paper-block-1.5m", "paper-block-0.3m"] {
-        let mut json: Value = serde_json::from_str(presets::get(name).unwrap()).unwrap();
+        let mut json = preset_json(name);
         json["neglect_products_of_inertia"] = Value::from(false);
-        let asm = case(&json).assemble().unwrap();
+        let asm = parse(&json).assemble().unwrap();
         let steady =
             steady_state_linear(&asm.system, &asm.loads, &SteadyStateOptions::standard()).unwrap();
         let mut opts = IntegratorOptions::standard();
@@ -289,7 +285,7 @@ proptest! {
     fn k_and_c_symmetric_k_and_m_positive_definite((v, _shift) in random_case()) {
         // Tᵀ K_A T with diagonal positive K_A, C_A: symmetric, K and C positive definite
         // (T is invertible); M is positive definite for positive masses.
-        let asm = case(&v).assemble().unwrap();
+        let asm = parse(&v).assemble().unwrap();
         for (what, m) in [("K", &asm.system.stiffness), ("C", &asm.system.damping), ("M", &asm.system.mass)] {
             let scale = m.amax();
             for i in 0..6 {
@@ -307,8 +303,8 @@ proptest! {
         // C.G. and of every named point is unchanged. Tolerance: a shift of up to 55 m against
         // block sizes of ~1 m loses ~2 digits of the 16 in the C.G. and lever arms.
         let tol = Tol { rel: 1e-9, abs: 1e-16 };
-        let a = analyze(&case(&v), &AnalysisOptions::sweep()).unwrap();
-        let b = analyze(&case(&shifted(&v, shift)), &AnalysisOptions::sweep()).unwrap();
+        let a = analyze(&parse(&v), &AnalysisOptions::sweep()).unwrap();
+        let b = analyze(&parse(&shifted(&v, shift)), &AnalysisOptions::sweep()).unwrap();
         let (aa, ba) = (a.amplitudes.unwrap(), b.amplitudes.unwrap());
         for (x, y) in aa.iter().zip(&ba) {
             assert_close(&format!("{} max_abs", x.dof), y.max_abs, x.max_abs, tol);

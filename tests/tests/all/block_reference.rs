@@ -7,9 +7,8 @@
 //! `sweep` does) and `plinth_solver::analysis::analyze`.
 
 use plinth_solver::analysis::{analyze, AnalysisOptions};
-use plinth_solver::case::parse_case;
-use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::cases::{parse, preset_json, set_path};
 use plinth_tests::data;
 use serde_json::Value;
 
@@ -51,15 +50,6 @@ fn reference_rows() -> Vec<Row> {
         .collect()
 }
 
-/// Set a dotted path (`soil.shear_modulus`) in a JSON value.
-fn set_path(v: &mut Value, path: &str, new: Value) {
-    let mut cur = v;
-    for key in path.split('.') {
-        cur = cur.get_mut(key).unwrap_or_else(|| panic!("no field {key}"));
-    }
-    *cur = new;
-}
-
 #[test]
 fn presets_agree_with_the_independent_reference() {
     let rows = reference_rows();
@@ -68,7 +58,7 @@ fn presets_agree_with_the_independent_reference() {
     let mut i = 0;
     while i < rows.len() {
         let r = &rows[i];
-        let mut json: Value = serde_json::from_str(presets::get(&r.preset).unwrap()).unwrap();
+        let mut json = preset_json(&r.preset);
         set_path(
             &mut json,
             "soil.shear_modulus",
@@ -79,7 +69,7 @@ fn presets_agree_with_the_independent_reference() {
             "neglect_products_of_inertia",
             Value::from(!r.products_kept),
         );
-        let case = parse_case(&json.to_string()).unwrap();
+        let case = parse(&json);
         let analysis = analyze(&case, &AnalysisOptions::sweep()).unwrap();
         let amps = analysis.amplitudes.unwrap();
         for r in &rows[i..i + 6] {

@@ -9,29 +9,21 @@ use plinth_solver::case::{parse_case, Case};
 use plinth_solver::integrate::{verify, IntegratorOptions};
 use plinth_solver::novak;
 use plinth_solver::piles::ImpedanceMode;
-use plinth_solver::presets;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::cases::{self, pile_case};
 use serde_json::Value;
 
 /// 1 kgf = 9.80665 N (standard gravity, the seed's kgf).
 const KGF_N: f64 = 9.80665;
 
+/// The seed's pile preset, parsed from its own text.
 fn preset() -> PileCase {
-    match parse_case(presets::get("paper-piles").unwrap()).unwrap() {
-        Case::Piles(p) => p,
-        _ => panic!("paper-piles is not a pile case"),
-    }
+    cases::into_piles(cases::preset("paper-piles"))
 }
 
+/// The seed's pile preset as JSON, to patch and parse with `pile_case`.
 fn preset_json() -> Value {
-    serde_json::from_str(presets::get("paper-piles").unwrap()).unwrap()
-}
-
-fn case_from(v: &Value) -> PileCase {
-    match parse_case(&v.to_string()).unwrap() {
-        Case::Piles(p) => p,
-        _ => panic!("not a pile case"),
-    }
+    cases::preset_json("paper-piles")
 }
 
 #[test]
@@ -173,9 +165,9 @@ fn frequency_dependent_mode_equals_constant_mode_at_the_reference_frequency() {
         "name": "F", "point": "engine", "direction": "fx",
         "law": {"harmonics": [{"freq_hz": freq_hz, "amplitude": 1000.0}]}
     }]);
-    let constant = case_from(&v);
+    let constant = pile_case(&v);
     v["piles"]["impedance"] = "frequency_dependent".into();
-    let dependent = case_from(&v);
+    let dependent = pile_case(&v);
     assert_eq!(dependent.piles.impedance, ImpedanceMode::FrequencyDependent);
     let assembled = dependent.assemble().unwrap();
     assert!(assembled.frequency_dependent.is_some());
@@ -197,7 +189,7 @@ fn frequency_dependent_preset_solves_and_differs_from_constant_mode() {
     // K at ω = 0 by definition) must agree exactly.
     let mut v = preset_json();
     v["piles"]["impedance"] = "frequency_dependent".into();
-    let fd = analyze(&Case::Piles(case_from(&v)), &AnalysisOptions::sweep()).unwrap();
+    let fd = analyze(&Case::Piles(pile_case(&v)), &AnalysisOptions::sweep()).unwrap();
     let c = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
     for i in 0..6 {
         assert_close(
@@ -285,7 +277,7 @@ fn grid_generator_equals_the_explicit_layout() {
     v["piles"]["layout"] = Value::Array(vec![]);
     v["piles"]["grid"] =
         serde_json::json!({"rows": 2, "columns": 2, "spacing_x": 1.3, "spacing_y": 5.285});
-    let grid = case_from(&v).assemble().unwrap();
+    let grid = pile_case(&v).assemble().unwrap();
     let explicit = preset().assemble().unwrap();
     let (a, b) = (&grid.system.stiffness, &explicit.system.stiffness);
     for i in 0..6 {
@@ -299,7 +291,7 @@ fn grid_generator_equals_the_explicit_layout() {
 fn base_soil_adds_the_block_case_springs() {
     let mut v = preset_json();
     v["piles"]["base_soil"] = true.into();
-    let with = case_from(&v);
+    let with = pile_case(&v);
     let piles_only = preset().assemble().unwrap();
     let block = with.block_case().assemble().unwrap();
     let both = with.assemble().unwrap();
@@ -322,7 +314,7 @@ fn every_input_problem_is_reported_with_its_field() {
     v["piles"]["layout"][2]["position"] = serde_json::json!([40.0, 0.0]);
     v["piles"]["reference_a0"] = 0.0.into();
     v["piles"]["grid"] = serde_json::json!({"rows": 0, "columns": 2, "spacing_x": 1.0});
-    let problems = case_from(&v).assemble().err().unwrap();
+    let problems = pile_case(&v).assemble().err().unwrap();
     let fields: Vec<&str> = problems.iter().map(|p| p.field.as_str()).collect();
     for f in [
         "soil.shear_modulus",
@@ -349,7 +341,7 @@ fn shear_modulus_sweep_of_the_seed_runs_through_the_json_path() {
     for g_kgf in [0.05e7, 0.2e7, 0.5e7, 1e7, 2e7] {
         let mut v = preset_json();
         v["soil"]["shear_modulus"] = (g_kgf * KGF_N).into();
-        let a = analyze(&Case::Piles(case_from(&v)), &AnalysisOptions::sweep()).unwrap();
+        let a = analyze(&Case::Piles(pile_case(&v)), &AnalysisOptions::sweep()).unwrap();
         let theta_z = a.amplitudes.unwrap()[5].half_peak_to_peak;
         assert!(
             theta_z < last,
@@ -368,10 +360,10 @@ fn profile_and_tip_options_reach_the_pile_constants() {
     let base = preset().pile_group().unwrap().heads()[0].stiffness;
     let mut v = preset_json();
     v["piles"]["soil_profile"] = "parabolic".into();
-    let parabolic = case_from(&v).pile_group().unwrap().heads()[0].stiffness;
+    let parabolic = pile_case(&v).pile_group().unwrap().heads()[0].stiffness;
     let mut w = preset_json();
     w["piles"]["properties"]["tip"] = "static".into();
-    let static_tip = case_from(&w).pile_group().unwrap().heads()[0].stiffness;
+    let static_tip = pile_case(&w).pile_group().unwrap().heads()[0].stiffness;
     for i in 0..6 {
         assert!(parabolic[(i, i)] < base[(i, i)], "parabolic K[{i},{i}]");
         assert!(static_tip[(i, i)] >= base[(i, i)], "static K[{i},{i}]");
@@ -430,7 +422,7 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
         let mut v = preset_json();
         v["piles"]["impedance"] = mode.into();
         v["piles"]["base_soil"] = base.into();
-        let case = case_from(&v);
+        let case = pile_case(&v);
         let models = case.sweep_models(&gs).unwrap();
         for (&g, model) in gs.iter().zip(&models) {
             let model = model.as_ref().expect("a model at every positive G");

@@ -1,14 +1,13 @@
 //! The seed paper's 3-DOF example (Eq. 14), built in as `paper-3dof`: static part, instability, and agreement with shooting.
 
 use plinth_solver::analysis::{analyze, AnalysisOptions};
-use plinth_solver::case::parse_case;
 use plinth_solver::integrate::{verify, IntegrationMode, IntegratorOptions, VerificationMethod};
-use plinth_solver::presets;
 use plinth_solver::stability::StabilityClass;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::cases::preset;
 
 fn paper() -> plinth_solver::analysis::Analysis {
-    let case = parse_case(presets::get("paper-3dof").expect("preset exists")).expect("parses");
+    let case = preset("paper-3dof");
     analyze(&case, &AnalysisOptions::full()).expect("analysis runs")
 }
 
@@ -60,7 +59,7 @@ fn harmonics_are_the_three_load_frequencies() {
 
 #[test]
 fn periodic_solution_agrees_with_shooting() {
-    let case = parse_case(presets::get("paper-3dof").unwrap()).unwrap();
+    let case = preset("paper-3dof");
     let assembled = case.assemble().unwrap();
     let a = paper();
     let mut opts = IntegratorOptions::standard();

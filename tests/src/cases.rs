@@ -1,0 +1,90 @@
+//! Cases for the tests: the built-in presets as cases or as JSON values to patch, patched values
+//! parsed back into cases (through their JSON text, as a case file is read), and a dotted-path
+//! edit. Every failure names the preset, the field or the problem.
+
+use plinth_solver::case::block::BlockCase;
+use plinth_solver::case::piles::PileCase;
+use plinth_solver::case::{parse_case, Case};
+use plinth_solver::presets;
+use serde_json::Value;
+
+/// The JSON text of the built-in preset `name`.
+#[track_caller]
+pub fn preset_text(name: &str) -> &'static str {
+    match presets::get(name) {
+        Some(text) => text,
+        None => panic!("no preset `{name}`"),
+    }
+}
+
+/// The preset `name`, parsed from its own text.
+#[track_caller]
+pub fn preset(name: &str) -> Case {
+    match parse_case(preset_text(name)) {
+        Ok(case) => case,
+        Err(e) => panic!("preset `{name}`: {e}"),
+    }
+}
+
+/// The preset `name` as a JSON value, to patch before [`parse`].
+#[track_caller]
+pub fn preset_json(name: &str) -> Value {
+    match serde_json::from_str(preset_text(name)) {
+        Ok(v) => v,
+        Err(e) => panic!("preset `{name}`: {e}"),
+    }
+}
+
+/// A case from its JSON value, written out and parsed as a case file is; panics with the
+/// problem (which names the field).
+#[track_caller]
+pub fn parse(v: &Value) -> Case {
+    match parse_case(&v.to_string()) {
+        Ok(case) => case,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// The block case inside `case` (panics for another kind).
+#[track_caller]
+pub fn into_block(case: Case) -> BlockCase {
+    match case {
+        Case::Block(b) => b,
+        _ => panic!("not a block case"),
+    }
+}
+
+/// The pile case inside `case` (panics for another kind).
+#[track_caller]
+pub fn into_piles(case: Case) -> PileCase {
+    match case {
+        Case::Piles(p) => p,
+        _ => panic!("not a pile case"),
+    }
+}
+
+/// [`parse`] of a block case.
+#[track_caller]
+pub fn block_case(v: &Value) -> BlockCase {
+    into_block(parse(v))
+}
+
+/// [`parse`] of a pile case.
+#[track_caller]
+pub fn pile_case(v: &Value) -> PileCase {
+    into_piles(parse(v))
+}
+
+/// Set a dotted path (`soil.shear_modulus`) in a JSON value, as the CLI's `sweep` edits a case;
+/// every key on the path must exist.
+#[track_caller]
+pub fn set_path(v: &mut Value, path: &str, new: Value) {
+    let mut cur = v;
+    for key in path.split('.') {
+        cur = match cur.get_mut(key) {
+            Some(next) => next,
+            None => panic!("no field {key}"),
+        };
+    }
+    *cur = new;
+}
