@@ -59,11 +59,6 @@ fn pile(profile: SoilProfile, nu: f64, ep_g: f64, gp_g: f64, slenderness: f64) -
     }
 }
 
-#[track_caller]
-fn check(what: &str, got: f64, expected: f64, tol: Tol) {
-    assert_close(what, got, expected, tol);
-}
-
 fn lateral_columns(c: &PileConstants) -> [(&'static str, f64, bool); 6] {
     // (column, value, is a damping constant)
     [
@@ -105,7 +100,7 @@ fn horizontal_constants_match_the_computed_table() {
                 row.str("L_over_R"),
                 row.str("tip_condition")
             );
-            check(&what, got, row.f64(col), COMPUTED_TOL);
+            assert_close(&what, got, row.f64(col), COMPUTED_TOL);
         }
         checked += 1;
     }
@@ -142,8 +137,8 @@ fn vertical_constants_match_the_computed_table() {
                 row.str("L_over_R")
             )
         };
-        check(&what("f18_1"), c.f18_1, row.f64("f18_1"), COMPUTED_TOL);
-        check(&what("f18_2"), c.f18_2, row.f64("f18_2"), COMPUTED_TOL);
+        assert_close(&what("f18_1"), c.f18_1, row.f64("f18_1"), COMPUTED_TOL);
+        assert_close(&what("f18_2"), c.f18_2, row.f64("f18_2"), COMPUTED_TOL);
         checked += 1;
     }
     assert_eq!(checked, 972);
@@ -173,8 +168,8 @@ fn torsion_constants_match_the_computed_table() {
                 row.str("L_over_R")
             )
         };
-        check(&what("fT_1"), c.ft_1, row.f64("fT_1"), COMPUTED_TOL);
-        check(&what("fT_2"), c.ft_2, row.f64("fT_2"), COMPUTED_TOL);
+        assert_close(&what("fT_1"), c.ft_1, row.f64("fT_1"), COMPUTED_TOL);
+        assert_close(&what("fT_2"), c.ft_2, row.f64("fT_2"), COMPUTED_TOL);
         checked += 1;
     }
     assert_eq!(checked, 324);
@@ -212,7 +207,7 @@ fn horizontal_constants_are_near_the_recalled_novak_el_sharnouby_table() {
                 row.str("nu"),
                 row.str("Ep_over_Gs")
             );
-            check(&what, got, row.f64(col), tol);
+            assert_close(&what, got, row.f64(col), tol);
         }
         checked += 1;
     }
