@@ -4,7 +4,9 @@
 //! * [`data`]: the files under `tests/data` (and the workspace's own files), by path.
 //! * [`csv`]: a small CSV reader for the reference tables, by column name.
 //! * [`cases`]: the presets as cases or as JSON to patch, patched JSON parsed back.
+//! * [`model`]: hand-built linear systems and loads for the solver-level tests.
 
 pub mod cases;
 pub mod csv;
 pub mod data;
+pub mod model;

@@ -1,36 +1,17 @@
 //! The analysis layer: stability classes, undamped modes and their labels, resonance and ill-conditioning warnings.
 
-use nalgebra::{DMatrix, DVector};
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::case::Assembled;
-use plinth_solver::load::{HarmonicTerm, LoadComponent, TimeLaw};
+use plinth_solver::load::LoadComponent;
 use plinth_solver::stability::{stability, undamped_modes, Modes, StabilityClass};
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::model::{harmonics, load_on, system};
 use std::f64::consts::TAU;
 
-fn system(m: &[f64], c: &[f64], k: &[f64], names: &[&str]) -> LinearSystem {
-    let n = names.len();
-    LinearSystem {
-        dof_names: names.iter().map(|s| s.to_string()).collect(),
-        mass: DMatrix::from_row_slice(n, n, m),
-        damping: DMatrix::from_row_slice(n, n, c),
-        stiffness: DMatrix::from_row_slice(n, n, k),
-    }
-}
-
+/// `cos ωt` (unit amplitude) on DOF `d` of `n`.
 fn harmonic_on(n: usize, d: usize, omega_rad_s: f64) -> LoadComponent {
-    let mut pattern = DVector::zeros(n);
-    pattern[d] = 1.0;
-    LoadComponent {
-        name: "F".into(),
-        pattern,
-        law: TimeLaw::Harmonics(vec![HarmonicTerm {
-            omega_rad_s,
-            cos: 1.0,
-            sin: 0.0,
-        }]),
-    }
+    load_on(n, d, "F", harmonics(&[(omega_rad_s, 1.0, 0.0)]))
 }
 
 fn assembled(system: LinearSystem, loads: Vec<LoadComponent>) -> Assembled {

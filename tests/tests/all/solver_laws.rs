@@ -3,13 +3,14 @@
 use nalgebra::{DMatrix, DVector};
 use plinth_solver::error::SolveError;
 use plinth_solver::fourier::load_spectrum;
-use plinth_solver::load::{HarmonicTerm, LoadComponent, SampledPeriod, TimeLaw};
+use plinth_solver::load::{LoadComponent, SampledPeriod, TimeLaw};
 use plinth_solver::steady_state::{
     steady_state_linear, PeriodKind, SteadyState, SteadyStateOptions,
 };
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_tests::data;
+use plinth_tests::model::{harmonics, load_on};
 use std::f64::consts::TAU;
 
 fn three_dof(c_skew: f64) -> LinearSystem {
@@ -42,36 +43,13 @@ fn three_dof(c_skew: f64) -> LinearSystem {
     }
 }
 
-fn on(n: usize, d: usize, name: &str, law: TimeLaw) -> LoadComponent {
-    let mut pattern = DVector::zeros(n);
-    pattern[d] = 1.0;
-    LoadComponent {
-        name: name.into(),
-        pattern,
-        law,
-    }
-}
-
-fn harmonics(terms: &[(f64, f64, f64)]) -> TimeLaw {
-    TimeLaw::Harmonics(
-        terms
-            .iter()
-            .map(|&(omega_rad_s, cos, sin)| HarmonicTerm {
-                omega_rad_s,
-                cos,
-                sin,
-            })
-            .collect(),
-    )
-}
-
 fn mixed_loads() -> Vec<LoadComponent> {
     let table: Vec<f64> = (0..12)
         .map(|j| 100.0 * ((j as f64) * 0.9).sin() + 20.0 * (j as f64 - 5.0).abs())
         .collect();
     vec![
-        on(3, 0, "mean", TimeLaw::Constant(300.0)),
-        on(
+        load_on(3, 0, "mean", TimeLaw::Constant(300.0)),
+        load_on(
             3,
             1,
             "table",
@@ -80,13 +58,13 @@ fn mixed_loads() -> Vec<LoadComponent> {
                 samples: table,
             }),
         ),
-        on(
+        load_on(
             3,
             2,
             "harmonics",
             harmonics(&[(TAU * 5.0, 40.0, -25.0), (TAU * 7.5, 0.0, 60.0)]),
         ),
-        on(3, 0, "same frequency", harmonics(&[(TAU * 5.0, 10.0, 0.0)])),
+        load_on(3, 0, "same frequency", harmonics(&[(TAU * 5.0, 10.0, 0.0)])),
     ]
 }
 
@@ -184,7 +162,7 @@ fn seed_engine_tables_merge_into_72_distinct_harmonics() {
     assert_eq!((f_ex.len(), m_ez.len()), (19, 145));
     let seconds_per_degree = 60.0 / (1000.0 * 360.0);
     let loads = vec![
-        on(
+        load_on(
             6,
             0,
             "F_ex",
@@ -193,7 +171,7 @@ fn seed_engine_tables_merge_into_72_distinct_harmonics() {
                 samples: f_ex[..18].to_vec(),
             }),
         ),
-        on(
+        load_on(
             6,
             5,
             "M_ez",
@@ -232,8 +210,8 @@ fn seed_engine_tables_merge_into_72_distinct_harmonics() {
 fn incommensurate_periods_are_quasi_periodic_with_a_warning() {
     let sys = three_dof(0.0);
     let loads = vec![
-        on(3, 0, "a", harmonics(&[(10.0, 1.0, 0.0)])),
-        on(3, 1, "b", harmonics(&[(10.0 * 2f64.sqrt(), 1.0, 0.0)])),
+        load_on(3, 0, "a", harmonics(&[(10.0, 1.0, 0.0)])),
+        load_on(3, 1, "b", harmonics(&[(10.0 * 2f64.sqrt(), 1.0, 0.0)])),
     ];
     let ss = solve(&sys, &loads);
     assert_eq!(ss.period.kind, PeriodKind::QuasiPeriodic);
@@ -275,7 +253,7 @@ fn singular_stiffness_with_a_mean_load_names_the_cause() {
     }
     let err = steady_state_linear(
         &sys,
-        &[on(3, 0, "mean", TimeLaw::Constant(10.0))],
+        &[load_on(3, 0, "mean", TimeLaw::Constant(10.0))],
         &SteadyStateOptions::standard(),
     )
     .unwrap_err();
@@ -290,7 +268,7 @@ fn singular_stiffness_with_a_mean_load_names_the_cause() {
     // Without a mean load the same system has a steady state.
     let ok = steady_state_linear(
         &sys,
-        &[on(3, 0, "h", harmonics(&[(3.0, 1.0, 0.0)]))],
+        &[load_on(3, 0, "h", harmonics(&[(3.0, 1.0, 0.0)]))],
         &SteadyStateOptions::standard(),
     );
     assert!(ok.is_ok());
@@ -306,7 +284,7 @@ fn undamped_resonance_is_a_singular_harmonic() {
     };
     let err = steady_state_linear(
         &sys,
-        &[on(1, 0, "h", harmonics(&[(2.0, 1.0, 0.0)]))],
+        &[load_on(1, 0, "h", harmonics(&[(2.0, 1.0, 0.0)]))],
         &SteadyStateOptions::standard(),
     )
     .unwrap_err();
@@ -340,20 +318,20 @@ fn paired_dofs_have_the_statistics_each_has_alone() {
     // DOFs: a pair and a single one. Loads with 1–9 harmonics of 10 rad/s and a mean.
     let sys = three_dof(3.0);
     let loads = vec![
-        on(3, 0, "mean", TimeLaw::Constant(200.0)),
-        on(
+        load_on(3, 0, "mean", TimeLaw::Constant(200.0)),
+        load_on(
             3,
             0,
             "a",
             harmonics(&[(10.0, 100.0, 30.0), (30.0, 0.0, 60.0), (90.0, 20.0, 0.0)]),
         ),
-        on(
+        load_on(
             3,
             1,
             "b",
             harmonics(&[(20.0, -80.0, 10.0), (50.0, 5.0, 40.0)]),
         ),
-        on(3, 2, "c", harmonics(&[(70.0, 0.0, 90.0)])),
+        load_on(3, 2, "c", harmonics(&[(70.0, 0.0, 90.0)])),
     ];
     let ss = solve(&sys, &loads);
     assert_eq!(ss.period.kind, PeriodKind::Periodic);

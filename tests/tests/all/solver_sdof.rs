@@ -3,37 +3,19 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use plinth_solver::fourier::{harmonics_needed, table_spectrum};
-use plinth_solver::load::{HarmonicTerm, LoadComponent, SampledPeriod, TimeLaw};
+use plinth_solver::load::{HarmonicTerm, SampledPeriod, TimeLaw};
 use plinth_solver::steady_state::{steady_state_linear, SteadyStateOptions};
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::model::{harmonics, load_on, system};
 use std::f64::consts::TAU;
 
 fn sdof(m: f64, c: f64, k: f64) -> LinearSystem {
-    LinearSystem {
-        dof_names: vec!["x1".into()],
-        mass: DMatrix::from_element(1, 1, m),
-        damping: DMatrix::from_element(1, 1, c),
-        stiffness: DMatrix::from_element(1, 1, k),
-    }
-}
-
-fn on_dof(n: usize, d: usize, law: TimeLaw) -> LoadComponent {
-    let mut pattern = DVector::zeros(n);
-    pattern[d] = 1.0;
-    LoadComponent {
-        name: format!("F{d}"),
-        pattern,
-        law,
-    }
+    system(&[m], &[c], &[k], &["x1"])
 }
 
 fn cosine(omega_rad_s: f64, amplitude: f64) -> TimeLaw {
-    TimeLaw::Harmonics(vec![HarmonicTerm {
-        omega_rad_s,
-        cos: amplitude,
-        sin: 0.0,
-    }])
+    harmonics(&[(omega_rad_s, amplitude, 0.0)])
 }
 
 /// Check the response to `F0 cos ωt` against `x = (F0/k) · D · cos(ωt − φ)` with
@@ -48,7 +30,7 @@ fn check_sdof(r: f64, zeta: f64) {
     let sys = sdof(m, c, k);
     let ss = steady_state_linear(
         &sys,
-        &[on_dof(1, 0, cosine(w, f0))],
+        &[load_on(1, 0, "F0", cosine(w, f0))],
         &SteadyStateOptions::standard(),
     )
     .unwrap();
@@ -109,7 +91,7 @@ fn sdof_resonant_peak_matches_closed_form() {
         let c = 2.0 * zeta;
         let ss = steady_state_linear(
             &sdof(m, c, k),
-            &[on_dof(1, 0, cosine(r_peak, 1.0))],
+            &[load_on(1, 0, "F0", cosine(r_peak, 1.0))],
             &SteadyStateOptions::standard(),
         )
         .unwrap();
@@ -134,8 +116,12 @@ fn pure_sinusoid_gives_one_harmonic_whether_given_as_term_or_table() {
         cos: 0.0,
         sin: 80.0,
     }]);
-    let a =
-        steady_state_linear(&sys, &[on_dof(1, 0, term)], &SteadyStateOptions::standard()).unwrap();
+    let a = steady_state_linear(
+        &sys,
+        &[load_on(1, 0, "F0", term)],
+        &SteadyStateOptions::standard(),
+    )
+    .unwrap();
     assert_eq!(a.harmonics.len(), 1);
     // As a 36-sample table over one period of 0.2 s.
     let samples: Vec<f64> = (0..36)
@@ -149,7 +135,7 @@ fn pure_sinusoid_gives_one_harmonic_whether_given_as_term_or_table() {
     assert_eq!(harmonics_needed(&spec, &samples, 1e-12), 1);
     let b = steady_state_linear(
         &sys,
-        &[on_dof(1, 0, TimeLaw::Table(table))],
+        &[load_on(1, 0, "F0", TimeLaw::Table(table))],
         &SteadyStateOptions::standard(),
     )
     .unwrap();
@@ -188,9 +174,9 @@ fn static_limit_of_a_slow_harmonic_is_k_inverse_f() {
     };
     let w = 1e-7;
     let loads = vec![
-        on_dof(3, 0, cosine(w, 100.0)),
-        on_dof(3, 2, cosine(w, -40.0)),
-        on_dof(3, 1, TimeLaw::Constant(250.0)),
+        load_on(3, 0, "F0", cosine(w, 100.0)),
+        load_on(3, 2, "F2", cosine(w, -40.0)),
+        load_on(3, 1, "F1", TimeLaw::Constant(250.0)),
     ];
     let ss = steady_state_linear(&sys, &loads, &SteadyStateOptions::standard()).unwrap();
     let k_inv = sys.stiffness.clone().try_inverse().unwrap();
