@@ -1,74 +1,11 @@
 //! Dotted paths into the case JSON (`soil.shear_modulus`, `units[2].mass`): the page's field ids,
 //! and the `field` of the solver's input problems.
+//!
+//! Paths are parsed, read and written by the solver's [`plinth_solver::case::path`] (re-exported
+//! here); this module adds what only the page needs: DOM ids, the parent path, and where below a
+//! path a problem is, in words.
 
-use serde_json::Value;
-
-/// One step of a path: an object key or an array index.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Step {
-    /// `.key`
-    Key(String),
-    /// `[index]`
-    Index(usize),
-}
-
-/// Split `a.b[2].c` into steps; `None` for a malformed path.
-pub fn parse(path: &str) -> Option<Vec<Step>> {
-    let mut steps = Vec::new();
-    for part in path.split('.') {
-        let (key, mut rest) = match part.find('[') {
-            Some(i) => (&part[..i], &part[i..]),
-            None => (part, ""),
-        };
-        if !key.is_empty() {
-            steps.push(Step::Key(key.to_string()));
-        }
-        while let Some(stripped) = rest.strip_prefix('[') {
-            let end = stripped.find(']')?;
-            steps.push(Step::Index(stripped[..end].parse().ok()?));
-            rest = &stripped[end + 1..];
-        }
-        if !rest.is_empty() {
-            return None;
-        }
-    }
-    Some(steps)
-}
-
-/// The value at `path`, if present.
-pub fn get<'a>(root: &'a Value, path: &str) -> Option<&'a Value> {
-    parse(path)?.iter().try_fold(root, |v, step| match step {
-        Step::Key(k) => v.get(k),
-        Step::Index(i) => v.get(*i),
-    })
-}
-
-/// Set the value at `path`, creating missing object keys; `false` when the path does not fit.
-pub fn set(root: &mut Value, path: &str, new: Value) -> bool {
-    let Some(steps) = parse(path) else {
-        return false;
-    };
-    let mut v = root;
-    for step in &steps {
-        v = match step {
-            Step::Key(k) => {
-                if v.is_null() {
-                    *v = Value::Object(Default::default());
-                }
-                match v.as_object_mut() {
-                    Some(map) => map.entry(k.clone()).or_insert(Value::Null),
-                    None => return false,
-                }
-            }
-            Step::Index(i) => match v.get_mut(*i) {
-                Some(item) => item,
-                None => return false,
-            },
-        };
-    }
-    *v = new;
-    true
-}
+pub use plinth_solver::case::path::{get, parse, set, Step};
 
 /// A DOM-safe id for a path: `soil.shear_modulus` → `field-soil-shear_modulus`,
 /// `units[2].mass` → `field-units-2-mass`.

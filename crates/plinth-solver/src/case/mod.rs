@@ -7,6 +7,7 @@
 pub mod block;
 pub mod general;
 pub mod law;
+pub mod path;
 pub mod piles;
 
 use crate::error::InputProblem;
