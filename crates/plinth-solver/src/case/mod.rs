@@ -9,6 +9,7 @@ pub mod general;
 pub mod law;
 pub mod path;
 pub mod piles;
+pub mod schema;
 
 use crate::error::InputProblem;
 use crate::load::LoadComponent;
