@@ -6,7 +6,7 @@ use crate::canvas::Canvas;
 use crate::form::{self, Field, FieldKind, Node, SHEAR_MODULUS_PATH};
 use crate::json_path::dom_id;
 use crate::state::{self, App, Measure, Msg};
-use crate::units::{Quantity, UnitSystem};
+use crate::units::{DisplayUnits as _, Quantity, UnitSystem};
 use crate::views::{self, Table};
 use plotters_backend::DrawingBackend;
 use std::cell::RefCell;
@@ -1030,7 +1030,7 @@ fn input_for(doc: &Document, app: &App, field: &Field) -> Element {
         FieldKind::Choice(options) => {
             let s: HtmlSelectElement = el(doc, "select", "").dyn_into().expect("select");
             for o in options {
-                add_option(doc, &s, o, o);
+                add_option(doc, &s, o.value, o.label);
             }
             s.set_value(&value);
             let _ = s.set_attribute("data-action", "choice");

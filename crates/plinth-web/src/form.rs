@@ -2,12 +2,15 @@
 //!
 //! The form is derived from the case JSON itself, so every field of every case kind is editable:
 //! objects become groups, lists of flat records become tables with add/remove/move, lists of
-//! numbers become pasteable tables, lists of lists become matrices. Labels, units and help come
-//! from the key names via the tables below.
+//! numbers become pasteable tables, lists of lists become matrices. Labels, quantities, help and
+//! the choices of every enumeration come from the case format's field schema
+//! ([`plinth_solver::case::schema`]); a field it does not have (which the solver refuses as
+//! unknown) keeps its key as its label and is a plain number without a unit.
 
 use crate::json_path;
-use crate::units::{format_number, parse_number, Quantity, UnitSystem};
+use crate::units::{format_number, parse_number, DisplayUnits, Quantity, UnitSystem};
 use plinth_solver::case::law::CLOSING_WITHOUT_STEP_REL_TOL;
+use plinth_solver::case::schema::{self, Choice, Kind};
 use serde_json::Value;
 
 /// Path of the soil shear modulus (Pa): the slider's field and the sweep's parameter.
@@ -22,8 +25,8 @@ pub enum FieldKind {
     Text,
     /// A check box.
     Bool,
-    /// One of fixed JSON string values.
-    Choice(&'static [&'static str]),
+    /// One of fixed JSON string values (each with its label in words).
+    Choice(&'static [Choice]),
     /// A list of numbers, edited as lines (paste CSV or spreadsheet columns).
     Table,
     /// A list of names (e.g. the DOF names of a general system), edited as comma-separated text.
@@ -124,105 +127,16 @@ const TOP_LEVEL_ORDER: &[&str] = &[
 /// Keys never shown as fields (structure, not data).
 const HIDDEN_KEYS: &[&str] = &["kind", "format_version", "version"];
 
-/// `(key, label, help)` for groups and lists.
-const GROUP_HELP: &[(&str, &str, &str)] = &[
-    ("block", "Foundation block", "Rigid rectangular concrete block. Its own inertia follows from its dimensions (solid prism); the combined C.G. and the full inertia tensor of units + block are derived (seed Eq. 4)."),
-    ("units", "Machine units", "Each unit's mass and the position of its C.G. (m, z up, any origin). Point masses unless an own inertia is given. Seed Appendix 3."),
-    ("soil", "Soil", "Elastic half-space under the base: springs, dashpots and damping ratios of the six modes from the equivalent-radius formulas of seed Table A1.1 (Richart, Lysmer, Hall)."),
-    ("piles", "Piles", "Pile heads in plan and pile properties; each pile's head stiffness and damping from Novak's constants (seed Table A2.1), moved to the C.G. by TᵀKT and summed."),
-    ("loads", "Loads", "Load components at their points of application, each with its own period: constants, harmonic terms, or tables sampled over one period (crank angle at a speed). Moved to the C.G. by M += r × F."),
-    ("points", "Output points", "Named points whose motion is computed from the C.G. motion by seed Eq. 1."),
-    ("options", "Model options", "Choices of the model (products of inertia, inertia convention, impedance mode)."),
-    ("analysis", "Analysis options", "Harmonics kept, time-history points, resonance band."),
-    ("law", "Time law", "Constant, harmonic terms, or a table of values over one period. Table values are one per line; paste CSV or spreadsheet columns (the last column is used)."),
-];
-
-/// `(key, label)` for fields.
-const FIELD_LABELS: &[(&str, &str)] = &[
-    ("shear_modulus", "Shear modulus G"),
-    ("dof_names", "DOF names (comma-separated)"),
-    ("dof", "DOF"),
-    ("poisson_ratio", "Poisson's ratio ν"),
-    ("density", "Density ρ"),
-    ("mass", "Mass"),
-    ("length_x", "Length along x"),
-    ("width_y", "Width along y"),
-    ("depth", "Depth"),
-    ("speed_rpm", "Speed"),
-    ("period_deg", "Period (crank angle)"),
-    ("period_s", "Period"),
-    ("step_deg", "Step (crank angle)"),
-    ("step_s", "Step"),
-    ("omega_rad_s", "ω"),
-    ("freq_hz", "Frequency"),
-    ("radius", "Radius r₀"),
-    ("length", "Length L"),
-    ("youngs_modulus", "Young's modulus Eₚ"),
-];
-
-/// Fixed choices by key.
-const CHOICES: &[(&str, &[&str])] = &[
-    ("direction", &["fx", "fy", "fz", "mx", "my", "mz"]),
-    ("unit", &["SI", "kgf"]),
-];
-
-/// The quantity of a numeric field, from its key (and its parent's key for `[x, y, z]` lists).
-pub fn quantity_of(path: &str) -> Quantity {
-    let steps = json_path::parse(path).unwrap_or_default();
-    let keys: Vec<&str> = steps
-        .iter()
-        .filter_map(|s| match s {
-            json_path::Step::Key(k) => Some(k.as_str()),
-            json_path::Step::Index(_) => None,
-        })
-        .collect();
-    let key = keys.last().copied().unwrap_or("");
-    if keys
-        .iter()
-        .any(|k| matches!(*k, "mass" | "damping" | "stiffness"))
-        && keys.len() == 1
-    {
-        return Quantity::Plain; // general system matrices: model units
-    }
-    if keys.contains(&"values")
-        || keys.contains(&"harmonics") && matches!(key, "cos" | "sin" | "amplitude")
-    {
-        return Quantity::Plain; // load values: the law's own `unit`
-    }
-    if keys.contains(&"constant") {
-        return Quantity::Plain;
-    }
-    match key {
-        "speed_rpm" => Quantity::SpeedRpm,
-        "period_deg" | "step_deg" => Quantity::AngleDeg,
-        "period_s" | "step_s" | "window_s" => Quantity::Time,
-        "omega_rad_s" => Quantity::OmegaRadS,
-        "freq_hz" => Quantity::Hz,
-        "phase_rad" => Quantity::Plain,
-        k if k.contains("poisson") || k.contains("ratio") || k == "nu" || k.starts_with("a0") => {
-            Quantity::Ratio
-        }
-        k if k.contains("modulus") || k.ends_with("_pa") => Quantity::Modulus,
-        k if k.contains("density") => Quantity::Density,
-        k if k.contains("inertia") || k.starts_with('i') && k.len() <= 3 => Quantity::Inertia,
-        k if k == "mass" || k.ends_with("_kg") => Quantity::Mass,
-        k if k.contains("count")
-            || k.starts_with("n_")
-            || k.starts_with("max_")
-            || k == "rows"
-            || k == "columns" =>
-        {
-            Quantity::Count
-        }
-        _ => Quantity::Length,
-    }
-}
-
-/// How the field at `path` is edited, from its current value.
+/// How the field at `path` is edited: from the schema, and for lists (names or numbers) and
+/// fields the schema does not have, from the current value.
 pub fn kind_of(doc: &Value, path: &str) -> FieldKind {
-    let key = last_key(path);
-    if let Some((_, options)) = CHOICES.iter().find(|(k, _)| *k == key) {
-        return FieldKind::Choice(options);
+    match schema::field(path).map(|f| f.kind) {
+        Some(Kind::Number(q)) => return FieldKind::Number(q),
+        Some(Kind::Choice(choices)) => return FieldKind::Choice(choices),
+        Some(Kind::Bool) => return FieldKind::Bool,
+        Some(Kind::Text) => return FieldKind::Text,
+        Some(Kind::Group) if entry_kind(path) == Some(Kind::Text) => return FieldKind::Names,
+        Some(Kind::Group) | None => {}
     }
     match json_path::get(doc, path) {
         Some(Value::Bool(_)) => FieldKind::Bool,
@@ -231,17 +145,19 @@ pub fn kind_of(doc: &Value, path: &str) -> FieldKind {
             FieldKind::Names
         }
         Some(Value::Array(_)) => FieldKind::Table,
-        _ => FieldKind::Number(quantity_of(path)),
+        // Not a field of the case format (the solver names it): shown as typed, no unit.
+        _ => FieldKind::Number(Quantity::Plain),
     }
 }
 
-fn last_key(path: &str) -> &str {
-    path.rsplit('.')
-        .next()
-        .unwrap_or(path)
-        .split('[')
-        .next()
-        .unwrap_or("")
+/// What the entries of the list at `path` hold, by the schema.
+fn entry_kind(path: &str) -> Option<Kind> {
+    schema::field(&format!("{path}[0]")).map(|f| f.kind)
+}
+
+/// The schema's label of the field at `path`, else its key.
+fn label_of(path: &str, key: &str) -> String {
+    schema::field(path).map_or_else(|| humanize(key), |f| f.label.to_string())
 }
 
 /// Parse typed text for a field of `kind` into its JSON value (SI), or say what is wrong.
@@ -459,9 +375,9 @@ pub fn build(doc: &Value) -> Node {
     }
 }
 
-fn title_and_help(key: &str) -> (String, Option<&'static str>) {
-    match GROUP_HELP.iter().find(|(k, _, _)| *k == key) {
-        Some((_, title, help)) => (title.to_string(), Some(*help)),
+fn title_and_help(path: &str, key: &str) -> (String, Option<&'static str>) {
+    match schema::field(path) {
+        Some(f) => (f.label.to_string(), f.help),
         None => (humanize(key), None),
     }
 }
@@ -469,7 +385,7 @@ fn title_and_help(key: &str) -> (String, Option<&'static str>) {
 fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
     match value {
         Value::Object(map) => {
-            let (title, help) = title_and_help(key);
+            let (title, help) = title_and_help(path, key);
             let children = map
                 .iter()
                 .filter(|(k, _)| !HIDDEN_KEYS.contains(&k.as_str()))
@@ -482,33 +398,28 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
                 children,
             }
         }
-        Value::Array(items) if items.iter().all(Value::is_number) && is_point(key, items) => {
-            Node::Group {
-                path: path.to_string(),
-                title: humanize(key),
-                help: None,
-                children: ["x", "y", "z"]
-                    .iter()
-                    .take(items.len())
-                    .enumerate()
-                    .map(|(i, axis)| {
-                        Node::Field(Field {
-                            path: format!("{path}[{i}]"),
-                            label: axis.to_string(),
-                            kind: FieldKind::Number(Quantity::Length),
-                        })
+        Value::Array(items) if is_point(path, items) => Node::Group {
+            path: path.to_string(),
+            title: label_of(path, key),
+            help: None,
+            children: ["x", "y", "z"]
+                .iter()
+                .take(items.len())
+                .enumerate()
+                .map(|(i, axis)| {
+                    let path = format!("{path}[{i}]");
+                    Node::Field(Field {
+                        kind: kind_of(doc, &path),
+                        path,
+                        label: axis.to_string(),
                     })
-                    .collect(),
-            }
-        }
+                })
+                .collect(),
+        },
         Value::Array(items) if !items.is_empty() && items.iter().all(Value::is_array) => {
             Node::Matrix {
                 path: path.to_string(),
-                title: if key == "inertia" {
-                    "Own inertia tensor about its C.G. (kg·m²; diagonal ∫(y²+z²)dm…, off-diagonal −∫xy dm…)".into()
-                } else {
-                    humanize(key)
-                },
+                title: label_of(path, key),
                 shape: (
                     items.len(),
                     items
@@ -520,7 +431,7 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
             }
         }
         Value::Array(items) if !items.is_empty() && items.iter().all(Value::is_object) => {
-            let (title, help) = title_and_help(key);
+            let (title, help) = title_and_help(path, key);
             if let Some(columns) = flat_columns(path, items, doc) {
                 Node::Rows {
                     path: path.to_string(),
@@ -535,9 +446,12 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
                     .enumerate()
                     .map(|(i, item)| {
                         let name = item.get("name").and_then(Value::as_str).map(str::to_string);
-                        let mut n = node(&format!("{path}[{i}]"), key, item, doc);
+                        let item_path = format!("{path}[{i}]");
+                        let mut n = node(&item_path, key, item, doc);
                         if let Node::Group { title, help, .. } = &mut n {
-                            *title = name.unwrap_or_else(|| format!("{} {}", humanize(key), i + 1));
+                            *title = name.unwrap_or_else(|| {
+                                format!("{} {}", label_of(&item_path, key), i + 1)
+                            });
                             // The list's help is shown once, above its items.
                             *help = None;
                         }
@@ -554,23 +468,18 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
         }
         _ => Node::Field(Field {
             path: path.to_string(),
-            label: FIELD_LABELS
-                .iter()
-                .find(|(k, _)| *k == key)
-                .map(|(_, l)| l.to_string())
-                .unwrap_or_else(|| humanize(key)),
+            label: label_of(path, key),
             kind: kind_of(doc, path),
         }),
     }
 }
 
-fn is_point(key: &str, items: &[Value]) -> bool {
-    items.len() == 3
-        && (key.contains("position")
-            || key.contains("point")
-            || key.contains("centre")
-            || key.contains("center")
-            || key.ends_with("_m"))
+/// Whether the list at `path` is a point: `[x, y]` or `[x, y, z]`, whose entries the schema says
+/// are lengths (coordinates).
+fn is_point(path: &str, items: &[Value]) -> bool {
+    matches!(items.len(), 2 | 3)
+        && items.iter().all(Value::is_number)
+        && entry_kind(path) == Some(Kind::Number(Quantity::Length))
 }
 
 /// Columns of a list of flat records (scalars and `[x, y, z]` points only), or `None`.
@@ -582,22 +491,19 @@ fn flat_columns(
     let first = items[0].as_object()?;
     let mut columns = Vec::new();
     for (k, v) in first {
+        let at = format!("{path}[0].{k}");
         match v {
-            Value::Array(xs) if xs.iter().all(Value::is_number) && is_point(k, xs) => {
+            Value::Array(xs) if is_point(&at, xs) => {
                 for (i, axis) in ["x", "y", "z"].iter().take(xs.len()).enumerate() {
                     columns.push((
                         format!("{k}[{i}]"),
-                        format!("{} {axis}", humanize(k)),
-                        FieldKind::Number(Quantity::Length),
+                        format!("{} {axis}", label_of(&at, k)),
+                        kind_of(doc, &format!("{at}[{i}]")),
                     ));
                 }
             }
             Value::Object(_) | Value::Array(_) => return None,
-            _ => columns.push((
-                k.clone(),
-                humanize(k),
-                kind_of(doc, &format!("{path}[0].{k}")),
-            )),
+            _ => columns.push((k.clone(), label_of(&at, k), kind_of(doc, &at))),
         }
     }
     // Every row must have the same keys for a table.
@@ -625,6 +531,7 @@ mod tests {
     use super::*;
     use plinth_solver::tolerance::{assert_close, Tol};
     use serde_json::json;
+    use std::collections::BTreeSet;
 
     #[test]
     fn pasted_spreadsheet_columns_use_the_last_column_and_skip_a_header() {
@@ -701,7 +608,7 @@ mod tests {
         let doc = json!({
             "kind": "block", "name": "x",
             "soil": {"shear_modulus": 4.9e7, "poisson_ratio": 0.3},
-            "units": [{"name": "engine", "mass": 3603.0, "position_m": [0.0, 0.0, 0.0]}],
+            "units": [{"name": "engine", "mass": 3603.0, "position": [0.0, 0.0, 0.0]}],
             "stiffness": [[1.0, 2.0], [3.0, 4.0]]
         });
         let Node::Group { children, .. } = build(&doc) else {
@@ -725,5 +632,192 @@ mod tests {
             kind_of(&doc, "stiffness[0][1]"),
             FieldKind::Number(Quantity::Plain)
         );
+    }
+
+    /// Every case the picker offers, as JSON.
+    fn picker_cases() -> Vec<(&'static str, Value)> {
+        crate::state::case_names()
+            .into_iter()
+            .map(|n| {
+                let json = crate::state::case_json(n).expect("a built-in case");
+                (n, serde_json::from_str(json).expect("JSON"))
+            })
+            .collect()
+    }
+
+    /// Every path in `v` below `path` (objects, lists and leaves) with its value.
+    fn paths<'a>(v: &'a Value, path: &str, out: &mut Vec<(String, &'a Value)>) {
+        if !path.is_empty() {
+            out.push((path.to_string(), v));
+        }
+        match v {
+            Value::Object(map) => {
+                for (k, x) in map {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    paths(x, &p, out);
+                }
+            }
+            Value::Array(items) => {
+                for (i, x) in items.iter().enumerate() {
+                    paths(x, &format!("{path}[{i}]"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn every_field_of_every_case_offered_has_a_schema_entry() {
+        for (name, doc) in picker_cases() {
+            let mut all = Vec::new();
+            paths(&doc, "", &mut all);
+            for (p, _) in all {
+                assert!(
+                    schema::field(&p).is_some(),
+                    "{name}: no schema entry for `{p}`"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_enumeration_is_a_choice_and_only_names_are_free_text() {
+        const FREE_TEXT: &[&str] = &[
+            "name",
+            "description",
+            "dof_names[]",
+            "units[].name",
+            "loads[].name",
+            "loads[].point",
+            "loads[].dof",
+        ];
+        let mut enumerations = BTreeSet::new();
+        for (name, doc) in picker_cases() {
+            let mut all = Vec::new();
+            paths(&doc, "", &mut all);
+            for (p, v) in all {
+                let Value::String(text) = v else { continue };
+                let pattern = schema::field(&p).expect("an entry").path;
+                match kind_of(&doc, &p) {
+                    FieldKind::Choice(choices) => {
+                        assert!(
+                            choices.iter().any(|c| c.value == text),
+                            "{name}: {p} = {text} is one of its choices"
+                        );
+                        enumerations.insert(pattern);
+                    }
+                    FieldKind::Text => {
+                        assert!(FREE_TEXT.contains(&pattern), "{name}: {p} is free text")
+                    }
+                    other => panic!("{name}: {p} is a string edited as {other:?}"),
+                }
+            }
+        }
+        let expected = [
+            "kind",
+            "loads[].direction",
+            "loads[].law.table.unit",
+            "soil.inertia_axes",
+            "piles.properties.tip",
+            "piles.properties.axial_tip",
+            "piles.layout_origin",
+            "piles.soil_profile",
+            "piles.impedance",
+        ];
+        assert_eq!(enumerations, expected.into_iter().collect());
+    }
+
+    #[test]
+    fn quantities_and_units_come_from_the_schema_not_the_key() {
+        let doc = json!({"soil": {"radius_m": 1.0, "shear_modulus_mpa": 49.0}});
+        let table = [
+            ("soil.shear_modulus", Quantity::Modulus),
+            ("piles.properties.radius", Quantity::Length),
+            ("units[0].inertia[1][1]", Quantity::Inertia),
+            ("loads[0].law.table.values[3]", Quantity::Plain),
+            ("loads[0].law.harmonics[0].phase_rad", Quantity::AngleRad),
+            ("piles.reference_a0", Quantity::Ratio),
+            ("piles.layout[2].position[1]", Quantity::Length),
+            ("piles.grid.columns", Quantity::Count),
+            // Not fields of the format: no unit guessed from the name (the solver refuses them).
+            ("soil.radius_m", Quantity::Plain),
+            ("soil.shear_modulus_mpa", Quantity::Plain),
+        ];
+        for (path, quantity) in table {
+            assert_eq!(kind_of(&doc, path), FieldKind::Number(quantity), "{path}");
+        }
+        let unit = |path: &str, system| {
+            let label = String::new();
+            let kind = kind_of(&doc, path);
+            Field {
+                path: path.into(),
+                label,
+                kind,
+            }
+            .unit(system)
+        };
+        assert_eq!(unit("piles.reference_a0", UnitSystem::Si), "–");
+        assert_eq!(unit("soil.shear_modulus", UnitSystem::Kgf), "kgf/m²");
+        assert_eq!(unit("soil.density", UnitSystem::Si), "kg/m³");
+        assert_eq!(
+            unit("loads[0].law.harmonics[0].phase_rad", UnitSystem::Si),
+            "rad"
+        );
+    }
+
+    #[test]
+    fn pile_positions_are_plan_coordinates_and_tips_are_choices_in_words() {
+        let json = crate::state::case_json("paper-piles").expect("preset");
+        let doc: Value = serde_json::from_str(json).expect("JSON");
+        let Node::Group { children, .. } = build(&doc) else {
+            panic!("root is a group")
+        };
+        let Some(Node::Group {
+            children: piles, ..
+        }) = children
+            .iter()
+            .find(|n| matches!(n, Node::Group { path, .. } if path == "piles"))
+        else {
+            panic!("a piles group")
+        };
+        let length = FieldKind::Number(Quantity::Length);
+        let layout = piles.iter().find_map(|n| match n {
+            Node::Rows {
+                path,
+                columns,
+                n_rows,
+                ..
+            } if path == "piles.layout" => Some((columns.clone(), *n_rows)),
+            _ => None,
+        });
+        assert_eq!(
+            layout,
+            Some((
+                vec![
+                    ("position[0]".into(), "Position x".into(), length),
+                    ("position[1]".into(), "Position y".into(), length),
+                ],
+                4
+            ))
+        );
+        let FieldKind::Choice(tips) = kind_of(&doc, "piles.properties.tip") else {
+            panic!("the tip is a choice")
+        };
+        let hinged = tips.iter().find(|c| c.value == "hinged").expect("hinged");
+        assert_eq!(hinged.label, "hinged tip");
+        // The select's value is the JSON value: choosing writes it into the case.
+        let mut app = crate::state::App::new("paper-piles");
+        let path = "piles.properties.axial_tip".to_string();
+        let msg = crate::state::Msg::SetChoice {
+            path: path.clone(),
+            value: "end_bearing".into(),
+        };
+        crate::state::update(&mut app, msg);
+        assert_eq!(json_path::get(&app.doc, &path), Some(&json!("end_bearing")));
+        assert!(app.field_problems.is_empty() && app.results.is_some());
     }
 }

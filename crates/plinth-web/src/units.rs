@@ -2,8 +2,11 @@
 //!
 //! The model is always SI; a field shows `si_value / factor` in the chosen system and a typed
 //! value becomes `typed * factor`. 1 kgf = 9.80665 N exactly (standard gravity, 3rd CGPM 1901).
+//! What a field holds is the solver's [`Quantity`] from the case schema; its labels and factors
+//! in each system are here.
 
 use plinth_solver::case::law::KGF_N;
+pub use plinth_solver::case::schema::Quantity;
 use serde::{Deserialize, Serialize};
 
 /// Which set of units the page shows.
@@ -15,44 +18,21 @@ pub enum UnitSystem {
     Kgf,
 }
 
-/// What physical quantity a field holds (decides its unit label and conversion).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Quantity {
-    /// Length or coordinate (m).
-    Length,
-    /// Mass (kg).
-    Mass,
-    /// Mass moment of inertia (kg·m²).
-    Inertia,
-    /// Soil shear modulus or pile Young's modulus (Pa).
-    Modulus,
-    /// Mass density (kg/m³); in the kgf system shown as unit weight (kgf/m³, numerically equal).
-    Density,
-    /// Force (N).
-    Force,
-    /// Moment (N·m).
-    Moment,
-    /// A dimensionless number (Poisson's ratio, damping ratio, a0).
-    Ratio,
-    /// Crank angle (degrees).
-    AngleDeg,
-    /// Machine speed (rpm).
-    SpeedRpm,
-    /// Time or period (s).
-    Time,
-    /// Circular frequency (rad/s).
-    OmegaRadS,
-    /// Frequency (Hz).
-    Hz,
-    /// A whole count (rows, harmonics).
-    Count,
-    /// A matrix entry of a general system (model units).
-    Plain,
+/// How a [`Quantity`] is shown: its unit label in each system and the conversion to SI. The
+/// quantity of every field comes from the case format's schema (`plinth_solver::case::schema`).
+pub trait DisplayUnits: Copy {
+    /// `(label, factor)`: the unit label and the factor from a shown value to SI.
+    fn unit(self, system: UnitSystem) -> (&'static str, f64);
+
+    /// Text for an SI value in `system`, with enough digits to round-trip what a user typed.
+    fn format(self, si: f64, system: UnitSystem) -> String;
+
+    /// Parse typed text in `system` into SI, or say what is wrong.
+    fn parse(self, text: &str, system: UnitSystem) -> Result<f64, String>;
 }
 
-impl Quantity {
-    /// `(label, factor)`: the unit label and the factor from a shown value to SI.
-    pub fn unit(self, system: UnitSystem) -> (&'static str, f64) {
+impl DisplayUnits for Quantity {
+    fn unit(self, system: UnitSystem) -> (&'static str, f64) {
         use Quantity::*;
         match (self, system) {
             (Length, _) => ("m", 1.0),
@@ -60,6 +40,7 @@ impl Quantity {
             (Inertia, _) => ("kg·m²", 1.0),
             (Modulus, UnitSystem::Si) => ("MPa", 1e6),
             (Modulus, UnitSystem::Kgf) => ("kgf/m²", KGF_N),
+            // Shown as unit weight in the kgf system: numerically equal.
             (Density, UnitSystem::Si) => ("kg/m³", 1.0),
             (Density, UnitSystem::Kgf) => ("kgf/m³ (unit weight)", 1.0),
             (Force, UnitSystem::Si) => ("kN", 1e3),
@@ -68,23 +49,23 @@ impl Quantity {
             (Moment, UnitSystem::Kgf) => ("kgf·m", KGF_N),
             (Ratio, _) => ("–", 1.0),
             (AngleDeg, _) => ("°", 1.0),
+            (AngleRad, _) => ("rad", 1.0),
             (SpeedRpm, _) => ("rpm", 1.0),
             (Time, _) => ("s", 1.0),
             (OmegaRadS, _) => ("rad/s", 1.0),
             (Hz, _) => ("Hz", 1.0),
             (Count, _) => ("", 1.0),
+            // The case's own units (a general system's, a load law's `unit`): shown as given.
             (Plain, _) => ("", 1.0),
         }
     }
 
-    /// Text for an SI value in `system`, with enough digits to round-trip what a user typed.
-    pub fn format(self, si: f64, system: UnitSystem) -> String {
+    fn format(self, si: f64, system: UnitSystem) -> String {
         let (_, factor) = self.unit(system);
         format_number(si / factor)
     }
 
-    /// Parse typed text in `system` into SI, or say what is wrong.
-    pub fn parse(self, text: &str, system: UnitSystem) -> Result<f64, String> {
+    fn parse(self, text: &str, system: UnitSystem) -> Result<f64, String> {
         let (label, factor) = self.unit(system);
         let value = parse_number(text)?;
         if self == Quantity::Count && (value.fract() != 0.0 || value < 0.0) {

@@ -3,7 +3,7 @@
 use crate::chart::{ChartSpec, Series, Style};
 use crate::json_path;
 use crate::state::App;
-use crate::units::{format_number, Quantity};
+use crate::units::{format_number, DisplayUnits as _, Quantity};
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;
