@@ -645,9 +645,11 @@ mod tests {
             .collect()
     }
 
-    /// Every path in `v` below `path` (objects, lists and leaves) with its value.
+    /// Every path in `v` below `path` (objects, lists and leaves) with its value, but the rows of
+    /// a matrix (a list in a list), which the form does not name.
     fn paths<'a>(v: &'a Value, path: &str, out: &mut Vec<(String, &'a Value)>) {
-        if !path.is_empty() {
+        let matrix_row = v.is_array() && path.ends_with(']');
+        if !path.is_empty() && !matrix_row {
             out.push((path.to_string(), v));
         }
         match v {

@@ -309,7 +309,9 @@ const INERTIA_LABEL: &str =
 
 use Quantity as Q;
 
-/// Every field of every case kind (one per line: a table, not formatted as code).
+/// Every field of every case kind, one per line (a table, not formatted as code). The rows of a
+/// matrix have no entry of their own: the matrix (`stiffness`) and its entries (`stiffness[][]`)
+/// do.
 #[rustfmt::skip]
 pub static FIELDS: &[FieldSchema] = &[
     // Every kind.
@@ -321,13 +323,10 @@ pub static FIELDS: &[FieldSchema] = &[
     group("dof_names", "DOF names (comma-separated)"),
     text("dof_names[]", "DOF name"),
     group("mass", "Mass"),
-    group("mass[]", "Row of M"),
     num("mass[][]", "Entry of M", Q::Plain),
     group("damping", "Damping"),
-    group("damping[]", "Row of C"),
     num("damping[][]", "Entry of C", Q::Plain),
     group("stiffness", "Stiffness"),
-    group("stiffness[]", "Row of K"),
     num("stiffness[][]", "Entry of K", Q::Plain),
     text("loads[].dof", "DOF"),
     // A block on soil (case::block), and the block of a pile case.
@@ -338,7 +337,6 @@ pub static FIELDS: &[FieldSchema] = &[
     group("units[].position", "Position"),
     num("units[].position[]", "Coordinate", Q::Length),
     group("units[].inertia", INERTIA_LABEL),
-    group("units[].inertia[]", "Row of the inertia tensor"),
     num("units[].inertia[][]", "Entry of the inertia tensor", Q::Inertia),
     group_help("block", "Foundation block", BLOCK_HELP),
     bounded("block.size_x", "Size x", Q::Length, &POSITIVE),
@@ -449,9 +447,11 @@ mod tests {
         serde_json::from_str(crate::presets::get(name).expect("preset")).expect("JSON")
     }
 
-    /// Every path in `v` below `path` (objects, lists and leaves), `path` itself included.
+    /// Every path in `v` below `path` (objects, lists and leaves), `path` itself included, but
+    /// the rows of a matrix (a list in a list: the form names the matrix and its entries only).
     fn paths(v: &Value, path: &str, out: &mut Vec<String>) {
-        if !path.is_empty() {
+        let matrix_row = v.is_array() && path.ends_with(']');
+        if !path.is_empty() && !matrix_row {
             out.push(path.to_string());
         }
         match v {
