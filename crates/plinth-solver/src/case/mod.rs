@@ -7,7 +7,9 @@
 pub mod block;
 pub mod general;
 pub mod law;
+pub mod path;
 pub mod piles;
+pub mod schema;
 
 use crate::error::InputProblem;
 use serde::{Deserialize, Serialize};

@@ -4,7 +4,7 @@ pub mod sections;
 
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
-use crate::units::{format_number, Quantity};
+use crate::units::{format_number, DisplayUnits as _, Quantity};
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;

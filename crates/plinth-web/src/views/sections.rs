@@ -5,9 +5,8 @@
 //! solver's typed [`Sections`].
 
 use super::Table;
-use crate::units::{format_number, Quantity, UnitSystem};
-use plinth_solver::novak::{AxialTip, SoilProfile};
-use plinth_solver::piles::{ImpedanceMode, PileTip};
+use crate::units::{format_number, DisplayUnits as _, Quantity, UnitSystem};
+use plinth_solver::case::schema;
 use plinth_solver::report::{HeadForces, MassPropertiesReport, PileGroupReport, Sections};
 use plinth_solver::report::{PileConstantsRow, SoilConstantsRow};
 use plinth_solver::soil::SoilMode;
@@ -187,22 +186,15 @@ fn soil_tables(rows: &[SoilConstantsRow], units: UnitSystem, out: &mut Vec<Table
     }
 }
 
-/// A bending tip condition in words.
-pub fn pile_tip(tip: PileTip) -> &'static str {
-    match tip {
-        PileTip::Hinged => "hinged",
-        PileTip::Fixed => "fixed",
-        PileTip::Free => "free",
-        PileTip::Static => "static load (hinged, no pile inertia)",
-    }
-}
-
-/// A vertical tip condition in words.
-pub fn axial_tip(tip: AxialTip) -> &'static str {
-    match tip {
-        AxialTip::Floating => "floating",
-        AxialTip::EndBearing => "end bearing",
-    }
+/// The words the case format's schema gives the value `value` of the enumeration at `path`
+/// (`piles.properties.tip`, `hinged` → "hinged tip"); its JSON text where it has none.
+fn chosen<T: serde::Serialize>(path: &str, value: T) -> String {
+    let json = serde_json::to_value(value).unwrap_or_default();
+    let text = json.as_str().unwrap_or_default();
+    schema::field(path)
+        .and_then(|f| f.choices().iter().find(|c| c.value == text))
+        .map_or(text, |c| c.label)
+        .to_string()
 }
 
 /// Where a pile was given, in words: `piles.layout[2]` → "layout, row 3".
@@ -245,8 +237,8 @@ fn pile_tables(piles: &[PileConstantsRow], units: UnitSystem, out: &mut Vec<Tabl
                     val(l, p.length_m, units),
                     format_number(p.slenderness_l_over_r0),
                     format_number(p.modulus_ratio_ep_over_g),
-                    pile_tip(p.tip).into(),
-                    axial_tip(p.axial_tip).into(),
+                    chosen("piles.properties.tip", p.tip),
+                    chosen("piles.properties.axial_tip", p.axial_tip),
                 ]);
                 row
             })
@@ -368,11 +360,7 @@ fn group_tables(g: &PileGroupReport, units: UnitSystem, out: &mut Vec<Table>) {
         rows: vec![
             vec![
                 "impedances".into(),
-                match g.impedance {
-                    ImpedanceMode::Constant => "constant (Novak's constants at a₀, the seed's)",
-                    ImpedanceMode::FrequencyDependent => "frequency dependent (at every harmonic)",
-                }
-                .into(),
+                chosen("piles.impedance", g.impedance),
                 String::new(),
             ],
             vec![
@@ -382,11 +370,7 @@ fn group_tables(g: &PileGroupReport, units: UnitSystem, out: &mut Vec<Table>) {
             ],
             vec![
                 "soil profile".into(),
-                match g.soil_profile {
-                    SoilProfile::Homogeneous => "homogeneous",
-                    SoilProfile::Parabolic => "parabolic (G at the tip)",
-                }
-                .into(),
+                chosen("piles.soil_profile", g.soil_profile),
                 String::new(),
             ],
             vec![
