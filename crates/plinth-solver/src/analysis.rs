@@ -18,7 +18,7 @@ use crate::steady_state::{
     solve_spectrum, SteadyState, SteadyStateOptions, Stiffness, TimeHistory,
 };
 use crate::system::{Assembled, LinearSystem};
-use std::f64::consts::TAU;
+use crate::warning::Warning;
 
 /// What to compute. There is no `Default`: [`AnalysisOptions::full`] and
 /// [`AnalysisOptions::sweep`] give documented sets.
@@ -126,8 +126,8 @@ pub struct Analysis {
     pub harmonics_needed: Option<Vec<usize>>,
     /// The load tables and their harmonic content, when `harmonics_accuracy` is set.
     pub load_tables: Vec<TableSummary>,
-    /// Plain-language warnings.
-    pub warnings: Vec<String>,
+    /// Warnings (their `Display` is for people).
+    pub warnings: Vec<Warning>,
 }
 
 /// The harmonic content of one load table.
@@ -212,22 +212,18 @@ pub(crate) fn analyze_spectrum(
         let stab = match stability(system) {
             Ok(s) => {
                 if !s.is_stable() {
-                    warnings.push(format!("the system is {}", s.describe()));
+                    warnings.push(Warning::Unstable {
+                        description: s.describe(),
+                    });
                 }
                 Some(s)
             }
             Err(StabilityError::SingularMass) => {
-                warnings.push(
-                    "the mass matrix M is singular, so stability (first-order eigenvalues) was not assessed"
-                        .to_string(),
-                );
+                warnings.push(Warning::SingularMass);
                 None
             }
             Err(StabilityError::NoConvergence) => {
-                warnings.push(
-                    "the eigenvalue computation for stability did not converge; stability was not assessed"
-                        .to_string(),
-                );
+                warnings.push(Warning::StabilityNotConverged);
                 None
             }
         };
@@ -237,18 +233,15 @@ pub(crate) fn analyze_spectrum(
                 non_positive,
             } => {
                 if non_positive > 0 {
-                    warnings.push(format!(
-                        "{non_positive} undamped mode(s) have ω² ≤ 0: K is not positive definite, so the system is statically unstable in those directions"
-                    ));
+                    warnings.push(Warning::NonPositiveModes {
+                        count: non_positive,
+                    });
                 }
                 Some(modes)
             }
             Modes::NotSymmetric => None,
             Modes::MassNotPositiveDefinite => {
-                warnings.push(
-                    "M is symmetric but not positive definite, so undamped natural frequencies are not defined"
-                        .to_string(),
-                );
+                warnings.push(Warning::MassNotPositiveDefinite);
                 None
             }
         };
@@ -275,15 +268,14 @@ pub(crate) fn analyze_spectrum(
                         .abs()
                         .total_cmp(&(b / mode.omega_rad_s - 1.0).abs())
                 }) {
-                    warnings.push(format!(
-                        "resonance: {} load harmonic(s) lie within ±{:.0} % of the undamped natural frequency {:.4} Hz (mode dominated by {}); the closest is {:.4} Hz ({:+.1} %)",
-                        near.len(),
-                        options.resonance_band * 100.0,
-                        mode.freq_hz,
-                        mode.dominant_dof,
-                        closest / TAU,
-                        (closest / mode.omega_rad_s - 1.0) * 100.0
-                    ));
+                    warnings.push(Warning::Resonance {
+                        harmonics: near.len(),
+                        band: options.resonance_band,
+                        mode_freq_hz: mode.freq_hz,
+                        dominant_dof: mode.dominant_dof.clone(),
+                        closest_omega_rad_s: closest,
+                        mode_omega_rad_s: mode.omega_rad_s,
+                    });
                 }
             }
         }

@@ -36,3 +36,4 @@ pub mod steady_state;
 pub mod sweep;
 pub mod system;
 pub mod tolerance;
+pub mod warning;

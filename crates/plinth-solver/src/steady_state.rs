@@ -17,6 +17,7 @@ use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectru
 use crate::load::LoadComponent;
 use crate::signal::{amplitude_stats, AmplitudeStats, Evaluator};
 use crate::system::{DynamicStiffness, LinearSystem};
+use crate::warning::Warning;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use serde::Serialize;
@@ -126,8 +127,8 @@ pub struct SteadyState {
     pub harmonics: Vec<HarmonicResponse>,
     /// Common period or window.
     pub period: CommonPeriod,
-    /// Plain-language warnings (quasi-periodic load, ill-conditioned solves).
-    pub warnings: Vec<String>,
+    /// Warnings (quasi-periodic load, ill-conditioned solves).
+    pub warnings: Vec<Warning>,
 }
 
 /// Samples of the response over the period (or window).
@@ -362,7 +363,7 @@ pub fn steady_state_linear(
 pub fn common_period(
     spectrum: &LoadSpectrum,
     options: &SteadyStateOptions,
-) -> (CommonPeriod, Option<String>) {
+) -> (CommonPeriod, Option<Warning>) {
     let mut fundamentals = spectrum.fundamentals_rad_s.clone();
     crate::order::sort_by_f64_key(&mut fundamentals, |&f| f);
     fundamentals.dedup_by(|a, b| (*a - *b).abs() <= options.merge_rel_tol * a.abs());
@@ -407,12 +408,13 @@ pub fn common_period(
                     kind: PeriodKind::QuasiPeriodic,
                     fundamental_omega_rad_s: None,
                 },
-                Some(format!(
-                    "the load periods are not rational multiples of each other (within {:.0e}, denominators up to {}, common period at most {MAX_PERIODIC_MULTIPLE} cycles of the fundamental), so the response is quasi-periodic: it never repeats exactly; it is described over a window of {window:.6} s{}",
-                    options.commensurate_rel_tol,
-                    options.max_period_denominator,
-                    if options.window_s.is_some() { "" } else { " (20 times the longest component period; set a window to change it)" }
-                )),
+                Some(Warning::QuasiPeriodic {
+                    commensurate_rel_tol: options.commensurate_rel_tol,
+                    max_denominator: options.max_period_denominator,
+                    max_multiple: MAX_PERIODIC_MULTIPLE,
+                    window_s: window,
+                    window_given: options.window_s.is_some(),
+                }),
             )
         }
     }
@@ -510,9 +512,7 @@ pub fn solve_spectrum(
             });
         }
         if rcond < options.ill_conditioning_rcond {
-            warnings.push(format!(
-                "the static solve K A0 = F0 is ill-conditioned (reciprocal condition number {rcond:.1e}): the static response may carry large round-off errors"
-            ));
+            warnings.push(Warning::IllConditionedStatic { rcond });
         }
         for (r, f) in rhs.iter_mut().zip(spectrum.mean.iter()) {
             *r = Complex64::new(*f, 0.0);
@@ -528,14 +528,12 @@ pub fn solve_spectrum(
         let worst = ill
             .iter()
             .fold(ill[0], |b, x| if x.1 < b.1 { *x } else { b });
-        warnings.push(format!(
-            "{} harmonic solve(s) are ill-conditioned (reciprocal condition number below {:.0e}); the worst is at {:.6} rad/s ({:.6} Hz) with {:.1e}: the response there may carry large round-off errors",
-            ill.len(),
-            options.ill_conditioning_rcond,
-            worst.0,
-            worst.0 / TAU,
-            worst.1
-        ));
+        warnings.push(Warning::IllConditionedHarmonics {
+            count: ill.len(),
+            threshold: options.ill_conditioning_rcond,
+            worst_omega_rad_s: worst.0,
+            worst_rcond: worst.1,
+        });
     }
     Ok(SteadyState {
         dof_names: dof_names.to_vec(),

@@ -6,10 +6,15 @@ use plinth_solver::stability::{stability, undamped_modes, Modes, StabilityClass}
 use plinth_solver::system::Assembled;
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_solver::warning::Warning;
 use plinth_tests::model::{harmonics, load_on, system};
 use std::f64::consts::TAU;
 
 /// `cos ωt` (unit amplitude) on DOF `d` of `n`.
+fn is_resonance(w: &Warning) -> bool {
+    matches!(w, Warning::Resonance { .. })
+}
+
 fn harmonic_on(n: usize, d: usize, omega_rad_s: f64) -> LoadComponent {
     load_on(n, d, "F", harmonics(&[(omega_rad_s, 1.0, 0.0)]))
 }
@@ -96,10 +101,10 @@ fn resonance_warning_follows_the_band() {
         let a = assembled(sys.clone(), vec![harmonic_on(1, 0, TAU * 11.0)]);
         analyze_assembled(&a, &opts).unwrap().warnings
     };
-    assert!(run(0.2)
-        .iter()
-        .any(|w| w.contains("resonance") && w.contains("10.0000 Hz")));
-    assert!(!run(0.05).iter().any(|w| w.contains("resonance")));
+    // The mode named is the 10 Hz one (to the 4 decimals the warning prints).
+    assert!(run(0.2).iter().any(|w| matches!(w,
+        Warning::Resonance { mode_freq_hz, .. } if (mode_freq_hz - 10.0).abs() < 5e-5)));
+    assert!(!run(0.05).iter().any(is_resonance));
 }
 
 #[test]
@@ -119,8 +124,8 @@ fn resonance_warning_needs_the_load_to_excite_the_mode() {
             .unwrap()
             .warnings
     };
-    assert!(warn(0).iter().any(|w| w.contains("resonance")));
-    assert!(!warn(1).iter().any(|w| w.contains("resonance")));
+    assert!(warn(0).iter().any(is_resonance));
+    assert!(!warn(1).iter().any(is_resonance));
 }
 
 #[test]
@@ -138,7 +143,9 @@ fn near_singular_harmonic_solve_warns_about_conditioning() {
     let a = assembled(sys, vec![harmonic_on(2, 0, wn)]);
     let out = analyze_assembled(&a, &AnalysisOptions::full()).unwrap();
     assert!(
-        out.warnings.iter().any(|w| w.contains("ill-conditioned")),
+        out.warnings
+            .iter()
+            .any(|w| matches!(w, Warning::IllConditionedHarmonics { .. })),
         "{:?}",
         out.warnings
     );

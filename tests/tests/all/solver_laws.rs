@@ -9,6 +9,7 @@ use plinth_solver::steady_state::{
 };
 use plinth_solver::system::LinearSystem;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_solver::warning::Warning;
 use plinth_tests::data;
 use plinth_tests::model::{harmonics, load_on};
 use std::f64::consts::TAU;
@@ -215,7 +216,10 @@ fn incommensurate_periods_are_quasi_periodic_with_a_warning() {
     ];
     let ss = solve(&sys, &loads);
     assert_eq!(ss.period.kind, PeriodKind::QuasiPeriodic);
-    assert!(ss.warnings.iter().any(|w| w.contains("quasi-periodic")));
+    assert!(ss
+        .warnings
+        .iter()
+        .any(|w| matches!(w, Warning::QuasiPeriodic { .. })));
     // Default window: 20 × the longest period 2π/10 s.
     assert_close(
         "window",

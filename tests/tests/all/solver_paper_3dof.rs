@@ -4,6 +4,7 @@ use plinth_solver::analysis::{analyze, AnalysisOptions};
 use plinth_solver::integrate::{verify, IntegrationMode, IntegratorOptions, VerificationMethod};
 use plinth_solver::stability::StabilityClass;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_solver::warning::Warning;
 use plinth_tests::cases::preset;
 
 fn paper() -> plinth_solver::analysis::Analysis {
@@ -32,10 +33,9 @@ fn instability_is_reported_with_its_growth_rate() {
     let lead = st.eigenvalues[0];
     assert_close("growth rate", lead.re, 6.66, Tol::abs(0.005));
     assert_close("imaginary part", lead.im, 0.0, Tol::abs(1e-9));
-    assert!(a
-        .warnings
-        .iter()
-        .any(|w| w.contains("unstable") && w.contains("not reached from rest")));
+    assert!(a.warnings.iter().any(|w| matches!(w,
+        Warning::Unstable { description }
+            if description.contains("unstable") && description.contains("not reached from rest"))));
 }
 
 #[test]

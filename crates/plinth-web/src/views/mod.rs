@@ -10,6 +10,7 @@ use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;
 use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::steady_state::SteadyState;
+use plinth_solver::warning::Warning;
 use serde_json::Value;
 
 /// Points of the time-history chart over one period.
@@ -609,19 +610,17 @@ pub fn messages(app: &App) -> Vec<(bool, String)> {
         .map(|p| (true, p.clone()))
         .collect();
     if let Some(results) = &app.results {
-        let mut stability_said = None;
-        if let Some(s) = &results.analysis.stability {
+        let stability_said = results.analysis.stability.as_ref().map(|s| {
             out.push((!s.is_stable(), s.describe()));
-            // The solver also lists an unstable system among its warnings: say it once.
-            stability_said = Some(format!("the system is {}", s.describe()));
-        }
+        });
         out.extend(
             results
                 .analysis
                 .warnings
                 .iter()
-                .filter(|w| stability_said.as_ref() != Some(*w))
-                .map(|w| (true, w.clone())),
+                // An unstable system is said once, by the stability line above.
+                .filter(|w| !(stability_said.is_some() && matches!(w, Warning::Unstable { .. })))
+                .map(|w| (true, w.to_string())),
         );
     }
     if app.stale {

@@ -1,0 +1,137 @@
+//! What an analysis warns about, typed: callers match on the kind, people read its `Display`.
+
+use std::f64::consts::TAU;
+use std::fmt;
+
+/// One warning of an analysis or a steady-state solve.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Warning {
+    /// Free vibrations grow: the system is unstable (the seed's Eq. 14 example is).
+    Unstable {
+        /// The stability in words ([`crate::stability::Stability::describe`]).
+        description: String,
+    },
+    /// M is singular, so the first-order eigenvalues (stability) were not computed.
+    SingularMass,
+    /// The eigenvalue computation for stability did not converge.
+    StabilityNotConverged,
+    /// Undamped modes with ω² ≤ 0: K is not positive definite.
+    NonPositiveModes {
+        /// How many.
+        count: usize,
+    },
+    /// M is symmetric but not positive definite: no undamped natural frequencies.
+    MassNotPositiveDefinite,
+    /// Load harmonics that do work on a mode lie near its undamped natural frequency.
+    Resonance {
+        /// How many harmonics lie in the band.
+        harmonics: usize,
+        /// The relative band (0.2 is ±20 %).
+        band: f64,
+        /// The mode's undamped natural frequency (Hz).
+        mode_freq_hz: f64,
+        /// The DOF that dominates the mode.
+        dominant_dof: String,
+        /// The closest harmonic (rad/s).
+        closest_omega_rad_s: f64,
+        /// The mode's circular frequency (rad/s).
+        mode_omega_rad_s: f64,
+    },
+    /// The load periods are incommensurate: the response is described over a window.
+    QuasiPeriodic {
+        /// Relative tolerance of the commensurability test.
+        commensurate_rel_tol: f64,
+        /// Largest denominator tried.
+        max_denominator: u64,
+        /// Largest multiple of the fundamental a common period may be.
+        max_multiple: u64,
+        /// The window (s).
+        window_s: f64,
+        /// Whether the window was given (else 20 times the longest period).
+        window_given: bool,
+    },
+    /// The static solve `K A0 = F0` is ill-conditioned.
+    IllConditionedStatic {
+        /// Its reciprocal condition number.
+        rcond: f64,
+    },
+    /// Some harmonic solves are ill-conditioned.
+    IllConditionedHarmonics {
+        /// How many.
+        count: usize,
+        /// The reciprocal condition number below which a solve counts.
+        threshold: f64,
+        /// The worst one's frequency (rad/s).
+        worst_omega_rad_s: f64,
+        /// The worst one's reciprocal condition number.
+        worst_rcond: f64,
+    },
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Warning::Unstable { description } => write!(f, "the system is {description}"),
+            Warning::SingularMass => write!(
+                f,
+                "the mass matrix M is singular, so stability (first-order eigenvalues) was not assessed"
+            ),
+            Warning::StabilityNotConverged => write!(
+                f,
+                "the eigenvalue computation for stability did not converge; stability was not assessed"
+            ),
+            Warning::NonPositiveModes { count } => write!(
+                f,
+                "{count} undamped mode(s) have ω² ≤ 0: K is not positive definite, so the system is statically unstable in those directions"
+            ),
+            Warning::MassNotPositiveDefinite => write!(
+                f,
+                "M is symmetric but not positive definite, so undamped natural frequencies are not defined"
+            ),
+            Warning::Resonance {
+                harmonics,
+                band,
+                mode_freq_hz,
+                dominant_dof,
+                closest_omega_rad_s,
+                mode_omega_rad_s,
+            } => write!(
+                f,
+                "resonance: {harmonics} load harmonic(s) lie within ±{:.0} % of the undamped natural frequency {mode_freq_hz:.4} Hz (mode dominated by {dominant_dof}); the closest is {:.4} Hz ({:+.1} %)",
+                band * 100.0,
+                closest_omega_rad_s / TAU,
+                (closest_omega_rad_s / mode_omega_rad_s - 1.0) * 100.0
+            ),
+            Warning::QuasiPeriodic {
+                commensurate_rel_tol,
+                max_denominator,
+                max_multiple,
+                window_s,
+                window_given,
+            } => write!(
+                f,
+                "the load periods are not rational multiples of each other (within {commensurate_rel_tol:.0e}, denominators up to {max_denominator}, common period at most {max_multiple} cycles of the fundamental), so the response is quasi-periodic: it never repeats exactly; it is described over a window of {window_s:.6} s{}",
+                if *window_given {
+                    ""
+                } else {
+                    " (20 times the longest component period; set a window to change it)"
+                }
+            ),
+            Warning::IllConditionedStatic { rcond } => write!(
+                f,
+                "the static solve K A0 = F0 is ill-conditioned (reciprocal condition number {rcond:.1e}): the static response may carry large round-off errors"
+            ),
+            Warning::IllConditionedHarmonics {
+                count,
+                threshold,
+                worst_omega_rad_s,
+                worst_rcond,
+            } => write!(
+                f,
+                "{count} harmonic solve(s) are ill-conditioned (reciprocal condition number below {threshold:.0e}); the worst is at {worst_omega_rad_s:.6} rad/s ({:.6} Hz) with {worst_rcond:.1e}: the response there may carry large round-off errors",
+                worst_omega_rad_s / TAU
+            ),
+        }
+    }
+}
