@@ -248,8 +248,13 @@ fn add_option(doc: &Document, s: &HtmlSelectElement, value: &str, label: &str) {
 
 /// Apply a message and redraw what it needs; timings go to the status line.
 fn dispatch(msg: Msg) {
+    dispatch_timed(msg);
+}
+
+/// `dispatch`, returning the time `update` took (ms).
+fn dispatch_timed(msg: Msg) -> f64 {
     let Some(app) = APP.with(|a| a.borrow().clone()) else {
-        return;
+        return 0.0;
     };
     let t0 = now_ms();
     let redraw = state::update(&mut app.borrow_mut(), msg);
@@ -272,6 +277,7 @@ fn dispatch(msg: Msg) {
     if let Some(storage) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
         let _ = storage.set_item(STORAGE_KEY, &app.case_json());
     }
+    t1 - t0
 }
 
 fn set_status(app: &App, solve_ms: f64, draw_ms: f64) {
@@ -375,9 +381,10 @@ fn install_listeners(doc: &Document) {
     );
 }
 
-/// Tick: solve by Fourier and integrate in time, both timed, then show the overlay and the table.
+/// Tick: the update solves by Fourier again, then the page integrates in time, both timed,
+/// and hands the comparison to the state, which shows the overlay and the table.
 fn run_overlay(on: bool) {
-    dispatch(Msg::SetOverlay(on));
+    let fourier_ms = dispatch_timed(Msg::SetOverlay(on));
     if !on {
         return;
     }
@@ -385,16 +392,13 @@ fn run_overlay(on: bool) {
         return;
     };
     let t0 = now_ms();
-    state::solve(&mut app.borrow_mut(), false);
-    let t1 = now_ms();
     let result = state::cross_check(&app.borrow());
-    let t2 = now_ms();
-    app.borrow_mut().cross_check = Some(state::CrossCheck {
+    let integration_ms = now_ms() - t0;
+    dispatch(Msg::CrossChecked(state::CrossCheck {
         result,
-        fourier_ms: t1 - t0,
-        integration_ms: t2 - t1,
-    });
-    render_outputs(&app.borrow(), false);
+        fourier_ms,
+        integration_ms,
+    }));
 }
 
 fn with_app(f: impl FnOnce(&App)) {

@@ -75,7 +75,7 @@ pub struct Results {
 }
 
 /// The built-in time integration run against the Fourier result (the seed's comparison).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CrossCheck {
     /// The comparison, or why it could not be made.
     pub result: Result<Verification, String>,
@@ -207,8 +207,12 @@ pub enum Msg {
     SelectPoint(Option<String>),
     /// Show the preview of load component `index`.
     SelectLoad(usize),
-    /// Overlay the built-in time integration.
+    /// Overlay the built-in time integration. Ticking it solves the case again (the same
+    /// result), so that the page can time the Fourier solve beside the integration.
     SetOverlay(bool),
+    /// The time-integration cross-check the page ran (`cross_check`) and timed; kept while the
+    /// overlay is on.
+    CrossChecked(CrossCheck),
     /// Replace the case by imported JSON text.
     Import(String),
     /// Replace the pile layout by a rows × columns grid (texts as typed).
@@ -558,8 +562,16 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
         },
         Msg::SetOverlay(on) => {
             app.view.overlay_integration = on;
-            if !on {
+            if on {
+                solve(app, false);
+            } else {
                 app.cross_check = None;
+            }
+            return redraw;
+        }
+        Msg::CrossChecked(check) => {
+            if app.view.overlay_integration {
+                app.cross_check = Some(check);
             }
             return redraw;
         }
@@ -768,7 +780,7 @@ fn page_integrator_options() -> IntegratorOptions {
 }
 
 /// Run the built-in time integration on the current case and compare it with the Fourier
-/// result; the caller measures and records the run times.
+/// result; the caller measures the run times and records all in `Msg::CrossChecked`.
 pub fn cross_check(app: &App) -> Result<Verification, String> {
     if app.stale {
         return Err("the input has problems; correct them first".into());
@@ -1136,11 +1148,46 @@ mod tests {
         update(&mut app, Msg::SetOverlay(true));
         let v = cross_check(&app).expect("the block case integrates");
         assert!(v.max_rel_difference < 1e-5, "{:.3e}", v.max_rel_difference);
-        app.cross_check = Some(CrossCheck {
+        let check = CrossCheck {
             result: Ok(v),
             fourier_ms: 1.0,
             integration_ms: 2.0,
-        });
+        };
+        update(&mut app, Msg::CrossChecked(check.clone()));
+        assert_eq!(app.cross_check.as_ref(), Some(&check));
+        update(
+            &mut app,
+            Msg::Edit {
+                path: "soil.poisson_ratio".into(),
+                text: "0.31".into(),
+            },
+        );
+        assert!(app.cross_check.is_none() && !app.view.overlay_integration);
+    }
+
+    /// The page runs and times the cross-check, then sends it: kept while the overlay is on (a
+    /// view change keeps it), dropped when the overlay is off, cleared by unticking or an edit.
+    #[test]
+    fn a_cross_checked_message_is_kept_with_the_overlay_until_an_edit() {
+        let mut app = App::new("paper-block-0.3m");
+        let check = CrossCheck {
+            result: Err("not run in this test".into()),
+            fourier_ms: 1.5,
+            integration_ms: 40.0,
+        };
+        update(&mut app, Msg::CrossChecked(check.clone()));
+        assert!(app.cross_check.is_none(), "no overlay, no cross-check");
+        update(&mut app, Msg::SetOverlay(true));
+        assert!(app.results.is_some() && !app.stale);
+        let redraw = update(&mut app, Msg::CrossChecked(check.clone()));
+        assert!(redraw.outputs && !redraw.form);
+        assert_eq!(app.cross_check.as_ref(), Some(&check));
+        update(&mut app, Msg::SetMeasure(Measure::MaxAbs));
+        assert_eq!(app.cross_check.as_ref(), Some(&check));
+        update(&mut app, Msg::SetOverlay(false));
+        assert!(app.cross_check.is_none());
+        update(&mut app, Msg::SetOverlay(true));
+        update(&mut app, Msg::CrossChecked(check));
         update(
             &mut app,
             Msg::Edit {
