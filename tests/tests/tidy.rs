@@ -99,15 +99,14 @@ fn only_the_dom_module_touches_the_page_and_never_as_html() {
     let src = workspace().join("crates/plinth-web/src");
     for file in rust_files(&src) {
         let text = read(&file);
-        // dom.rs owns the page; canvas.rs is the charts' drawing backend, which reads only the
+        // dom/ owns the page; canvas.rs is the charts' drawing backend, which reads only the
         // canvas it is given.
-        let is_dom = file
-            .file_name()
-            .is_some_and(|n| n == "dom.rs" || n == "canvas.rs");
+        let inside = file.strip_prefix(&src).expect("a file under src/");
+        let is_dom = inside.starts_with("dom") || inside == Path::new("canvas.rs");
         if !is_dom {
             assert!(
                 !text.contains("web_sys"),
-                "{} imports web_sys: only dom.rs (the page) and canvas.rs (the chart backend) do",
+                "{} imports web_sys: only dom/ (the page) and canvas.rs (the chart backend) do",
                 file.display()
             );
         }

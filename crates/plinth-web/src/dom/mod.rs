@@ -1,0 +1,416 @@
+//! The only module that touches the DOM: mounts the page, routes every event to `state::update`
+//! and redraws what the update says. No `innerHTML` anywhere: user text only ever reaches the page as
+//! text nodes and input values.
+//!
+//! All the page keeps between events lives in one `Page` behind one `Rc<RefCell<_>>` handle:
+//! the `App`, what the outputs show now (so a redraw skips what did not change), and the
+//! coalescing of costly typing. The event listeners, the animation-frame callback and the file
+//! reader each hold a clone of the handle; there is no `thread_local`. The submodules draw and
+//! read the page; only this one dispatches messages:
+//!
+//! - `skeleton`: the page's fixed frame (header controls, status line, figures);
+//! - `form`: the inputs derived from the case, and the problems next to them;
+//! - `outputs`: charts, tables, messages, view controls and the status line;
+//! - `storage`: autosave, share link, the first case, import, export and downloads.
+
+mod form;
+mod outputs;
+mod skeleton;
+mod storage;
+
+use crate::json_path::dom_id;
+use crate::state::{self, App, CrossCheck, Measure, Msg};
+use crate::units::{Quantity, UnitSystem};
+use std::cell::RefCell;
+use std::rc::Rc;
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{Document, Element, HtmlInputElement, HtmlSelectElement};
+
+/// The preset the page opens with: the seed's Kirloskar engine case on the 1.5 m block.
+pub const DEFAULT_PRESET: &str = "paper-block-1.5m";
+
+/// An edit longer than this (ms, one frame at 60 Hz) makes the next typing coalesce.
+const FRAME_MS: f64 = 16.0;
+
+/// Everything the page keeps between events.
+struct Page {
+    /// The state: the case, its results and the view choices.
+    app: App,
+    /// What the outputs show now.
+    shown: outputs::Shown,
+    /// Cost (solve + draw, ms) of the last dispatched message.
+    last_cost_ms: f64,
+    /// The latest typing or slider message waiting for the next animation frame.
+    pending: Option<Msg>,
+}
+
+/// The one handle to the page, cloned into every callback that needs it.
+#[derive(Clone)]
+struct Handle(Rc<RefCell<Page>>);
+
+fn document() -> Document {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a browser document")
+}
+
+fn el(doc: &Document, tag: &str, class: &str) -> Element {
+    let e = doc.create_element(tag).expect("valid tag");
+    if !class.is_empty() {
+        e.set_class_name(class);
+    }
+    e
+}
+
+fn text(doc: &Document, tag: &str, class: &str, content: &str) -> Element {
+    let e = el(doc, tag, class);
+    e.set_text_content(Some(content));
+    e
+}
+
+fn by_id(id: &str) -> Option<Element> {
+    document().get_element_by_id(id)
+}
+
+/// The value typed into the text input `id` (empty if there is none).
+fn input_value(id: &str) -> String {
+    by_id(id)
+        .and_then(|e| e.dyn_into::<HtmlInputElement>().ok())
+        .map(|i| i.value())
+        .unwrap_or_default()
+}
+
+fn add_option(doc: &Document, s: &HtmlSelectElement, value: &str, label: &str) {
+    let o = text(doc, "option", "", label);
+    let _ = o.set_attribute("value", value);
+    let _ = s.append_child(&o);
+}
+
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map(|p| p.now())
+        .unwrap_or(0.0)
+}
+
+/// Build the page, restore or load the case, solve and draw.
+pub fn mount() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = info.to_string();
+        web_sys::console::error_1(&JsValue::from_str(&message));
+        if let Some(banner) = by_id("panic-banner") {
+            banner.set_text_content(Some(&format!(
+                "Plinth hit an internal error (a bug; your case is kept in this browser's storage). Reload the page to continue. Details: {message}"
+            )));
+            let _ = banner.remove_attribute("hidden");
+        }
+    }));
+    let doc = document();
+    let body = doc.body().expect("a body");
+    skeleton::build(&doc, &body);
+    let page = Handle(Rc::new(RefCell::new(Page {
+        app: storage::initial_app(),
+        shown: outputs::Shown::default(),
+        last_cost_ms: 0.0,
+        pending: None,
+    })));
+    page.install_listeners(&doc);
+    let t0 = now_ms();
+    let mut p = page.0.borrow_mut();
+    let Page { app, shown, .. } = &mut *p;
+    shown.form_rebuilt();
+    form::render(app);
+    outputs::render(app, shown, false);
+    outputs::set_status(app, 0.0, now_ms() - t0);
+    // performance.now() counts from navigation start: the time to the first plot.
+    if let Some(status) = by_id("status") {
+        let _ = status.set_attribute("data-first-plot-ms", &format!("{:.1}", now_ms()));
+    }
+}
+
+impl Handle {
+    /// Apply a message and redraw what it needs; timings go to the status line. Returns the time
+    /// `update` took (ms).
+    fn dispatch(&self, msg: Msg) -> f64 {
+        let mut page = self.0.borrow_mut();
+        let Page {
+            app,
+            shown,
+            last_cost_ms,
+            ..
+        } = &mut *page;
+        let t0 = now_ms();
+        let redraw = state::update(app, msg);
+        let t1 = now_ms();
+        if redraw.form {
+            shown.form_rebuilt();
+            form::render(app);
+        } else {
+            for table in &redraw.refresh_tables {
+                form::refresh_table(app, table);
+            }
+        }
+        form::render_problems(app);
+        if redraw.outputs {
+            outputs::render(app, shown, redraw.only_g);
+        }
+        let t2 = now_ms();
+        *last_cost_ms = t2 - t0;
+        outputs::set_status(app, t1 - t0, t2 - t1);
+        storage::autosave(app);
+        t1 - t0
+    }
+
+    fn with_app(&self, f: impl FnOnce(&App)) {
+        f(&self.0.borrow().app);
+    }
+
+    fn install_listeners(&self, doc: &Document) {
+        let on = |target: &Element, event: &str, f: Box<dyn FnMut(web_sys::Event)>| {
+            let cb = Closure::wrap(f);
+            let _ = target.add_event_listener_with_callback(event, cb.as_ref().unchecked_ref());
+            cb.forget();
+        };
+        let form_box = by_id("form").expect("form");
+        let page = self.clone();
+        on(
+            &form_box,
+            "input",
+            Box::new(move |e| page.form_event(&e, false)),
+        );
+        let page = self.clone();
+        on(
+            &form_box,
+            "change",
+            Box::new(move |e| page.form_event(&e, true)),
+        );
+        let page = self.clone();
+        on(&form_box, "click", Box::new(move |e| page.form_click(&e)));
+        let body: Element = doc.body().expect("body").into();
+        let page = self.clone();
+        on(&body, "click", Box::new(move |e| page.body_click(&e)));
+        let page = self.clone();
+        on(&body, "change", Box::new(move |e| page.body_change(&e)));
+    }
+
+    /// Buttons outside the form: PNG export, share link, the grid generator, the DOF resizer,
+    /// the exports.
+    fn body_click(&self, e: &web_sys::Event) {
+        let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+            return;
+        };
+        if let Some(id) = target.get_attribute("data-png") {
+            storage::export_png(&id);
+            return;
+        }
+        match target.id().as_str() {
+            "share" => self.with_app(storage::share_link),
+            "grid-generate" => {
+                self.dispatch(form::grid_message());
+            }
+            "dof-resize" => {
+                self.dispatch(Msg::SetDofCount(input_value("dof-count")));
+            }
+            "export-json" => self.with_app(storage::export_case),
+            "export-csv" => self.with_app(storage::export_results),
+            _ => {}
+        }
+    }
+
+    /// The case and unit pickers, the view controls, import.
+    fn body_change(&self, e: &web_sys::Event) {
+        let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+            return;
+        };
+        let value = target.dyn_ref::<HtmlSelectElement>().map(|s| s.value());
+        let msg = match (target.id().as_str(), value) {
+            ("preset", Some(v)) => Msg::LoadPreset(v),
+            ("units", Some(v)) => Msg::SetUnits(if v == "kgf" {
+                UnitSystem::Kgf
+            } else {
+                UnitSystem::Si
+            }),
+            ("measure", Some(v)) => Msg::SetMeasure(if v == "max" {
+                Measure::MaxAbs
+            } else {
+                Measure::HalfPeakToPeak
+            }),
+            ("point", Some(v)) => Msg::SelectPoint((!v.is_empty()).then_some(v)),
+            ("load", Some(v)) => Msg::SelectLoad(v.parse().unwrap_or(0)),
+            ("import", _) => {
+                let page = self.clone();
+                storage::read_file(&target, move |text| {
+                    page.dispatch(Msg::Import(text));
+                });
+                return;
+            }
+            ("overlay", _) => {
+                let on = target
+                    .dyn_ref::<HtmlInputElement>()
+                    .is_some_and(|i| i.checked());
+                self.run_overlay(on);
+                return;
+            }
+            _ => match target.get_attribute("data-series") {
+                Some(name) => Msg::ToggleSeries(name),
+                None => return,
+            },
+        };
+        self.dispatch(msg);
+    }
+
+    /// Tick: the update solves by Fourier again, then the page integrates in time, both timed,
+    /// and hands the comparison to the state, which shows the overlay and the table.
+    fn run_overlay(&self, on: bool) {
+        let fourier_ms = self.dispatch(Msg::SetOverlay(on));
+        if !on {
+            return;
+        }
+        let t0 = now_ms();
+        let result = state::cross_check(&self.0.borrow().app);
+        let integration_ms = now_ms() - t0;
+        self.dispatch(Msg::CrossChecked(CrossCheck {
+            result,
+            fourier_ms,
+            integration_ms,
+        }));
+    }
+
+    /// Form inputs carry `data-path` and `data-action`; one delegated listener serves them all.
+    fn form_event(&self, e: &web_sys::Event, is_change: bool) {
+        let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+            return;
+        };
+        let (Some(path), Some(action)) = (
+            target.get_attribute("data-path"),
+            target.get_attribute("data-action"),
+        ) else {
+            return;
+        };
+        let value = if let Some(i) = target.dyn_ref::<HtmlInputElement>() {
+            if action == "bool" {
+                i.checked().to_string()
+            } else {
+                i.value()
+            }
+        } else if let Some(t) = target.dyn_ref::<web_sys::HtmlTextAreaElement>() {
+            t.value()
+        } else if let Some(s) = target.dyn_ref::<HtmlSelectElement>() {
+            s.value()
+        } else {
+            return;
+        };
+        let msg = match (action.as_str(), is_change) {
+            ("edit", false) => Msg::Edit { path, text: value },
+            ("table", false) => Msg::EditTable { path, text: value },
+            ("slide", false) => match value.parse::<f64>() {
+                Ok(si) => {
+                    // Keep the number field in step with the slider.
+                    self.with_app(|app| {
+                        if let Some(field) = by_id(&dom_id(&path))
+                            .and_then(|f| f.dyn_into::<HtmlInputElement>().ok())
+                        {
+                            field.set_value(&Quantity::Modulus.format(si, app.units));
+                        }
+                    });
+                    Msg::Slide { path, si }
+                }
+                Err(_) => return,
+            },
+            ("bool", true) => Msg::SetBool {
+                path,
+                value: value == "true",
+            },
+            ("choice", true) => Msg::SetChoice { path, value },
+            _ => return,
+        };
+        self.submit_typing(msg);
+    }
+
+    /// Typing and slider moves are solved and drawn synchronously while an edit costs less than a
+    /// frame; once one costs more, the following ones coalesce into one `requestAnimationFrame`,
+    /// so only the latest state is solved. A pending edit of another field is applied first:
+    /// nothing typed is dropped.
+    fn submit_typing(&self, msg: Msg) {
+        let mut page = self.0.borrow_mut();
+        let was_pending = page.pending.is_some();
+        if page.last_cost_ms <= FRAME_MS && !was_pending {
+            drop(page);
+            self.dispatch(msg);
+            return;
+        }
+        let differs = page
+            .pending
+            .as_ref()
+            .is_some_and(|old| msg_path(old) != msg_path(&msg));
+        let previous = if differs { page.pending.take() } else { None };
+        page.pending = Some(msg);
+        drop(page);
+        if let Some(previous) = previous {
+            self.dispatch(previous);
+        }
+        if !was_pending {
+            set_pending_flag(true);
+            let page = self.clone();
+            let cb = Closure::once_into_js(move || {
+                let msg = page.0.borrow_mut().pending.take();
+                if let Some(msg) = msg {
+                    page.dispatch(msg);
+                }
+                set_pending_flag(false);
+            });
+            if let Some(w) = web_sys::window() {
+                let _ = w.request_animation_frame(cb.unchecked_ref());
+            }
+        }
+    }
+
+    /// The row buttons of the form's lists (add, move, remove, own inertia).
+    fn form_click(&self, e: &web_sys::Event) {
+        let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
+            return;
+        };
+        let (Some(path), Some(action)) = (
+            target.get_attribute("data-list"),
+            target.get_attribute("data-row-action"),
+        ) else {
+            return;
+        };
+        let index = target
+            .get_attribute("data-index")
+            .and_then(|i| i.parse().ok())
+            .unwrap_or(0);
+        self.dispatch(match action.as_str() {
+            "add" => Msg::AddRow { path },
+            "inertia" => Msg::ToggleInertia { path, index },
+            "remove" => Msg::RemoveRow { path, index },
+            "up" => Msg::MoveRow {
+                path,
+                index,
+                up: true,
+            },
+            "down" => Msg::MoveRow {
+                path,
+                index,
+                up: false,
+            },
+            _ => return,
+        });
+    }
+}
+
+fn msg_path(msg: &Msg) -> Option<&str> {
+    match msg {
+        Msg::Edit { path, .. } | Msg::Slide { path, .. } | Msg::EditTable { path, .. } => {
+            Some(path)
+        }
+        _ => None,
+    }
+}
+
+fn set_pending_flag(on: bool) {
+    if let Some(status) = by_id("status") {
+        let _ = status.set_attribute("data-pending", if on { "1" } else { "0" });
+    }
+}

@@ -1,0 +1,421 @@
+//! The results on the page: the charts (plotters on canvas, the sweep's curves cached off
+//! screen), the tables, the messages, the view controls and the status line. Each part remembers
+//! what it shows (`Shown`) and redraws only what changed.
+
+use super::{add_option, by_id, document, el, now_ms, text};
+use crate::canvas::Canvas;
+use crate::chart::{ChartSpec, PixelMap};
+use crate::state::{self, App, Measure};
+use crate::views::{self, Table};
+use plotters_backend::DrawingBackend;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{Document, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
+
+type LoadKey = (Option<serde_json::Value>, usize, bool);
+type PlanKey = ([Option<serde_json::Value>; 3], Option<serde_json::Value>);
+type SweepKey = (Option<state::Sweep>, ChartSpec);
+type TableShape = Vec<(String, Vec<String>, Vec<usize>)>;
+
+/// What the outputs show now, so that a redraw skips what did not change.
+#[derive(Default)]
+pub(super) struct Shown {
+    /// The tables' titles, headers and row lengths, and the text of every cell.
+    tables: Option<(TableShape, Vec<String>)>,
+    /// The sweep chart without its markers, drawn off screen, and how it maps values to pixels.
+    sweep: Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
+    /// What the load chart and the load previews were drawn from.
+    loads: Option<LoadKey>,
+    /// What the plan view was drawn from.
+    plan: Option<PlanKey>,
+    /// The message list.
+    messages: Vec<(bool, String)>,
+    /// The view controls' options and state.
+    controls: String,
+}
+
+impl Shown {
+    /// The form was rebuilt: it holds the load preview canvases, new ones that must be drawn.
+    pub(super) fn form_rebuilt(&mut self) {
+        self.loads = None;
+    }
+}
+
+/// The sweep curves do not depend on the current G: they are drawn once into an off-screen
+/// canvas, and a G change only copies that image and draws the current-G marker on it.
+fn draw_sweep(app: &App, shown: &mut Shown) {
+    let Some(mut spec) = views::sweep_chart(app) else {
+        draw_chart("chart-sweep", None);
+        return;
+    };
+    let Some(canvas) = by_id("chart-sweep").and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok())
+    else {
+        return;
+    };
+    let markers = std::mem::take(&mut spec.markers);
+    let key = (app.sweep.clone(), spec.clone());
+    let cached = shown
+        .sweep
+        .as_ref()
+        .filter(|(k, _, _)| *k == key)
+        .map(|(_, image, map)| (image.clone(), *map));
+    let (image, map) = match cached {
+        Some(hit) => hit,
+        None => {
+            let Some(image) = document()
+                .create_element("canvas")
+                .ok()
+                .and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok())
+            else {
+                return;
+            };
+            image.set_width(canvas.width());
+            image.set_height(canvas.height());
+            let Some(mut backend) = Canvas::new(image.clone()) else {
+                return;
+            };
+            let map = match crate::chart::draw(&mut backend, &spec) {
+                Ok(map) => map,
+                Err(e) => {
+                    web_sys::console::warn_1(&JsValue::from_str(&e));
+                    return;
+                }
+            };
+            let _ = backend.present();
+            shown.sweep = Some((key, image.clone(), map));
+            (image, map)
+        }
+    };
+    if let Some(f) = by_id("chart-sweep-figure") {
+        let _ = f.remove_attribute("hidden");
+    }
+    let Some(ctx) = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+    else {
+        return;
+    };
+    let _ = ctx.draw_image_with_html_canvas_element(&image, 0.0, 0.0);
+    for (x, label) in markers {
+        let px = map.x_px(x);
+        let (top, bottom) = map.top_bottom();
+        let (top, bottom) = (f64::from(top), f64::from(bottom));
+        ctx.save();
+        ctx.set_stroke_style_str("rgb(90,90,90)");
+        ctx.set_line_width(1.0);
+        let dash = js_sys::Array::of2(&JsValue::from_f64(4.0), &JsValue::from_f64(3.0));
+        let _ = ctx.set_line_dash(&dash);
+        ctx.begin_path();
+        ctx.move_to(px, top);
+        ctx.line_to(px, bottom);
+        ctx.stroke();
+        ctx.set_fill_style_str("rgb(60,60,60)");
+        ctx.set_font("12px sans-serif");
+        let right = px > (map.x[0].1 + map.x[1].1) as f64 / 2.0;
+        ctx.set_text_align(if right { "right" } else { "left" });
+        let _ = ctx.fill_text(
+            &label,
+            if right { px - 4.0 } else { px + 4.0 },
+            bottom - 6.0,
+        );
+        ctx.restore();
+    }
+}
+
+fn draw_chart(id: &str, spec: Option<&ChartSpec>) {
+    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
+        return;
+    };
+    let figure = by_id(&format!("{id}-figure"));
+    let Some(spec) = spec else {
+        if let Some(f) = figure {
+            let _ = f.set_attribute("hidden", "");
+        }
+        return;
+    };
+    if let Some(f) = figure {
+        let _ = f.remove_attribute("hidden");
+    }
+    let Some(mut backend) = Canvas::new(canvas) else {
+        return;
+    };
+    if let Err(e) = crate::chart::draw(&mut backend, spec) {
+        web_sys::console::warn_1(&JsValue::from_str(&e));
+    }
+    let _ = backend.present();
+}
+
+/// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
+pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
+    let doc = document();
+    let mut parts: Vec<(&str, f64)> = Vec::new();
+    let mut mark = now_ms();
+    let mut lap = |name: &'static str, parts: &mut Vec<(&str, f64)>| {
+        let t = now_ms();
+        parts.push((name, t - mark));
+        mark = t;
+    };
+    // Charts first: the DOM updates below invalidate style and layout, which the first canvas
+    // call after them would otherwise pay for synchronously.
+    draw_chart("chart-time", Some(&views::time_chart(app)));
+    lap("time", &mut parts);
+    draw_sweep(app, shown);
+    lap("sweep", &mut parts);
+    draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
+    lap("resonance", &mut parts);
+    // The load and plan charts depend on a few parts of the case only: redraw them when those
+    // changed (never on a G edit).
+    let load_key = (
+        app.doc.get("loads").cloned(),
+        app.view.load_index,
+        app.stale,
+    );
+    let plan_key = (
+        ["block", "units", "piles"].map(|k| app.doc.get(k).cloned()),
+        app.results
+            .as_ref()
+            .and_then(|r| r.extras.get("mass_properties").cloned()),
+    );
+    if !only_g && shown.loads.as_ref() != Some(&load_key) {
+        draw_chart(
+            "chart-load",
+            views::load_chart(app, app.view.load_index).as_ref(),
+        );
+        let n_loads = app
+            .doc
+            .get("loads")
+            .and_then(|l| l.as_array())
+            .map_or(0, Vec::len);
+        for i in 0..n_loads {
+            draw_chart(
+                &format!("load-preview-{i}"),
+                views::load_chart(app, i).as_ref(),
+            );
+        }
+        shown.loads = Some(load_key);
+    }
+    if !only_g && shown.plan.as_ref() != Some(&plan_key) {
+        draw_chart("chart-plan", views::plan_chart(app).as_ref());
+        shown.plan = Some(plan_key);
+    }
+    lap("loads+plan", &mut parts);
+    if let Some(tables) = by_id("tables") {
+        let mut all = Vec::new();
+        all.extend(views::cross_check_table(app));
+        all.extend(views::amplitude_table(app));
+        all.extend(views::modes_table(app));
+        all.extend(views::extra_tables(app));
+        all.extend(views::matrix_tables(app));
+        render_tables(&doc, &tables, &all, &mut shown.tables);
+    }
+    lap("tables", &mut parts);
+    render_messages(&doc, app, &mut shown.messages);
+    render_view_controls(&doc, app, &mut shown.controls);
+    lap("controls", &mut parts);
+    if let Some(status) = by_id("status") {
+        let text: Vec<String> = parts.iter().map(|(n, ms)| format!("{n}:{ms:.1}")).collect();
+        let _ = status.set_attribute("data-draw-parts", &text.join(" "));
+    }
+}
+
+/// Stability, warnings and problems; the list is rebuilt only when its text changed.
+fn render_messages(doc: &Document, app: &App, shown: &mut Vec<(bool, String)>) {
+    let messages = views::messages(app);
+    if *shown == messages {
+        return;
+    }
+    if let Some(list) = by_id("messages") {
+        list.set_text_content(None);
+        for (warn, message) in &messages {
+            let _ = list.append_child(&text(doc, "li", if *warn { "warn" } else { "ok" }, message));
+        }
+    }
+    *shown = messages;
+}
+
+/// The view controls, rebuilt only when their options or state changed.
+fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
+    let signature = format!(
+        "{}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
+        app.view.overlay_integration,
+        app.view.measure,
+        app.view.point,
+        app.view.hidden,
+        app.view.load_index,
+        app.results.as_ref().map(|r| (
+            r.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
+            r.analysis.steady_state.dof_names.clone()
+        )),
+        app.doc
+            .get("loads")
+            .and_then(|l| l.as_array())
+            .map(|l| l.iter().map(|x| x.get("name").cloned()).collect::<Vec<_>>()),
+    );
+    if *shown == signature {
+        return;
+    }
+    *shown = signature;
+    if let Some(o) = by_id("overlay").and_then(|o| o.dyn_into::<HtmlInputElement>().ok()) {
+        o.set_checked(app.view.overlay_integration);
+    }
+    if let Some(s) = by_id("measure").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_value(if app.view.measure == Measure::MaxAbs {
+            "max"
+        } else {
+            "hpp"
+        });
+    }
+    if let Some(s) = by_id("point").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_text_content(None);
+        let centre = if app
+            .results
+            .as_ref()
+            .is_some_and(|r| r.analysis.system.n_dof() == 6)
+        {
+            "combined C.G. (DOFs)"
+        } else {
+            "DOFs"
+        };
+        add_option(doc, &s, "", centre);
+        if let Some(r) = &app.results {
+            for p in &r.points {
+                add_option(doc, &s, &p.name, &p.name);
+            }
+        }
+        s.set_value(app.view.point.as_deref().unwrap_or(""));
+    }
+    if let Some(s) = by_id("load").and_then(|s| s.dyn_into::<HtmlSelectElement>().ok()) {
+        s.set_text_content(None);
+        if let Some(loads) = app.doc.get("loads").and_then(|l| l.as_array()) {
+            for (i, l) in loads.iter().enumerate() {
+                let name = l
+                    .get("name")
+                    .and_then(|n| n.as_str())
+                    .map(str::to_string)
+                    .unwrap_or(format!("load {}", i + 1));
+                add_option(doc, &s, &i.to_string(), &name);
+            }
+        }
+        s.set_value(&app.view.load_index.to_string());
+    }
+    if let Some(series) = by_id("series") {
+        series.set_text_content(None);
+        let names: Vec<String> = app
+            .results
+            .as_ref()
+            .map(|r| match &app.view.point {
+                Some(p) => r
+                    .analysis
+                    .points
+                    .iter()
+                    .find(|x| &x.name == p)
+                    .map(|x| x.steady_state.dof_names.clone())
+                    .unwrap_or_default(),
+                None => r.analysis.steady_state.dof_names.clone(),
+            })
+            .unwrap_or_default();
+        for name in names {
+            let label = el(doc, "label", "inline");
+            let cb: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+            cb.set_type("checkbox");
+            cb.set_checked(!app.view.hidden.contains(&name));
+            let _ = cb.set_attribute("data-series", &name);
+            let _ = label.append_child(&cb);
+            let _ = label.append_child(&text(doc, "span", "", &name));
+            let _ = series.append_child(&label);
+        }
+    }
+}
+
+/// Rebuild the tables when their titles or shapes changed; otherwise only change the text of the
+/// cells whose value changed (far less DOM work on every edit).
+fn render_tables(
+    doc: &Document,
+    container: &Element,
+    tables: &[Table],
+    shown: &mut Option<(TableShape, Vec<String>)>,
+) {
+    let shape: TableShape = tables
+        .iter()
+        .map(|t| {
+            (
+                t.title.clone(),
+                t.header.clone(),
+                t.rows.iter().map(Vec::len).collect(),
+            )
+        })
+        .collect();
+    let same_shape = shown.as_ref().map(|(shape0, _)| shape0) == Some(&shape);
+    if !same_shape {
+        container.set_text_content(None);
+        for t in tables {
+            let _ = container.append_child(&render_table(doc, t));
+        }
+        let cells = tables
+            .iter()
+            .flat_map(|t| t.rows.iter().flatten().cloned())
+            .collect();
+        *shown = Some((shape, cells));
+        return;
+    }
+    let Ok(tds) = container.query_selector_all("td") else {
+        return;
+    };
+    let Some((_, shown)) = shown.as_mut() else {
+        return;
+    };
+    for (i, cell) in tables
+        .iter()
+        .flat_map(|t| t.rows.iter().flatten())
+        .enumerate()
+    {
+        if shown.get(i) != Some(cell) {
+            if let Some(td) = tds.item(i as u32) {
+                td.set_text_content(Some(cell));
+            }
+            if let Some(slot) = shown.get_mut(i) {
+                slot.clone_from(cell);
+            }
+        }
+    }
+}
+
+fn render_table(doc: &Document, t: &Table) -> Element {
+    let wrap = el(doc, "div", "table-wrap");
+    let table = el(doc, "table", "out");
+    let _ = table.append_child(&text(doc, "caption", "", &t.title));
+    let head = el(doc, "tr", "");
+    for h in &t.header {
+        let _ = head.append_child(&text(doc, "th", "", h));
+    }
+    let _ = table.append_child(&head);
+    for row in &t.rows {
+        let tr = el(doc, "tr", "");
+        for c in row {
+            let _ = tr.append_child(&text(doc, "td", "", c));
+        }
+        let _ = table.append_child(&tr);
+    }
+    let _ = wrap.append_child(&table);
+    wrap
+}
+
+/// The status line: the case, whether the results are stale, and what the last message cost.
+pub(super) fn set_status(app: &App, solve_ms: f64, draw_ms: f64) {
+    let Some(status) = by_id("status") else {
+        return;
+    };
+    let state = if app.stale {
+        "stale: showing the last valid result"
+    } else {
+        "up to date"
+    };
+    status.set_text_content(Some(&format!(
+        "{} — {state}. Last edit: solve {solve_ms:.1} ms, draw {draw_ms:.1} ms.",
+        app.preset
+    )));
+    let _ = status.set_attribute("data-solve-ms", &format!("{solve_ms:.3}"));
+    let _ = status.set_attribute("data-draw-ms", &format!("{draw_ms:.3}"));
+    let _ = status.set_attribute("data-stale", if app.stale { "1" } else { "0" });
+}

@@ -1,0 +1,142 @@
+//! The page's fixed frame, built once at mount: the panic banner, the header with the case and
+//! unit pickers and the file buttons, the status line, the form's box, and the outputs (messages,
+//! view controls, one figure per chart, the tables' box).
+
+use super::{add_option, el, text};
+use crate::state::{self, Measure};
+use wasm_bindgen::JsCast;
+use web_sys::{
+    Document, Element, HtmlCanvasElement, HtmlElement, HtmlInputElement, HtmlSelectElement,
+};
+
+/// Build the frame into `body`; the form's box and the outputs are filled in by the renders.
+pub(super) fn build(doc: &Document, body: &HtmlElement) {
+    let banner = el(doc, "div", "banner");
+    banner.set_id("panic-banner");
+    let _ = banner.set_attribute("hidden", "");
+    let _ = banner.set_attribute("role", "alert");
+    let _ = body.append_child(&banner);
+
+    let header = el(doc, "header", "top");
+    let _ = header.append_child(&text(doc, "h1", "", "Plinth"));
+    let _ = header.append_child(&text(
+        doc,
+        "span",
+        "tagline",
+        "steady-state vibration of machine foundations (Fourier method)",
+    ));
+    let controls = el(doc, "div", "controls");
+    let preset = select(doc, "preset", "Case");
+    for name in state::case_names() {
+        add_option(doc, &preset.1, name, name);
+    }
+    let _ = controls.append_child(&preset.0);
+    let units = select(doc, "units", "Units");
+    add_option(doc, &units.1, "si", "SI (N, kN, Pa, MPa, kg, m)");
+    add_option(doc, &units.1, "kgf", "seed (kgf, kgf·m, kgf/m²)");
+    let _ = controls.append_child(&units.0);
+    for (id, label) in [
+        ("share", "Share link"),
+        ("export-json", "Export case JSON"),
+        ("export-csv", "Export results CSV"),
+    ] {
+        let b = text(doc, "button", "", label);
+        b.set_id(id);
+        let _ = b.set_attribute("type", "button");
+        let _ = controls.append_child(&b);
+    }
+    let import_label = text(doc, "label", "button-like", "Import case JSON");
+    let import: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
+    import.set_type("file");
+    import.set_id("import");
+    import.set_accept("application/json,.json");
+    let _ = import_label.append_child(&import);
+    let _ = controls.append_child(&import_label);
+    let _ = header.append_child(&controls);
+    let _ = body.append_child(&header);
+
+    let status = el(doc, "div", "status");
+    status.set_id("status");
+    let _ = status.set_attribute("role", "status");
+    let _ = body.append_child(&status);
+
+    let main = el(doc, "main", "layout");
+    let inputs = el(doc, "section", "inputs");
+    let _ = inputs.set_attribute("aria-label", "Inputs");
+    let form_box = el(doc, "div", "");
+    form_box.set_id("form");
+    let _ = inputs.append_child(&form_box);
+    let outputs = el(doc, "section", "outputs");
+    let _ = outputs.set_attribute("aria-label", "Results");
+    let messages = el(doc, "ul", "messages");
+    messages.set_id("messages");
+    let _ = outputs.append_child(&messages);
+    let view = el(doc, "div", "view-controls");
+    let measure = select(doc, "measure", "Amplitude measure");
+    add_option(doc, &measure.1, "hpp", Measure::HalfPeakToPeak.label());
+    add_option(doc, &measure.1, "max", Measure::MaxAbs.label());
+    let _ = view.append_child(&measure.0);
+    let point = select(doc, "point", "Response at");
+    let _ = view.append_child(&point.0);
+    let overlay_label = el(doc, "label", "inline");
+    if let Ok(overlay) = el(doc, "input", "").dyn_into::<HtmlInputElement>() {
+        overlay.set_type("checkbox");
+        overlay.set_id("overlay");
+        let _ = overlay_label.append_child(&overlay);
+    }
+    let _ = overlay_label.append_child(&text(
+        doc,
+        "span",
+        "",
+        "Overlay the built-in time integration",
+    ));
+    let _ = view.append_child(&overlay_label);
+    let series = el(doc, "div", "series");
+    series.set_id("series");
+    let _ = view.append_child(&series);
+    let _ = outputs.append_child(&view);
+    for (id, title, height) in [
+        ("chart-time", "Response vs time", 360),
+        ("chart-sweep", "Amplitude vs soil G", 320),
+        ("chart-resonance", "Resonance picture", 260),
+        ("chart-load", "Load component and its Fourier series", 240),
+        ("chart-plan", "Plan view", 420),
+    ] {
+        let figure = el(doc, "figure", "chart");
+        figure.set_id(&format!("{id}-figure"));
+        let canvas: HtmlCanvasElement = el(doc, "canvas", "").dyn_into().expect("canvas");
+        canvas.set_id(id);
+        canvas.set_width(if id == "chart-plan" { 420 } else { 760 });
+        canvas.set_height(height);
+        let _ = canvas.set_attribute("role", "img");
+        let _ = canvas.set_attribute("aria-label", title);
+        let _ = figure.append_child(&canvas);
+        let caption = el(doc, "figcaption", "");
+        if id == "chart-load" {
+            let load = select(doc, "load", "Load component");
+            let _ = caption.append_child(&load.0);
+        }
+        let png = text(doc, "button", "small", "PNG");
+        let _ = png.set_attribute("type", "button");
+        let _ = png.set_attribute("data-png", id);
+        let _ = png.set_attribute("aria-label", &format!("Export {title} as PNG"));
+        let _ = caption.append_child(&png);
+        let _ = figure.append_child(&caption);
+        let _ = outputs.append_child(&figure);
+    }
+    let tables = el(doc, "div", "tables");
+    tables.set_id("tables");
+    let _ = outputs.append_child(&tables);
+    let _ = main.append_child(&inputs);
+    let _ = main.append_child(&outputs);
+    let _ = body.append_child(&main);
+}
+
+fn select(doc: &Document, id: &str, label: &str) -> (Element, HtmlSelectElement) {
+    let wrap = el(doc, "label", "inline");
+    let _ = wrap.append_child(&text(doc, "span", "", label));
+    let s: HtmlSelectElement = el(doc, "select", "").dyn_into().expect("select");
+    s.set_id(id);
+    let _ = wrap.append_child(&s);
+    (wrap, s)
+}
