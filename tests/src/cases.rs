@@ -79,12 +79,7 @@ pub fn pile_case(v: &Value) -> PileCase {
 /// every key on the path must exist.
 #[track_caller]
 pub fn set_path(v: &mut Value, path: &str, new: Value) {
-    let mut cur = v;
-    for key in path.split('.') {
-        cur = match cur.get_mut(key) {
-            Some(next) => next,
-            None => panic!("no field {key}"),
-        };
-    }
-    *cur = new;
+    use plinth_solver::case::path;
+    assert!(path::get(v, path).is_some(), "no field {path}");
+    path::set(v, path, new);
 }

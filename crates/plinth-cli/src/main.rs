@@ -408,7 +408,7 @@ fn run_sweep(text: &str, flags: &Flags) -> Result<String, Failure> {
         shortcuts: false,
     };
     let points = sweep(&base, None, param, values, &options).map_err(|e| match e {
-        PathError::Malformed(why) => Failure::Usage(format!("--param {why}")),
+        PathError::Empty | PathError::Malformed(_) => Failure::Usage(format!("--param {e}")),
         other => Failure::Case(format!("error: {other}")),
     })?;
     let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");

@@ -15,6 +15,7 @@
 
 use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
 use crate::assemble::{assemble, AssembledCase, Foundation, PileModel, PiledBlock};
+use crate::case::path::{self, SyntaxError};
 use crate::case::{case_from_value, validate, ValidCase, ValidModel};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::load_spectrum;
@@ -58,10 +59,11 @@ pub struct SweepPoint {
 /// Why a sweep could not start: the path does not name a number of the case.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PathError {
-    /// The path is not of the dotted form (`soil.shear_modulus`, `stiffness[0][1]`): what is
-    /// wrong, e.g. "`a[2`: unclosed `[`", or "needs a path" for an empty one.
-    Malformed(String),
-    /// The case has no field there (the path up to the first missing step).
+    /// No path was given.
+    Empty,
+    /// The path is not of the dotted form (`soil.shear_modulus`, `stiffness[0][1]`).
+    Malformed(SyntaxError),
+    /// The case has no field there.
     Missing {
         /// The whole path asked for.
         path: String,
@@ -80,7 +82,8 @@ pub enum PathError {
 impl std::fmt::Display for PathError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            PathError::Malformed(why) => write!(f, "{why}"),
+            PathError::Empty => write!(f, "needs a path"),
+            PathError::Malformed(e) => write!(f, "{e}"),
             PathError::Missing { path, missing } => {
                 write!(f, "{path}: the case has no field `{missing}`")
             }
@@ -102,11 +105,10 @@ pub fn sweep(
     values: &[f64],
     options: &SweepOptions,
 ) -> Result<Vec<SweepPoint>, PathError> {
-    let keys = path_keys(path)?;
-    number_at(doc, path, &keys)?;
+    number_at(doc, path)?;
     let plain = |value: f64| SweepPoint {
         value,
-        outcome: plain_point(doc, &keys, value, &options.analysis),
+        outcome: plain_point(doc, path, value, &options.analysis),
     };
     let Some(valid) = valid.filter(|_| options.shortcuts && path == SHEAR_MODULUS_PATH) else {
         return Ok(values.iter().map(|&v| plain(v)).collect());
@@ -197,14 +199,12 @@ pub fn pile_model_at(
 /// analysed.
 fn plain_point(
     doc: &Value,
-    keys: &[String],
+    path: &str,
     value: f64,
     options: &AnalysisOptions,
 ) -> Result<Analysis, PointFailure> {
     let mut doc = doc.clone();
-    if let Some(slot) = slot_mut(&mut doc, keys) {
-        *slot = Value::from(value);
-    }
+    path::set(&mut doc, path, Value::from(value));
     let case = case_from_value(&doc).map_err(|p| PointFailure::Invalid(vec![p]))?;
     let valid = validate(&case).map_err(PointFailure::Invalid)?;
     let assembled = assemble(&valid).map_err(PointFailure::Invalid)?;
@@ -214,63 +214,22 @@ fn plain_point(
     })
 }
 
-/// The steps of a dotted path: object keys, and array indices written `[i]` or `.i`.
-fn path_keys(path: &str) -> Result<Vec<String>, PathError> {
-    let mut keys: Vec<String> = Vec::new();
-    for part in path.split('.') {
-        let mut rest = part;
-        let name_end = rest.find('[').unwrap_or(rest.len());
-        if name_end > 0 {
-            keys.push(rest[..name_end].to_string());
-        }
-        rest = &rest[name_end..];
-        while let Some(stripped) = rest.strip_prefix('[') {
-            let close = stripped
-                .find(']')
-                .ok_or_else(|| PathError::Malformed(format!("`{path}`: unclosed `[`")))?;
-            keys.push(stripped[..close].to_string());
-            rest = &stripped[close + 1..];
-        }
-        if !rest.is_empty() {
-            return Err(PathError::Malformed(format!(
-                "`{path}`: cannot read `{part}`"
-            )));
-        }
+/// Check that `doc` holds a number at `path`.
+fn number_at(doc: &Value, path: &str) -> Result<(), PathError> {
+    let steps = path::parse_checked(path).map_err(PathError::Malformed)?;
+    if steps.is_empty() {
+        return Err(PathError::Empty);
     }
-    if keys.is_empty() {
-        return Err(PathError::Malformed("needs a path".into()));
-    }
-    Ok(keys)
-}
-
-fn slot_mut<'a>(root: &'a mut Value, keys: &[String]) -> Option<&'a mut Value> {
-    keys.iter().try_fold(root, |cur, key| match cur {
-        Value::Object(map) => map.get_mut(key),
-        Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get_mut(i)),
-        _ => None,
-    })
-}
-
-/// Check that `doc` holds a number at `keys`.
-fn number_at(doc: &Value, path: &str, keys: &[String]) -> Result<(), PathError> {
-    let mut cur = doc;
-    for (depth, key) in keys.iter().enumerate() {
-        cur = match cur {
-            Value::Object(map) => map.get(key),
-            Value::Array(items) => key.parse::<usize>().ok().and_then(|i| items.get(i)),
-            _ => None,
-        }
-        .ok_or_else(|| PathError::Missing {
-            path: path.to_string(),
-            missing: keys[..=depth].join("."),
-        })?;
-    }
-    if cur.is_number() {
+    let found = path::find(doc, &steps).map_err(|depth| PathError::Missing {
+        path: path.to_string(),
+        missing: path::display(&steps[..=depth]),
+    })?;
+    if found.is_number() {
         Ok(())
     } else {
         Err(PathError::NotANumber {
             path: path.to_string(),
-            found: cur.to_string(),
+            found: found.to_string(),
         })
     }
 }

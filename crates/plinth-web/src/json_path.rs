@@ -2,10 +2,10 @@
 //! and the `field` of the solver's input problems.
 //!
 //! Paths are parsed, read and written by the solver's [`plinth_solver::case::path`] (re-exported
-//! here); this module adds what only the page needs: DOM ids, the parent path, and where below a
-//! path a problem is, in words.
+//! here, with the parent of a path and where below a path a problem is, in words); this module
+//! adds what only the page needs: the DOM ids.
 
-pub use plinth_solver::case::path::{get, parse, set, Step};
+pub use plinth_solver::case::path::{describe_below, get, parent, parse, set, Step};
 
 /// A DOM-safe id for a path: `soil.shear_modulus` → `field-soil-shear_modulus`,
 /// `units[2].mass` → `field-units-2-mass`.
@@ -19,35 +19,6 @@ pub fn dom_id(path: &str) -> String {
         }
     }
     id
-}
-
-/// The path one step up (`loads[0].law` → `loads[0]` → `loads` → ``), `None` above the root.
-pub fn parent(path: &str) -> Option<&str> {
-    if path.is_empty() {
-        return None;
-    }
-    let cut = if path.ends_with(']') {
-        path.rfind('[')
-    } else {
-        path.rfind('.')
-    };
-    Some(cut.map_or("", |i| &path[..i]))
-}
-
-/// Where below a path a problem is, in words, from the rest of its path: `[1][2]` → "row 2,
-/// column 3" (a matrix entry), `[4]` → "item 5", `.law.unit` → "law.unit".
-pub fn describe_below(rest: &str) -> String {
-    let indices: Vec<usize> = rest
-        .split(['[', ']'])
-        .filter(|p| !p.is_empty())
-        .map(str::parse)
-        .collect::<Result<_, _>>()
-        .unwrap_or_default();
-    match indices.as_slice() {
-        [i, j] if rest.starts_with('[') => format!("row {}, column {}", i + 1, j + 1),
-        [i] if rest.starts_with('[') && rest.ends_with(']') => format!("item {}", i + 1),
-        _ => rest.trim_start_matches('.').to_string(),
-    }
 }
 
 #[cfg(test)]

@@ -175,11 +175,7 @@ impl PathLines {
                 self.line(path, [key, "{", ""]);
                 let mut child = String::new();
                 for (i, (k, v)) in map.iter().enumerate() {
-                    child = if path.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{path}.{k}")
-                    };
+                    child = path::child_key(path, k);
                     let key = format!("{}: ", Value::String(k.clone()));
                     let comma = if i + 1 < map.len() { "," } else { "" };
                     self.write(v, &child, &key, comma);
@@ -190,7 +186,7 @@ impl PathLines {
                 self.line(path, [key, "[", ""]);
                 let mut child = String::new();
                 for (i, v) in items.iter().enumerate() {
-                    child = format!("{path}[{i}]");
+                    child = path::child_index(path, i);
                     let comma = if i + 1 < items.len() { "," } else { "" };
                     self.write(v, &child, "", comma);
                 }

@@ -15,10 +15,42 @@ pub enum Step {
     Index(usize),
 }
 
-/// Split `a.b[2].c` into steps; `None` for a malformed path.
-pub fn parse(path: &str) -> Option<Vec<Step>> {
+/// Why a text is not a dotted path.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SyntaxError {
+    /// A `[` without its `]`.
+    Unclosed {
+        /// The whole path.
+        path: String,
+    },
+    /// A part that is neither `key`, `key[i]…` nor `[i]…` with whole-number indices.
+    Unreadable {
+        /// The whole path.
+        path: String,
+        /// The part between dots that cannot be read.
+        part: String,
+    },
+}
+
+impl std::fmt::Display for SyntaxError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SyntaxError::Unclosed { path } => write!(f, "`{path}`: unclosed `[`"),
+            SyntaxError::Unreadable { path, part } => {
+                write!(f, "`{path}`: cannot read `{part}`")
+            }
+        }
+    }
+}
+
+/// Split `a.b[2].c` into steps (`""` is the root: no steps), or say what is wrong.
+pub fn parse_checked(path: &str) -> Result<Vec<Step>, SyntaxError> {
     let mut steps = Vec::new();
     for part in path.split('.') {
+        let unreadable = || SyntaxError::Unreadable {
+            path: path.to_string(),
+            part: part.to_string(),
+        };
         let (key, mut rest) = match part.find('[') {
             Some(i) => (&part[..i], &part[i..]),
             None => (part, ""),
@@ -27,15 +59,69 @@ pub fn parse(path: &str) -> Option<Vec<Step>> {
             steps.push(Step::Key(key.to_string()));
         }
         while let Some(stripped) = rest.strip_prefix('[') {
-            let end = stripped.find(']')?;
-            steps.push(Step::Index(stripped[..end].parse().ok()?));
+            let end = stripped.find(']').ok_or_else(|| SyntaxError::Unclosed {
+                path: path.to_string(),
+            })?;
+            steps.push(Step::Index(
+                stripped[..end].parse().map_err(|_| unreadable())?,
+            ));
             rest = &stripped[end + 1..];
         }
         if !rest.is_empty() {
-            return None;
+            return Err(unreadable());
         }
     }
-    Some(steps)
+    Ok(steps)
+}
+
+/// Split `a.b[2].c` into steps; `None` for a malformed path.
+pub fn parse(path: &str) -> Option<Vec<Step>> {
+    parse_checked(path).ok()
+}
+
+/// The canonical text of `steps` (`units[2].mass`).
+pub fn display(steps: &[Step]) -> String {
+    let mut out = String::new();
+    for step in steps {
+        match step {
+            Step::Key(k) => out = child_key(&out, k),
+            Step::Index(i) => out = child_index(&out, *i),
+        }
+    }
+    out
+}
+
+/// The path of the member `key` of the object at `parent` (`""` is the root).
+pub fn child_key(parent: &str, key: &str) -> String {
+    if parent.is_empty() {
+        key.to_string()
+    } else {
+        format!("{parent}.{key}")
+    }
+}
+
+/// The path of item `index` of the list at `parent`.
+pub fn child_index(parent: &str, index: usize) -> String {
+    format!("{parent}[{index}]")
+}
+
+/// One step down from `v`: a key of an object, an index of a list (also written as a key of
+/// digits, `units.2.mass`, as the command line accepts).
+fn step_into<'a>(v: &'a Value, step: &Step) -> Option<&'a Value> {
+    match (step, v) {
+        (Step::Key(k), Value::Array(items)) => k.parse::<usize>().ok().and_then(|i| items.get(i)),
+        (Step::Key(k), _) => v.get(k),
+        (Step::Index(i), _) => v.get(*i),
+    }
+}
+
+/// The value at `steps`, or how many steps were found before the first missing one.
+pub fn find<'a>(root: &'a Value, steps: &[Step]) -> Result<&'a Value, usize> {
+    let mut v = root;
+    for (depth, step) in steps.iter().enumerate() {
+        v = step_into(v, step).ok_or(depth)?;
+    }
+    Ok(v)
 }
 
 /// The pattern of a path: its list indices wildcarded, `units[2].position[0]` →
@@ -58,10 +144,7 @@ pub fn pattern(path: &str) -> Option<String> {
 
 /// The value at `path`, if present.
 pub fn get<'a>(root: &'a Value, path: &str) -> Option<&'a Value> {
-    parse(path)?.iter().try_fold(root, |v, step| match step {
-        Step::Key(k) => v.get(k),
-        Step::Index(i) => v.get(*i),
-    })
+    find(root, &parse(path)?).ok()
 }
 
 /// Set the value at `path`, creating missing object keys; `false` when the path does not fit.
@@ -72,6 +155,12 @@ pub fn set(root: &mut Value, path: &str, new: Value) -> bool {
     let mut v = root;
     for step in &steps {
         v = match step {
+            Step::Key(k) if v.is_array() => {
+                match k.parse::<usize>().ok().and_then(|i| v.get_mut(i)) {
+                    Some(item) => item,
+                    None => return false,
+                }
+            }
             Step::Key(k) => {
                 if v.is_null() {
                     *v = Value::Object(Default::default());
@@ -91,6 +180,35 @@ pub fn set(root: &mut Value, path: &str, new: Value) -> bool {
     true
 }
 
+/// The path one step up (`loads[0].law` → `loads[0]` → `loads` → ``), `None` above the root.
+pub fn parent(path: &str) -> Option<&str> {
+    if path.is_empty() {
+        return None;
+    }
+    let cut = if path.ends_with(']') {
+        path.rfind('[')
+    } else {
+        path.rfind('.')
+    };
+    Some(cut.map_or("", |i| &path[..i]))
+}
+
+/// Where below a path a problem is, in words, from the rest of its path: `[1][2]` → "row 2,
+/// column 3" (a matrix entry), `[4]` → "item 5", `.law.unit` → "law.unit".
+pub fn describe_below(rest: &str) -> String {
+    let indices: Vec<usize> = rest
+        .split(['[', ']'])
+        .filter(|p| !p.is_empty())
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .unwrap_or_default();
+    match indices.as_slice() {
+        [i, j] if rest.starts_with('[') => format!("row {}, column {}", i + 1, j + 1),
+        [i] if rest.starts_with('[') && rest.ends_with(']') => format!("item {}", i + 1),
+        _ => rest.trim_start_matches('.').to_string(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -106,6 +224,30 @@ mod tests {
         assert!(!set(&mut v, "units[9].mass", json!(1)));
         assert!(parse("a[x]").is_none());
         assert!(parse("a[1]b").is_none());
+        // A list index may be written as a key of digits, as the command line accepts.
+        assert_eq!(get(&v, "units.1.mass"), Some(&json!(2)));
+        assert!(set(&mut v, "units.1.mass", json!(7)));
+        assert_eq!(v["units"][1]["mass"], json!(7));
+    }
+
+    #[test]
+    fn malformed_paths_say_what_is_wrong_and_paths_print_canonically() {
+        for (path, message) in [
+            ("a[2", "`a[2`: unclosed `[`"),
+            ("a[x].b", "`a[x].b`: cannot read `a[x]`"),
+            ("a[1]b", "`a[1]b`: cannot read `a[1]b`"),
+        ] {
+            assert_eq!(parse_checked(path).unwrap_err().to_string(), message);
+        }
+        let steps = parse("units.2.position[1]").unwrap();
+        assert_eq!(display(&steps), "units.2.position[1]");
+        assert_eq!(
+            display(&parse("stiffness[0][1]").unwrap()),
+            "stiffness[0][1]"
+        );
+        let v = json!({"units": [{"mass": 1}]});
+        assert_eq!(find(&v, &parse("units[0].nothing.deeper").unwrap()), Err(2));
+        assert_eq!(parse_checked(""), Ok(Vec::new()));
     }
 
     #[test]
