@@ -8,7 +8,7 @@
 use crate::block::BlockAssembly;
 use crate::case::block::{BlockCase, ValidBlock};
 use crate::case::piles::{PileCase, ValidPiles};
-use crate::case::{validate, Case, ValidCase, ValidModel};
+use crate::case::{validate, Case, ValidCase};
 use crate::error::{InputProblem, SolveError};
 use crate::load::LoadComponent;
 use crate::piles::{ImpedanceMode, PileFoundation, PileGroup};
@@ -55,8 +55,8 @@ pub struct PiledBlock {
 /// Assemble a validated case. Fails (naming the field) only where a support's constants cannot
 /// be computed from values that are valid one by one (Novak's constants of a pile).
 pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
-    match &valid.model {
-        ValidModel::General(g) => Ok(AssembledCase {
+    match valid {
+        ValidCase::General(g) => Ok(AssembledCase {
             assembled: Assembled {
                 system: g.system.clone(),
                 frequency_dependent: None,
@@ -65,14 +65,14 @@ pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
             },
             foundation: Foundation::General,
         }),
-        ValidModel::Block(b) => {
+        ValidCase::Block(b) => {
             let (assembled, block) = assemble_block(b)?;
             Ok(AssembledCase {
                 assembled,
                 foundation: Foundation::Block(Box::new(block)),
             })
         }
-        ValidModel::Piles(p) => {
+        ValidCase::Piles(p) => {
             let (assembled, piled) = assemble_piles(p)?;
             Ok(AssembledCase {
                 assembled,

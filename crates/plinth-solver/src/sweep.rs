@@ -16,7 +16,7 @@
 use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
 use crate::assemble::{assemble, AssembledCase, Foundation, PileModel, PiledBlock};
 use crate::case::path::{self, SyntaxError};
-use crate::case::{case_from_value, validate, ValidCase, ValidModel};
+use crate::case::{case_from_value, validate, ValidCase};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::load_spectrum;
 use crate::piles::{PileGroup, PileSoilProperties};
@@ -124,10 +124,10 @@ pub fn sweep(
     ) else {
         return Ok(values.iter().map(|&v| plain(v)).collect());
     };
-    let g0 = match &valid.model {
-        ValidModel::Block(b) => b.model.soil.shear_modulus_pa,
-        ValidModel::Piles(p) => p.soil.shear_modulus_pa,
-        ValidModel::General(_) => return Ok(values.iter().map(|&v| plain(v)).collect()),
+    let g0 = match valid {
+        ValidCase::Block(b) => b.model.soil.shear_modulus_pa,
+        ValidCase::Piles(p) => p.soil.shear_modulus_pa,
+        ValidCase::General(_) => return Ok(values.iter().map(|&v| plain(v)).collect()),
     };
     let analyse = |system: &LinearSystem, z: Stiffness<'_>| {
         analyze_spectrum(&first.assembled, system, z, &spectrum, &options.analysis)

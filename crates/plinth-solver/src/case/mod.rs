@@ -215,18 +215,8 @@ impl Case {
 }
 
 /// A case that passed validation: its model in SI, ready to assemble ([`crate::assemble`]).
-/// Holds the case it came from, which the sweeps' generic path edits.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ValidCase {
-    /// The case as given.
-    pub case: Case,
-    /// Its validated model.
-    pub model: ValidModel,
-}
-
-/// The validated model of each kind.
-#[derive(Clone, Debug, PartialEq)]
-pub enum ValidModel {
+pub enum ValidCase {
     /// A general n-DOF system.
     General(general::ValidGeneral),
     /// A rigid block on soil.
@@ -238,14 +228,10 @@ pub enum ValidModel {
 /// Check every field of `case` and build its model in SI, or list every problem at once, each
 /// naming its field. A page edit or a CLI command validates its case once, here.
 pub fn validate(case: &Case) -> Result<ValidCase, Vec<InputProblem>> {
-    let model = match case {
-        Case::General(c) => ValidModel::General(c.validate()?),
-        Case::Block(c) => ValidModel::Block(c.validate()?),
-        Case::Piles(c) => ValidModel::Piles(c.validate()?),
-    };
-    Ok(ValidCase {
-        case: case.clone(),
-        model,
+    Ok(match case {
+        Case::General(c) => ValidCase::General(c.validate()?),
+        Case::Block(c) => ValidCase::Block(c.validate()?),
+        Case::Piles(c) => ValidCase::Piles(c.validate()?),
     })
 }
 

@@ -47,6 +47,34 @@ fn val(q: Quantity, si: f64, units: UnitSystem) -> String {
     q.format(si, units)
 }
 
+/// A column of numbers: its heading, its quantity, and how to read it from a row (SI).
+type Column<T> = (&'static str, Quantity, fn(&T) -> f64);
+
+/// A table of one named row per item of `rows`, then a number per column.
+fn numeric_table<T>(
+    title: String,
+    first: &str,
+    rows: &[T],
+    name: impl Fn(&T) -> String,
+    columns: &[Column<T>],
+    units: UnitSystem,
+) -> Table {
+    Table {
+        title,
+        header: std::iter::once(first.to_string())
+            .chain(columns.iter().map(|(label, q, _)| head(label, *q, units)))
+            .collect(),
+        rows: rows
+            .iter()
+            .map(|r| {
+                std::iter::once(name(r))
+                    .chain(columns.iter().map(|(_, q, get)| val(*q, get(r), units)))
+                    .collect()
+            })
+            .collect(),
+    }
+}
+
 fn xyz(label: &str, v: [f64; 3], units: UnitSystem) -> Vec<Vec<String>> {
     ["x", "y", "z"]
         .iter()
@@ -106,25 +134,19 @@ fn mass_tables(mp: &MassPropertiesReport, units: UnitSystem, out: &mut Vec<Table
             &mp.mass_matrix_inertia_kg_m2,
         ));
     }
-    out.push(Table {
-        title: "Rigid parts: machine units and the block".into(),
-        header: vec![
-            "part".into(),
-            head("mass", Quantity::Mass, units),
-            head("C.G. x", Quantity::Length, units),
-            head("C.G. y", Quantity::Length, units),
-            head("C.G. z", Quantity::Length, units),
+    out.push(numeric_table(
+        "Rigid parts: machine units and the block".into(),
+        "part",
+        &mp.parts,
+        |p| p.name.clone(),
+        &[
+            ("mass", Quantity::Mass, |p| p.mass_kg),
+            ("C.G. x", Quantity::Length, |p| p.position_m[0]),
+            ("C.G. y", Quantity::Length, |p| p.position_m[1]),
+            ("C.G. z", Quantity::Length, |p| p.position_m[2]),
         ],
-        rows: mp
-            .parts
-            .iter()
-            .map(|p| {
-                let mut row = vec![p.name.clone(), val(Quantity::Mass, p.mass_kg, units)];
-                row.extend(p.position_m.map(|x| val(Quantity::Length, x, units)));
-                row
-            })
-            .collect(),
-    });
+        units,
+    ));
 }
 
 /// The soil mode in words.
@@ -140,49 +162,53 @@ pub fn soil_mode(mode: SoilMode) -> &'static str {
 }
 
 fn soil_tables(rows: &[SoilConstantsRow], units: UnitSystem, out: &mut Vec<Table>) {
-    for (title, translation, inertia, spring, dashpot) in [
+    let (translations, rotations): (Vec<SoilConstantsRow>, Vec<SoilConstantsRow>) = rows
+        .iter()
+        .cloned()
+        .partition(SoilConstantsRow::is_translation);
+    let common = |inertia: Column<SoilConstantsRow>,
+                  spring: Quantity,
+                  dashpot: Quantity|
+     -> [Column<SoilConstantsRow>; 6] {
+        [
+            ("equivalent radius r₀", Quantity::Length, |r| {
+                r.equivalent_radius_m
+            }),
+            inertia,
+            ("spring", spring, |r| r.stiffness),
+            ("mass ratio B", Quantity::Ratio, |r| r.mass_ratio),
+            ("damping ratio D", Quantity::Ratio, |r| r.damping_ratio),
+            ("dashpot", dashpot, |r| r.dashpot),
+        ]
+    };
+    for (title, rows, columns) in [
         (
             "Soil under the base, sliding and vertical modes (seed Table A1.1)",
-            true,
-            ("mass m", Quantity::Mass),
-            Quantity::Stiffness,
-            Quantity::Dashpot,
+            translations,
+            common(
+                ("mass m", Quantity::Mass, |r| r.inertia),
+                Quantity::Stiffness,
+                Quantity::Dashpot,
+            ),
         ),
         (
             "Soil under the base, rocking and torsion modes (seed Table A1.1)",
-            false,
-            ("mass moment of inertia", Quantity::Inertia),
-            Quantity::RotationalStiffness,
-            Quantity::RotationalDashpot,
+            rotations,
+            common(
+                ("mass moment of inertia", Quantity::Inertia, |r| r.inertia),
+                Quantity::RotationalStiffness,
+                Quantity::RotationalDashpot,
+            ),
         ),
     ] {
-        out.push(Table {
-            title: title.into(),
-            header: vec![
-                "mode".into(),
-                head("equivalent radius r₀", Quantity::Length, units),
-                head(inertia.0, inertia.1, units),
-                head("spring", spring, units),
-                "mass ratio B".into(),
-                "damping ratio D".into(),
-                head("dashpot", dashpot, units),
-            ],
-            rows: rows
-                .iter()
-                .filter(|r| r.is_translation() == translation)
-                .map(|r| {
-                    vec![
-                        soil_mode(r.mode).to_string(),
-                        val(Quantity::Length, r.equivalent_radius_m, units),
-                        val(inertia.1, r.inertia, units),
-                        val(spring, r.stiffness, units),
-                        format_number(r.mass_ratio),
-                        format_number(r.damping_ratio),
-                        val(dashpot, r.dashpot, units),
-                    ]
-                })
-                .collect(),
-        });
+        out.push(numeric_table(
+            title.into(),
+            "mode",
+            &rows,
+            |r| soil_mode(r.mode).to_string(),
+            &columns,
+            units,
+        ));
     }
 }
 
@@ -244,103 +270,72 @@ fn pile_tables(piles: &[PileConstantsRow], units: UnitSystem, out: &mut Vec<Tabl
             })
             .collect(),
     });
-    out.push(Table {
-        title: "Novak's constants at a₀ (stiffness f·,1 and damping f·,2; f9 < 0, seed Table A2.1)"
-            .into(),
-        header: [
-            "pile", "a₀", "f7,1", "f7,2", "f9,1", "f9,2", "f11,1", "f11,2", "f18,1", "f18,2",
-            "fT,1", "fT,2",
-        ]
-        .map(String::from)
-        .to_vec(),
-        rows: piles
-            .iter()
-            .map(|p| {
-                let c = &p.constants;
-                std::iter::once(p.name.clone())
-                    .chain(
-                        [
-                            c.a0, c.f7_1, c.f7_2, c.f9_1, c.f9_2, c.f11_1, c.f11_2, c.f18_1,
-                            c.f18_2, c.ft_1, c.ft_2,
-                        ]
-                        .map(format_number),
-                    )
-                    .collect()
-            })
-            .collect(),
-    });
+    let name = |p: &PileConstantsRow| p.name.clone();
+    let r = Quantity::Ratio;
+    out.push(numeric_table(
+        "Novak's constants at a₀ (stiffness f·,1 and damping f·,2; f9 < 0, seed Table A2.1)".into(),
+        "pile",
+        piles,
+        name,
+        &[
+            ("a₀", r, |p| p.constants.a0),
+            ("f7,1", r, |p| p.constants.f7_1),
+            ("f7,2", r, |p| p.constants.f7_2),
+            ("f9,1", r, |p| p.constants.f9_1),
+            ("f9,2", r, |p| p.constants.f9_2),
+            ("f11,1", r, |p| p.constants.f11_1),
+            ("f11,2", r, |p| p.constants.f11_2),
+            ("f18,1", r, |p| p.constants.f18_1),
+            ("f18,2", r, |p| p.constants.f18_2),
+            ("fT,1", r, |p| p.constants.ft_1),
+            ("fT,2", r, |p| p.constants.ft_2),
+        ],
+        units,
+    ));
     let (k, kr, kc) = (
         Quantity::Stiffness,
         Quantity::RotationalStiffness,
         Quantity::CouplingStiffness,
     );
-    out.push(Table {
-        title: "Pile head springs, global axes".into(),
-        header: vec![
-            "pile".into(),
-            head("k_x", k, units),
-            head("k_y", k, units),
-            head("k_z", k, units),
-            head("s_x", kr, units),
-            head("s_y", kr, units),
-            head("s_z", kr, units),
-            head("k_x,θy", kc, units),
-            head("k_y,θx", kc, units),
+    out.push(numeric_table(
+        "Pile head springs, global axes".into(),
+        "pile",
+        piles,
+        name,
+        &[
+            ("k_x", k, |p| p.head_stiffness.k_x_n_m),
+            ("k_y", k, |p| p.head_stiffness.k_y_n_m),
+            ("k_z", k, |p| p.head_stiffness.k_z_n_m),
+            ("s_x", kr, |p| p.head_stiffness.s_x_nm_rad),
+            ("s_y", kr, |p| p.head_stiffness.s_y_nm_rad),
+            ("s_z", kr, |p| p.head_stiffness.s_z_nm_rad),
+            ("k_x,θy", kc, |p| p.head_stiffness.k_x_theta_y_n_rad),
+            ("k_y,θx", kc, |p| p.head_stiffness.k_y_theta_x_n_rad),
         ],
-        rows: piles
-            .iter()
-            .map(|p| {
-                let s = &p.head_stiffness;
-                vec![
-                    p.name.clone(),
-                    val(k, s.k_x_n_m, units),
-                    val(k, s.k_y_n_m, units),
-                    val(k, s.k_z_n_m, units),
-                    val(kr, s.s_x_nm_rad, units),
-                    val(kr, s.s_y_nm_rad, units),
-                    val(kr, s.s_z_nm_rad, units),
-                    val(kc, s.k_x_theta_y_n_rad, units),
-                    val(kc, s.k_y_theta_x_n_rad, units),
-                ]
-            })
-            .collect(),
-    });
+        units,
+    ));
     let (c, cr, cc) = (
         Quantity::Dashpot,
         Quantity::RotationalDashpot,
         Quantity::CouplingDashpot,
     );
-    out.push(Table {
-        title: "Pile head dashpots, global axes".into(),
-        header: vec![
-            "pile".into(),
-            head("c_x", c, units),
-            head("c_y", c, units),
-            head("c_z", c, units),
-            head("h_x", cr, units),
-            head("h_y", cr, units),
-            head("h_z", cr, units),
-            head("c_x,θy", cc, units),
-            head("c_y,θx", cc, units),
+    out.push(numeric_table(
+        "Pile head dashpots, global axes".into(),
+        "pile",
+        piles,
+        name,
+        &[
+            ("c_x", c, |p| p.head_damping.c_x_ns_m),
+            ("c_y", c, |p| p.head_damping.c_y_ns_m),
+            ("c_z", c, |p| p.head_damping.c_z_ns_m),
+            ("h_x", cr, |p| p.head_damping.h_x_nms_rad),
+            ("h_y", cr, |p| p.head_damping.h_y_nms_rad),
+            ("h_z", cr, |p| p.head_damping.h_z_nms_rad),
+            ("c_x,θy", cc, |p| p.head_damping.c_x_theta_y_ns_rad),
+            ("c_y,θx", cc, |p| p.head_damping.c_y_theta_x_ns_rad),
         ],
-        rows: piles
-            .iter()
-            .map(|p| {
-                let d = &p.head_damping;
-                vec![
-                    p.name.clone(),
-                    val(c, d.c_x_ns_m, units),
-                    val(c, d.c_y_ns_m, units),
-                    val(c, d.c_z_ns_m, units),
-                    val(cr, d.h_x_nms_rad, units),
-                    val(cr, d.h_y_nms_rad, units),
-                    val(cr, d.h_z_nms_rad, units),
-                    val(cc, d.c_x_theta_y_ns_rad, units),
-                    val(cc, d.c_y_theta_x_ns_rad, units),
-                ]
-            })
-            .collect(),
-    });
+        units,
+    ));
 }
 
 /// The DOF order of the 6 × 6 matrices at the C.G., and the kind of each.
