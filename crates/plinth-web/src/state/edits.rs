@@ -1,0 +1,149 @@
+//! Edits that reshape the case document: a general system resized, a pile grid written out as a layout, drafts under rows that moved.
+
+use super::App;
+use plinth_solver::case::piles::GridSpec;
+use serde_json::Value;
+
+/// Largest DOF count the page's matrix editor offers (3 matrices of n × n fields).
+pub const MAX_GENERAL_DOFS: usize = 30;
+
+/// A general system resized to `text` DOFs: M, C and K keep their top-left entries; each new DOF
+/// gets the last diagonal entry of each matrix on its diagonal (so a well-posed system stays well
+/// posed) and zeros elsewhere, and a name `x{k}`. Loads are kept as they are; one on a removed DOF
+/// is then reported by the solver, naming the load.
+pub fn resize_general(doc: &Value, text: &str) -> Result<Value, String> {
+    let n: usize = text
+        .trim()
+        .parse()
+        .ok()
+        .filter(|n| (1..=MAX_GENERAL_DOFS).contains(n))
+        .ok_or_else(|| {
+            format!(
+                "number of DOFs: `{}` is not a whole number from 1 to {MAX_GENERAL_DOFS}",
+                text.trim()
+            )
+        })?;
+    if doc.get("kind").and_then(Value::as_str) != Some("general") {
+        return Err("only a general system's DOFs can be changed; a block always has six".into());
+    }
+    let mut doc = doc.clone();
+    for key in ["mass", "damping", "stiffness"] {
+        let old: Vec<Vec<Value>> = doc
+            .get(key)
+            .and_then(Value::as_array)
+            .map(|rows| {
+                rows.iter()
+                    .map(|r| r.as_array().cloned().unwrap_or_default())
+                    .collect()
+            })
+            .unwrap_or_default();
+        let last_diag = old
+            .len()
+            .checked_sub(1)
+            .and_then(|i| old[i].get(i).cloned())
+            .unwrap_or(Value::from(if key == "damping" { 0.0 } else { 1.0 }));
+        let resized: Vec<Value> = (0..n)
+            .map(|i| {
+                Value::Array(
+                    (0..n)
+                        .map(|j| match old.get(i).and_then(|r| r.get(j)) {
+                            Some(v) if i < old.len() && j < old.len() => v.clone(),
+                            _ if i == j => last_diag.clone(),
+                            _ => Value::from(0.0),
+                        })
+                        .collect(),
+                )
+            })
+            .collect();
+        doc[key] = Value::Array(resized);
+    }
+    let mut names: Vec<Value> = doc
+        .get("dof_names")
+        .and_then(Value::as_array)
+        .cloned()
+        .unwrap_or_default();
+    names.truncate(n);
+    while names.len() < n {
+        let mut k = names.len() + 1;
+        while names.iter().any(|v| v.as_str() == Some(&format!("x{k}"))) {
+            k += 1;
+        }
+        names.push(Value::String(format!("x{k}")));
+    }
+    doc["dof_names"] = Value::Array(names);
+    Ok(doc)
+}
+
+/// Pile heads of a rows × columns grid centred on the layout origin, row by row (m): the
+/// solver's grid ([`GridSpec::positions`], with its limits), written out as a layout.
+pub(super) fn pile_grid(
+    rows: &str,
+    columns: &str,
+    spacing_x: &str,
+    spacing_y: &str,
+) -> Result<Value, String> {
+    // Each text read on its own, so that every problem is said at once: a text that is not a
+    // number is named here, the solver's rules name the rest.
+    let mut problems: Vec<String> = Vec::new();
+    let mut count = |text: &str, what: &str| -> u32 {
+        match crate::units::parse_number(text) {
+            Ok(v) if v >= 0.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX) => v as u32,
+            Ok(v) => {
+                problems.push(format!("{what} must be a whole number (got {v})"));
+                1
+            }
+            Err(e) => {
+                problems.push(format!("{what} {e}"));
+                1
+            }
+        }
+    };
+    let (rows, columns) = (count(rows, "rows"), count(columns, "columns"));
+    let mut spacing = |text: &str, what: &str| -> f64 {
+        crate::units::parse_number(text).unwrap_or_else(|e| {
+            problems.push(format!("{what} {e}"));
+            1.0
+        })
+    };
+    let (spacing_x, spacing_y) = (
+        spacing(spacing_x, "spacing along x"),
+        spacing(spacing_y, "spacing along y"),
+    );
+    let grid = GridSpec {
+        rows,
+        columns,
+        spacing_x,
+        spacing_y,
+        centre: [0.0, 0.0],
+    };
+    let mut rules = Vec::new();
+    let positions = grid.positions(&mut rules);
+    let words = |field: &str| match field {
+        "piles.grid.rows" => "rows",
+        "piles.grid.columns" => "columns",
+        "piles.grid.spacing_x" => "spacing along x",
+        "piles.grid.spacing_y" => "spacing along y",
+        _ => "the grid",
+    };
+    problems.extend(
+        rules
+            .iter()
+            .map(|p| format!("{}: {}", words(&p.field), p.message)),
+    );
+    if !problems.is_empty() {
+        return Err(problems.join("; "));
+    }
+    Ok(Value::Array(
+        positions
+            .into_iter()
+            .map(|position| serde_json::json!({ "position": position }))
+            .collect(),
+    ))
+}
+
+/// Drafts and problems under a list whose rows moved no longer belong to their paths.
+pub(super) fn clear_under(app: &mut App, path: &str) {
+    let prefix = format!("{path}[");
+    app.drafts.retain(|p, _| !p.starts_with(&prefix));
+    app.field_problems.retain(|p, _| !p.starts_with(&prefix));
+}

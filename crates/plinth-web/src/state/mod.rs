@@ -1,0 +1,598 @@
+//! The page's state and its one `update` function: messages in, new state out (pure, no web-sys).
+//!
+//! The case being edited is kept as its JSON document (always SI, the same format as the CLI's
+//! case files); each field is a dotted path into it. An edit keeps the text as typed, parses it in
+//! the chosen units, writes the SI value into the document, and re-solves. Invalid text or an
+//! invalid case leaves the last valid results on screen, marked stale, with the problem next to
+//! its field.
+
+use crate::form::{self, FieldKind};
+use crate::json_path;
+use crate::units::UnitSystem;
+use edits::{clear_under, pile_grid};
+use plinth_solver::analysis::Analysis;
+use plinth_solver::integrate::Verification;
+use plinth_solver::report::Sections;
+use plinth_solver::signal::AmplitudeStats;
+use plinth_solver::system::ResponsePoint;
+use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet};
+
+mod edits;
+mod solve;
+#[cfg(test)]
+mod tests;
+
+pub use edits::{resize_general, MAX_GENERAL_DOFS};
+pub use solve::{cross_check, solve};
+
+/// Which amplitude the charts and tables show (always labelled).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Measure {
+    /// `max |x|` over the period: includes the static offset from mean loads.
+    MaxAbs,
+    /// `(max − min)/2`: the vibration about the mean, without the static offset.
+    HalfPeakToPeak,
+}
+
+impl Measure {
+    /// Label used on axes and table headers.
+    pub fn label(self) -> &'static str {
+        match self {
+            Measure::MaxAbs => "max |x| (includes static offset)",
+            Measure::HalfPeakToPeak => "half peak-to-peak (about the mean)",
+        }
+    }
+
+    /// The measure's value in a row of amplitude statistics.
+    pub fn of(self, stats: &AmplitudeStats) -> f64 {
+        match self {
+            Measure::MaxAbs => stats.max_abs,
+            Measure::HalfPeakToPeak => stats.half_peak_to_peak,
+        }
+    }
+}
+
+/// View choices that do not change the model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct View {
+    /// Amplitude measure of the sweep chart and the amplitude table.
+    pub measure: Measure,
+    /// DOF (or point row) names hidden from the time-history chart.
+    pub hidden: BTreeSet<String>,
+    /// Show the response at this named point instead of the DOFs at the C.G.
+    pub point: Option<String>,
+    /// Which load component's preview chart is shown.
+    pub load_index: usize,
+    /// Overlay the built-in time integration on the time history.
+    pub overlay_integration: bool,
+    /// Soil G range of the sweep chart (Pa).
+    pub sweep_range_pa: (f64, f64),
+}
+
+/// The last valid results.
+#[derive(Clone, Debug)]
+pub struct Results {
+    /// Everything the solver computed for the current case.
+    pub analysis: Analysis,
+    /// Kind-specific report sections (mass properties, soil or pile constants, head forces).
+    pub sections: Sections,
+    /// The case's named output points (their response is mapped from the DOFs when shown).
+    pub points: Vec<ResponsePoint>,
+}
+
+/// The built-in time integration run against the Fourier result (the seed's comparison).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CrossCheck {
+    /// The comparison, or why it could not be made.
+    pub result: Result<Verification, String>,
+    /// Time of the Fourier solve of the same case (ms), measured by the page.
+    pub fourier_ms: f64,
+    /// Time of the integration (ms), measured by the page.
+    pub integration_ms: f64,
+}
+
+/// Amplitudes against soil shear modulus (seed Figs. 4 and 6).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// Shear modulus of each point (Pa).
+    pub g_pa: Vec<f64>,
+    /// `stats[i]` are the DOF amplitudes at `g_pa[i]`.
+    pub stats: Vec<Vec<AmplitudeStats>>,
+}
+
+/// Time spent by the last update (ms), shown in the status line and read by benchmarks.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Timings {
+    /// Solving (analysis and sweep).
+    pub solve_ms: f64,
+    /// Drawing charts and tables.
+    pub draw_ms: f64,
+}
+
+/// The whole page state.
+#[derive(Clone, Debug)]
+pub struct App {
+    /// Name of the preset the case came from (or `imported`).
+    pub preset: String,
+    /// The case JSON being edited (SI).
+    pub doc: Value,
+    /// Units the fields are shown in.
+    pub units: UnitSystem,
+    /// Text as typed for fields whose text is not (yet) a valid value, by path.
+    pub drafts: BTreeMap<String, String>,
+    /// Problems shown next to fields, by path.
+    pub field_problems: BTreeMap<String, String>,
+    /// Problems with no field on the page, and solve errors.
+    pub case_problems: Vec<String>,
+    /// View choices.
+    pub view: View,
+    /// Last valid results.
+    pub results: Option<Results>,
+    /// The results are not those of the current input.
+    pub stale: bool,
+    /// Last valid sweep (block and pile cases).
+    pub sweep: Option<Sweep>,
+    /// Timings of the last update.
+    pub timings: Timings,
+    /// What is wrong with the grid generator's inputs, if anything.
+    pub grid_problem: Option<String>,
+    /// Why the last DOF-count change of a general system was refused.
+    pub dof_problem: Option<String>,
+    /// The time-integration cross-check, when asked for (cleared by any edit of the model).
+    pub cross_check: Option<CrossCheck>,
+}
+
+/// Every way the page can change.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Msg {
+    /// Replace the case by a built-in one.
+    LoadPreset(String),
+    /// A number or text field was typed into.
+    Edit {
+        /// Dotted path of the field.
+        path: String,
+        /// The text as typed.
+        text: String,
+    },
+    /// A slider moved (value in SI).
+    Slide {
+        /// Dotted path of the field.
+        path: String,
+        /// New value (SI).
+        si: f64,
+    },
+    /// A check box changed.
+    SetBool {
+        /// Dotted path of the field.
+        path: String,
+        /// New state.
+        value: bool,
+    },
+    /// A choice (select) changed.
+    SetChoice {
+        /// Dotted path of the field.
+        path: String,
+        /// The chosen JSON value's text.
+        value: String,
+    },
+    /// A table of numbers was edited or pasted (one value per line, CSV/TSV columns accepted).
+    EditTable {
+        /// Dotted path of the number list.
+        path: String,
+        /// The text as typed or pasted.
+        text: String,
+    },
+    /// Append a row to a list (a copy of its last row).
+    AddRow {
+        /// Dotted path of the list.
+        path: String,
+    },
+    /// Remove row `index` of a list.
+    RemoveRow {
+        /// Dotted path of the list.
+        path: String,
+        /// Row index.
+        index: usize,
+    },
+    /// Move row `index` of a list one place up (or down).
+    MoveRow {
+        /// Dotted path of the list.
+        path: String,
+        /// Row index.
+        index: usize,
+        /// Towards the start of the list.
+        up: bool,
+    },
+    /// Switch display units.
+    SetUnits(UnitSystem),
+    /// Switch the amplitude measure.
+    SetMeasure(Measure),
+    /// Show or hide a series of the time-history chart.
+    ToggleSeries(String),
+    /// Show a named point (or the C.G. DOFs with `None`).
+    SelectPoint(Option<String>),
+    /// Show the preview of load component `index`.
+    SelectLoad(usize),
+    /// Overlay the built-in time integration. Ticking it solves the case again (the same
+    /// result), so that the page can time the Fourier solve beside the integration.
+    SetOverlay(bool),
+    /// The time-integration cross-check the page ran (`cross_check`) and timed; kept while the
+    /// overlay is on.
+    CrossChecked(CrossCheck),
+    /// Replace the case by imported JSON text.
+    Import(String),
+    /// Replace the pile layout by a rows × columns grid (texts as typed).
+    GeneratePileGrid {
+        /// Rows along y.
+        rows: String,
+        /// Columns along x.
+        columns: String,
+        /// Spacing along x (m).
+        spacing_x: String,
+        /// Spacing along y (m).
+        spacing_y: String,
+    },
+    /// Give a machine unit its own inertia tensor (a zero tensor to edit), or remove it (a point
+    /// mass again).
+    ToggleInertia {
+        /// The list (`units`).
+        path: String,
+        /// The unit's index.
+        index: usize,
+    },
+    /// Resize a general system to this many DOFs (text as typed).
+    SetDofCount(String),
+}
+
+/// What the view must redraw after an update.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Redraw {
+    /// The form's structure changed (rows, case kind, units): rebuild it.
+    pub form: bool,
+    /// Results, problems or view changed: redraw outputs.
+    pub outputs: bool,
+    /// Only the soil G changed: charts that do not depend on it (loads, plan) stay as drawn.
+    pub only_g: bool,
+    /// Load tables shown two ways (grid and pasteable text) whose other view must follow an edit.
+    pub refresh_tables: Vec<String>,
+}
+
+/// Blank cases of each kind, starting points for a new machine (`crates/plinth-web/cases/`).
+const BLANK_CASES: &[(&str, &str)] = &[
+    ("blank-block", include_str!("../../cases/blank-block.json")),
+    ("blank-piles", include_str!("../../cases/blank-piles.json")),
+    (
+        "blank-general",
+        include_str!("../../cases/blank-general.json"),
+    ),
+];
+
+/// Every case the picker offers: the seed's presets, then a blank case of each kind.
+pub fn case_names() -> Vec<&'static str> {
+    let mut names = plinth_solver::presets::names();
+    names.extend(BLANK_CASES.iter().map(|(n, _)| *n));
+    names
+}
+
+/// The JSON of a built-in case or blank case.
+pub fn case_json(name: &str) -> Option<&'static str> {
+    plinth_solver::presets::get(name).or_else(|| {
+        BLANK_CASES
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, j)| *j)
+    })
+}
+
+/// Number of G values in the sweep chart.
+pub const SWEEP_POINTS: usize = 100;
+
+impl App {
+    /// The page as it opens: a preset (the seed's engine case by default), solved.
+    pub fn new(preset: &str) -> App {
+        let mut app = App {
+            preset: String::new(),
+            doc: Value::Null,
+            units: UnitSystem::Si,
+            drafts: BTreeMap::new(),
+            field_problems: BTreeMap::new(),
+            case_problems: Vec::new(),
+            view: View {
+                measure: Measure::HalfPeakToPeak,
+                hidden: BTreeSet::new(),
+                point: None,
+                load_index: 0,
+                overlay_integration: false,
+                sweep_range_pa: default_sweep_range(preset),
+            },
+            results: None,
+            stale: false,
+            sweep: None,
+            timings: Timings::default(),
+            grid_problem: None,
+            dof_problem: None,
+            cross_check: None,
+        };
+        update(&mut app, Msg::LoadPreset(preset.to_string()));
+        app
+    }
+
+    /// The case JSON as it is now (pretty), for export, autosave and share links.
+    pub fn case_json(&self) -> String {
+        serde_json::to_string_pretty(&self.doc).unwrap_or_default()
+    }
+
+    /// The text a field shows: as typed when there is a draft, else its value formatted.
+    pub fn field_text(&self, path: &str, kind: FieldKind) -> String {
+        if let Some(text) = self.drafts.get(path) {
+            return text.clone();
+        }
+        let value = json_path::get(&self.doc, path);
+        form::format_value(value, kind, self.units)
+    }
+
+    /// The current soil shear modulus (Pa), when the case has soil.
+    pub fn shear_modulus_pa(&self) -> Option<f64> {
+        json_path::get(&self.doc, form::SHEAR_MODULUS_PATH).and_then(Value::as_f64)
+    }
+
+    fn set_doc(&mut self, doc: Value, preset: &str) {
+        self.doc = doc;
+        self.preset = preset.to_string();
+        self.drafts.clear();
+        self.field_problems.clear();
+        self.view.hidden.clear();
+        self.view.point = None;
+        self.view.load_index = 0;
+        self.view.sweep_range_pa = default_sweep_range(preset);
+        self.results = None;
+        self.sweep = None;
+    }
+}
+
+/// Seed Fig. 4 (block): G = 0.1e7…1e7 kgf/m²; Fig. 6 (piles): 0.05e7…2e7 kgf/m² (Pa here).
+fn default_sweep_range(preset: &str) -> (f64, f64) {
+    const KGF: f64 = plinth_solver::case::law::KGF_N;
+    if preset.contains("pile") {
+        (0.05e7 * KGF, 2e7 * KGF)
+    } else {
+        (0.1e7 * KGF, 1e7 * KGF)
+    }
+}
+
+/// Apply one message; say what to redraw.
+pub fn update(app: &mut App, msg: Msg) -> Redraw {
+    let mut redraw = Redraw {
+        form: false,
+        outputs: true,
+        only_g: false,
+        refresh_tables: Vec::new(),
+    };
+    // Does the edit change the sweep curve (everything but the current G does)?
+    let mut sweep_changes = true;
+    match msg {
+        Msg::LoadPreset(name) => match case_json(&name) {
+            Some(json) => match serde_json::from_str::<Value>(json) {
+                Ok(doc) => {
+                    app.set_doc(doc, &name);
+                    redraw.form = true;
+                }
+                Err(e) => app.case_problems = vec![format!("preset {name}: {e}")],
+            },
+            None => {
+                app.case_problems = vec![format!("there is no built-in case named `{name}`")];
+                return redraw;
+            }
+        },
+        Msg::Import(text) => match serde_json::from_str::<Value>(&text) {
+            Ok(doc) => {
+                let preset = doc
+                    .get("name")
+                    .and_then(Value::as_str)
+                    .unwrap_or("imported")
+                    .to_string();
+                app.set_doc(doc, &preset);
+                redraw.form = true;
+            }
+            Err(e) => {
+                app.case_problems = vec![format!(
+                    "the imported file is not JSON (line {}, column {}): {e}; the current case is kept",
+                    e.line(),
+                    e.column()
+                )];
+                return redraw;
+            }
+        },
+        Msg::Edit { path, text } => {
+            let kind = form::kind_of(&app.doc, &path);
+            app.drafts.insert(path.clone(), text.clone());
+            match form::parse_value(&text, kind, app.units) {
+                Ok(value) => {
+                    app.drafts.remove(&path);
+                    app.field_problems.remove(&path);
+                    json_path::set(&mut app.doc, &path, value);
+                    sweep_changes = path != form::SHEAR_MODULUS_PATH;
+                    if let Some((table, _)) = form::table_of_cell(&app.doc, &path) {
+                        redraw.refresh_tables.push(table);
+                    }
+                }
+                Err(message) => {
+                    app.field_problems.insert(path, message);
+                    app.stale = true;
+                    return redraw;
+                }
+            }
+        }
+        Msg::Slide { path, si } => {
+            app.drafts.remove(&path);
+            app.field_problems.remove(&path);
+            json_path::set(&mut app.doc, &path, Value::from(si));
+            sweep_changes = path != form::SHEAR_MODULUS_PATH;
+        }
+        Msg::SetBool { path, value } => {
+            json_path::set(&mut app.doc, &path, Value::Bool(value));
+        }
+        Msg::SetChoice { path, value } => {
+            let v = serde_json::from_str(&value).unwrap_or(Value::String(value));
+            json_path::set(&mut app.doc, &path, v);
+            redraw.form = true;
+        }
+        Msg::EditTable { path, text } => {
+            app.drafts.insert(path.clone(), text.clone());
+            match form::parse_table(&text) {
+                Ok(values) => {
+                    app.drafts.remove(&path);
+                    app.field_problems.remove(&path);
+                    clear_under(app, &path);
+                    json_path::set(&mut app.doc, &path, Value::from(values));
+                    redraw.refresh_tables.push(path);
+                }
+                Err(message) => {
+                    app.field_problems.insert(path, message);
+                    app.stale = true;
+                    return redraw;
+                }
+            }
+        }
+        Msg::AddRow { path } => {
+            if let Some(Value::Array(rows)) = json_path::get(&app.doc, &path).cloned() {
+                let mut rows = rows;
+                let mut row = rows.last().cloned().unwrap_or(Value::Null);
+                if let Some(name) = row.get_mut("name") {
+                    *name = Value::String(format!("row {}", rows.len() + 1));
+                }
+                rows.push(row);
+                json_path::set(&mut app.doc, &path, Value::Array(rows));
+                clear_under(app, &path);
+                redraw.form = true;
+            }
+        }
+        Msg::RemoveRow { path, index } => {
+            if let Some(Value::Array(mut rows)) = json_path::get(&app.doc, &path).cloned() {
+                if index < rows.len() {
+                    rows.remove(index);
+                    json_path::set(&mut app.doc, &path, Value::Array(rows));
+                    clear_under(app, &path);
+                    redraw.form = true;
+                }
+            }
+        }
+        Msg::MoveRow { path, index, up } => {
+            if let Some(Value::Array(mut rows)) = json_path::get(&app.doc, &path).cloned() {
+                let other = if up {
+                    index.checked_sub(1)
+                } else {
+                    Some(index + 1)
+                };
+                if let Some(other) = other.filter(|&o| o < rows.len() && index < rows.len()) {
+                    rows.swap(index, other);
+                    json_path::set(&mut app.doc, &path, Value::Array(rows));
+                    clear_under(app, &path);
+                    redraw.form = true;
+                }
+            }
+        }
+        Msg::SetUnits(units) => {
+            app.units = units;
+            // Drafts are text in the old units; valid values re-display converted.
+            app.drafts
+                .retain(|path, _| app.field_problems.contains_key(path));
+            redraw.form = true;
+            return redraw;
+        }
+        Msg::SetMeasure(measure) => {
+            app.view.measure = measure;
+            return redraw;
+        }
+        Msg::ToggleSeries(name) => {
+            if !app.view.hidden.remove(&name) {
+                app.view.hidden.insert(name);
+            }
+            return redraw;
+        }
+        Msg::SelectPoint(point) => {
+            app.view.point = point;
+            app.view.hidden.clear();
+            return redraw;
+        }
+        Msg::SelectLoad(index) => {
+            app.view.load_index = index;
+            return redraw;
+        }
+        Msg::GeneratePileGrid {
+            rows,
+            columns,
+            spacing_x,
+            spacing_y,
+        } => match pile_grid(&rows, &columns, &spacing_x, &spacing_y) {
+            Ok(layout) => {
+                app.grid_problem = None;
+                if !json_path::set(&mut app.doc, "piles.layout", layout) {
+                    app.grid_problem = Some("this case has no piles".into());
+                    return redraw;
+                }
+                clear_under(app, "piles.layout");
+                redraw.form = true;
+            }
+            Err(message) => {
+                app.grid_problem = Some(message);
+                return redraw;
+            }
+        },
+        Msg::ToggleInertia { path, index } => {
+            let unit_path = format!("{path}[{index}]");
+            let Some(Value::Object(mut unit)) = json_path::get(&app.doc, &unit_path).cloned()
+            else {
+                return redraw;
+            };
+            if unit.remove("inertia").is_none() {
+                unit.insert(
+                    "inertia".into(),
+                    serde_json::json!([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),
+                );
+            }
+            json_path::set(&mut app.doc, &unit_path, Value::Object(unit));
+            clear_under(app, &path);
+            redraw.form = true;
+        }
+        Msg::SetDofCount(text) => match resize_general(&app.doc, &text) {
+            Ok(doc) => {
+                app.dof_problem = None;
+                app.doc = doc;
+                for key in ["dof_names", "mass", "damping", "stiffness"] {
+                    clear_under(app, key);
+                }
+                redraw.form = true;
+            }
+            Err(message) => {
+                app.dof_problem = Some(message);
+                return redraw;
+            }
+        },
+        Msg::SetOverlay(on) => {
+            app.view.overlay_integration = on;
+            if on {
+                solve(app, false);
+            } else {
+                app.cross_check = None;
+            }
+            return redraw;
+        }
+        Msg::CrossChecked(check) => {
+            if app.view.overlay_integration {
+                app.cross_check = Some(check);
+            }
+            return redraw;
+        }
+    }
+    redraw.only_g = !sweep_changes && !redraw.form;
+    // The cross-check belongs to the model it was run on: an edit clears it (ticking the box again
+    // re-runs it; integrating on every keystroke would make editing slow).
+    if app.view.overlay_integration {
+        app.view.overlay_integration = false;
+        app.cross_check = None;
+    }
+    solve(app, sweep_changes || app.sweep.is_none());
+    redraw
+}

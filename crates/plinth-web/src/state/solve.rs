@@ -1,0 +1,149 @@
+//! Re-solving the current document: the analysis at the current inputs, the G sweep, the time-integration cross-check.
+
+use super::{App, Results, Sweep, SWEEP_POINTS};
+use crate::form;
+use crate::json_path;
+use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
+use plinth_solver::assemble::assemble;
+use plinth_solver::case::{case_from_value, validate};
+use plinth_solver::error::SolveError;
+use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
+use plinth_solver::sweep::{sweep, SweepOptions};
+use serde_json::Value;
+
+/// What the page computes for the current case: everything but the output points, whose
+/// response is mapped from the DOFs only for the point on show.
+fn page_options() -> AnalysisOptions {
+    let mut options = AnalysisOptions::full();
+    options.points = false;
+    options.time_history_points = Some(crate::views::TIME_POINTS);
+    options
+}
+
+/// Re-solve the current document; on failure keep the last results and mark them stale.
+pub fn solve(app: &mut App, with_sweep: bool) {
+    if !app.drafts.is_empty() {
+        // A field still holds invalid text: the document is not what the user sees.
+        app.stale = true;
+        return;
+    }
+    app.case_problems.clear();
+    app.field_problems.clear();
+    let case = match case_from_value(&app.doc) {
+        Ok(case) => case,
+        Err(problem) => {
+            app.case_problems
+                .push(format!("the case is not valid: {}", problem.message));
+            app.stale = true;
+            return;
+        }
+    };
+    // Validated once per edit; the analysis and the sweep start from it.
+    let assembled = match validate(&case).and_then(|valid| Ok((assemble(&valid)?, valid))) {
+        Ok(a) => a,
+        Err(problems) => {
+            record_error(app, SolveError::Invalid(problems));
+            app.stale = true;
+            return;
+        }
+    };
+    let (assembled, valid) = assembled;
+    match analyze_assembled(&assembled.assembled, &page_options()) {
+        Ok(analysis) => {
+            app.results = Some(Results {
+                sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
+                analysis,
+                points: assembled.assembled.points,
+            });
+            app.stale = false;
+        }
+        Err(err) => {
+            record_error(app, err);
+            app.stale = true;
+            return;
+        }
+    }
+    if with_sweep {
+        app.sweep = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, true);
+    }
+}
+
+fn record_error(app: &mut App, err: SolveError) {
+    match err {
+        SolveError::Invalid(problems) => {
+            for p in problems {
+                if json_path::get(&app.doc, &p.field).is_some() {
+                    app.field_problems.insert(p.field, p.message);
+                } else {
+                    app.case_problems.push(p.to_string());
+                }
+            }
+        }
+        other => app.case_problems.push(other.to_string()),
+    }
+}
+
+/// Integrator settings of the page: relative tolerance 1e-9 per step (agreement with the
+/// Fourier result to about 1e-7 of the amplitude: far below what a chart shows, and 10–100× fewer
+/// steps than the CLI's 1e-11), 256 comparison points over the period.
+fn page_integrator_options() -> IntegratorOptions {
+    let mut options = IntegratorOptions::standard();
+    options.rel_tol = 1e-9;
+    options.abs_tol_fraction = 1e-10;
+    options.compare_points = 256;
+    options
+}
+
+/// Run the built-in time integration on the current case and compare it with the Fourier
+/// result; the caller measures the run times and records all in `Msg::CrossChecked`.
+pub fn cross_check(app: &App) -> Result<Verification, String> {
+    if app.stale {
+        return Err("the input has problems; correct them first".into());
+    }
+    let case = case_from_value(&app.doc).map_err(|p| p.to_string())?;
+    let assembled = case
+        .assemble()
+        .map_err(|p| SolveError::Invalid(p).to_string())?;
+    if assembled.frequency_dependent.is_some() {
+        return Err("the supports are frequency dependent (Novak's impedances at every harmonic): a time integrator cannot represent them; switch the pile impedance to constant to compare".into());
+    }
+    let results = app
+        .results
+        .as_ref()
+        .ok_or("there is no result to compare with")?;
+    verify(
+        &assembled.system,
+        &assembled.loads,
+        &results.analysis.steady_state,
+        &page_integrator_options(),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// Amplitudes of the DOFs at `SWEEP_POINTS` values of soil G over `range` (Pa), for cases with
+/// soil (the solver's sweep, with its exact shortcuts when `shortcuts`). The curve does not depend
+/// on the current G, so the slider never recomputes it. Points that cannot be solved are left out.
+pub(super) fn g_sweep(
+    doc: &Value,
+    valid: &plinth_solver::case::ValidCase,
+    range: (f64, f64),
+    shortcuts: bool,
+) -> Option<Sweep> {
+    let gs: Vec<f64> = (0..SWEEP_POINTS)
+        .map(|i| range.0 + (range.1 - range.0) * i as f64 / (SWEEP_POINTS - 1) as f64)
+        .collect();
+    let options = SweepOptions {
+        analysis: AnalysisOptions::sweep_dofs_only(),
+        shortcuts,
+    };
+    let points = sweep(doc, Some(valid), form::SHEAR_MODULUS_PATH, &gs, &options).ok()?;
+    let mut g_pa = Vec::with_capacity(points.len());
+    let mut stats = Vec::with_capacity(points.len());
+    for p in points {
+        if let Ok(Some(amplitudes)) = p.outcome.map(|a| a.amplitudes) {
+            g_pa.push(p.value);
+            stats.push(amplitudes);
+        }
+    }
+    (!g_pa.is_empty()).then_some(Sweep { g_pa, stats })
+}
