@@ -1,7 +1,41 @@
 //! Tidy rules: the architecture's invariants (ARCHITECTURE.md) checked on the source tree itself.
+//!
+//! Each rule is a test whose failure lists every offending `file:line` and says the rule in
+//! words. `source` reads Rust files for them (comments and literals blanked, `use` trees
+//! expanded); `layers` holds the solver's module layering.
+
+mod layers;
+mod source;
 
 use plinth_tests::data::{read, workspace};
+use source::Source;
 use std::path::{Path, PathBuf};
+
+/// Fail with every finding (`file:line: what`) under the rule in words, or pass when none.
+#[track_caller]
+fn check(rule: &str, findings: &[String]) {
+    let mut findings = findings.to_vec();
+    findings.sort_by_key(|f| {
+        let mut parts = f.splitn(3, ':');
+        let file = parts.next().unwrap_or_default().to_string();
+        let line: usize = parts.next().and_then(|l| l.parse().ok()).unwrap_or(0);
+        (file, line)
+    });
+    assert!(
+        findings.is_empty(),
+        "tidy rule broken: {rule}\n  {}",
+        findings.join("\n  ")
+    );
+}
+
+/// Every `.rs` file under `dir` (relative to the workspace root), read.
+fn sources(dir: &str) -> Vec<Source> {
+    let root = workspace();
+    let mut files = rust_files(&root.join(dir));
+    files.sort();
+    assert!(!files.is_empty(), "no Rust file under {dir}: has it moved?");
+    files.iter().map(|f| Source::read(&root, f)).collect()
+}
 
 /// Every `.rs` file under `dir`, recursively (build output excluded).
 fn rust_files(dir: &Path) -> Vec<PathBuf> {
