@@ -2,10 +2,11 @@
 //!
 //! Each rule is a test whose failure lists every offending `file:line` and says the rule in
 //! words. `source` reads Rust files for them (comments and literals blanked, `use` trees
-//! expanded); `layers` holds the solver's module layering.
+//! expanded); `layers` holds the solver's module layering, `web` what the page may do itself.
 
 mod layers;
 mod source;
+mod web;
 
 use plinth_tests::data::{read, workspace};
 use source::Source;
@@ -35,6 +36,12 @@ fn sources(dir: &str) -> Vec<Source> {
     files.sort();
     assert!(!files.is_empty(), "no Rust file under {dir}: has it moved?");
     files.iter().map(|f| Source::read(&root, f)).collect()
+}
+
+/// Whether a path from the workspace root lies in a `tests/` folder of a crate (integration
+/// tests) rather than in its code.
+fn in_tests_folder(rel: &str) -> bool {
+    rel.split('/').any(|part| part == "tests")
 }
 
 /// Every `.rs` file under `dir`, recursively (build output excluded).
