@@ -2,10 +2,12 @@
 //!
 //! Each rule is a test whose failure lists every offending `file:line` and says the rule in
 //! words. `source` reads Rust files for them (comments and literals blanked, `use` trees
-//! expanded); `layers` holds the solver's module layering, `web` what the page may do itself.
+//! expanded); `layers` holds the solver's module layering, `web` what the page may do itself,
+//! `sweep` the one sweep.
 
 mod layers;
 mod source;
+mod sweep;
 mod web;
 
 use plinth_tests::data::{read, workspace};
