@@ -3,9 +3,10 @@
 //! Each rule is a test whose failure lists every offending `file:line` and says the rule in
 //! words. `source` reads Rust files for them (comments and literals blanked, `use` trees
 //! expanded); `layers` holds the solver's module layering, `web` what the page may do itself,
-//! `sweep` the one sweep.
+//! `sweep` the one sweep, `repo` the file sizes and what the tracked files may refer to.
 
 mod layers;
+mod repo;
 mod source;
 mod sweep;
 mod web;
