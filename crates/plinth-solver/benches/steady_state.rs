@@ -5,14 +5,15 @@
 //! `cargo bench -p plinth-solver --bench steady_state`; figures go to BENCHMARKS.md.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use plinth_solver::analysis::{analyze, analyze_assembled, AnalysisOptions};
-use plinth_solver::case::{parse_case, Case};
+use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
+use plinth_solver::case::{parse_case, validate, Case};
 use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegrationMode, IntegratorOptions};
 use plinth_solver::presets;
 use plinth_solver::steady_state::{
     solve_spectrum, steady_state_linear, SteadyState, SteadyStateOptions, Stiffness,
 };
+use plinth_solver::sweep::{SweepOptions, SHEAR_MODULUS_PATH};
 use plinth_solver::system::Assembled;
 use std::time::Duration;
 
@@ -96,39 +97,45 @@ fn steady(c: &mut Criterion) {
 }
 
 fn sweep(c: &mut Criterion) {
-    let (case, assembled) = case();
+    let (case, _) = case();
     let mut g = c.benchmark_group("sweep_100_points");
     g.sample_size(20);
-    // The page's G sweep: 100 soil shear moduli, each a full assemble + sweep analysis.
-    let json = serde_json::to_value(&case).unwrap();
-    let g0 = json["soil"]["shear_modulus"].as_f64().unwrap();
-    let cases: Vec<Case> = (0..100)
-        .map(|i| {
-            let mut v = json.clone();
-            v["soil"]["shear_modulus"] = serde_json::json!(g0 * (0.2 + 0.02 * i as f64));
-            serde_json::from_value(v).unwrap()
-        })
-        .collect();
-    g.bench_function("100 x (assemble block + analysis for a sweep point)", |b| {
-        b.iter(|| {
-            for c in &cases {
-                black_box(analyze(c, &AnalysisOptions::sweep_dofs_only()).unwrap());
-            }
-        })
-    });
-    // The same with the solver only: K and C scaled as G scales them (springs ∝ G, dashpots ∝ √G).
-    g.bench_function("100 x (steady state + amplitudes), matrices given", |b| {
-        b.iter(|| {
-            for i in 0..100 {
-                let s = 0.2 + 0.02 * i as f64;
-                let mut sys = assembled.system.clone();
-                sys.stiffness *= s;
-                sys.damping *= s.sqrt();
-                let ss = steady_state_linear(&sys, &assembled.loads, &fast_options()).unwrap();
-                black_box(ss.amplitudes());
-            }
-        })
-    });
+    // The page's G sweep: 100 soil shear moduli through the solver's one sweep, each point solved
+    // as its own case (what the CLI does), and with the exact shortcut (what the page does: one
+    // assembly, K and C scaled as G scales them, springs ∝ G and dashpots ∝ √G).
+    let doc = serde_json::to_value(&case).unwrap();
+    let valid = validate(&case).unwrap();
+    let g0 = doc["soil"]["shear_modulus"].as_f64().unwrap();
+    let gs: Vec<f64> = (0..100).map(|i| g0 * (0.2 + 0.02 * i as f64)).collect();
+    for (name, shortcuts) in [
+        (
+            "100 points, each its own case (validate, assemble, analyse)",
+            false,
+        ),
+        (
+            "100 points with the shortcut (one assembly, matrices scaled)",
+            true,
+        ),
+    ] {
+        let options = SweepOptions {
+            analysis: AnalysisOptions::sweep_dofs_only(),
+            shortcuts,
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                black_box(
+                    plinth_solver::sweep::sweep(
+                        &doc,
+                        Some(&valid),
+                        SHEAR_MODULUS_PATH,
+                        &gs,
+                        &options,
+                    )
+                    .unwrap(),
+                )
+            })
+        });
+    }
     g.finish();
 }
 

@@ -7,7 +7,7 @@
 //! ([`plinth_solver::case::schema`]); a field it does not have (which the solver refuses as
 //! unknown) keeps its key as its label and is a plain number without a unit.
 
-use crate::json_path;
+use crate::json_path::{self, Step};
 use crate::units::{format_number, parse_number, DisplayUnits, Quantity, UnitSystem};
 use plinth_solver::case::law::CLOSING_WITHOUT_STEP_REL_TOL;
 use plinth_solver::case::schema::{self, Choice, Kind};
@@ -292,9 +292,7 @@ pub fn table_axis(doc: &Value, table_path: &str) -> (&'static str, Vec<f64>) {
         .and_then(Value::as_array)
         .map_or(&[][..], Vec::as_slice);
     let n = values.len();
-    let spec = table_path
-        .strip_suffix(".values")
-        .and_then(|parent| json_path::get(doc, parent));
+    let spec = table_spec_path(table_path).and_then(|spec| json_path::get(doc, &spec));
     let number = |key: &str| spec.and_then(|s| s.get(key)).and_then(Value::as_f64);
     let first = values.first().and_then(Value::as_f64);
     let last = values.last().and_then(Value::as_f64);
@@ -321,9 +319,8 @@ pub fn table_axis(doc: &Value, table_path: &str) -> (&'static str, Vec<f64>) {
 /// The unit of a load table's values: the law's `unit` (SI or kgf) for a force or a moment, from
 /// the load's `direction`; empty for a general system's loads (the model's own units).
 pub fn table_value_unit(doc: &Value, table_path: &str) -> &'static str {
-    let kgf = table_path
-        .strip_suffix(".values")
-        .and_then(|parent| json_path::get(doc, &format!("{parent}.unit")))
+    let kgf = table_spec_path(table_path)
+        .and_then(|spec| json_path::get(doc, &json_path::child_key(&spec, "unit")))
         .and_then(Value::as_str)
         == Some("kgf");
     // The nearest enclosing object with a `direction` (the load component).
@@ -341,10 +338,19 @@ pub fn table_value_unit(doc: &Value, table_path: &str) -> &'static str {
 /// The table holding the cell at `path` and the cell's index (`…values[3]` → (`…values`, 3)),
 /// when `path` is an entry of a list of numbers.
 pub fn table_of_cell(doc: &Value, path: &str) -> Option<(String, usize)> {
-    let open = path.rfind('[')?;
-    let index: usize = path.strip_suffix(']')?.get(open + 1..)?.parse().ok()?;
-    let table = &path[..open];
-    (kind_of(doc, table) == FieldKind::Table).then(|| (table.to_string(), index))
+    let (table, Step::Index(index)) = json_path::split_last(path)? else {
+        return None;
+    };
+    (kind_of(doc, &table) == FieldKind::Table).then_some((table, index))
+}
+
+/// The path of the table law holding the sample list at `table_path` (`….table.values` →
+/// `….table`), when it is one.
+fn table_spec_path(table_path: &str) -> Option<String> {
+    match json_path::split_last(table_path)? {
+        (spec, Step::Key(key)) if key == "values" => Some(spec),
+        _ => None,
+    }
 }
 
 /// Build the form of a case document.
@@ -645,39 +651,10 @@ mod tests {
             .collect()
     }
 
-    /// Every path in `v` below `path` (objects, lists and leaves) with its value, but the rows of
-    /// a matrix (a list in a list), which the form does not name.
-    fn paths<'a>(v: &'a Value, path: &str, out: &mut Vec<(String, &'a Value)>) {
-        let matrix_row = v.is_array() && path.ends_with(']');
-        if !path.is_empty() && !matrix_row {
-            out.push((path.to_string(), v));
-        }
-        match v {
-            Value::Object(map) => {
-                for (k, x) in map {
-                    let p = if path.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{path}.{k}")
-                    };
-                    paths(x, &p, out);
-                }
-            }
-            Value::Array(items) => {
-                for (i, x) in items.iter().enumerate() {
-                    paths(x, &format!("{path}[{i}]"), out);
-                }
-            }
-            _ => {}
-        }
-    }
-
     #[test]
     fn every_field_of_every_case_offered_has_a_schema_entry() {
         for (name, doc) in picker_cases() {
-            let mut all = Vec::new();
-            paths(&doc, "", &mut all);
-            for (p, _) in all {
+            for (p, _) in schema::field_paths(&doc) {
                 assert!(
                     schema::field(&p).is_some(),
                     "{name}: no schema entry for `{p}`"
@@ -699,9 +676,7 @@ mod tests {
         ];
         let mut enumerations = BTreeSet::new();
         for (name, doc) in picker_cases() {
-            let mut all = Vec::new();
-            paths(&doc, "", &mut all);
-            for (p, v) in all {
+            for (p, v) in schema::field_paths(&doc) {
                 let Value::String(text) = v else { continue };
                 let pattern = schema::field(&p).expect("an entry").path;
                 match kind_of(&doc, &p) {

@@ -91,6 +91,14 @@ pub fn display(steps: &[Step]) -> String {
     out
 }
 
+/// The path up to its last step, and that step (`loads[0].law.table.values[3]` →
+/// (`loads[0].law.table.values`, index 3)); `None` for the root or a malformed path.
+pub fn split_last(path: &str) -> Option<(String, Step)> {
+    let mut steps = parse(path)?;
+    let last = steps.pop()?;
+    Some((display(&steps), last))
+}
+
 /// The path of the member `key` of the object at `parent` (`""` is the root).
 pub fn child_key(parent: &str, key: &str) -> String {
     if parent.is_empty() {
@@ -248,6 +256,31 @@ mod tests {
         let v = json!({"units": [{"mass": 1}]});
         assert_eq!(find(&v, &parse("units[0].nothing.deeper").unwrap()), Err(2));
         assert_eq!(parse_checked(""), Ok(Vec::new()));
+        assert_eq!(
+            split_last("loads[0].law.table.values[3]"),
+            Some(("loads[0].law.table.values".to_string(), Step::Index(3)))
+        );
+        assert_eq!(
+            split_last("loads[0].law.table.values"),
+            Some(("loads[0].law.table".to_string(), Step::Key("values".into())))
+        );
+        assert_eq!(split_last(""), None);
+    }
+
+    #[test]
+    fn parents_and_what_lies_below_a_path() {
+        assert_eq!(
+            parent("loads[0].law.values[3]"),
+            Some("loads[0].law.values")
+        );
+        assert_eq!(parent("loads[0].law"), Some("loads[0]"));
+        assert_eq!(parent("loads[0]"), Some("loads"));
+        assert_eq!(parent("loads"), Some(""));
+        assert_eq!(parent(""), None);
+        assert_eq!(describe_below("[1][2]"), "row 2, column 3");
+        assert_eq!(describe_below("[4]"), "item 5");
+        assert_eq!(describe_below(".law.unit"), "law.unit");
+        assert_eq!(describe_below("[0].mass"), "[0].mass");
     }
 
     #[test]

@@ -437,6 +437,38 @@ pub static FIELDS: &[FieldSchema] = &[
     flag("piles.base_soil", "Base soil"),
 ];
 
+/// Every path of a case document that names a field (objects, lists and leaves) with its value:
+/// all but the root and the rows of a matrix (a list in a list: a matrix is named, and its
+/// entries, not its rows). What the schema must cover.
+pub fn field_paths(doc: &serde_json::Value) -> Vec<(String, &serde_json::Value)> {
+    fn walk<'a>(
+        v: &'a serde_json::Value,
+        at: &str,
+        out: &mut Vec<(String, &'a serde_json::Value)>,
+    ) {
+        let matrix_row = v.is_array() && at.ends_with(']');
+        if !at.is_empty() && !matrix_row {
+            out.push((at.to_string(), v));
+        }
+        match v {
+            serde_json::Value::Object(map) => {
+                for (k, x) in map {
+                    walk(x, &path::child_key(at, k), out);
+                }
+            }
+            serde_json::Value::Array(items) => {
+                for (i, x) in items.iter().enumerate() {
+                    walk(x, &path::child_index(at, i), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    walk(doc, "", &mut out);
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -462,37 +494,8 @@ mod tests {
         serde_json::from_str(crate::presets::get(name).expect("preset")).expect("JSON")
     }
 
-    /// Every path in `v` below `path` (objects, lists and leaves), `path` itself included, but
-    /// the rows of a matrix (a list in a list: the form names the matrix and its entries only).
-    fn paths(v: &Value, path: &str, out: &mut Vec<String>) {
-        let matrix_row = v.is_array() && path.ends_with(']');
-        if !path.is_empty() && !matrix_row {
-            out.push(path.to_string());
-        }
-        match v {
-            Value::Object(map) => {
-                for (k, x) in map {
-                    let p = if path.is_empty() {
-                        k.clone()
-                    } else {
-                        format!("{path}.{k}")
-                    };
-                    paths(x, &p, out);
-                }
-            }
-            Value::Array(items) => {
-                for (i, x) in items.iter().enumerate() {
-                    paths(x, &format!("{path}[{i}]"), out);
-                }
-            }
-            _ => {}
-        }
-    }
-
     fn all_paths(v: &Value) -> Vec<String> {
-        let mut out = Vec::new();
-        paths(v, "", &mut out);
-        out
+        field_paths(v).into_iter().map(|(p, _)| p).collect()
     }
 
     /// A pile case with every optional field of every kind but `general` (it is deserialized,

@@ -225,14 +225,11 @@ fn chosen<T: serde::Serialize>(path: &str, value: T) -> String {
 
 /// Where a pile was given, in words: `piles.layout[2]` → "layout, row 3".
 fn given_in(origin: &str) -> String {
-    match origin
-        .strip_prefix("piles.layout[")
-        .and_then(|r| r.strip_suffix(']'))
-        .and_then(|i| i.parse::<usize>().ok())
-    {
-        Some(i) => format!("layout, row {}", i + 1),
-        None if origin == "piles.grid" => "grid".into(),
-        None => origin.into(),
+    use crate::json_path::{split_last, Step};
+    match split_last(origin) {
+        Some((list, Step::Index(i))) if list == "piles.layout" => format!("layout, row {}", i + 1),
+        _ if origin == "piles.grid" => "grid".into(),
+        _ => origin.into(),
     }
 }
 

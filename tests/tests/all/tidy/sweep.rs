@@ -44,7 +44,7 @@ fn callers() -> Vec<Source> {
 fn the_page_and_the_cli_call_the_solvers_sweep() {
     let mut findings = Vec::new();
     for rel in [
-        "crates/plinth-web/src/state.rs",
+        "crates/plinth-web/src/state/solve.rs",
         "crates/plinth-cli/src/main.rs",
     ] {
         let source = Source::read(&workspace(), &workspace().join(rel));
@@ -72,7 +72,7 @@ fn the_page_and_the_cli_call_the_solvers_sweep() {
         }
     }
     check(
-        "the page (plinth-web/src/state.rs) and the CLI (plinth-cli/src/main.rs) sweep by calling \
+        "the page (plinth-web/src/state/solve.rs) and the CLI (plinth-cli/src/main.rs) sweep by calling \
          `plinth_solver::sweep::sweep`",
         &findings,
     );
