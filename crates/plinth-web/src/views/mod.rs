@@ -1,6 +1,8 @@
 //! What the page shows, computed from the state: chart specs and tables (pure, no web-sys).
 
 pub mod sections;
+#[cfg(test)]
+mod tests;
 
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;

@@ -11,6 +11,9 @@ use plinth_solver::report::{HeadForces, MassPropertiesReport, PileGroupReport, S
 use plinth_solver::report::{PileConstantsRow, SoilConstantsRow};
 use plinth_solver::soil::SoilMode;
 
+#[cfg(test)]
+mod tests;
+
 /// Every section present, as tables.
 pub fn tables(sections: &Sections, units: UnitSystem) -> Vec<Table> {
     let mut out = Vec::new();

@@ -1,0 +1,386 @@
+//! The sweep, resonance, load and plan charts against the sweep's statistics, the load
+//! harmonics and modes, the case's own samples and laws, and the pile layout about the C.G.
+
+use super::*;
+
+/// The sweep chart plots the sweep's amplitudes with the chosen measure against G in the chosen
+/// units (the seed's ranges: Fig. 4, 0.1e7…1e7 kgf/m² on soil; Fig. 6, 0.05e7…2e7 on piles),
+/// max |x| never below half peak-to-peak; the marker is at the current G and a slide moves it
+/// without touching the curves.
+#[test]
+fn sweep_chart_plots_the_chosen_measure_against_g_with_the_current_g_marked() {
+    use crate::units::UnitSystem::{Kgf, Si};
+    const KGF: f64 = 9.80665;
+    for (preset, range_kgf) in [
+        ("paper-block-1.5m", (0.1e7, 1e7)),
+        ("paper-piles", (0.05e7, 2e7)),
+    ] {
+        let mut app = solved(preset);
+        let sweep = app.sweep.clone().expect("a sweep");
+        let names: Vec<String> = sweep.stats[0].iter().map(|s| s.dof.clone()).collect();
+        let mut by_measure = Vec::new();
+        for (measure, units, unit, factor) in [
+            (Measure::MaxAbs, Si, "MPa", 1e6),
+            (Measure::HalfPeakToPeak, Si, "MPa", 1e6),
+            (Measure::HalfPeakToPeak, Kgf, "kgf/m²", KGF),
+        ] {
+            update(&mut app, Msg::SetMeasure(measure));
+            update(&mut app, Msg::SetUnits(units));
+            let spec = sweep_chart(&app).unwrap();
+            let what = format!("{preset} {measure:?} {units:?}");
+            assert_eq!(
+                spec.title,
+                format!("Steady-state amplitude vs soil G: {}", measure.label()),
+                "{what}"
+            );
+            assert_eq!(spec.x_label, format!("G ({unit})"), "{what}");
+            for (i, name) in names.iter().enumerate() {
+                let (scale, _) = response_scale(name);
+                let Some(s) = spec.series.iter().find(|s| s.label == label_of(name)) else {
+                    // Zero by symmetry: labelled so, not drawn.
+                    let zero = series(&spec, &format!("{} ≡ 0", label_of(name)));
+                    assert!(zero.points.is_empty(), "{what} {name}");
+                    continue;
+                };
+                assert_eq!(s.points.len(), sweep.g_pa.len(), "{what} {name}");
+                for (k, (&(x, y), g)) in s.points.iter().zip(&sweep.g_pa).enumerate() {
+                    // The same quotient and product as the view's: round-off only.
+                    assert_close(&format!("{what} G[{k}]"), x, g / factor, Tol::rel(1e-15));
+                    let v = measure.of(&sweep.stats[k][i]) * scale;
+                    assert_close(&format!("{what} {name}[{k}]"), y, v, Tol::rel(1e-15));
+                }
+                if units == Kgf {
+                    // The range from Pa back to kgf/m²: two roundings.
+                    let (first, last) = (s.points[0].0, s.points.last().unwrap().0);
+                    assert_close(
+                        &format!("{what} G from"),
+                        first,
+                        range_kgf.0,
+                        Tol::rel(1e-12),
+                    );
+                    assert_close(&format!("{what} G to"), last, range_kgf.1, Tol::rel(1e-12));
+                }
+            }
+            // The seed's G = 0.5e7 kgf/m² = 49.03325 MPa.
+            let g = if units == Kgf { 0.5e7 } else { 49.03325 };
+            assert_eq!(spec.markers.len(), 1, "{what}");
+            assert_close(
+                &format!("{what} marker"),
+                spec.markers[0].0,
+                g,
+                Tol::rel(1e-12),
+            );
+            assert_eq!(
+                spec.markers[0].1,
+                format!("current G = {} {unit}", format_number(g)),
+                "{what}"
+            );
+            if units == Si {
+                by_measure.push(spec);
+            }
+        }
+        let (max_abs, half_pp) = (&by_measure[0], &by_measure[1]);
+        for (a, b) in max_abs.series.iter().zip(&half_pp.series) {
+            for (pa, pb) in a.points.iter().zip(&b.points) {
+                // max |x| ≥ (max − min)/2 for any signal: an inequality, no tolerance.
+                assert!(pa.1 >= pb.1, "{preset} {}: {pa:?} < {pb:?}", a.label);
+            }
+        }
+        // A slide of G moves the marker only.
+        update(&mut app, Msg::SetUnits(Si));
+        let before = sweep_chart(&app).unwrap();
+        update(
+            &mut app,
+            Msg::Slide {
+                path: crate::form::SHEAR_MODULUS_PATH.into(),
+                si: 3e7,
+            },
+        );
+        let after = sweep_chart(&app).unwrap();
+        assert_eq!(after.series, before.series, "{preset}: curves kept");
+        assert_close(
+            "marker after the slide",
+            after.markers[0].0,
+            30.0,
+            Tol::rel(1e-15),
+        );
+    }
+}
+
+/// The resonance chart's stems are the load harmonics, at multiples of 1/period (the seed's
+/// loads: of 1/0.12 s; the 3-DOF case: at its loads' 10, 40, 50 rad/s), each as tall as the
+/// largest DOF response it causes (µm, µrad); the grey lines are the modes.
+#[test]
+fn resonance_chart_stems_are_the_load_harmonics_and_markers_the_modes() {
+    for (preset, omegas) in [
+        ("paper-block-1.5m", None),
+        ("paper-piles", None),
+        ("paper-3dof", Some([10.0, 40.0, 50.0])),
+    ] {
+        let app = solved(preset);
+        let spec = resonance_chart(&app);
+        let state = &results(&app).analysis.steady_state;
+        assert_eq!(spec.series.len(), 1);
+        let stems = &spec.series[0];
+        assert_eq!(stems.style, Style::Stems);
+        assert_eq!(stems.points.len(), state.harmonics.len(), "{preset}");
+        let period = state.period.period_s;
+        for (k, (&(f, height), h)) in stems.points.iter().zip(&state.harmonics).enumerate() {
+            // A harmonic of the common period: f·T is a whole number, to round-off.
+            let cycles = f * period;
+            assert_close(
+                &format!("{preset} f[{k}]·T"),
+                cycles,
+                cycles.round(),
+                Tol::abs(1e-9),
+            );
+            let biggest = state
+                .dof_names
+                .iter()
+                .zip(h.response.iter())
+                .map(|(d, x)| x.norm() * response_scale(d).0)
+                .fold(0.0, f64::max);
+            assert_close(
+                &format!("{preset} stem {k}"),
+                height,
+                biggest,
+                Tol::rel(1e-15),
+            );
+        }
+        if let Some(omegas) = omegas {
+            let mut f: Vec<f64> = stems.points.iter().map(|p| p.0).collect();
+            f.sort_by(f64::total_cmp);
+            assert_eq!(f.len(), 3);
+            for (got, w) in f.iter().zip(omegas) {
+                assert_close(
+                    "3-DOF load frequency",
+                    *got,
+                    w / std::f64::consts::TAU,
+                    Tol::rel(1e-12),
+                );
+            }
+        }
+        let modes = results(&app).analysis.modes.as_deref().unwrap_or_default();
+        assert_eq!(spec.markers.len(), modes.len(), "{preset}");
+        for (i, ((x, label), m)) in spec.markers.iter().zip(modes).enumerate() {
+            assert_eq!(*x, m.freq_hz);
+            assert!(label.starts_with(&format!("f{} = ", i + 1)), "{label}");
+            assert!(
+                label.ends_with(&format!("Hz ({})", m.dominant_dof)),
+                "{label}"
+            );
+        }
+    }
+}
+
+/// The load chart shows a table's samples as given in the case (kgf here) at `j · T/n` (90° at
+/// 1000 rpm: T = 0.015 s), and a Fourier series through them; harmonic terms are summed as the
+/// case states them; a constant is flat.
+#[test]
+fn load_chart_shows_the_cases_samples_and_laws() {
+    let app = solved("paper-block-1.5m");
+    let spec = load_chart(&app, 0).unwrap();
+    assert_eq!(spec.title, "F_ex: samples and Fourier series");
+    assert_eq!(spec.y_label, "load (kgf or kgf·m)");
+    let given: Vec<f64> = app.doc["loads"][0]["law"]["table"]["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    // The 19th value closes the period (equal to the first): 18 samples.
+    let samples = &given[..18];
+    let dots = series(&spec, "table");
+    assert_eq!(dots.style, Style::Dots);
+    assert_eq!(dots.points.len(), 18);
+    let period = 90.0 / (1000.0 * 6.0);
+    for (j, (&(t, v), &x)) in dots.points.iter().zip(samples).enumerate() {
+        // kgf → N → kgf and j·T/n: a few roundings.
+        assert_close(
+            &format!("t[{j}]"),
+            t,
+            j as f64 * period / 18.0,
+            Tol::abs(1e-15),
+        );
+        assert_close(&format!("F_ex[{j}]"), v, x, Tol::rel(1e-12));
+    }
+    let line = spec
+        .series
+        .iter()
+        .find(|s| s.label.starts_with("Fourier series ("))
+        .expect("the Fourier series");
+    assert_eq!(line.points.len(), 401);
+    assert_close(
+        "line ends at T",
+        line.points[400].0,
+        period,
+        Tol::rel(1e-12),
+    );
+    // t = 0 and t = T/2 are sample times (0 and 9 of 18): trigonometric interpolation passes
+    // through the samples, to round-off of a few dozen terms of O(1e3).
+    for (j, sample) in [(0, 0), (200, 9)] {
+        assert_close(
+            &format!("Fourier series at sample {sample}"),
+            line.points[j].1,
+            samples[sample],
+            Tol::abs(1e-9),
+        );
+    }
+    // An index past the end shows the last load (M_ez: 144 samples over 720°, 0.12 s).
+    let last = load_chart(&app, 99).unwrap();
+    assert!(last.title.starts_with("M_ez:"), "{}", last.title);
+    assert_eq!(series(&last, "table").points.len(), 144);
+
+    // The 3-DOF case: 30 cos 50t + 20 sin 10t over 2π/10 s, in its own units; F1 mean = 10.
+    let app = solved("paper-3dof");
+    let spec = load_chart(&app, 1).unwrap();
+    assert_eq!(spec.y_label, "load (N or N·m)");
+    let sum = series(&spec, "sum of harmonic terms");
+    for &(t, v) in sum.points.iter().step_by(37) {
+        let expected = 30.0 * (50.0 * t).cos() + 20.0 * (10.0 * t).sin();
+        assert_close(&format!("F1 at {t}"), v, expected, Tol::abs(1e-12));
+    }
+    assert_close(
+        "F1 spans 2π/10",
+        sum.points[400].0,
+        std::f64::consts::TAU / 10.0,
+        Tol::rel(1e-15),
+    );
+    let constant = load_chart(&app, 0).unwrap();
+    assert_eq!(
+        series(&constant, "constant").points,
+        vec![(0.0, 10.0), (1.0, 10.0)]
+    );
+}
+
+/// The plan's pile heads, sorted (for layouts whose order the test does not fix).
+fn heads(spec: &ChartSpec) -> Vec<(f64, f64)> {
+    let mut h = series(spec, "pile heads").points.clone();
+    h.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    h
+}
+
+/// Each of `got` at the C.G. plus the matching offset of `offsets` (sorted alike), and inside the
+/// block outline. Round-off of the C.G. sums: 1e-12 m.
+fn assert_heads(spec: &ChartSpec, cg: [f64; 3], offsets: &[(f64, f64)]) {
+    let mut expected: Vec<(f64, f64)> = offsets
+        .iter()
+        .map(|(dx, dy)| (cg[0] + dx, cg[1] + dy))
+        .collect();
+    expected.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let got = heads(spec);
+    assert_eq!(got.len(), expected.len(), "{got:?}");
+    let outline = &series(spec, "block").points;
+    let (x0, x1) = (outline[0].0, outline[2].0);
+    let (y0, y1) = (outline[0].1, outline[2].1);
+    for (g, e) in got.iter().zip(&expected) {
+        assert_close("head x", g.0, e.0, Tol::abs(1e-12));
+        assert_close("head y", g.1, e.1, Tol::abs(1e-12));
+        assert!(
+            x0 < g.0 && g.0 < x1 && y0 < g.1 && g.1 < y1,
+            "{g:?} outside the block"
+        );
+    }
+}
+
+/// The plan draws the pile heads where the model puts them: on `paper-piles` the layout is given
+/// about the combined C.G. (±0.65 m, ±2.6425 m), so every head is at C.G. + offset, inside the
+/// block; a pile added as a row or a generated grid appears; both axes have one scale.
+#[test]
+fn plan_chart_draws_pile_heads_about_the_cg_inside_the_block() {
+    let mut app = solved("paper-piles");
+    assert_eq!(app.doc["piles"]["layout_origin"], "combined_cg");
+    let cg = cg_of(&app.doc);
+    // The seed's C.G. in plan: y = Σ m y / Σ m = 24724.125 / 50640 m.
+    assert_close("C.G. y", cg[1], 24724.125 / 50640.0, Tol::rel(1e-15));
+    let seed = [
+        (0.65, 2.6425),
+        (-0.65, 2.6425),
+        (-0.65, -2.6425),
+        (0.65, -2.6425),
+    ];
+    let spec = plan_chart(&app).unwrap();
+    assert_eq!(spec.title, "Plan view (to scale)");
+    assert!(spec.equal_scale);
+    assert_heads(&spec, cg, &seed);
+    // In the layout's order too.
+    for (h, (dx, dy)) in series(&spec, "pile heads").points.iter().zip(seed) {
+        assert_close("head x in order", h.0, cg[0] + dx, Tol::abs(1e-12));
+        assert_close("head y in order", h.1, cg[1] + dy, Tol::abs(1e-12));
+    }
+    let c = series(&spec, "combined C.G.").points[0];
+    assert_close("C.G. dot x", c.0, cg[0], Tol::abs(1e-12));
+    assert_close("C.G. dot y", c.1, cg[1], Tol::abs(1e-12));
+    assert_eq!(
+        series(&spec, "machine units").points,
+        vec![(0.0, 0.0), (0.0, 2.545), (0.0, 0.125)]
+    );
+    // The outline is the block's: centre (0, 0.425), 2 m × 5.985 m.
+    let outline = &series(&spec, "block").points;
+    assert_close("outline x0", outline[0].0, -1.0, Tol::abs(1e-15));
+    assert_close(
+        "outline y1",
+        outline[2].1,
+        0.425 + 5.985 / 2.0,
+        Tol::abs(1e-15),
+    );
+    // Every drawn point lies inside the fixed bounds.
+    let ((bx0, bx1), (by0, by1)) = spec.fixed_bounds.expect("bounds with a margin");
+    for p in spec.series.iter().flat_map(|s| &s.points) {
+        assert!(bx0 < p.0 && p.0 < bx1 && by0 < p.1 && p.1 < by1, "{p:?}");
+    }
+
+    // A row added (a copy of the last), then moved to the C.G.
+    update(
+        &mut app,
+        Msg::AddRow {
+            path: "piles.layout".into(),
+        },
+    );
+    for axis in 0..2 {
+        update(
+            &mut app,
+            Msg::Edit {
+                path: format!("piles.layout[4].position[{axis}]"),
+                text: "0".into(),
+            },
+        );
+    }
+    assert!(
+        !app.stale,
+        "{:?} {:?}",
+        app.case_problems, app.field_problems
+    );
+    let mut five = seed.to_vec();
+    five.push((0.0, 0.0));
+    assert_heads(&plan_chart(&app).unwrap(), cg, &five);
+
+    // A 3 × 2 grid at 1.3 m × 2.5 m, centred on the layout origin (the C.G.).
+    update(
+        &mut app,
+        Msg::GeneratePileGrid {
+            rows: "3".into(),
+            columns: "2".into(),
+            spacing_x: "1.3".into(),
+            spacing_y: "2.5".into(),
+        },
+    );
+    assert!(
+        !app.stale && app.grid_problem.is_none(),
+        "{:?}",
+        app.grid_problem
+    );
+    let grid: Vec<(f64, f64)> = [-2.5, 0.0, 2.5]
+        .iter()
+        .flat_map(|&y| [(-0.65, y), (0.65, y)])
+        .collect();
+    assert_heads(&plan_chart(&app).unwrap(), cg, &grid);
+
+    // On soil: no piles, the C.G. dot; a general system has no plan.
+    let block = solved("paper-block-1.5m");
+    let spec = plan_chart(&block).unwrap();
+    assert!(spec.series.iter().all(|s| s.label != "pile heads"));
+    let c = series(&spec, "combined C.G.").points[0];
+    assert_close("block C.G. y", c.1, cg_of(&block.doc)[1], Tol::abs(1e-12));
+    assert!(plan_chart(&solved("paper-3dof")).is_none());
+}
