@@ -500,14 +500,14 @@ pub fn plan_chart(app: &App) -> Option<ChartSpec> {
 /// Amplitude statistics of what the time chart shows.
 pub fn amplitude_table(app: &App) -> Option<Table> {
     let results = app.results.as_ref()?;
+    // The page does not compute the points' results (`analysis.points` is empty): a point's
+    // motion is mapped from the DOFs on demand, as the time chart maps it.
+    let mapped: Vec<AmplitudeStats>;
     let stats: &[AmplitudeStats] = match &app.view.point {
-        Some(name) => results
-            .analysis
-            .points
-            .iter()
-            .find(|p| &p.name == name)?
-            .amplitudes
-            .as_deref()?,
+        Some(_) => {
+            mapped = shown_state(app)?.1.amplitudes();
+            &mapped
+        }
         None => results.analysis.amplitudes.as_deref()?,
     };
     let mut rows = Vec::new();

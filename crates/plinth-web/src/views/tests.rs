@@ -284,6 +284,7 @@ const POINTS: [(&str, &str); 3] = [
 /// A point's motion by seed Eq. 1 from the case's own numbers: `T(a)` with `a` the point less the
 /// C.G., and `T(a) · X_cg(t)` over the C.G. history (direct summation), rows `p … theta_z`.
 struct PointMotion {
+    t: [[f64; 6]; 6],
     t_s: Vec<f64>,
     values: Vec<Vec<f64>>,
     names: Vec<String>,
@@ -313,6 +314,7 @@ fn point_motion(app: &App, point: &str) -> PointMotion {
         })
         .collect();
     PointMotion {
+        t,
         t_s: h.t_s,
         values,
         names: plinth_solver::rigid::RIGID_DOF_NAMES
@@ -338,6 +340,68 @@ fn a_selected_points_chart_is_seed_eq_1_applied_to_the_cg_motion() {
         assert_curves(&spec, &motion.names, &motion.t_s, &motion.values, period);
         update(&mut app, Msg::SelectPoint(None));
         assert!(time_chart(&app).title.contains("at the combined C.G."));
+    }
+}
+
+/// A selected point's amplitude table is that point's motion (the page maps it on demand; the
+/// table once looked for the analysis' point results, which the page does not compute, and
+/// vanished): its mean is `T(a)` times the C.G. means (the static part maps linearly), no sample
+/// of the mapped history lies outside its min and max, and max |x| and half peak-to-peak follow
+/// from them. Tolerance: 6 printed digits (of each cell used), and round-off (1e-9 of the largest
+/// motion) on the rows that are zero by symmetry.
+#[test]
+fn a_selected_points_amplitude_table_is_its_motions() {
+    for (preset, point) in POINTS {
+        let mut app = solved(preset);
+        let motion = point_motion(&app, point);
+        let cg_stats = results(&app).analysis.amplitudes.clone().unwrap();
+        update(&mut app, Msg::SelectPoint(Some(point.to_string())));
+        let table = amplitude_table(&app).expect("the point's amplitude table");
+        assert_eq!(table.rows.len(), 6, "{point}");
+        let peak = 1e6
+            * motion
+                .values
+                .iter()
+                .flatten()
+                .map(|v| v.abs())
+                .fold(0.0, f64::max);
+        let tol = Tol {
+            rel: printed(6).rel,
+            abs: 1e-9 * peak,
+        };
+        let slack = |v: f64| tol.abs + tol.rel * v.abs();
+        for (i, row) in table.rows.iter().enumerate() {
+            let name = &motion.names[i];
+            let (scale, _) = response_scale(name);
+            assert_eq!(row[0], label_of(name));
+            let what = format!("{point} {name}");
+            let mean: f64 = (0..6).map(|k| motion.t[i][k] * cg_stats[k].mean).sum();
+            assert_close(&format!("{what} mean"), num(&row[1]), mean * scale, tol);
+            let (lo, hi) = motion.values[i]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                    (a.min(v * scale), b.max(v * scale))
+                });
+            let (min, max) = (num(&row[2]), num(&row[3]));
+            assert!(
+                min <= lo + slack(lo),
+                "{what}: min {min} above a sample {lo}"
+            );
+            assert!(
+                max >= hi - slack(hi),
+                "{what}: max {max} below a sample {hi}"
+            );
+            // From the shown min and max: their rounding adds to the cell's own.
+            let max_abs = min.abs().max(max.abs());
+            let within = Tol::abs(slack(max_abs) * 2.0);
+            assert_close(&format!("{what} max |x|"), num(&row[4]), max_abs, within);
+            let half = (max - min) / 2.0;
+            let within = Tol::abs((slack(min) + slack(max)) / 2.0 + slack(half));
+            assert_close(&format!("{what} half p-p"), num(&row[5]), half, within);
+        }
+        // Back at the C.G.: the DOFs' own table.
+        update(&mut app, Msg::SelectPoint(None));
+        assert_eq!(amplitude_table(&app).unwrap().rows.len(), cg_stats.len());
     }
 }
 
