@@ -289,10 +289,22 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
 
 /// Natural frequencies against the load harmonics: the resonance picture.
 pub fn resonance_chart(app: &App) -> ChartSpec {
+    // A general system's DOFs are in its own units: not scaled, and not labelled µm.
+    let model_units = app.results.as_ref().is_some_and(|r| {
+        r.analysis
+            .steady_state
+            .dof_names
+            .iter()
+            .any(|d| response_scale(d).1.is_empty())
+    });
     let mut spec = ChartSpec::new(
         "Load harmonics (largest DOF response each causes) and undamped natural frequencies (grey lines)",
         "frequency (Hz)",
-        "|X| of the harmonic (µm, µrad)",
+        if model_units {
+            "|X| of the harmonic (model units)"
+        } else {
+            "|X| of the harmonic (µm, µrad)"
+        },
     );
     let Some(results) = &app.results else {
         return spec;

@@ -109,16 +109,22 @@ fn sweep_chart_plots_the_chosen_measure_against_g_with_the_current_g_marked() {
 
 /// The resonance chart's stems are the load harmonics, at multiples of 1/period (the seed's
 /// loads: of 1/0.12 s; the 3-DOF case: at its loads' 10, 40, 50 rad/s), each as tall as the
-/// largest DOF response it causes (µm, µrad); the grey lines are the modes.
+/// largest DOF response it causes, in µm and µrad on a rigid body and in the model's own units
+/// on a general system (as its axis says); the grey lines are the modes.
 #[test]
 fn resonance_chart_stems_are_the_load_harmonics_and_markers_the_modes() {
-    for (preset, omegas) in [
-        ("paper-block-1.5m", None),
-        ("paper-piles", None),
-        ("paper-3dof", Some([10.0, 40.0, 50.0])),
+    for (preset, omegas, unit) in [
+        ("paper-block-1.5m", None, "µm, µrad"),
+        ("paper-piles", None, "µm, µrad"),
+        ("paper-3dof", Some([10.0, 40.0, 50.0]), "model units"),
     ] {
         let app = solved(preset);
         let spec = resonance_chart(&app);
+        assert_eq!(
+            spec.y_label,
+            format!("|X| of the harmonic ({unit})"),
+            "{preset}"
+        );
         let state = &results(&app).analysis.steady_state;
         assert_eq!(spec.series.len(), 1);
         let stems = &spec.series[0];
