@@ -1,6 +1,8 @@
 //! What the page shows, computed from the state: chart specs and tables (pure, no web-sys).
 
 pub mod sections;
+#[cfg(test)]
+mod tests;
 
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
@@ -287,10 +289,22 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
 
 /// Natural frequencies against the load harmonics: the resonance picture.
 pub fn resonance_chart(app: &App) -> ChartSpec {
+    // A general system's DOFs are in its own units: not scaled, and not labelled µm.
+    let model_units = app.results.as_ref().is_some_and(|r| {
+        r.analysis
+            .steady_state
+            .dof_names
+            .iter()
+            .any(|d| response_scale(d).1.is_empty())
+    });
     let mut spec = ChartSpec::new(
         "Load harmonics (largest DOF response each causes) and undamped natural frequencies (grey lines)",
         "frequency (Hz)",
-        "|X| of the harmonic (µm, µrad)",
+        if model_units {
+            "|X| of the harmonic (model units)"
+        } else {
+            "|X| of the harmonic (µm, µrad)"
+        },
     );
     let Some(results) = &app.results else {
         return spec;
@@ -498,14 +512,14 @@ pub fn plan_chart(app: &App) -> Option<ChartSpec> {
 /// Amplitude statistics of what the time chart shows.
 pub fn amplitude_table(app: &App) -> Option<Table> {
     let results = app.results.as_ref()?;
+    // The page does not compute the points' results (`analysis.points` is empty): a point's
+    // motion is mapped from the DOFs on demand, as the time chart maps it.
+    let mapped: Vec<AmplitudeStats>;
     let stats: &[AmplitudeStats] = match &app.view.point {
-        Some(name) => results
-            .analysis
-            .points
-            .iter()
-            .find(|p| &p.name == name)?
-            .amplitudes
-            .as_deref()?,
+        Some(_) => {
+            mapped = shown_state(app)?.1.amplitudes();
+            &mapped
+        }
         None => results.analysis.amplitudes.as_deref()?,
     };
     let mut rows = Vec::new();
