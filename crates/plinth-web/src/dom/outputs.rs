@@ -304,21 +304,7 @@ fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
     }
     if let Some(series) = by_id("series") {
         series.set_text_content(None);
-        let names: Vec<String> = app
-            .results
-            .as_ref()
-            .map(|r| match &app.view.point {
-                Some(p) => r
-                    .analysis
-                    .points
-                    .iter()
-                    .find(|x| &x.name == p)
-                    .map(|x| x.steady_state.dof_names.clone())
-                    .unwrap_or_default(),
-                None => r.analysis.steady_state.dof_names.clone(),
-            })
-            .unwrap_or_default();
-        for name in names {
+        for name in views::series_names(app) {
             let label = el(doc, "label", "inline");
             let cb: HtmlInputElement = el(doc, "input", "").dyn_into().expect("input");
             cb.set_type("checkbox");

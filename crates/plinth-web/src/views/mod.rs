@@ -50,18 +50,43 @@ fn axis_label(dofs: &[String]) -> String {
     }
 }
 
+/// The rows of the selected point's motion (`p` … `theta_z` for a rigid-body point).
+fn point_rows(map_rows: usize) -> Vec<String> {
+    plinth_solver::rigid::RIGID_DOF_NAMES
+        .iter()
+        .take(map_rows)
+        .map(|s| s.to_string())
+        .collect()
+}
+
+/// The names of the series the time chart can show (its check boxes): the C.G. DOFs, or the rows
+/// of the selected point's motion.
+pub fn series_names(app: &App) -> Vec<String> {
+    let Some(results) = &app.results else {
+        return Vec::new();
+    };
+    match &app.view.point {
+        Some(name) => results
+            .points
+            .iter()
+            .find(|p| &p.name == name)
+            .map(|p| point_rows(p.map.nrows()))
+            .unwrap_or_default(),
+        None => results.analysis.steady_state.dof_names.clone(),
+    }
+}
+
 /// The steady state shown in the time chart: the C.G. DOFs, or the selected point's (seed Eq. 1,
 /// mapped from the DOFs on demand).
 fn shown_state(app: &App) -> Option<(String, std::borrow::Cow<'_, SteadyState>)> {
     let results = app.results.as_ref()?;
     if let Some(name) = &app.view.point {
         if let Some(p) = results.points.iter().find(|p| &p.name == name) {
-            let rows: Vec<String> = plinth_solver::rigid::RIGID_DOF_NAMES
-                .iter()
-                .take(p.map.nrows())
-                .map(|s| s.to_string())
-                .collect();
-            if let Ok(state) = results.analysis.steady_state.map(&p.map, rows) {
+            if let Ok(state) = results
+                .analysis
+                .steady_state
+                .map(&p.map, point_rows(p.map.nrows()))
+            {
                 return Some((format!("at {}", p.name), std::borrow::Cow::Owned(state)));
             }
         }

@@ -649,3 +649,29 @@ fn cross_check_table_reports_the_agreement_and_the_chart_overlays_it() {
         .iter()
         .all(|s| !s.label.ends_with("time integration")));
 }
+
+/// The time chart's check boxes name the series it can show: the C.G. DOFs, or a selected
+/// point's six motions (the page offered none for a point: it looked in the analysis' points,
+/// which the page does not compute).
+#[test]
+fn the_series_check_boxes_are_those_the_time_chart_draws() {
+    let mut app = App::new("paper-block-1.5m");
+    let dofs = app
+        .results
+        .as_ref()
+        .unwrap()
+        .analysis
+        .steady_state
+        .dof_names
+        .clone();
+    assert_eq!(series_names(&app), dofs);
+    update(&mut app, Msg::SelectPoint(Some("engine".into())));
+    let rigid: Vec<String> = plinth_solver::rigid::RIGID_DOF_NAMES
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(series_names(&app), rigid);
+    assert_eq!(time_chart(&app).series.len(), rigid.len());
+    update(&mut app, Msg::ToggleSeries("q".into()));
+    assert_eq!(time_chart(&app).series.len(), rigid.len() - 1);
+}
