@@ -95,13 +95,20 @@ pub struct Field {
     pub kind: FieldKind,
 }
 
-impl Field {
+impl FieldKind {
     /// The unit label in `system` (empty for dimensionless text).
-    pub fn unit(&self, system: UnitSystem) -> &'static str {
-        match self.kind {
+    pub fn unit(self, system: UnitSystem) -> &'static str {
+        match self {
             FieldKind::Number(q) => q.unit(system).0,
             _ => "",
         }
+    }
+}
+
+impl Field {
+    /// The unit label in `system` (empty for dimensionless text).
+    pub fn unit(&self, system: UnitSystem) -> &'static str {
+        self.kind.unit(system)
     }
 }
 
@@ -117,15 +124,13 @@ const TOP_LEVEL_ORDER: &[&str] = &[
     "block",
     "soil",
     "piles",
-    "options",
     "neglect_products_of_inertia",
     "loads",
     "points",
-    "analysis",
 ];
 
 /// Keys never shown as fields (structure, not data).
-const HIDDEN_KEYS: &[&str] = &["kind", "format_version", "version"];
+const HIDDEN_KEYS: &[&str] = &["kind", "version"];
 
 /// How the field at `path` is edited: from the schema, and for lists (names or numbers) and
 /// fields the schema does not have, from the current value.

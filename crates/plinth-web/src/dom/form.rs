@@ -78,15 +78,9 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             let wrap = el(doc, "div", "table-wrap");
             let table = el(doc, "table", "rows");
             let head = el(doc, "tr", "");
-            for (key, label, kind) in columns {
-                let f = Field {
-                    path: format!("{path}[0].{key}"),
-                    label: label.clone(),
-                    kind: *kind,
-                };
-                let unit = f.unit(app.units);
+            for (_, label, kind) in columns {
+                let unit = kind.unit(app.units);
                 let _ = head.append_child(&text(doc, "th", "", &with_unit(label, unit)));
-                let _ = key;
             }
             let _ = head.append_child(&text(doc, "th", "", ""));
             let _ = table.append_child(&head);

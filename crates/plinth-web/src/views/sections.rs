@@ -7,7 +7,9 @@
 use super::Table;
 use crate::units::{format_number, DisplayUnits as _, Quantity, UnitSystem};
 use plinth_solver::case::schema;
-use plinth_solver::report::{HeadForces, MassPropertiesReport, PileGroupReport, Sections};
+use plinth_solver::report::{
+    HeadForces, MassPropertiesReport, PileGroupReport, Sections, HEAD_FORCE_CONVENTION,
+};
 use plinth_solver::report::{PileConstantsRow, SoilConstantsRow};
 use plinth_solver::soil::SoilMode;
 
@@ -440,7 +442,7 @@ fn matrix6(title: &str, m: &[[f64; 6]; 6], springs: bool, units: UnitSystem) -> 
 }
 
 fn head_force_table(forces: &HeadForces, units: UnitSystem) -> Table {
-    let title = "Pile head forces: what the cap applies to each head (global axes, z up; Fz > 0 pulls the pile up; dynamic loads only, no dead weight)".to_string();
+    let title = format!("Pile head forces: {HEAD_FORCE_CONVENTION}");
     let header = vec![
         "pile".into(),
         "component".into(),
