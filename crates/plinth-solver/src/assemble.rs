@@ -66,7 +66,7 @@ pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
             foundation: Foundation::General,
         }),
         ValidCase::Block(b) => {
-            let (assembled, block) = assemble_block(b)?;
+            let (assembled, block) = assemble_block(b);
             Ok(AssembledCase {
                 assembled,
                 foundation: Foundation::Block(Box::new(block)),
@@ -86,13 +86,11 @@ pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
 ///
 /// Output points: `combined C.G.`, each unit by name, `block C.G.`, `base centre A`, the
 /// block's top and base corners, then the case's `points`.
-fn assemble_block(v: &ValidBlock) -> Result<(Assembled, BlockAssembly), Vec<InputProblem>> {
-    let Some(assembly) = v.model.assemble() else {
-        return Err(vec![InputProblem::new(
-            "block.mass",
-            "the total mass must be positive",
-        )]);
-    };
+fn assemble_block(v: &ValidBlock) -> (Assembled, BlockAssembly) {
+    // The mass properties of the validation (which checked that the total mass is positive).
+    let assembly = v
+        .model
+        .assemble_with(v.model.parts(), v.mass_properties.clone());
     let cg = assembly.cg_m();
     let mut points: Vec<ResponsePoint> = vec![assembly.response_point("combined C.G.", cg)];
     for (name, p) in v.model.named_points_m().into_iter().chain(v.points.clone()) {
@@ -113,13 +111,13 @@ fn assemble_block(v: &ValidBlock) -> Result<(Assembled, BlockAssembly), Vec<Inpu
         loads,
         points,
     };
-    Ok((assembled, assembly))
+    (assembled, assembly)
 }
 
 /// The block on its piles (and on the soil under its base when `base_soil`); output points
 /// those of the block, then every pile head (`<name> head`).
 fn assemble_piles(v: &ValidPiles) -> Result<(Assembled, PiledBlock), Vec<InputProblem>> {
-    let (mut assembled, block) = assemble_block(&v.block)?;
+    let (mut assembled, block) = assemble_block(&v.block);
     let cg = block.cg_m();
     let group =
         PileGroup::new(v.piles.clone(), v.soil, cg, v.impedance, v.reference_a0).map_err(|e| {
@@ -236,12 +234,12 @@ impl Case {
 impl BlockCase {
     /// Validate and assemble: M, C, K at the C.G. and the block's own results.
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
-        assemble_block(&self.validate()?).map(|(a, _)| a)
+        Ok(assemble_block(&self.validate()?).0)
     }
 
     /// The model in solver form (validated): mass properties and soil constants as numbers.
     pub fn block_assembly(&self) -> Result<BlockAssembly, Vec<InputProblem>> {
-        assemble_block(&self.validate()?).map(|(_, b)| b)
+        Ok(assemble_block(&self.validate()?).1)
     }
 }
 

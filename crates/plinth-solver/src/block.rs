@@ -173,6 +173,12 @@ impl BlockModel {
     pub fn assemble(&self) -> Option<BlockAssembly> {
         let parts = self.parts();
         let mp = MassProperties::of_parts(&parts)?;
+        Some(self.assemble_with(parts, mp))
+    }
+
+    /// [`BlockModel::assemble`] with its parts and their mass properties already computed (a
+    /// validated case holds them).
+    pub fn assemble_with(&self, parts: Vec<Part>, mp: MassProperties) -> BlockAssembly {
         let used = if self.neglect_products_of_inertia {
             mp.without_products()
         } else {
@@ -206,7 +212,7 @@ impl BlockModel {
             damping: to_dmatrix(&transfer_diagonal(c_a, a)),
             stiffness: to_dmatrix(&transfer_diagonal(k_a, a)),
         };
-        Some(BlockAssembly {
+        BlockAssembly {
             parts,
             mass_properties: mp,
             products_of_inertia_neglected: self.neglect_products_of_inertia,
@@ -214,7 +220,7 @@ impl BlockModel {
             soil_constants: constants,
             soil_inertia_axes: self.soil_inertia_axes,
             system,
-        })
+        }
     }
 
     /// The named output points: every unit's C.G., the block's C.G., the base centre A, the four
