@@ -6,7 +6,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
-use plinth_solver::case::{parse_case, validate, Case};
+use plinth_solver::case::{parse_case, Case};
 use plinth_solver::fourier::load_spectrum;
 use plinth_solver::integrate::{verify, IntegrationMode, IntegratorOptions};
 use plinth_solver::presets;
@@ -104,7 +104,7 @@ fn sweep(c: &mut Criterion) {
     // as its own case (what the CLI does), and with the exact shortcut (what the page does: one
     // assembly, K and C scaled as G scales them, springs ∝ G and dashpots ∝ √G).
     let doc = serde_json::to_value(&case).unwrap();
-    let valid = validate(&case).unwrap();
+    let first = plinth_solver::assemble::assemble_case(&case).unwrap();
     let g0 = doc["soil"]["shear_modulus"].as_f64().unwrap();
     let gs: Vec<f64> = (0..100).map(|i| g0 * (0.2 + 0.02 * i as f64)).collect();
     for (name, shortcuts) in [
@@ -126,7 +126,7 @@ fn sweep(c: &mut Criterion) {
                 black_box(
                     plinth_solver::sweep::sweep(
                         &doc,
-                        Some(&valid),
+                        Some(&first),
                         SHEAR_MODULUS_PATH,
                         &gs,
                         &options,

@@ -16,7 +16,7 @@
 use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
 use crate::assemble::{assemble, AssembledCase, Foundation, PileModel, PiledBlock};
 use crate::case::path::{self, SyntaxError};
-use crate::case::{case_from_value, validate, ValidCase};
+use crate::case::{case_from_value, validate};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::load_spectrum;
 use crate::piles::{PileGroup, PileSoilProperties};
@@ -96,24 +96,21 @@ impl std::fmt::Display for PathError {
 }
 
 /// Analyse the case of document `doc` at each of `values` of the number at `path`, everything
-/// else as given. `valid` is `doc`'s case validated, when it is valid as given: the shortcuts
+/// else as given. `assembled` is `doc`'s case assembled, when it is valid as given: the shortcuts
 /// start from it (a case invalid as given may be valid at the swept values, the plain way).
 pub fn sweep(
     doc: &Value,
-    valid: Option<&ValidCase>,
+    assembled: Option<&AssembledCase>,
     path: &str,
     values: &[f64],
     options: &SweepOptions,
 ) -> Result<Vec<SweepPoint>, PathError> {
-    number_at(doc, path)?;
+    let at_doc = number_at(doc, path)?;
     let plain = |value: f64| SweepPoint {
         value,
         outcome: plain_point(doc, path, value, &options.analysis),
     };
-    let Some(valid) = valid.filter(|_| options.shortcuts && path == SHEAR_MODULUS_PATH) else {
-        return Ok(values.iter().map(|&v| plain(v)).collect());
-    };
-    let Ok(first) = assemble(valid) else {
+    let Some(first) = assembled.filter(|_| options.shortcuts && path == SHEAR_MODULUS_PATH) else {
         return Ok(values.iter().map(|&v| plain(v)).collect());
     };
     let Ok(spectrum) = load_spectrum(
@@ -124,11 +121,8 @@ pub fn sweep(
     ) else {
         return Ok(values.iter().map(|&v| plain(v)).collect());
     };
-    let g0 = match valid {
-        ValidCase::Block(b) => b.model.soil.shear_modulus_pa,
-        ValidCase::Piles(p) => p.soil.shear_modulus_pa,
-        ValidCase::General(_) => return Ok(values.iter().map(|&v| plain(v)).collect()),
-    };
+    // The soil G the case was assembled at (validated positive).
+    let g0 = at_doc;
     let analyse = |system: &LinearSystem, z: Stiffness<'_>| {
         analyze_spectrum(&first.assembled, system, z, &spectrum, &options.analysis)
             .map_err(PointFailure::Solve)
@@ -147,7 +141,7 @@ pub fn sweep(
                     scaled.damping = &base.damping * (g / g0).sqrt();
                     analyse(&scaled, Stiffness::Linear(&scaled))
                 }
-                Foundation::Piles(piled) => match pile_model_at(&first, piled, g0, g) {
+                Foundation::Piles(piled) => match pile_model_at(first, piled, g0, g) {
                     Some(model) => {
                         let z = match &model.frequency_dependent {
                             Some(dynamic) => Stiffness::Dynamic(dynamic),
@@ -214,8 +208,8 @@ fn plain_point(
     })
 }
 
-/// Check that `doc` holds a number at `path`.
-fn number_at(doc: &Value, path: &str) -> Result<(), PathError> {
+/// The number `doc` holds at `path`.
+fn number_at(doc: &Value, path: &str) -> Result<f64, PathError> {
     let steps = path::parse_checked(path).map_err(PathError::Malformed)?;
     if steps.is_empty() {
         return Err(PathError::Empty);
@@ -224,8 +218,8 @@ fn number_at(doc: &Value, path: &str) -> Result<(), PathError> {
         path: path.to_string(),
         missing: path::display(&steps[..=depth]),
     })?;
-    if found.is_number() {
-        Ok(())
+    if let Some(x) = found.as_f64() {
+        Ok(x)
     } else {
         Err(PathError::NotANumber {
             path: path.to_string(),

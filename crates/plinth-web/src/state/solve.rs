@@ -4,7 +4,7 @@ use super::{App, Results, Sweep, SWEEP_POINTS};
 use crate::form;
 use crate::json_path;
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
-use plinth_solver::assemble::assemble;
+use plinth_solver::assemble::{assemble, AssembledCase};
 use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::error::SolveError;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
@@ -39,7 +39,8 @@ pub fn solve(app: &mut App, with_sweep: bool) {
         }
     };
     // Validated once per edit; the analysis and the sweep start from it.
-    let assembled = match validate(&case).and_then(|valid| Ok((assemble(&valid)?, valid))) {
+    // Validated and assembled once per edit; the analysis and the sweep start from it.
+    let assembled = match validate(&case).and_then(|valid| assemble(&valid)) {
         Ok(a) => a,
         Err(problems) => {
             record_error(app, SolveError::Invalid(problems));
@@ -47,9 +48,11 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             return;
         }
     };
-    let (assembled, valid) = assembled;
     match analyze_assembled(&assembled.assembled, &page_options()) {
         Ok(analysis) => {
+            if with_sweep {
+                app.sweep = g_sweep(&app.doc, &assembled, app.view.sweep_range_pa, true);
+            }
             app.results = Some(Results {
                 sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
                 analysis,
@@ -60,11 +63,7 @@ pub fn solve(app: &mut App, with_sweep: bool) {
         Err(err) => {
             record_error(app, err);
             app.stale = true;
-            return;
         }
-    }
-    if with_sweep {
-        app.sweep = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, true);
     }
 }
 
@@ -125,7 +124,7 @@ pub fn cross_check(app: &App) -> Result<Verification, String> {
 /// on the current G, so the slider never recomputes it. Points that cannot be solved are left out.
 pub(super) fn g_sweep(
     doc: &Value,
-    valid: &plinth_solver::case::ValidCase,
+    assembled: &AssembledCase,
     range: (f64, f64),
     shortcuts: bool,
 ) -> Option<Sweep> {
@@ -136,7 +135,14 @@ pub(super) fn g_sweep(
         analysis: AnalysisOptions::sweep_dofs_only(),
         shortcuts,
     };
-    let points = sweep(doc, Some(valid), form::SHEAR_MODULUS_PATH, &gs, &options).ok()?;
+    let points = sweep(
+        doc,
+        Some(assembled),
+        form::SHEAR_MODULUS_PATH,
+        &gs,
+        &options,
+    )
+    .ok()?;
     let mut g_pa = Vec::with_capacity(points.len());
     let mut stats = Vec::with_capacity(points.len());
     for p in points {

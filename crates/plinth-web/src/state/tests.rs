@@ -2,6 +2,7 @@
 
 use super::solve::g_sweep;
 use super::*;
+use plinth_solver::assemble::assemble;
 use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::tolerance::{assert_close, Tol};
 
@@ -316,9 +317,9 @@ fn the_shortcut_sweeps_equal_assembling_at_every_g() {
     for preset in ["paper-block-1.5m", "paper-block-0.3m", "paper-piles"] {
         let app = App::new(preset);
         let case = case_from_value(&app.doc).unwrap();
-        let valid = validate(&case).unwrap();
-        let scaled = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, true).unwrap();
-        let assembled = g_sweep(&app.doc, &valid, app.view.sweep_range_pa, false).unwrap();
+        let first = assemble(&validate(&case).unwrap()).unwrap();
+        let scaled = g_sweep(&app.doc, &first, app.view.sweep_range_pa, true).unwrap();
+        let assembled = g_sweep(&app.doc, &first, app.view.sweep_range_pa, false).unwrap();
         assert_eq!(scaled.g_pa, assembled.g_pa);
         for (a, b) in scaled
             .stats
