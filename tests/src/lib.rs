@@ -1,11 +1,13 @@
 //! Workspace-level test harness: what the tests in `tests/tests/all` share. The tolerance helper
 //! is not here: it is `plinth_solver::tolerance::{assert_close, Tol}`, for every test.
 //!
+//! * [`budget`]: a time budget for work that used to hang.
 //! * [`data`]: the files under `tests/data` (and the workspace's own files), by path.
 //! * [`csv`]: a small CSV reader for the reference tables, by column name.
 //! * [`cases`]: the presets as cases or as JSON to patch, patched JSON parsed back.
 //! * [`model`]: hand-built linear systems and loads for the solver-level tests.
 
+pub mod budget;
 pub mod cases;
 pub mod csv;
 pub mod data;

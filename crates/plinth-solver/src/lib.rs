@@ -23,6 +23,7 @@ pub mod integrate;
 pub mod load;
 pub mod mass;
 pub mod novak;
+pub mod number;
 pub mod order;
 pub mod piles;
 pub mod plane_strain;

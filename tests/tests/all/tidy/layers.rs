@@ -11,7 +11,7 @@ use super::{check, sources, Source};
 const SOLVER_SRC: &str = "crates/plinth-solver/src";
 
 /// The domain modules: what the case format, the assembly and the analysis are built from.
-const DOMAIN: [&str; 16] = [
+const DOMAIN: [&str; 17] = [
     "block",
     "piles",
     "soil",
@@ -28,6 +28,7 @@ const DOMAIN: [&str; 16] = [
     "integrate",
     "load",
     "system",
+    "number",
 ];
 
 /// The solver's module of a file under its `src/`: `case/block.rs` → `case::block`, `case/mod.rs`
