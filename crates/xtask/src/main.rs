@@ -21,6 +21,10 @@ commands:
   dist               set up and build the static site into dist/ (works from any static host or sub-path)
   setup              only install / verify the toolchain (idempotent)
   e2e                only run the end-to-end tests against an existing dist/
+  fuzz [--minutes M] [--jobs N] [--seed S] [--threads T] [--budget-s B]
+                     a long fuzzing run (plinth-fuzz, optimised with overflow checks): mutated
+                     cases and page input through the real code; findings go to
+                     target/fuzz-findings (docs/robustness.md)
 ";
 
 fn main() -> ExitCode {
@@ -31,6 +35,7 @@ fn main() -> ExitCode {
         Some("dist") => setup::setup().and_then(|tc| run::trunk_build(&tc)),
         Some("setup") => setup::setup().map(|_| ()),
         Some("e2e") => setup::setup().and_then(|tc| e2e::run_all(&tc)),
+        Some("fuzz") => run::fuzz(&args[1..]),
         Some("-h" | "--help" | "help") | None => {
             print!("{USAGE}");
             return ExitCode::SUCCESS;

@@ -67,6 +67,27 @@ pub fn wasm_command(tc: &Toolchain, program: &str) -> Command {
     cmd
 }
 
+/// `cargo xtask fuzz ARGS`: the fuzzer's long run, built in its own profile (optimised, panics
+/// unwind so they are recorded, integer overflow checked); `ARGS` go to `plinth-fuzz`. Native
+/// only, so no setup beyond cargo.
+pub fn fuzz(args: &[String]) -> Result<(), String> {
+    step("plinth-fuzz (profile fuzz)");
+    run(
+        "fuzz",
+        Command::new("cargo")
+            .args([
+                "run",
+                "--locked",
+                "--profile",
+                "fuzz",
+                "-p",
+                "plinth-fuzz",
+                "--",
+            ])
+            .args(args),
+    )
+}
+
 /// `trunk build --release` into `dist/`.
 pub fn trunk_build(tc: &Toolchain) -> Result<(), String> {
     step("trunk build --release (dist/)");
