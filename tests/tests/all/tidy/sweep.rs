@@ -45,7 +45,7 @@ fn the_page_and_the_cli_call_the_solvers_sweep() {
     let mut findings = Vec::new();
     for rel in [
         "crates/plinth-web/src/state/solve.rs",
-        "crates/plinth-cli/src/main.rs",
+        "crates/plinth-cli/src/sweep_command.rs",
     ] {
         let source = Source::read(&workspace(), &workspace().join(rel));
         let imported = source
@@ -72,7 +72,7 @@ fn the_page_and_the_cli_call_the_solvers_sweep() {
         }
     }
     check(
-        "the page (plinth-web/src/state/solve.rs) and the CLI (plinth-cli/src/main.rs) sweep by calling \
+        "the page (plinth-web/src/state/solve.rs) and the CLI (plinth-cli/src/sweep_command.rs) sweep by calling \
          `plinth_solver::sweep::sweep`",
         &findings,
     );

@@ -1,0 +1,350 @@
+//! `plinth`: the command-line front end over `plinth-solver` and its case files, as a library.
+//!
+//! [`run`] takes the arguments (without the program name) and standard input, and returns what
+//! the command writes to stdout and stderr and its exit code ([`CliOutcome`]); it never prints,
+//! never exits the process, and never panics on any input. `main.rs` only prints its outcome.
+//!
+//! Commands (CSV and JSON on stdout, messages on stderr, non-zero exit on any error):
+//!
+//! ```text
+//! plinth presets                         built-in case names, one per line
+//! plinth preset NAME                     that case as JSON
+//! plinth solve CASE.json [--points N] [--verify]
+//!                                        time history over the period: t,<dof names>
+//! plinth amplitudes CASE.json [--verify] dof,mean,min,max,max_abs,half_peak_to_peak,rms
+//! plinth sweep CASE.json --param PATH --values V1,V2,...
+//!                                        value,dof,mean,min,max,max_abs,half_peak_to_peak,rms
+//! plinth report CASE.json [--verify]     JSON report (stability, modes, warnings, amplitudes, ...)
+//! ```
+//!
+//! Solving commands also accept `--max-harmonics N` (keep at most N harmonics of each load
+//! table), `--window-s S` (the window, s, over which a quasi-periodic response is described) and
+//! `--resonance-band B` (relative band of the resonance warnings, default 0.2).
+//! `CASE.json` may be `-` for standard input. Units are SI (m, rad, s). Numbers in CSV are the
+//! shortest text that reads back as the same f64 (`plinth_solver::number::exact`).
+//!
+//! Each flag may be given once. Limits (the reasons and measured costs are in [`flags`]):
+//! `--points` 1 to 1 000 000 (default 1024), `--max-harmonics` 1 to 1 000 000, `--window-s`
+//! above 0 and at most 10⁶ s, `--resonance-band` above 0 and at most 1, `--values` at most 1 000
+//! values. `--param` is a dotted path (`soil.shear_modulus`, `units[0].mass`, `stiffness[0][1]`;
+//! a list index may also be written `units.0.mass`) naming a number of the case.
+
+pub mod flags;
+mod sweep_command;
+
+use flags::{parse_flags, Flags, DEFAULT_POINTS, SOLVER_FLAGS};
+use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
+use plinth_solver::assemble::{assemble, AssembledCase};
+use plinth_solver::case::{parse_case, validate, Case, ValidCase};
+use plinth_solver::error::{InputProblem, SolveError};
+use plinth_solver::integrate::{verify, IntegratorOptions, Verification, VerificationMethod};
+use plinth_solver::number::{exact, short};
+use plinth_solver::presets;
+use plinth_solver::report::report;
+use plinth_solver::signal::AmplitudeStats;
+use plinth_solver::system::Assembled;
+use std::fmt::Write as _;
+use std::io::Read;
+
+/// The usage text printed after a usage error and by `plinth help`.
+pub const USAGE: &str = "usage:
+  plinth presets
+  plinth preset NAME
+  plinth solve CASE.json [--points N] [--verify]
+  plinth amplitudes CASE.json [--verify]
+  plinth sweep CASE.json --param PATH --values V1,V2,...
+  plinth report CASE.json [--verify]
+Solving commands also take --max-harmonics N, --window-s S, --resonance-band B.
+CASE.json may be - for standard input.";
+
+/// What one command line produced: the text for stdout and stderr, and the exit code (0 success,
+/// 1 the case or the solve failed, 2 wrong command line).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CliOutcome {
+    /// Everything for standard output.
+    pub stdout: String,
+    /// Everything for standard error (warnings, the verification, errors), one message a line.
+    pub stderr: String,
+    /// The process's exit code.
+    pub code: u8,
+}
+
+/// Run one command line (`args` without the program name), reading standard input from `stdin`
+/// when the case file is `-`.
+pub fn run(args: &[String], stdin: &mut dyn Read) -> CliOutcome {
+    let mut stderr = String::new();
+    match command(args, stdin, &mut stderr) {
+        Ok(stdout) => CliOutcome {
+            stdout,
+            stderr,
+            code: 0,
+        },
+        Err(Failure::Usage(m)) => {
+            let _ = writeln!(stderr, "error: {m}\n{USAGE}");
+            CliOutcome {
+                stdout: String::new(),
+                stderr,
+                code: 2,
+            }
+        }
+        Err(Failure::Case(m)) => {
+            let _ = writeln!(stderr, "{m}");
+            CliOutcome {
+                stdout: String::new(),
+                stderr,
+                code: 1,
+            }
+        }
+    }
+}
+
+/// What went wrong, for the exit code and the message.
+enum Failure {
+    /// Wrong command line (exit 2).
+    Usage(String),
+    /// The case or the solve failed (exit 1).
+    Case(String),
+}
+
+impl From<SolveError> for Failure {
+    fn from(e: SolveError) -> Self {
+        match e {
+            SolveError::Invalid(problems) => Failure::Case(problem_lines(&problems)),
+            other => Failure::Case(format!("error: {other}")),
+        }
+    }
+}
+
+/// One `error: field: message` line per problem.
+fn problem_lines(problems: &[InputProblem]) -> String {
+    let mut s = String::new();
+    for p in problems {
+        let _ = writeln!(s, "error: {}: {}", p.field, p.message);
+    }
+    s.trim_end().to_string()
+}
+
+fn read_case_text(path: &str, stdin: &mut dyn Read) -> Result<String, Failure> {
+    if path == "-" {
+        let mut s = String::new();
+        stdin
+            .read_to_string(&mut s)
+            .map_err(|e| Failure::Case(format!("error: cannot read standard input: {e}")))?;
+        Ok(s)
+    } else {
+        std::fs::read_to_string(path)
+            .map_err(|e| Failure::Case(format!("error: cannot read `{path}`: {e}")))
+    }
+}
+
+fn parse(text: &str) -> Result<Case, Failure> {
+    parse_case(text).map_err(|p| Failure::Case(problem_lines(&[p])))
+}
+
+fn validated(case: &Case) -> Result<ValidCase, Failure> {
+    validate(case).map_err(|p| Failure::Case(problem_lines(&p)))
+}
+
+fn assembled(valid: &ValidCase) -> Result<AssembledCase, Failure> {
+    assemble(valid).map_err(|p| Failure::Case(problem_lines(&p)))
+}
+
+/// One CSV row of amplitude statistics (after the DOF's name).
+fn amplitude_row(a: &AmplitudeStats) -> String {
+    format!(
+        "{},{},{},{},{},{},{}",
+        csv_field(&a.dof),
+        exact(a.mean),
+        exact(a.min),
+        exact(a.max),
+        exact(a.max_abs),
+        exact(a.half_peak_to_peak),
+        exact(a.rms)
+    )
+}
+
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Run the time integrator and describe the agreement (or why there is none) in `stderr`.
+fn run_verify(
+    assembled: &Assembled,
+    analysis: &Analysis,
+    max_harmonics: Option<usize>,
+    stderr: &mut String,
+) -> Option<Verification> {
+    if assembled.frequency_dependent.is_some() {
+        let _ = writeln!(stderr, "verify: not available: the supports are frequency dependent, which the time integrator does not model");
+        return None;
+    }
+    let mut opts = IntegratorOptions::standard();
+    opts.max_table_harmonics = max_harmonics;
+    match verify(
+        &assembled.system,
+        &assembled.loads,
+        &analysis.steady_state,
+        &opts,
+    ) {
+        Ok(v) => {
+            let method = match v.method {
+                VerificationMethod::FromRest => "from rest",
+                VerificationMethod::Shooting => "shooting",
+            };
+            let _ = writeln!(
+                stderr,
+                "verify: time integration ({method}, DOPRI5, {} steps) differs from the Fourier result by at most {} (absolute, m or rad), {} relative to each DOF's max |x|",
+                v.steps,
+                short(v.max_abs_difference),
+                short(v.max_rel_difference)
+            );
+            Some(v)
+        }
+        Err(e) => {
+            let _ = writeln!(stderr, "verify: not available: {}", verify_failure(&e));
+            None
+        }
+    }
+}
+
+/// Why the verification failed, once: the integrator's own problems (field `verify`) by their
+/// message alone, other fields by name, numerical failures as they describe themselves.
+fn verify_failure(e: &SolveError) -> String {
+    match e {
+        SolveError::Invalid(problems) => problems
+            .iter()
+            .map(|p| match p.field.as_str() {
+                "verify" => p.message.clone(),
+                field => format!("{field}: {}", p.message),
+            })
+            .collect::<Vec<_>>()
+            .join("; "),
+        other => other.to_string(),
+    }
+}
+
+fn command(args: &[String], stdin: &mut dyn Read, stderr: &mut String) -> Result<String, Failure> {
+    let Some(cmd) = args.first() else {
+        return Err(Failure::Usage("no command given".into()));
+    };
+    let rest = &args[1..];
+    let mut out = String::new();
+    match cmd.as_str() {
+        "presets" => {
+            parse_flags(rest, &[]).map_err(Failure::Usage)?;
+            for n in presets::names() {
+                let _ = writeln!(out, "{n}");
+            }
+        }
+        "preset" => {
+            let name = rest
+                .first()
+                .ok_or_else(|| Failure::Usage("`preset` needs a NAME".into()))?;
+            parse_flags(&rest[1..], &[]).map_err(Failure::Usage)?;
+            let json = presets::get(name).ok_or_else(|| {
+                Failure::Case(format!(
+                    "error: no built-in case `{name}`; `plinth presets` lists them: {}",
+                    presets::names().join(", ")
+                ))
+            })?;
+            out.push_str(json);
+            if !json.ends_with('\n') {
+                out.push('\n');
+            }
+        }
+        "solve" | "amplitudes" | "report" | "sweep" => {
+            let path = rest
+                .first()
+                .ok_or_else(|| Failure::Usage(format!("`{cmd}` needs a CASE.json")))?;
+            let mut allowed: Vec<&str> = match cmd.as_str() {
+                "solve" => vec!["--points", "--verify"],
+                "sweep" => vec!["--param", "--values"],
+                _ => vec!["--verify"],
+            };
+            allowed.extend(SOLVER_FLAGS);
+            let flags = parse_flags(&rest[1..], &allowed).map_err(Failure::Usage)?;
+            let text = read_case_text(path, stdin)?;
+            if cmd == "sweep" {
+                return sweep_command::run_sweep(&text, &flags, stderr);
+            }
+            out = solving(cmd, &text, &flags, stderr)?;
+        }
+        "help" | "--help" | "-h" => {
+            out.push_str(USAGE);
+            out.push('\n');
+        }
+        "--version" | "version" => {
+            let _ = writeln!(out, "plinth {}", env!("CARGO_PKG_VERSION"));
+        }
+        other => return Err(Failure::Usage(format!("unknown command `{other}`"))),
+    }
+    Ok(out)
+}
+
+/// `solve`, `amplitudes` or `report` of the case `text`.
+fn solving(cmd: &str, text: &str, flags: &Flags, stderr: &mut String) -> Result<String, Failure> {
+    let case = parse(text)?;
+    let model = assembled(&validated(&case)?)?;
+    let assembled = &model.assembled;
+    let mut opts = AnalysisOptions::full();
+    flags.apply(&mut opts);
+    opts.time_history_points = (cmd == "solve").then_some(flags.points.unwrap_or(DEFAULT_POINTS));
+    let analysis = analyze_assembled(assembled, &opts)?;
+    for w in &analysis.warnings {
+        let _ = writeln!(stderr, "warning: {w}");
+    }
+    let verification = if flags.verify {
+        run_verify(
+            assembled,
+            &analysis,
+            opts.steady_state.max_table_harmonics,
+            stderr,
+        )
+    } else {
+        None
+    };
+    let mut out = String::new();
+    match cmd {
+        "solve" => {
+            let th = analysis
+                .time_history
+                .as_ref()
+                .ok_or_else(|| Failure::Case("error: no time history".into()))?;
+            out.push('t');
+            for n in &th.dof_names {
+                let _ = write!(out, ",{}", csv_field(n));
+            }
+            out.push('\n');
+            for (j, t) in th.t_s.iter().enumerate() {
+                out.push_str(&exact(*t));
+                for series in &th.values {
+                    out.push(',');
+                    out.push_str(&series.get(j).map_or_else(String::new, |x| exact(*x)));
+                }
+                out.push('\n');
+            }
+        }
+        "amplitudes" => {
+            out.push_str("dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
+            for a in analysis.amplitudes.iter().flatten() {
+                out.push_str(&amplitude_row(a));
+                out.push('\n');
+            }
+        }
+        _ => {
+            // The CLI always states the full analysis' accuracy for the harmonics needed.
+            let accuracy = AnalysisOptions::full().harmonics_accuracy.unwrap_or(0.0);
+            let r = report(&case, &model, &analysis, accuracy, verification.as_ref());
+            // Through a JSON value: its keys come out sorted.
+            out = serde_json::to_value(&r)
+                .and_then(|v| serde_json::to_string_pretty(&v))
+                .map_err(|e| Failure::Case(format!("error: cannot write the report: {e}")))?;
+            out.push('\n');
+        }
+    }
+    Ok(out)
+}
