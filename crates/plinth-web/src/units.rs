@@ -81,27 +81,76 @@ impl DisplayUnits for Quantity {
     fn parse(self, text: &str, system: UnitSystem) -> Result<f64, String> {
         let (label, factor) = self.unit(system);
         let value = parse_number(text)?;
-        if self == Quantity::Count && (value.fract() != 0.0 || value < 0.0) {
-            return Err(format!("must be a whole number (got {text})"));
+        let si = value * factor;
+        if !si.is_finite() {
+            // A finite typed value whose SI value is not (1e308 kgf): not "invalid type: null"
+            // from the case parser later.
+            let largest = plinth_solver::number::short(f64::MAX / factor);
+            return Err(format!(
+                "`{}` is too large: at most {largest}{}{label}",
+                text.trim(),
+                if label.is_empty() { "" } else { " " }
+            ));
         }
-        let _ = label;
-        Ok(value * factor)
+        if self == Quantity::Count {
+            if value.fract() != 0.0 || value < 0.0 {
+                return Err(format!("must be a whole number (got {})", text.trim()));
+            }
+            if value > MAX_EXACT_WHOLE {
+                return Err(format!(
+                    "`{}` is too large for a count: at most 9007199254740992",
+                    text.trim()
+                ));
+            }
+        }
+        Ok(si)
     }
 }
 
+/// 2⁵³: the largest whole number below which every whole number is an f64 (a count above it
+/// would silently change when stored).
+const MAX_EXACT_WHOLE: f64 = 9_007_199_254_740_992.0;
+
 /// Parse a decimal number as engineers type it: `1.5`, `-2e7`, `0,5` (decimal comma), spaces.
+///
+/// A comma followed by exactly three digits, with no point (`1,000`, `-2,500e3`), is refused as
+/// ambiguous: it reads as a thousands separator (1000) as well as a decimal comma (1.000); `0,500`
+/// is a decimal comma (nobody writes a thousands separator after a lone 0).
 pub fn parse_number(text: &str) -> Result<f64, String> {
-    let cleaned: String = text
+    let compact: String = text
         .trim()
         .chars()
         .filter(|c| !c.is_whitespace() && *c != '_')
-        .map(|c| if c == ',' { '.' } else { c })
         .collect();
-    if cleaned.is_empty() {
+    if compact.is_empty() {
         return Err("is empty: type a number".into());
     }
+    if let Some((whole, fraction)) = compact.split_once(',') {
+        let fraction = fraction.split(['e', 'E']).next().unwrap_or("");
+        let whole_digits = whole.trim_start_matches(['-', '+']);
+        let thousands = fraction.len() == 3
+            && fraction.bytes().all(|b| b.is_ascii_digit())
+            && !whole.contains('.')
+            && !whole_digits.is_empty()
+            && whole_digits.bytes().all(|b| b.is_ascii_digit())
+            && whole_digits.bytes().any(|b| b != b'0');
+        if thousands {
+            return Err(format!(
+                "`{}` is ambiguous (a thousands separator or a decimal comma?): write it without the comma (1000) or with a decimal point (1.5)",
+                text.trim()
+            ));
+        }
+    }
+    let cleaned: String = compact
+        .chars()
+        .map(|c| if c == ',' { '.' } else { c })
+        .collect();
     match cleaned.parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) if cleaned.chars().any(|c| c.is_ascii_digit()) => Err(format!(
+            "`{}` is too large: at most about 1.8e308",
+            text.trim()
+        )),
         _ => Err(format!("`{}` is not a number", text.trim())),
     }
 }
@@ -151,6 +200,68 @@ mod tests {
         assert!(parse_number("").is_err());
         assert!(parse_number("inf").is_err());
         assert!(Quantity::Count.parse("2.5", UnitSystem::Si).is_err());
+    }
+
+    #[test]
+    fn an_ambiguous_comma_and_an_overflowing_value_are_refused_in_words() {
+        // Issue 12, failure 9: "1,000" was read as 1, and 1e308 kgf became inf, then "invalid
+        // type: null" from the case parser. (text, quantity, system, Ok value or words of the error)
+        let table: [(&str, Quantity, UnitSystem, Result<f64, &str>); 12] = [
+            (
+                "1,000",
+                Quantity::Length,
+                UnitSystem::Si,
+                Err("is ambiguous"),
+            ),
+            (
+                "-2,500e3",
+                Quantity::Force,
+                UnitSystem::Si,
+                Err("is ambiguous"),
+            ),
+            (
+                "12,345",
+                Quantity::Mass,
+                UnitSystem::Si,
+                Err("write it without the comma (1000)"),
+            ),
+            ("1,5", Quantity::Length, UnitSystem::Si, Ok(1.5)),
+            ("0,500", Quantity::Length, UnitSystem::Si, Ok(0.5)),
+            ("1,0005", Quantity::Length, UnitSystem::Si, Ok(1.0005)),
+            ("1 500,5", Quantity::Mass, UnitSystem::Si, Ok(1500.5)),
+            (
+                "1e308",
+                Quantity::Modulus,
+                UnitSystem::Kgf,
+                Err("is too large: at most 1.833e307 kgf/m²"),
+            ),
+            (
+                "1e308",
+                Quantity::Force,
+                UnitSystem::Si,
+                Err("is too large: at most 1.798e305 kN"),
+            ),
+            (
+                "1e400",
+                Quantity::Length,
+                UnitSystem::Si,
+                Err("is too large: at most about 1.8e308"),
+            ),
+            (
+                "1e300",
+                Quantity::Count,
+                UnitSystem::Si,
+                Err("too large for a count"),
+            ),
+            ("1e308", Quantity::Length, UnitSystem::Si, Ok(1e308)),
+        ];
+        for (text, q, system, want) in table {
+            match (q.parse(text, system), want) {
+                (Ok(v), Ok(w)) => assert_eq!(v, w, "{text}"),
+                (Err(e), Err(words)) => assert!(e.contains(words), "{text}: {e}"),
+                (got, want) => panic!("{text}: got {got:?}, want {want:?}"),
+            }
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@
 pub mod block;
 pub mod general;
 pub mod law;
+pub mod messages;
 pub mod path;
 pub mod piles;
 pub mod schema;
@@ -31,19 +32,14 @@ pub enum Case {
 
 /// Parse a case from JSON text, with errors that name the field.
 ///
-/// JSON syntax errors give their line and column. Everything else names the dotted path of the
+/// JSON syntax errors give their line and column; a key given twice in one object is an error
+/// naming it ([`messages::document`]). Everything else names the dotted path of the
 /// offending field (e.g. `stiffness[2][1]`, `loads[0].law.table.period_s`): the `kind` tag is read
 /// first (an internally tagged enum buffers its content and would lose the position), then the
 /// kind's own struct is deserialized from the case re-written by [`PathLines`], one key, value or
 /// bracket per line, so the line of serde's error is the line of the offending field.
 pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
-    let value: serde_json::Value = serde_json::from_str(json).map_err(|e| {
-        InputProblem::new(
-            format!("line {} column {}", e.line(), e.column()),
-            e.to_string(),
-        )
-    })?;
-    case_from_value(&value)
+    case_from_value(&messages::document(json)?)
 }
 
 /// [`parse_case`] for a case already parsed as JSON (the page keeps its document as a value):
@@ -51,14 +47,20 @@ pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
 pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> {
     use serde_json::Value;
     let Value::Object(case) = value else {
-        return Err(InputProblem::new("(case)", "a case must be a JSON object"));
+        return Err(InputProblem::new(
+            "(case)",
+            "a case must be a JSON object {\"kind\": ..., ...}",
+        ));
     };
+    if let Some(problem) = messages::positional_object(value) {
+        return Err(problem);
+    }
     let kind = match case.get("kind") {
         Some(Value::String(k)) => k,
-        Some(other) => {
+        Some(_) => {
             return Err(InputProblem::new(
                 "kind",
-                format!("must be a string: general, block or piles (got {other})"),
+                "must be one of \"general\", \"block\" or \"piles\" (text in double quotes)",
             ))
         }
         None => {
@@ -86,7 +88,7 @@ pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> 
 }
 
 /// Deserialize `value` as a `T`; an error names the dotted path of the field it is about (`(case)`
-/// for the whole value), and says what is wrong in serde's words.
+/// for the whole value), and says what the field must hold in words ([`messages::problem`]).
 ///
 /// Used for every typed read of case JSON, so each type's deserializer is compiled once, for
 /// serde_json's text reader (a path-tracking wrapper such as serde_path_to_error compiles a second
@@ -107,7 +109,7 @@ pub fn from_value_naming_fields<T: serde::de::DeserializeOwned>(
         let message = message.strip_suffix(&at).unwrap_or(&message).to_string();
         let buffered = message.starts_with("data did not match any variant");
         let field = lines.path_of_line(e.line(), buffered).unwrap_or("(case)");
-        InputProblem::new(field, message)
+        messages::problem(field, &message)
     })
 }
 
@@ -264,71 +266,93 @@ mod tests {
     }
 
     #[test]
-    fn every_kind_of_parse_error_names_its_field() {
-        // (what, JSON pointer, patch, expected field, words of the message)
-        let table: [(&str, &str, Option<Value>, &str, &str); 8] = [
-            (
-                "wrong type",
-                "/block/depth",
-                Some(json!("deep")),
-                "block.depth",
-                "invalid type",
-            ),
-            (
-                "null in an array",
-                "/block/centre/1",
-                Some(Value::Null),
-                "block.centre[1]",
-                "null",
-            ),
-            (
-                "short array",
-                "/units/0/position",
-                Some(json!([0, 1])),
-                "units[0].position",
-                "length",
-            ),
-            (
-                "unknown field",
-                "/soil/shear_modulus_mpa",
-                Some(json!(49)),
-                "soil.shear_modulus_mpa",
-                "unknown field",
-            ),
-            (
-                "missing field",
-                "/block/size_x",
-                None,
-                "block",
-                "missing field `size_x`",
-            ),
-            (
-                "no untagged variant",
-                "/loads/0/point",
-                Some(json!(7)),
-                "loads[0].point",
-                "did not match",
-            ),
-            (
-                "unknown law",
-                "/loads/1/law",
-                Some(json!({"sawtooth": 1})),
-                "loads[1].law.sawtooth",
-                "unknown variant",
-            ),
-            (
-                "missing top-level field",
-                "/soil",
-                None,
-                "(case)",
-                "missing field `soil`",
-            ),
+    fn every_kind_of_parse_error_names_its_field_in_words() {
+        // (what, JSON pointer, patch, expected field, the message). Issue 12, failure 6: these
+        // were serde's words ("invalid type: string \"deep\", expected f64", "data did not match
+        // any variant of untagged enum PointRef", "trailing characters", ...).
+        let table: [(&str, &str, Option<Value>, &str, &str); 14] = [
+            ("wrong type", "/block/depth", Some(json!("deep")), "block.depth",
+             "must be a number in m above 0, not the text \"deep\""),
+            ("null in an array", "/block/centre/1", Some(Value::Null), "block.centre[1]",
+             "must be a number in m, not null"),
+            ("short array", "/units/0/position", Some(json!([0, 1])), "units[0].position",
+             "has 2 entries: it must hold exactly 3"),
+            ("long array", "/block/centre", Some(json!([0, 1, 2, 3])), "block.centre",
+             "has more than 3 entries: it must hold exactly 3"),
+            ("unknown field", "/soil/shear_modulus_mpa", Some(json!(49)), "soil.shear_modulus_mpa",
+             "`shear_modulus_mpa` is not a field of soil (its fields are shear_modulus, poisson_ratio, density, inertia_axes); check the spelling"),
+            ("missing field", "/block/size_x", None, "block.size_x",
+             "is missing: it must hold a number in m above 0"),
+            ("no untagged variant", "/loads/0/point", Some(json!(7)), "loads[0].point",
+             "must be the name of a unit or output point (text), or a position [x, y, z] in m"),
+            ("unknown law", "/loads/1/law", Some(json!({"sawtooth": 1})), "loads[1].law",
+             "`sawtooth` is not a time law: a law is one of constant, harmonics, table"),
+            ("missing top-level field", "/soil", None, "soil",
+             "is missing: it must hold an object {...} (Soil)"),
+            ("choice of the wrong type", "/soil/inertia_axes", Some(json!(5)), "soil.inertia_axes",
+             "must be one of \"combined_cg\", \"base\""),
+            ("flag as text", "/neglect_products_of_inertia", Some(json!("yes")),
+             "neglect_products_of_inertia", "must be true or false, not the text \"yes\""),
+            ("object as a list", "/soil", Some(json!([5e7, 0.3, 1700])), "soil",
+             "must be an object of named fields {\"name\": value, ...} (Soil), not a list of values"),
+            ("table as a list", "/loads/0/law/table", Some(json!([1, 2, 3, 4, 5, 6])), "loads[0].law.table",
+             "must be an object of named fields {\"name\": value, ...} (Table), not a list of values"),
+            ("version not whole", "/version", Some(json!(1.5)), "version",
+             "must be a whole number equal to 1, not 1.5"),
         ];
-        for (what, at, patch, field, words) in table {
+        for (what, at, patch, field, message) in table {
             let problem = parse_case(&block_with(at, patch)).expect_err(what);
             assert_eq!(problem.field, field, "{what}: {problem}");
-            assert!(problem.message.contains(words), "{what}: {problem}");
-            assert!(!problem.message.contains(" at line "), "{what}: {problem}");
+            assert_eq!(problem.message, message, "{what}");
+        }
+    }
+
+    #[test]
+    fn a_key_given_twice_is_an_error_naming_it() {
+        // Issue 12, failure 7: serde_json's Value kept the last of two equal keys silently.
+        let text = block_with("/soil/density", Some(json!(1700))).replacen(
+            "\"density\":1700",
+            "\"density\":1800,\"density\":1700",
+            1,
+        );
+        assert!(text.contains("\"density\":1800,\"density\":1700"), "{text}");
+        let problem = parse_case(&text).unwrap_err();
+        assert_eq!(problem.field, "soil.density");
+        assert!(problem.message.contains("given twice"), "{problem}");
+        let problem = parse_case(r#"{"kind": "block", "kind": "piles"}"#).unwrap_err();
+        assert_eq!(problem.field, "kind");
+        let problem = parse_case(r#"{"loads": [{"a": 1, "a": 2}]}"#).unwrap_err();
+        assert_eq!(problem.field, "loads[0].a");
+    }
+
+    #[test]
+    fn syntax_errors_give_the_position_and_say_what_is_wrong_in_words() {
+        for (text, at, words) in [
+            (
+                r#"{"kind": }"#,
+                "line 1 column 10",
+                "a value was expected here",
+            ),
+            (
+                r#"{"kind": "block"} x"#,
+                "line 1 column 19",
+                "more text after the end",
+            ),
+            (
+                r#"{"kind": "block""#,
+                "line 1 column 16",
+                "the text ends before",
+            ),
+            (
+                r#"{"a": 1e400}"#,
+                "line 1 column 11",
+                "beyond what a 64-bit float holds",
+            ),
+            ("{\"a\": [1,]}", "line 1 column 10", "remove it"),
+        ] {
+            let problem = parse_case(text).unwrap_err();
+            assert_eq!(problem.field, at, "{text}");
+            assert!(problem.message.contains(words), "{text}: {problem}");
         }
     }
 

@@ -385,7 +385,8 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                 return redraw;
             }
         },
-        Msg::Import(text) => match serde_json::from_str::<Value>(&text) {
+        // Read strictly: a key given twice is an error naming it, not the last one silently.
+        Msg::Import(text) => match plinth_solver::case::messages::document(&text) {
             Ok(doc) => {
                 let preset = doc
                     .get("name")
@@ -395,11 +396,9 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
                 app.set_doc(doc, &preset);
                 redraw.form = true;
             }
-            Err(e) => {
+            Err(problem) => {
                 app.case_problems = vec![format!(
-                    "the imported file is not JSON (line {}, column {}): {e}; the current case is kept",
-                    e.line(),
-                    e.column()
+                    "the imported file is not a readable JSON case ({problem}); the current case is kept"
                 )];
                 return redraw;
             }

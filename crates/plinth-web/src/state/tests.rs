@@ -471,5 +471,16 @@ fn rows_add_move_remove_and_garbage_import_keeps_the_case() {
     let doc = app.doc.clone();
     update(&mut app, Msg::Import("this is not json".into()));
     assert_eq!(app.doc, doc);
-    assert!(app.case_problems[0].contains("not JSON"));
+    assert!(app.case_problems[0].contains("not a readable JSON case"));
+    // A key given twice is refused by name (issue 12, failure 7), the case kept.
+    update(
+        &mut app,
+        Msg::Import(r#"{"kind": "block", "name": "a", "name": "b"}"#.into()),
+    );
+    assert_eq!(app.doc, doc);
+    assert!(
+        app.case_problems[0].contains("name: is given twice"),
+        "{:?}",
+        app.case_problems
+    );
 }
