@@ -348,3 +348,37 @@ fn solving(cmd: &str, text: &str, flags: &Flags, stderr: &mut String) -> Result<
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_verification_says_why_once() {
+        // Issue 12, failure 6: this was "invalid input: verify: the time integrator ...".
+        let budget = SolveError::Invalid(vec![InputProblem::new(
+            "verify",
+            "the time integrator exceeded its budget of 5 steps",
+        )]);
+        assert_eq!(
+            verify_failure(&budget),
+            "the time integrator exceeded its budget of 5 steps"
+        );
+        let other = SolveError::Invalid(vec![InputProblem::new("mass", "is singular")]);
+        assert_eq!(verify_failure(&other), "mass: is singular");
+    }
+
+    #[test]
+    fn no_command_and_stdin_errors_are_outcomes() {
+        let o = run(&[], &mut "".as_bytes());
+        assert_eq!(o.code, 2);
+        assert!(
+            o.stderr.starts_with("error: no command given\nusage:"),
+            "{}",
+            o.stderr
+        );
+        let o = run(&["amplitudes".into(), "-".into()], &mut "\u{0}".as_bytes());
+        assert_eq!(o.code, 1);
+        assert!(o.stdout.is_empty());
+    }
+}

@@ -200,3 +200,91 @@ fn solver_options_are_accepted_and_checked() {
         assert!(stderr(&o).contains(bad[0]), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn huge_flag_values_are_usage_errors_not_crashes() {
+    // Issue 12, failure 3: these aborted (capacity overflow, allocation failure).
+    for points in ["18446744073709551615", "1000000000000"] {
+        let o = plinth(&["solve", "-", "--points", points], Some(&paper()));
+        assert_eq!(o.status.code(), Some(2), "{points}");
+        let err = stderr(&o);
+        assert!(
+            err.contains(&format!(
+                "--points: `{points}` is not a whole number from 1 to 1000000"
+            )),
+            "{err}"
+        );
+    }
+    // Issue 12, failure 7: a repeated --param silently replaced the first.
+    let o = plinth(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "stiffness[0][0]",
+            "--param",
+            "stiffness[1][1]",
+            "--values",
+            "1",
+        ],
+        Some(&paper()),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("`--param` is given twice"),
+        "{}",
+        stderr(&o)
+    );
+    // And a path with an empty name was read as if the dots were one.
+    let o = plinth(
+        &["sweep", "-", "--param", "stiffness..0", "--values", "1"],
+        Some(&paper()),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("an empty field name"), "{}", stderr(&o));
+}
+
+#[test]
+fn csv_numbers_are_short_and_read_back_exactly() {
+    // Issue 12, failure 6: numbers were written with `{}`, so 1e-300 took over 300 digits. Every
+    // load of paper-3dof scaled by 1e-300: the responses are about 1e-302.
+    let tiny = paper()
+        .replace("\"constant\": 10", "\"constant\": 10e-300")
+        .replace("\"sin\": 20", "\"sin\": 20e-300")
+        .replace("\"cos\": 30", "\"cos\": 30e-300")
+        .replace("\"constant\": 75", "\"constant\": 75e-300")
+        .replace("\"cos\": 100", "\"cos\": 100e-300");
+    for command in ["amplitudes", "solve"] {
+        let o = plinth(
+            &[command, "-", "--points", "8"][..if command == "solve" { 4 } else { 2 }],
+            Some(&tiny),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = stdout(&o);
+        for cell in out.lines().skip(1).flat_map(|l| l.split(',').skip(1)) {
+            let x: f64 = cell
+                .parse()
+                .unwrap_or_else(|_| panic!("{command}: `{cell}`"));
+            assert!(cell.len() <= 24, "{command}: `{cell}`");
+            assert!(x.is_finite() && x.abs() < 1e-290, "{command}: `{cell}`");
+        }
+    }
+}
+
+#[test]
+fn the_library_returns_what_the_binary_prints() {
+    // plinth_cli::run, in-process: the same stdout, stderr and exit code as the binary.
+    for args in [
+        &["amplitudes", "-", "--verify"][..],
+        &["solve", "-", "--points", "3"][..],
+        &["solve", "-", "--points", "0"][..],
+        &["frobnicate"][..],
+    ] {
+        let o = plinth(args, Some(&paper()));
+        let owned: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let lib = plinth_cli::run(&owned, &mut paper().as_bytes());
+        assert_eq!(lib.stdout, stdout(&o), "{args:?}");
+        assert_eq!(lib.stderr, stderr(&o), "{args:?}");
+        assert_eq!(Some(i32::from(lib.code)), o.status.code(), "{args:?}");
+    }
+}

@@ -198,7 +198,7 @@ fn plain_point(
     options: &AnalysisOptions,
 ) -> Result<Analysis, PointFailure> {
     let mut doc = doc.clone();
-    path::set(&mut doc, path, Value::from(value));
+    path::set(&mut doc, path, json_number(path, value));
     let case = case_from_value(&doc).map_err(|p| PointFailure::Invalid(vec![p]))?;
     let valid = validate(&case).map_err(PointFailure::Invalid)?;
     let assembled = assemble(&valid).map_err(PointFailure::Invalid)?;
@@ -206,6 +206,19 @@ fn plain_point(
         SolveError::Invalid(p) => PointFailure::Invalid(p),
         other => PointFailure::Solve(other),
     })
+}
+
+/// `value` as the JSON the field at `path` reads: a whole number as an integer for a count
+/// (`piles.grid.rows`, which reads only integers: "expected u32" before), else a float.
+fn json_number(path: &str, value: f64) -> Value {
+    let count = crate::case::schema::field(path)
+        .is_some_and(|f| f.quantity() == Some(crate::case::schema::Quantity::Count));
+    // Whole numbers up to 2^53 are exact in f64, so the cast keeps the value.
+    if count && value.fract() == 0.0 && value.abs() <= 9_007_199_254_740_992.0 {
+        Value::from(value as i64)
+    } else {
+        Value::from(value)
+    }
 }
 
 /// The number `doc` holds at `path`.

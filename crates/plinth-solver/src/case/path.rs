@@ -23,30 +23,49 @@ pub enum SyntaxError {
         /// The whole path.
         path: String,
     },
-    /// A part that is neither `key`, `key[i]…` nor `[i]…` with whole-number indices.
+    /// A part that is neither `key`, `key[i]…` nor (first) `[i]…` with whole-number indices.
     Unreadable {
         /// The whole path.
         path: String,
         /// The part between dots that cannot be read.
         part: String,
     },
+    /// An empty name: two dots together, or a dot at either end (`soil..shear_modulus`).
+    EmptyName {
+        /// The whole path.
+        path: String,
+    },
 }
 
 impl std::fmt::Display for SyntaxError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            SyntaxError::Unclosed { path } => write!(f, "`{path}`: unclosed `[`"),
-            SyntaxError::Unreadable { path, part } => {
-                write!(f, "`{path}`: cannot read `{part}`")
-            }
+            SyntaxError::Unclosed { path } => write!(f, "`{path}`: a `[` without its `]`"),
+            SyntaxError::Unreadable { path, part } => write!(
+                f,
+                "`{path}`: cannot read `{part}`: a list index in [ ] is a whole number and a field name follows a dot, as in units[0].mass"
+            ),
+            SyntaxError::EmptyName { path } => write!(
+                f,
+                "`{path}`: an empty field name (two dots together, or a dot at an end); write names joined by single dots, as in soil.shear_modulus"
+            ),
         }
     }
 }
 
-/// Split `a.b[2].c` into steps (`""` is the root: no steps), or say what is wrong.
+/// Split `a.b[2].c` into steps (`""` is the root: no steps), or say what is wrong. Strict: every
+/// name between dots is non-empty, and a part starts with `[` only at the start of the path.
 pub fn parse_checked(path: &str) -> Result<Vec<Step>, SyntaxError> {
     let mut steps = Vec::new();
-    for part in path.split('.') {
+    if path.is_empty() {
+        return Ok(steps);
+    }
+    for (n, part) in path.split('.').enumerate() {
+        if part.is_empty() {
+            return Err(SyntaxError::EmptyName {
+                path: path.to_string(),
+            });
+        }
         let unreadable = || SyntaxError::Unreadable {
             path: path.to_string(),
             part: part.to_string(),
@@ -55,6 +74,9 @@ pub fn parse_checked(path: &str) -> Result<Vec<Step>, SyntaxError> {
             Some(i) => (&part[..i], &part[i..]),
             None => (part, ""),
         };
+        if key.is_empty() && n > 0 {
+            return Err(unreadable());
+        }
         if !key.is_empty() {
             steps.push(Step::Key(key.to_string()));
         }
@@ -240,13 +262,37 @@ mod tests {
 
     #[test]
     fn malformed_paths_say_what_is_wrong_and_paths_print_canonically() {
+        let unreadable = ": a list index in [ ] is a whole number and a field name follows a dot, as in units[0].mass";
+        let empty = ": an empty field name (two dots together, or a dot at an end); write names joined by single dots, as in soil.shear_modulus";
         for (path, message) in [
-            ("a[2", "`a[2`: unclosed `[`"),
-            ("a[x].b", "`a[x].b`: cannot read `a[x]`"),
-            ("a[1]b", "`a[1]b`: cannot read `a[1]b`"),
+            ("a[2", "`a[2`: a `[` without its `]`".to_string()),
+            (
+                "a[x].b",
+                format!("`a[x].b`: cannot read `a[x]`{unreadable}"),
+            ),
+            ("a[1]b", format!("`a[1]b`: cannot read `a[1]b`{unreadable}")),
+            // Issue 12, failure 7: these two were accepted (an empty name was skipped).
+            (
+                "soil..shear_modulus",
+                format!("`soil..shear_modulus`{empty}"),
+            ),
+            (
+                "units[0][mass]",
+                format!("`units[0][mass]`: cannot read `units[0][mass]`{unreadable}"),
+            ),
+            (".soil", format!("`.soil`{empty}")),
+            ("soil.", format!("`soil.`{empty}")),
+            (
+                "units.[0]",
+                format!("`units.[0]`: cannot read `[0]`{unreadable}"),
+            ),
         ] {
             assert_eq!(parse_checked(path).unwrap_err().to_string(), message);
         }
+        assert_eq!(
+            parse_checked("[1][2]"),
+            Ok(vec![Step::Index(1), Step::Index(2)])
+        );
         let steps = parse("units.2.position[1]").unwrap();
         assert_eq!(display(&steps), "units.2.position[1]");
         assert_eq!(
