@@ -249,17 +249,19 @@ pub fn problem(field: &str, message: &str) -> InputProblem {
                 ),
             );
         }
-        let choices = schema::field(field).map(|f| f.choices()).unwrap_or(&[]);
-        let list = if choices.is_empty() {
-            known.join(", ")
+        // A choice given as an object (`{"a": 1}`) reports its key: the field is its parent.
+        let at = if schema::field(field).is_none()
+            && schema::field(parent).is_some_and(|f| !f.choices().is_empty())
+        {
+            parent
         } else {
-            choices
-                .iter()
-                .map(|c| format!("{} ({})", c.value, c.label))
-                .collect::<Vec<_>>()
-                .join(", ")
+            field
         };
-        return InputProblem::new(field, format!("`{name}` is not one of the choices: {list}"));
+        let what = must_hold(at).unwrap_or_else(|| format!("one of {}", known.join(", ")));
+        return InputProblem::new(
+            at,
+            format!("`{name}` is not one of the choices: it must be {what}"),
+        );
     }
     if message.starts_with("data did not match any variant") {
         let what = if field.ends_with(".point")

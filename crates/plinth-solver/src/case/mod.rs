@@ -229,11 +229,18 @@ pub enum ValidCase {
 
 /// Check every field of `case` and build its model in SI, or list every problem at once, each
 /// naming its field. A page edit or a CLI command validates its case once, here.
+/// A problem found more than once (a property every pile inherits, checked per pile) is listed
+/// once, where it was first found.
 pub fn validate(case: &Case) -> Result<ValidCase, Vec<InputProblem>> {
-    Ok(match case {
-        Case::General(c) => ValidCase::General(c.validate()?),
-        Case::Block(c) => ValidCase::Block(c.validate()?),
-        Case::Piles(c) => ValidCase::Piles(c.validate()?),
+    let valid = match case {
+        Case::General(c) => c.validate().map(ValidCase::General),
+        Case::Block(c) => c.validate().map(ValidCase::Block),
+        Case::Piles(c) => c.validate().map(ValidCase::Piles),
+    };
+    valid.map_err(|mut problems| {
+        let mut seen = std::collections::HashSet::new();
+        problems.retain(|p| seen.insert((p.field.clone(), p.message.clone())));
+        problems
     })
 }
 
@@ -305,6 +312,18 @@ mod tests {
             assert_eq!(problem.field, field, "{what}: {problem}");
             assert_eq!(problem.message, message, "{what}");
         }
+    }
+
+    #[test]
+    fn a_problem_every_pile_inherits_is_listed_once() {
+        // Issue 12, failure 6: a shared property missing or out of range was listed once per
+        // pile (four times in paper-piles).
+        let mut case: Value =
+            serde_json::from_str(crate::presets::get("paper-piles").unwrap()).unwrap();
+        case["piles"]["properties"]["poisson_ratio"] = json!(2.5);
+        let problems = validate(&case_from_value(&case).unwrap()).unwrap_err();
+        let at: Vec<&str> = problems.iter().map(|p| p.field.as_str()).collect();
+        assert_eq!(at, ["piles.properties.poisson_ratio"], "{problems:?}");
     }
 
     #[test]
