@@ -258,6 +258,9 @@ pub fn problem(field: &str, message: &str) -> InputProblem {
             field
         };
         let what = must_hold(at).unwrap_or_else(|| format!("one of {}", known.join(", ")));
+        if at != field {
+            return InputProblem::new(at, format!("must be {what}, not an object {{...}}"));
+        }
         return InputProblem::new(
             at,
             format!("`{name}` is not one of the choices: it must be {what}"),

@@ -307,7 +307,22 @@ mod tests {
             ("version not whole", "/version", Some(json!(1.5)), "version",
              "must be a whole number equal to 1, not 1.5"),
         ];
-        for (what, at, patch, field, message) in table {
+        for (what, at, patch, field, message) in table.into_iter().chain([
+            (
+                "unknown choice",
+                "/soil/inertia_axes",
+                Some(json!("middle")),
+                "soil.inertia_axes",
+                "`middle` is not one of the choices: it must be one of \"combined_cg\", \"base\"",
+            ),
+            (
+                "choice as an object",
+                "/soil/inertia_axes",
+                Some(json!({"a": 1})),
+                "soil.inertia_axes",
+                "must be one of \"combined_cg\", \"base\", not an object {...}",
+            ),
+        ]) {
             let problem = parse_case(&block_with(at, patch)).expect_err(what);
             assert_eq!(problem.field, field, "{what}: {problem}");
             assert_eq!(problem.message, message, "{what}");
