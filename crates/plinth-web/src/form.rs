@@ -612,6 +612,17 @@ mod tests {
         let err = parse_table("1\n2\nabc\n4").unwrap_err();
         assert!(err.contains("line 3"), "{err}");
         assert!(parse_table("7").unwrap_err().contains("at least 2"));
+        // Issue 12, failure 9: a cell `1,000` (tab-separated, so the comma is decimal) was 1.
+        let err = parse_table("0\t5\n5\t1,000\n10\t2").unwrap_err();
+        assert!(err.starts_with("line 2: `1,000` is ambiguous"), "{err}");
+        assert_eq!(parse_table("0\t1,5\n5\t2").unwrap(), vec![1.5, 2.0]);
+        // A count too large for a whole number of f64 is refused, not saturated.
+        let rows = FieldKind::Number(Quantity::Count);
+        assert!(parse_value("1e300", rows, UnitSystem::Si).is_err());
+        assert_eq!(
+            parse_value("3", rows, UnitSystem::Si),
+            Ok(Value::from(3u64))
+        );
     }
 
     #[test]
