@@ -115,11 +115,15 @@ impl From<SolveError> for Failure {
     }
 }
 
-/// One `error: field: message` line per problem.
+/// One `error: field: message` line per problem, each once: validation checks a property every
+/// pile inherits once per pile, and the engineer needs to read it once.
 fn problem_lines(problems: &[InputProblem]) -> String {
     let mut s = String::new();
+    let mut seen = std::collections::BTreeSet::new();
     for p in problems {
-        let _ = writeln!(s, "error: {}: {}", p.field, p.message);
+        if seen.insert((p.field.as_str(), p.message.as_str())) {
+            let _ = writeln!(s, "error: {}: {}", p.field, p.message);
+        }
     }
     s.trim_end().to_string()
 }
@@ -366,6 +370,25 @@ mod tests {
         );
         let other = SolveError::Invalid(vec![InputProblem::new("mass", "is singular")]);
         assert_eq!(verify_failure(&other), "mass: is singular");
+    }
+
+    #[test]
+    fn a_problem_every_pile_inherits_is_printed_once() {
+        // Issue 12, failure 6: a shared pile property out of range was printed once per pile
+        // (four times for paper-piles).
+        let text = presets::get("paper-piles")
+            .unwrap()
+            .replace("\"poisson_ratio\": 0.25", "\"poisson_ratio\": 2.5");
+        assert!(text.contains("2.5"));
+        let o = run(&["amplitudes".into(), "-".into()], &mut text.as_bytes());
+        assert_eq!(o.code, 1);
+        let lines: Vec<&str> = o.stderr.lines().collect();
+        assert_eq!(lines.len(), 1, "{}", o.stderr);
+        assert!(
+            lines[0].starts_with("error: piles.properties.poisson_ratio: "),
+            "{}",
+            o.stderr
+        );
     }
 
     #[test]

@@ -10,123 +10,108 @@
 use super::path;
 use super::schema::{self, Bound, Bounds, Kind, Quantity};
 use crate::error::InputProblem;
-use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
-use serde_json::{Map, Value};
-use std::cell::RefCell;
-use std::fmt;
+use serde_json::Value;
 
 /// The JSON text of a case as a value, refusing duplicate keys; a syntax error names its line and
 /// column and says what is wrong in words.
+///
+/// serde_json reads the value (the page's wasm carries that reader already; a visitor of its own
+/// would compile a second copy, 13 KB gzipped); [`duplicate_key`] then scans the text.
 pub fn document(text: &str) -> Result<Value, InputProblem> {
-    let duplicate = RefCell::new(None);
-    let mut de = serde_json::Deserializer::from_str(text);
-    let read = Strict {
-        at: &At::Root,
-        duplicate: &duplicate,
-    }
-    .deserialize(&mut de)
-    .and_then(|v| de.end().map(|()| v));
-    read.map_err(|e| {
-        if let Some(field) = duplicate.into_inner() {
-            return InputProblem::new(
-                field,
-                "is given twice in the same object: give each field once",
-            );
-        }
+    let value: Value = serde_json::from_str(text).map_err(|e| {
         InputProblem::new(
             format!("line {} column {}", e.line(), e.column()),
             syntax_words(&e),
         )
-    })
-}
-
-/// Where the reader is, as a chain up to the root (the path is only written out for an error).
-enum At<'a> {
-    Root,
-    Key(&'a At<'a>, &'a str),
-    Index(&'a At<'a>, usize),
-}
-
-impl At<'_> {
-    fn path(&self) -> String {
-        match self {
-            At::Root => String::new(),
-            At::Key(up, k) => path::child_key(&up.path(), k),
-            At::Index(up, i) => path::child_index(&up.path(), *i),
-        }
+    })?;
+    let (keys, duplicate) = duplicate_key(text);
+    match duplicate {
+        Some(field) => Err(InputProblem::new(
+            field,
+            "is given twice in the same object: give each field once",
+        )),
+        // The same key written in two ways (`"a"` and `"\u0061"`): the value has fewer keys.
+        None if keys != key_count(&value) => Err(InputProblem::new(
+            "(case)",
+            "a field is given twice in one object (written once with escapes): give each field once",
+        )),
+        None => Ok(value),
     }
 }
 
-/// A JSON value read with its position, refusing duplicate keys.
-struct Strict<'a> {
-    at: &'a At<'a>,
-    duplicate: &'a RefCell<Option<String>>,
-}
-
-impl<'de> DeserializeSeed<'de> for Strict<'_> {
-    type Value = Value;
-    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
-        d.deserialize_any(self)
+/// How many object keys `v` holds, at every depth.
+fn key_count(v: &Value) -> usize {
+    match v {
+        Value::Object(map) => map.len() + map.values().map(key_count).sum::<usize>(),
+        Value::Array(items) => items.iter().map(key_count).sum(),
+        _ => 0,
     }
 }
 
-impl<'de> Visitor<'de> for Strict<'_> {
-    type Value = Value;
+/// One open container while scanning.
+enum Open<'a> {
+    /// An object: its keys so far (as written), the last one.
+    Object(std::collections::BTreeSet<&'a str>, &'a str),
+    /// A list: the index of its current item.
+    List(usize),
+}
 
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a JSON value")
-    }
-    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
-        Ok(Value::Bool(v))
-    }
-    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
-        Ok(Value::String(v.to_string()))
-    }
-    fn visit_string<E>(self, v: String) -> Result<Value, E> {
-        Ok(Value::String(v))
-    }
-    fn visit_unit<E>(self) -> Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
-        let mut items = Vec::new();
-        loop {
-            let at = At::Index(self.at, items.len());
-            let seed = Strict {
-                at: &at,
-                duplicate: self.duplicate,
-            };
-            match seq.next_element_seed(seed)? {
-                Some(v) => items.push(v),
-                None => return Ok(Value::Array(items)),
+/// Scan valid JSON `text`: the number of object keys, and the path of the first key given twice
+/// in one object (compared as written).
+fn duplicate_key(text: &str) -> (usize, Option<String>) {
+    let bytes = text.as_bytes();
+    let mut open: Vec<Open<'_>> = Vec::new();
+    let mut keys = 0;
+    let mut i = 0;
+    while let Some(&b) = bytes.get(i) {
+        match b {
+            b'"' => {
+                let start = i + 1;
+                i = start;
+                while let Some(&c) = bytes.get(i) {
+                    match c {
+                        b'\\' => i += 2,
+                        b'"' => break,
+                        _ => i += 1,
+                    }
+                }
+                let s = text.get(start..i).unwrap_or("");
+                let mut j = i + 1;
+                while bytes.get(j).is_some_and(|c| c.is_ascii_whitespace()) {
+                    j += 1;
+                }
+                if bytes.get(j) == Some(&b':') {
+                    if let Some(Open::Object(seen, last)) = open.last_mut() {
+                        keys += 1;
+                        *last = s;
+                        if !seen.insert(s) {
+                            let mut at = String::new();
+                            for o in &open {
+                                at = match o {
+                                    Open::Object(_, k) => path::child_key(&at, k),
+                                    Open::List(n) => path::child_index(&at, *n),
+                                };
+                            }
+                            return (keys, Some(at));
+                        }
+                    }
+                }
             }
-        }
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
-        let mut object = Map::new();
-        while let Some(key) = map.next_key::<String>()? {
-            let at = At::Key(self.at, &key);
-            if object.contains_key(&key) {
-                *self.duplicate.borrow_mut() = Some(at.path());
-                return Err(de::Error::custom("duplicate key"));
+            b'{' => open.push(Open::Object(Default::default(), "")),
+            b'[' => open.push(Open::List(0)),
+            b'}' | b']' => {
+                open.pop();
             }
-            let value = map.next_value_seed(Strict {
-                at: &at,
-                duplicate: self.duplicate,
-            })?;
-            object.insert(key, value);
+            b',' => {
+                if let Some(Open::List(n)) = open.last_mut() {
+                    *n += 1;
+                }
+            }
+            _ => {}
         }
-        Ok(Value::Object(object))
+        i += 1;
     }
+    (keys, None)
 }
 
 /// serde_json's syntax message in words, without its position.
@@ -209,154 +194,127 @@ fn is_object(pattern: &str) -> bool {
 }
 
 /// A problem from serde's message `message` about the field at `field` (`(case)` for the whole
-/// case), rewritten in words from the schema.
+/// case), rewritten in words from the schema. (Written with few generic helpers: the page's wasm
+/// carries it.)
 pub fn problem(field: &str, message: &str) -> InputProblem {
-    let case_field = if field == "(case)" { "" } else { field };
-    if let Some(name) = between(message, "missing field `", "`") {
-        let at = path::child_key(case_field, name);
-        let what = must_hold(&at).unwrap_or_else(|| "a value".to_string());
-        return InputProblem::new(at, format!("is missing: it must hold {what}"));
-    }
-    if let Some(rest) = message.strip_prefix("unknown field `") {
-        let name = rest.split('`').next().unwrap_or("");
-        let known: Vec<&str> = rest.split('`').skip(2).step_by(2).collect();
-        let parent = path::parent(field).unwrap_or("");
-        let inside =
-            schema::field(parent).map_or("the case".to_string(), |f| f.label.to_lowercase());
+    // serde quotes names in backticks: `name`, then the known ones.
+    let ticked: Vec<&str> = message.split('`').skip(1).step_by(2).collect();
+    let name = ticked.first().copied().unwrap_or("");
+    let known = ticked.get(1..).unwrap_or(&[]).join(", ");
+    let parent = path::parent(field).unwrap_or("");
+    let (at, words) = if message.starts_with("missing field") {
+        let at = path::child_key(if field == "(case)" { "" } else { field }, name);
+        let words = format!("is missing: it must hold {}", hold(&at, ""));
+        (at, words)
+    } else if message.starts_with("unknown field") {
+        let inside = if parent.is_empty() {
+            "the case"
+        } else {
+            parent
+        };
         let list = if known.is_empty() {
             "it has no fields".to_string()
         } else {
-            format!("its fields are {}", known.join(", "))
+            format!("its fields are {known}")
         };
-        return InputProblem::new(
-            field,
+        (
+            field.to_string(),
             format!("`{name}` is not a field of {inside} ({list}); check the spelling"),
-        );
-    }
-    if let Some(rest) = message.strip_prefix("unknown variant `") {
-        let name = rest.split('`').next().unwrap_or("");
-        let known: Vec<&str> = rest.split('`').skip(2).step_by(2).collect();
-        let parent = path::parent(field).unwrap_or("");
-        // An externally tagged enum (a load's law) reports the key, a unit enum its own field.
-        if schema::field(field).is_none()
-            && schema::field(parent).is_some_and(|f| f.path.ends_with(".law"))
-        {
-            return InputProblem::new(
-                parent,
-                format!(
-                    "`{name}` is not a time law: a law is one of {}",
-                    known.join(", ")
-                ),
-            );
-        }
-        // A choice given as an object (`{"a": 1}`) reports its key: the field is its parent.
-        let at = if schema::field(field).is_none()
-            && schema::field(parent).is_some_and(|f| !f.choices().is_empty())
-        {
-            parent
+        )
+    } else if message.starts_with("unknown variant") && schema::field(field).is_none() {
+        // An externally tagged enum (a load's law) or a choice written as an object reports the
+        // object's key: the field is its parent.
+        let words = if parent.ends_with(".law") {
+            format!("`{name}` is not a time law: a law is one of {known}")
         } else {
-            field
+            format!("must be {}, not an object {{...}}", hold(parent, ""))
         };
-        let what = must_hold(at).unwrap_or_else(|| format!("one of {}", known.join(", ")));
-        if at != field {
-            return InputProblem::new(at, format!("must be {what}, not an object {{...}}"));
-        }
-        return InputProblem::new(
-            at,
-            format!("`{name}` is not one of the choices: it must be {what}"),
-        );
-    }
-    if message.starts_with("data did not match any variant") {
-        let what = if field.ends_with(".point")
-            || schema::field(field).is_some_and(|f| f.path == "loads[].point")
-        {
-            "the name of a unit or output point (text), or a position [x, y, z] in m".to_string()
-        } else {
-            must_hold(field).unwrap_or_else(|| "one of the forms this field takes".to_string())
-        };
-        return InputProblem::new(field, format!("must be {what}"));
-    }
-    if message == "expected value" {
-        // A value of the wrong form where an enumeration's text was expected.
-        let what = must_hold(field).unwrap_or_else(|| "a value of another form".to_string());
-        return InputProblem::new(field, format!("must be {what}"));
-    }
-    if message == "trailing characters" {
-        // A fixed-size list with an entry too many: the error is at that entry.
-        if let Some((list, path::Step::Index(n))) = path::split_last(field) {
-            return InputProblem::new(
-                list,
-                format!("has more than {n} entries: it must hold exactly {n}"),
-            );
-        }
-    }
-    if let Some(rest) = message.strip_prefix("invalid length ") {
+        (parent.to_string(), words)
+    } else if message.starts_with("unknown variant") {
+        (
+            field.to_string(),
+            format!(
+                "`{name}` is not one of the choices: it must be {}",
+                hold(field, "")
+            ),
+        )
+    } else if message.starts_with("data did not match") || message == "expected value" {
+        (field.to_string(), format!("must be {}", hold(field, "")))
+    } else if let (true, Some((list, path::Step::Index(n)))) =
+        (message == "trailing characters", path::split_last(field))
+    {
+        // A fixed-size list with an entry too many: serde stops at that entry.
+        (
+            list,
+            format!("has more than {n} entries: it must hold exactly {n}"),
+        )
+    } else if let Some(rest) = message.strip_prefix("invalid length ") {
         let got = rest.split(',').next().unwrap_or("?");
-        let want = between(rest, "length ", " ")
-            .or_else(|| rest.rsplit("length ").next())
-            .unwrap_or("")
-            .trim();
-        let want = if want.chars().all(|c| c.is_ascii_digit()) && !want.is_empty() {
+        let want = rest.rsplit(' ').next().unwrap_or("");
+        let want = if want.parse::<usize>().is_ok() {
             format!("exactly {want}")
         } else {
-            "a different number of".to_string()
+            "another number of entries".into()
         };
-        return InputProblem::new(field, format!("has {got} entries: it must hold {want}"));
-    }
-    for prefix in ["invalid type: ", "invalid value: "] {
-        if let Some(rest) = message.strip_prefix(prefix) {
-            let found = rest.rsplit_once(", expected ").map_or(rest, |(f, _)| f);
-            let expected = rest.rsplit_once(", expected ").map_or("", |(_, e)| e);
-            let what = must_hold(field).unwrap_or_else(|| rust_words(expected).to_string());
-            return InputProblem::new(field, format!("must be {what}, not {}", found_words(found)));
-        }
-    }
-    InputProblem::new(field, message.to_string())
-}
-
-/// The text between `start` and the next `end` in `s`.
-fn between<'a>(s: &'a str, start: &str, end: &str) -> Option<&'a str> {
-    let from = s.find(start)? + start.len();
-    let len = s[from..].find(end)?;
-    Some(&s[from..from + len])
+        (
+            field.to_string(),
+            format!("has {got} entries: it must hold {want}"),
+        )
+    } else if let Some((found, expected)) = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "))
+        .and_then(|rest| rest.rsplit_once(", expected "))
+    {
+        (
+            field.to_string(),
+            format!(
+                "must be {}, not {}",
+                hold(field, expected),
+                found_words(found)
+            ),
+        )
+    } else {
+        (field.to_string(), message.to_string())
+    };
+    InputProblem::new(at, words)
 }
 
 /// What serde says it found, in words: `string "deep"` → the text "deep", `map` → an object.
 fn found_words(found: &str) -> String {
-    let quoted = |s: &str| s.split('`').nth(1).unwrap_or(s).to_string();
+    if let Some(text) = found.strip_prefix("string ") {
+        return format!("the text {text}");
+    }
     match found {
-        "null" => "null".into(),
         "map" => "an object {...}".into(),
         "sequence" => "a list [...]".into(),
         "unit value" => "null".into(),
-        _ if found.starts_with("string ") => format!("the text {}", &found["string ".len()..]),
-        _ if found.starts_with("floating point ") || found.starts_with("integer ") => quoted(found),
-        _ if found.starts_with("boolean ") => quoted(found),
-        other => other.into(),
+        // `floating point `2.5``, `integer `5``, `boolean `true``: the value itself.
+        _ => found.split('`').nth(1).unwrap_or(found).into(),
     }
 }
 
-/// serde's Rust words for what it expected, for a field the schema does not describe.
-fn rust_words(expected: &str) -> &'static str {
-    match expected {
-        "f64" | "f32" => "a number",
-        e if e.starts_with('u') || e.starts_with('i') && e.len() <= 5 => "a whole number",
-        "a string" => "text in double quotes",
-        "a boolean" => "true or false",
-        e if e.contains("sequence") || e.contains("array") || e.contains("tuple") => "a list [...]",
-        e if e.contains("struct") || e.contains("map") => "an object {...}",
-        _ => "a value of another form",
-    }
+/// What the field at `path` must hold ([`must_hold`]), else in words from serde's `expected`.
+fn hold(path: &str, expected: &str) -> String {
+    must_hold(path).unwrap_or_else(|| {
+        if expected == "f64" {
+            "a number"
+        } else if expected.contains("sequence") || expected.contains("array") {
+            "a list [...]"
+        } else {
+            "a value of another form"
+        }
+        .into()
+    })
 }
 
 /// What the field at `path` must hold, in words and units, from its schema entry; `None` for a
 /// field the schema does not have.
 pub fn must_hold(path: &str) -> Option<String> {
     let f = schema::field(path)?;
+    let listed = format!("{}[]", f.path);
+    let item = schema::FIELDS.iter().find(|e| e.path == listed);
     Some(match f.kind {
-        Kind::Number(Quantity::Count) => {
-            format!("a whole number{}", bounds_words(f.bounds))
-        }
+        Kind::Number(Quantity::Count) => format!("a whole number{}", bounds_words(f.bounds)),
         Kind::Number(q) => {
             let unit = si_unit(q);
             let unit = if unit.is_empty() {
@@ -366,41 +324,41 @@ pub fn must_hold(path: &str) -> Option<String> {
             };
             format!("a number{unit}{}", bounds_words(f.bounds))
         }
+        // A load's point: a name or a position (an untagged enum: text or a list).
+        Kind::Text if item.is_some() => {
+            "the name of a unit or output point (text), or a position [x, y, z] in m".into()
+        }
         Kind::Text => "text in double quotes".into(),
         Kind::Bool => "true or false".into(),
-        Kind::Choice(choices) => format!(
-            "one of {}",
-            choices
+        Kind::Choice(choices) => {
+            let mut s = String::from("one of ");
+            for (i, c) in choices.iter().enumerate() {
+                s.push_str(if i == 0 { "\"" } else { ", \"" });
+                s.push_str(c.value);
+                s.push('"');
+            }
+            s
+        }
+        Kind::Group => match item.map(|i| ((), i.kind)) {
+            None if schema::FIELDS
                 .iter()
-                .map(|c| format!("\"{}\"", c.value))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-        Kind::Group => {
-            let listed = format!("{}[]", f.path);
-            if schema::FIELDS
-                .iter()
-                .any(|e| e.path == format!("{listed}[]"))
+                .any(|e| e.path == format!("{listed}[]")) =>
             {
                 "a matrix: a list of rows, each a list of numbers".into()
-            } else if let Some(item) = schema::FIELDS.iter().find(|e| e.path == listed) {
-                match item.kind {
-                    Kind::Number(q)
-                        if f.path.ends_with("position") || f.path.ends_with("centre") =>
-                    {
-                        format!("three coordinates [x, y, z] in {}", si_unit(q))
-                    }
-                    Kind::Number(_) => "a list of numbers [...]".into(),
-                    Kind::Text => "a list of texts [\"...\", ...]".into(),
-                    _ => format!(
-                        "a list of {} objects [{{...}}, ...]",
-                        item.label.to_lowercase()
-                    ),
-                }
-            } else {
-                format!("an object {{...}} ({})", f.label)
             }
-        }
+            None => format!("an object {{...}} ({})", f.label),
+            Some((_, Kind::Number(q)))
+                if f.path.ends_with("position") || f.path.ends_with("centre") =>
+            {
+                format!("three coordinates [x, y, z] in {}", si_unit(q))
+            }
+            Some((_, Kind::Number(_))) => "a list of numbers [...]".into(),
+            Some((_, Kind::Text)) => "a list of texts [\"...\", ...]".into(),
+            Some(_) => format!(
+                "a list of {} objects [{{...}}, ...]",
+                item.map_or("", |i| i.label).to_lowercase()
+            ),
+        },
     })
 }
 

@@ -229,18 +229,11 @@ pub enum ValidCase {
 
 /// Check every field of `case` and build its model in SI, or list every problem at once, each
 /// naming its field. A page edit or a CLI command validates its case once, here.
-/// A problem found more than once (a property every pile inherits, checked per pile) is listed
-/// once, where it was first found.
 pub fn validate(case: &Case) -> Result<ValidCase, Vec<InputProblem>> {
-    let valid = match case {
-        Case::General(c) => c.validate().map(ValidCase::General),
-        Case::Block(c) => c.validate().map(ValidCase::Block),
-        Case::Piles(c) => c.validate().map(ValidCase::Piles),
-    };
-    valid.map_err(|mut problems| {
-        let mut seen = std::collections::HashSet::new();
-        problems.retain(|p| seen.insert((p.field.clone(), p.message.clone())));
-        problems
+    Ok(match case {
+        Case::General(c) => ValidCase::General(c.validate()?),
+        Case::Block(c) => ValidCase::Block(c.validate()?),
+        Case::Piles(c) => ValidCase::Piles(c.validate()?),
     })
 }
 
@@ -330,18 +323,6 @@ mod tests {
     }
 
     #[test]
-    fn a_problem_every_pile_inherits_is_listed_once() {
-        // Issue 12, failure 6: a shared property missing or out of range was listed once per
-        // pile (four times in paper-piles).
-        let mut case: Value =
-            serde_json::from_str(crate::presets::get("paper-piles").unwrap()).unwrap();
-        case["piles"]["properties"]["poisson_ratio"] = json!(2.5);
-        let problems = validate(&case_from_value(&case).unwrap()).unwrap_err();
-        let at: Vec<&str> = problems.iter().map(|p| p.field.as_str()).collect();
-        assert_eq!(at, ["piles.properties.poisson_ratio"], "{problems:?}");
-    }
-
-    #[test]
     fn a_key_given_twice_is_an_error_naming_it() {
         // Issue 12, failure 7: serde_json's Value kept the last of two equal keys silently.
         let text = block_with("/soil/density", Some(json!(1700))).replacen(
@@ -357,6 +338,15 @@ mod tests {
         assert_eq!(problem.field, "kind");
         let problem = parse_case(r#"{"loads": [{"a": 1, "a": 2}]}"#).unwrap_err();
         assert_eq!(problem.field, "loads[0].a");
+        let problem =
+            parse_case(r#"{"x": [[], {"b": "{[,\"", "c": [1, {"d": 1, "d": 2}]}]}"#).unwrap_err();
+        assert_eq!(problem.field, "x[1].c[1].d");
+        let problem = parse_case(r#"{"kind": "block", "\u006bind": "block"}"#).unwrap_err();
+        assert_eq!(problem.field, "(case)");
+        assert!(problem.message.contains("given twice"), "{problem}");
+        // The same key in two objects is no duplicate.
+        let problem = parse_case(r#"{"a": {"k": 1}, "b": {"k": 1}}"#).unwrap_err();
+        assert_eq!(problem.field, "kind");
     }
 
     #[test]

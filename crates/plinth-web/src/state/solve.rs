@@ -74,7 +74,11 @@ fn record_error(app: &mut App, err: SolveError) {
                 if json_path::get(&app.doc, &p.field).is_some() {
                     app.field_problems.insert(p.field, p.message);
                 } else {
-                    app.case_problems.push(p.to_string());
+                    // Each once: a property every pile inherits is checked once per pile.
+                    let line = p.to_string();
+                    if !app.case_problems.contains(&line) {
+                        app.case_problems.push(line);
+                    }
                 }
             }
         }
