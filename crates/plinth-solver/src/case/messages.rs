@@ -15,8 +15,8 @@ use serde_json::Value;
 /// The JSON text of a case as a value, refusing duplicate keys; a syntax error names its line and
 /// column and says what is wrong in words.
 ///
-/// serde_json reads the value (the page's wasm carries that reader already; a visitor of its own
-/// would compile a second copy, 13 KB gzipped); [`duplicate_key`] then scans the text.
+/// serde_json reads the value; [`duplicate_key`] then scans the text (one pass, no generic code:
+/// the page's wasm carries this).
 pub fn document(text: &str) -> Result<Value, InputProblem> {
     let value: Value = serde_json::from_str(text).map_err(|e| {
         InputProblem::new(
@@ -50,8 +50,8 @@ fn key_count(v: &Value) -> usize {
 
 /// One open container while scanning.
 enum Open<'a> {
-    /// An object: its keys so far (as written), the last one.
-    Object(std::collections::BTreeSet<&'a str>, &'a str),
+    /// An object: its keys so far (as written; the first 1 000 are compared), the last one.
+    Object(Vec<&'a str>, &'a str),
     /// A list: the index of its current item.
     List(usize),
 }
@@ -84,7 +84,13 @@ fn duplicate_key(text: &str) -> (usize, Option<String>) {
                     if let Some(Open::Object(seen, last)) = open.last_mut() {
                         keys += 1;
                         *last = s;
-                        if !seen.insert(s) {
+                        // A linear search keeps the page's wasm small (no set type); objects
+                        // of the format have at most a few dozen keys.
+                        let duplicate = seen.contains(&s);
+                        if seen.len() < 1000 {
+                            seen.push(s);
+                        }
+                        if duplicate {
                             let mut at = String::new();
                             for o in &open {
                                 at = match o {
@@ -97,7 +103,7 @@ fn duplicate_key(text: &str) -> (usize, Option<String>) {
                     }
                 }
             }
-            b'{' => open.push(Open::Object(Default::default(), "")),
+            b'{' => open.push(Open::Object(Vec::new(), "")),
             b'[' => open.push(Open::List(0)),
             b'}' | b']' => {
                 open.pop();
@@ -119,30 +125,16 @@ fn syntax_words(e: &serde_json::Error) -> String {
     let full = e.to_string();
     let at = format!(" at line {} column {}", e.line(), e.column());
     let m = full.strip_suffix(&at).unwrap_or(&full);
+    // The rest of serde_json's syntax messages are in words already ("expected `,` or `}`",
+    // "key must be a string", "invalid number", "recursion limit exceeded").
     let words = match m {
-        _ if m.starts_with("EOF while parsing") => {
-            "the text ends before the case is complete (a value, `]` or `}` is missing)"
-        }
         "expected value" => {
             "a value was expected here: a number, \"text\", true, false, null, a list [...] or an object {...}"
         }
-        "expected ident" => "this is not a value: write true, false or null in lower case, and text in double quotes",
-        "expected `,` or `]`" => "a `,` before the next item or the `]` that closes the list was expected here",
-        "expected `,` or `}`" => "a `,` before the next field or the `}` that closes the object was expected here",
-        "expected `:`" => "a `:` between the field's name and its value was expected here",
-        "key must be a string" => "a field's name must be text in double quotes (\"name\")",
         "trailing characters" => "there is more text after the end of the case",
-        "trailing comma" => "a `,` right before a closing bracket: remove it",
-        "invalid number" => "this is not a number as JSON writes them (e.g. 12, -0.5, 4.9e7)",
-        "number out of range" => {
-            "this number is beyond what a 64-bit float holds (magnitude at most about 1.8e308)"
-        }
-        "recursion limit exceeded" => "the case is nested more than 128 levels deep",
-        _ if m.contains("control character") => {
-            "a line break or control character inside quoted text: write it as \\n or remove it"
-        }
-        _ if m.contains("escape") || m.contains("surrogate") || m.contains("unicode") => {
-            "an invalid escape (a backslash sequence) inside quoted text"
+        "number out of range" => "this number is beyond what a 64-bit float holds (magnitude at most about 1.8e308)",
+        _ if m.starts_with("EOF while parsing") => {
+            "the text ends before the case is complete (a value, `]` or `}` is missing)"
         }
         other => other,
     };
@@ -354,9 +346,10 @@ pub fn must_hold(path: &str) -> Option<String> {
             }
             Some((_, Kind::Number(_))) => "a list of numbers [...]".into(),
             Some((_, Kind::Text)) => "a list of texts [\"...\", ...]".into(),
+            // (No `to_lowercase`: its Unicode tables cost the page's wasm 2.9 KB gzipped.)
             Some(_) => format!(
-                "a list of {} objects [{{...}}, ...]",
-                item.map_or("", |i| i.label).to_lowercase()
+                "a list of objects [{{...}}, ...] ({}s)",
+                item.map_or("", |i| i.label)
             ),
         },
     })

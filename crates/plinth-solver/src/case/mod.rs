@@ -372,7 +372,7 @@ mod tests {
                 "line 1 column 11",
                 "beyond what a 64-bit float holds",
             ),
-            ("{\"a\": [1,]}", "line 1 column 10", "remove it"),
+            ("{\"a\": [1,]}", "line 1 column 10", "trailing comma"),
         ] {
             let problem = parse_case(text).unwrap_err();
             assert_eq!(problem.field, at, "{text}");
