@@ -5,12 +5,14 @@
 //! ([`crate::steady_state`]) → amplitudes and the response at the case's points (seed Eq. 1).
 //! Everything optional can be skipped for fast parameter sweeps.
 
+use crate::assemble::check_system;
 use crate::case::Case;
 use crate::error::SolveError;
 use crate::fourier::{
     harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum, LoadSpectrum,
 };
 use crate::load::TimeLaw;
+use crate::range::{scale_in_range, OutOfRange, Quantity};
 use crate::rigid::RIGID_DOF_NAMES;
 use crate::signal::AmplitudeStats;
 use crate::stability::{stability, undamped_modes, Mode, Modes, Stability, StabilityError};
@@ -189,7 +191,11 @@ pub fn analyze_assembled(
         assembled.system.n_dof(),
         options.steady_state.max_table_harmonics,
         options.steady_state.merge_rel_tol,
-    )?;
+    )
+    .map_err(|e| match e {
+        SolveError::OutOfRange(r) => SolveError::OutOfRange(r.named(&assembled.inputs)),
+        other => other,
+    })?;
     let z = match &assembled.frequency_dependent {
         Some(d) => Stiffness::Dynamic(d.as_ref()),
         None => Stiffness::Linear(&assembled.system),
@@ -201,6 +207,46 @@ pub fn analyze_assembled(
 /// `system` (M, C, K) and `z` (its dynamic stiffness) stand in for `assembled`'s, whose loads and
 /// points are used. A sweep over the soil G computes the spectrum once: G does not move the loads.
 pub(crate) fn analyze_spectrum(
+    assembled: &Assembled,
+    system: &LinearSystem,
+    z: Stiffness<'_>,
+    spectrum: &LoadSpectrum,
+    options: &AnalysisOptions,
+) -> Result<Analysis, SolveError> {
+    // Inputs are named only for the case's own matrices: a sweep's shortcut solves other ones,
+    // and re-solves a point out of range the plain way, which names its fields.
+    let own = std::ptr::eq(system, &assembled.system);
+    let name =
+        |e: OutOfRange| SolveError::OutOfRange(if own { e.named(&assembled.inputs) } else { e });
+    // The eigen-solvers and the SVD of a singular K do not terminate on non-finite matrices:
+    // checked before any of them runs (crate::range).
+    check_system(system).map_err(name)?;
+    analyze_checked(assembled, system, z, spectrum, options).map_err(|e| match e {
+        SolveError::OutOfRange(r) => name(r),
+        other => other,
+    })
+}
+
+/// Whether every statistic is finite and in range.
+fn stats_in_range(stats: &[AmplitudeStats]) -> bool {
+    stats.iter().all(|s| {
+        scale_in_range([s.mean, s.min, s.max, s.max_abs, s.half_peak_to_peak, s.rms])
+            && s.t_min_s.is_finite()
+            && s.t_max_s.is_finite()
+    })
+}
+
+/// Whether a steady state's static part and harmonics are finite and in range.
+fn steady_in_range(s: &SteadyState) -> bool {
+    scale_in_range(s.static_response.iter())
+        && s.harmonics
+            .iter()
+            .all(|h| scale_in_range(h.response.iter().flat_map(|c| [c.re, c.im])))
+}
+
+/// [`analyze_spectrum`] once the matrices are known to be in range; every result is checked
+/// before it is returned.
+fn analyze_checked(
     assembled: &Assembled,
     system: &LinearSystem,
     z: Stiffness<'_>,
@@ -288,7 +334,15 @@ pub(crate) fn analyze_spectrum(
     warnings.extend(steady.warnings.iter().cloned());
 
     let amplitudes = options.amplitudes.then(|| steady.amplitudes());
+    if amplitudes.as_deref().is_some_and(|a| !stats_in_range(a)) {
+        return Err(OutOfRange::new(Quantity::Amplitudes).into());
+    }
     let time_history = options.time_history_points.map(|p| steady.time_history(p));
+    if let Some(th) = &time_history {
+        if !th.values.iter().all(|v| scale_in_range(v.iter())) || !scale_in_range(th.t_s.iter()) {
+            return Err(OutOfRange::new(Quantity::TimeHistory).into());
+        }
+    }
     let harmonics_needed = match (options.harmonics_accuracy, &amplitudes) {
         (Some(acc), Some(stats)) => Some(steady.harmonics_needed(acc, stats)),
         _ => None,
@@ -318,6 +372,9 @@ pub(crate) fn analyze_spectrum(
         for p in &assembled.points {
             let mapped = steady.map(&p.map, point_row_names(p.map.nrows()))?;
             let amps = options.amplitudes.then(|| mapped.amplitudes());
+            if !steady_in_range(&mapped) || amps.as_deref().is_some_and(|a| !stats_in_range(a)) {
+                return Err(OutOfRange::new(Quantity::PointResponse).into());
+            }
             points.push(PointResult {
                 name: p.name.clone(),
                 position_m: p.position_m,

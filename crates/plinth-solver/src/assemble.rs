@@ -12,6 +12,7 @@ use crate::case::{validate, Case, ValidCase};
 use crate::error::{InputProblem, SolveError};
 use crate::load::LoadComponent;
 use crate::piles::{ImpedanceMode, PileFoundation, PileGroup};
+use crate::range::{scale_in_range, OutOfRange, Quantity};
 use crate::steady_state::SteadyState;
 use crate::system::{Assembled, LinearSystem, ResponsePoint};
 use nalgebra::{DMatrix, Matrix6};
@@ -55,6 +56,42 @@ pub struct PiledBlock {
 /// Assemble a validated case. Fails (naming the field) only where a support's constants cannot
 /// be computed from values that are valid one by one (Novak's constants of a pile).
 pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
+    let assembled = assemble_unchecked(valid)?;
+    check_range(&assembled.assembled).map_err(|e| vec![e.into()])?;
+    Ok(assembled)
+}
+
+/// Whether what the solves work on is in the representable range ([`crate::range`]): M, C, K
+/// (for frequency-dependent piles at the reference frequency; every harmonic's `Z(ω)` is checked
+/// by its solve), every load moved to the C.G., every output point's map. Inputs valid one by
+/// one can overflow these (a shear modulus of 1e308 Pa times the base area), and a non-finite
+/// matrix would reach the eigen-solvers and the SVD of a singular K, which do not terminate on it.
+pub fn check_range(a: &Assembled) -> Result<(), OutOfRange> {
+    check_system(&a.system).map_err(|e| e.named(&a.inputs))?;
+    if a.loads.iter().any(|l| !scale_in_range(l.pattern.iter())) {
+        return Err(OutOfRange::new(Quantity::LoadPattern).named(&a.inputs));
+    }
+    if a.points.iter().any(|p| !scale_in_range(p.map.iter())) {
+        return Err(OutOfRange::new(Quantity::PointResponse).named(&a.inputs));
+    }
+    Ok(())
+}
+
+/// Whether M, C and K are finite with scales in range (the inputs responsible not yet named).
+pub fn check_system(s: &LinearSystem) -> Result<(), OutOfRange> {
+    for (q, m) in [
+        (Quantity::Stiffness, &s.stiffness),
+        (Quantity::Mass, &s.mass),
+        (Quantity::Damping, &s.damping),
+    ] {
+        if !scale_in_range(m.iter()) {
+            return Err(OutOfRange::new(q));
+        }
+    }
+    Ok(())
+}
+
+fn assemble_unchecked(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
     match valid {
         ValidCase::General(g) => Ok(AssembledCase {
             assembled: Assembled {
@@ -62,6 +99,7 @@ pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
                 frequency_dependent: None,
                 loads: g.loads.clone(),
                 points: Vec::new(),
+                inputs: g.inputs.clone(),
             },
             foundation: Foundation::General,
         }),
@@ -110,6 +148,7 @@ fn assemble_block(v: &ValidBlock) -> (Assembled, BlockAssembly) {
         frequency_dependent: None,
         loads,
         points,
+        inputs: v.inputs.clone(),
     };
     (assembled, assembly)
 }
@@ -234,7 +273,9 @@ impl Case {
 impl BlockCase {
     /// Validate and assemble: M, C, K at the C.G. and the block's own results.
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
-        Ok(assemble_block(&self.validate()?).0)
+        let assembled = assemble_block(&self.validate()?).0;
+        check_range(&assembled).map_err(|e| vec![e.into()])?;
+        Ok(assembled)
     }
 
     /// The model in solver form (validated): mass properties and soil constants as numbers.
@@ -246,7 +287,9 @@ impl BlockCase {
 impl PileCase {
     /// Validate and assemble.
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {
-        assemble_piles(&self.validate()?).map(|(a, _)| a)
+        let assembled = assemble_piles(&self.validate()?)?.0;
+        check_range(&assembled).map_err(|e| vec![e.into()])?;
+        Ok(assembled)
     }
 
     /// The validated pile group (Novak's constants, head matrices, transforms to the C.G.).

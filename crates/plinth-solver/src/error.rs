@@ -1,5 +1,6 @@
 //! Typed errors: input problems that name their field, and numerical failures of a solve.
 
+use crate::range::OutOfRange;
 use std::fmt;
 
 /// One thing wrong with the input, located by a dotted path into the case JSON.
@@ -19,6 +20,13 @@ impl InputProblem {
             message: message.into(),
         }
     }
+}
+
+/// Drop repeated problems (same field, same message), keeping the first of each in order: a
+/// property shared by many items (every pile of a layout has the layout's radius) is reported once.
+pub fn dedup_problems(problems: &mut Vec<InputProblem>) {
+    let mut seen = std::collections::HashSet::with_capacity(problems.len());
+    problems.retain(|p| seen.insert((p.field.clone(), p.message.clone())));
 }
 
 impl fmt::Display for InputProblem {
@@ -43,6 +51,21 @@ pub enum SolveError {
         /// The harmonic's circular frequency (rad/s).
         omega_rad_s: f64,
     },
+    /// A derived quantity (matrix, load sum, period, response) left the representable range;
+    /// names the inputs responsible when known.
+    OutOfRange(OutOfRange),
+}
+
+impl From<OutOfRange> for SolveError {
+    fn from(e: OutOfRange) -> Self {
+        SolveError::OutOfRange(e)
+    }
+}
+
+impl From<OutOfRange> for InputProblem {
+    fn from(e: OutOfRange) -> Self {
+        InputProblem::new(e.field(), e.message())
+    }
 }
 
 impl fmt::Display for SolveError {
@@ -64,9 +87,11 @@ impl fmt::Display for SolveError {
             ),
             SolveError::SingularHarmonic { omega_rad_s } => write!(
                 f,
-                "the dynamic stiffness K - w^2 M + i w C is singular at the load harmonic w = {omega_rad_s:.6} rad/s ({:.6} Hz): an undamped resonance",
-                omega_rad_s / std::f64::consts::TAU
+                "the dynamic stiffness K - w^2 M + i w C is singular at the load harmonic w = {} rad/s ({} Hz): an undamped resonance",
+                crate::number::short(*omega_rad_s),
+                crate::number::short(omega_rad_s / std::f64::consts::TAU)
             ),
+            SolveError::OutOfRange(e) => write!(f, "{e}"),
         }
     }
 }

@@ -15,6 +15,7 @@
 
 use crate::error::{InputProblem, SolveError};
 use crate::load::{LoadComponent, SampledPeriod, TimeLaw};
+use crate::range::{OutOfRange, Quantity};
 use nalgebra::DVector;
 use num_complex::Complex64;
 use rustfft::algorithm::{BluesteinsAlgorithm, Radix4};
@@ -307,6 +308,13 @@ pub fn load_spectrum(
         }
     }
     harmonics.retain(|h| h.force.iter().any(|f| f.re != 0.0 || f.im != 0.0));
+    // Loads valid one by one can overflow when summed (two constant loads of 1e308 N), and a
+    // sum out of range overflows the response (crate::range).
+    let in_range =
+        |h: &LoadHarmonic| crate::range::scale_in_range(h.force.iter().flat_map(|f| [f.re, f.im]));
+    if !crate::range::scale_in_range(mean.iter()) || !harmonics.iter().all(in_range) {
+        return Err(OutOfRange::new(Quantity::LoadSum).into());
+    }
     Ok(LoadSpectrum {
         mean,
         harmonics,

@@ -28,6 +28,7 @@ pub mod order;
 pub mod piles;
 pub mod plane_strain;
 pub mod presets;
+pub mod range;
 pub mod report;
 pub mod rigid;
 pub mod signal;

@@ -121,7 +121,7 @@ pub(crate) fn amplitude_stats(
     names: &[String],
     span: f64,
 ) -> Vec<AmplitudeStats> {
-    let moments: Vec<Option<(f64, f64)>> =
+    let moments: Vec<Option<Moments>> =
         evaluators.iter().map(|ev| grid_moments(ev, span)).collect();
     let mut work = GridWork::default();
     let mut stats = Vec::with_capacity(evaluators.len());
@@ -132,10 +132,7 @@ pub(crate) fn amplitude_stats(
         // part): half the transforms of one per DOF.
         if let (Some(ma), Some(Some(mb))) = (moments[d], moments.get(d + 1).copied()) {
             let (a, b) = (&evaluators[d], &evaluators[d + 1]);
-            if let (Some(na), Some(nb)) = (
-                periodic_grid_len(a, ma, span),
-                periodic_grid_len(b, mb, span),
-            ) {
+            if let (Some(na), Some(nb)) = (periodic_grid_len(a, ma), periodic_grid_len(b, mb)) {
                 let n = na.max(nb);
                 periodic_grids(a, Some(b), n, &mut work);
                 let h = span / n as f64;
@@ -164,35 +161,72 @@ pub(crate) fn amplitude_stats(
     stats
 }
 
-/// The oscillating mean square `Σ|X_k|²/2` of a signal and `Σ|X_k| ω_k²`, the bound on `|x''|`
-/// that sets its grid; `None` for a signal that does not move (or an empty span).
-fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<(f64, f64)> {
-    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
-    // |X| as √(re² + im²), not `norm` (hypot, several times slower): responses in metres and
-    // radians are far from where their squares could overflow or underflow.
+/// What sets a signal's grid, in scaled form so that nothing overflows or underflows (a
+/// response of 1e-20 m at ω = 1e-100 rad/s has `|X| ω² = 1e-220`, of 1e200 m a square of 1e400):
+/// amplitudes relative to the largest, `ĉ_k = c_k / c_max`, and frequencies relative to the span,
+/// `ω̂_k = ω_k · span`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Moments {
+    /// The oscillating mean square relative to `c_max²`, `Σ|ĉ_k|²/2`.
+    osc_ms: f64,
+    /// `Σ|ĉ_k| ω̂_k²`: the bound on `|x''|` times `span² / c_max`.
+    m2: f64,
+    /// The largest `|c_k|` (m or rad).
+    c_max: f64,
+}
+
+/// The [`Moments`] of a signal; `None` for a signal that does not move (or an empty span).
+fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<Moments> {
+    let c_max = ev
+        .coeffs
+        .iter()
+        .map(|c| c.re.abs().max(c.im.abs()))
+        .fold(0.0, f64::max);
+    if !(c_max > 0.0 && c_max.is_finite() && span > 0.0 && span.is_finite()) {
+        return None;
+    }
+    // |ĉ| as √(re² + im²), not `norm` (hypot, several times slower): scaled, its square cannot
+    // overflow, and a term whose square underflows is negligible beside the largest.
+    let scaled = |c: &Complex64| (c / c_max).norm_sqr();
+    let osc_ms: f64 = ev.coeffs.iter().map(scaled).sum::<f64>() / 2.0;
     let m2: f64 = ev
         .coeffs
         .iter()
         .zip(ev.omegas)
-        .map(|(c, w)| c.norm_sqr().sqrt() * w * w)
+        .map(|(c, w)| scaled(c).sqrt() * (w * span) * (w * span))
         .sum();
-    (osc_ms > 0.0 && m2 > 0.0 && span > 0.0).then_some((osc_ms, m2))
+    (osc_ms > 0.0 && m2 > 0.0).then_some(Moments { osc_ms, m2, c_max })
 }
 
-/// Grid points over `span` that keep a grid value's shortfall below a nearby extremum within
-/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`).
-fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
-    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
-    (span / h_target).ceil().min(MAX_GRID as f64) as usize
+/// The RMS `√(mean² + Σ|c_k|²/2)`, scaled by the largest magnitude so that it neither overflows
+/// (amplitudes above ~1e154) nor underflows.
+fn rms(mean: f64, coeffs: &[Complex64]) -> f64 {
+    let s = coeffs
+        .iter()
+        .map(|c| c.re.abs().max(c.im.abs()))
+        .fold(mean.abs(), f64::max);
+    if s == 0.0 || !s.is_finite() {
+        return s;
+    }
+    let m = mean / s;
+    s * (m * m + coeffs.iter().map(|c| (c / s).norm_sqr()).sum::<f64>() / 2.0).sqrt()
+}
+
+/// Grid points over the span that keep a grid value's shortfall below a nearby extremum within
+/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`; in the
+/// scaled [`Moments`], `n = √(m̂2 / (8 · fraction · √osĉ))`).
+fn target_grid_len(mo: Moments) -> usize {
+    let n = (mo.m2 / (8.0 * GRID_SHORTFALL_FRACTION * mo.osc_ms.sqrt())).sqrt();
+    n.ceil().min(MAX_GRID as f64) as usize
 }
 
 /// The FFT size of a periodic signal's grid, from its [`grid_moments`]; `None` when it is not
 /// periodic.
-fn periodic_grid_len(ev: &Evaluator<'_>, (osc_ms, m2): (f64, f64), span: f64) -> Option<usize> {
+fn periodic_grid_len(ev: &Evaluator<'_>, mo: Moments) -> Option<usize> {
     let mults = ev.multiples?;
     let k_max = *mults.last().unwrap_or(&1) as usize;
     Some(grid_fft_size(
-        target_grid_len(osc_ms, m2, span)
+        target_grid_len(mo)
             .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
             .clamp(MIN_GRID, MAX_GRID),
     ))
@@ -243,21 +277,21 @@ fn periodic_grids(a: &Evaluator<'_>, b: Option<&Evaluator<'_>>, n: usize, work: 
 /// [`grid_moments`] are `moments`.
 fn signal_stats(
     ev: &Evaluator<'_>,
-    moments: Option<(f64, f64)>,
+    moments: Option<Moments>,
     span: f64,
     work: &mut GridWork,
     name: String,
 ) -> AmplitudeStats {
-    let Some((osc_ms, m2)) = moments else {
+    let Some(mo) = moments else {
         return stats_on_grid(ev, None, &[], 0.0, span, name);
     };
-    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, (osc_ms, m2), span) {
+    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, mo) {
         Some(n) => {
             periodic_grids(ev, None, n, work);
             (span / n as f64, &work.grid)
         }
         None => {
-            let n = target_grid_len(osc_ms, m2, span).clamp(MIN_GRID, MAX_GRID);
+            let n = target_grid_len(mo).clamp(MIN_GRID, MAX_GRID);
             let dt = span / (n - 1) as f64;
             work.grid.clear();
             work.grid.resize(n, ev.mean);
@@ -284,15 +318,15 @@ fn signal_stats(
 /// move (the grid is then not read).
 fn stats_on_grid(
     ev: &Evaluator<'_>,
-    moments: Option<(f64, f64)>,
+    moments: Option<Moments>,
     grid: &[f64],
     h: f64,
     span: f64,
     name: String,
 ) -> AmplitudeStats {
     let mean = ev.mean;
-    let rms = (mean * mean + ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
-    let Some((_, m2)) = moments.filter(|_| !grid.is_empty()) else {
+    let rms = rms(mean, ev.coeffs);
+    let Some(mo) = moments.filter(|_| !grid.is_empty()) else {
         return AmplitudeStats {
             dof: name,
             mean,
@@ -306,7 +340,7 @@ fn stats_on_grid(
         };
     };
     let periodic = ev.multiples.is_some();
-    let shortfall = h * h / 8.0 * m2;
+    let shortfall = (h / span) * (h / span) / 8.0 * mo.m2 * mo.c_max;
     let (t_max, max) = refine_extremum(ev, grid, h, periodic, span, shortfall, 1.0);
     let (t_min, min_neg) = refine_extremum(ev, grid, h, periodic, span, shortfall, -1.0);
     let min = -min_neg;

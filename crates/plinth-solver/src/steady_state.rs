@@ -15,6 +15,7 @@ use crate::complex_lu::{inverse_norm1, lu_factor, lu_solve, norm1};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectrum};
 use crate::load::LoadComponent;
+use crate::range::{self, OutOfRange, Quantity};
 use crate::signal::{amplitude_stats, AmplitudeStats, Evaluator};
 use crate::system::{DynamicStiffness, LinearSystem};
 use crate::warning::Warning;
@@ -37,6 +38,11 @@ pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
 /// FFT 18 µs; 72 harmonics on 6 DOFs: direct 513 µs, FFT 39 µs; the costs per DOF are about
 /// 1.4 ns × points × harmonics (direct) and 6 ns × points (FFT), which cross at 4 to 5 harmonics.
 pub const DIRECT_SUM_MAX_HARMONICS: usize = 4;
+
+/// Iteration cap of the SVD that diagnoses a singular K: nalgebra's implicit QR sweeps converge
+/// in a few per singular value (Golub & Van Loan, *Matrix Computations*, 4th ed., §8.6.3, about
+/// two per value); 1000 is far above that for the solver's sizes and bounds a pathological input.
+const SVD_MAX_ITERATIONS: usize = 1000;
 
 /// Options of a steady-state solve. There is no `Default`: the caller decides;
 /// [`SteadyStateOptions::standard`] gives documented sensible values.
@@ -235,6 +241,13 @@ fn harmonics_loop(
     for h in &spectrum.harmonics {
         let w = h.omega_rad_s;
         filler.fill(w, n, a);
+        if a[..n * n]
+            .iter()
+            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
+        {
+            // ω² M or Z(ω) overflowed: out of range, not a resonance.
+            return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
+        }
         let norm = if options.check_conditioning {
             norm1(a, n)
         } else {
@@ -257,10 +270,24 @@ fn harmonics_loop(
         };
         rhs[..n].copy_from_slice(h.force.as_slice());
         lu_solve(a, perm, n, rhs, tmp);
-        if rhs[..n]
-            .iter()
-            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
-        {
+        if !response_in_range(&rhs[..n]) {
+            // Singular (a resonance) or well conditioned with a response out of range: tell
+            // them apart by the condition number, estimated here if the options skipped it.
+            let r = match rcond {
+                Some(r) => r,
+                None => {
+                    filler.fill(w, n, a);
+                    let norm = norm1(a, n);
+                    if lu_factor(a, perm, n) {
+                        1.0 / (norm * inverse_norm1(a, perm, n, col, tmp))
+                    } else {
+                        0.0
+                    }
+                }
+            };
+            if r >= SINGULAR_RCOND {
+                return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
+            }
             return Err(SolveError::SingularHarmonic { omega_rad_s: w });
         }
         harmonics.push(HarmonicResponse {
@@ -271,6 +298,18 @@ fn harmonics_loop(
         });
     }
     Ok((harmonics, ill))
+}
+
+/// Whether a complex response is finite with a scale in range ([`crate::range`]).
+fn response_in_range(x: &[Complex64]) -> bool {
+    let largest = x
+        .iter()
+        .map(|c| c.re.abs().max(c.im.abs()))
+        .fold(
+            0.0,
+            |a: f64, b| if b.is_nan() { f64::NAN } else { a.max(b) },
+        );
+    range::in_range(largest)
 }
 
 /// [`harmonics_loop`] on stack buffers for a compile-time size `N`.
@@ -428,7 +467,17 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
         .filter(|(f, _)| **f != 0.0)
         .map(|(_, n)| n.as_str())
         .collect();
-    let svd = k.clone().svd(false, true);
+    // K is finite here (checked by the caller): nalgebra's SVD does not return on non-finite
+    // input. Its iterations are capped too, so the diagnosis terminates on any matrix.
+    let Some(svd) = k
+        .clone()
+        .try_svd(false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+    else {
+        return format!(
+            "the mean load acts on {}; the rank of K could not be found",
+            loaded.join(", ")
+        );
+    };
     let s_max = svd.singular_values.max();
     let tol = n as f64 * f64::EPSILON * s_max;
     let rank = svd.singular_values.iter().filter(|s| **s > tol).count();
@@ -480,6 +529,10 @@ pub fn solve_spectrum(
     }
     let mut warnings = Vec::new();
     let (period, warning) = common_period(spectrum, options);
+    if !(range::in_range(period.period_s) && period.period_s > 0.0) {
+        // ω = 1e-308 rad/s: a period of 6e308 s, infinite in f64.
+        return Err(OutOfRange::new(Quantity::Period).into());
+    }
     warnings.extend(warning);
     let zero = Complex64::new(0.0, 0.0);
     let mut a = vec![zero; n * n];
@@ -498,6 +551,9 @@ pub fn solve_spectrum(
             for j in 0..n {
                 a[i * n + j] = Complex64::new(k_real[(i, j)], 0.0);
             }
+        }
+        if !range::scale_in_range(k_real.iter()) {
+            return Err(OutOfRange::new(Quantity::Stiffness).into());
         }
         let norm = norm1(&a, n);
         let ok = lu_factor(&mut a, &mut perm, n);
@@ -518,7 +574,11 @@ pub fn solve_spectrum(
             *r = Complex64::new(*f, 0.0);
         }
         lu_solve(&a, &perm, n, &mut rhs, &mut tmp);
-        DVector::from_iterator(n, rhs.iter().map(|c| c.re))
+        let x = DVector::from_iterator(n, rhs.iter().map(|c| c.re));
+        if !range::scale_in_range(x.iter()) {
+            return Err(OutOfRange::new(Quantity::StaticResponse).into());
+        }
+        x
     };
 
     let w0 = period.fundamental_omega_rad_s;

@@ -153,6 +153,9 @@ pub fn sweep(
                 },
                 Foundation::General => return plain(g),
             };
+            if matches!(outcome, Err(PointFailure::Solve(SolveError::OutOfRange(_)))) {
+                return plain(g); // the plain way names the input out of range
+            }
             SweepPoint { value: g, outcome }
         })
         .collect())

@@ -64,6 +64,9 @@ pub struct Assembled {
     pub loads: Vec<LoadComponent>,
     /// Named output points: each maps the DOF vector to the point's 6 motions.
     pub points: Vec<ResponsePoint>,
+    /// The case's numeric inputs by dotted path: where an error of a derived quantity out of the
+    /// representable range finds the inputs responsible ([`crate::range`]).
+    pub inputs: crate::range::Inputs,
 }
 
 /// A named point whose motion is a linear map of the DOFs (seed Eq. 1 for a rigid body).

@@ -25,6 +25,7 @@ fn assembled(system: LinearSystem, loads: Vec<LoadComponent>) -> Assembled {
         frequency_dependent: None,
         loads,
         points: Vec::new(),
+        inputs: plinth_solver::range::Inputs::none(),
     }
 }
 

@@ -42,6 +42,7 @@ use crate::block::{BlockGeometry, BlockModel, LoadDirection};
 use crate::error::InputProblem;
 use crate::load::TimeLaw;
 use crate::mass::{MassProperties, Part, DEFAULT_CONCRETE_DENSITY_KG_M3};
+use crate::range::{in_range, scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -221,6 +222,20 @@ pub struct ValidBlock {
     pub loads: Vec<PlacedLoad>,
     /// The case's extra output points `(name, position in m)`.
     pub points: Vec<(String, Vector3<f64>)>,
+    /// The case's numeric inputs by dotted path, to name the inputs responsible when a derived
+    /// quantity leaves the representable range ([`crate::range`]).
+    pub inputs: Inputs,
+}
+
+/// The numeric inputs of the block part, by dotted path.
+fn block_inputs(c: &BlockParts<'_>) -> Inputs {
+    let mut inputs = Inputs::none();
+    inputs.add("units", c.units);
+    inputs.add("block", c.block);
+    inputs.add("soil", c.soil);
+    inputs.add("loads", c.loads);
+    inputs.add("points", c.points);
+    inputs
 }
 
 /// A load component at its point of application (case coordinates).
@@ -414,16 +429,31 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         neglect_products_of_inertia: c.neglect_products_of_inertia,
         soil_inertia_axes: s.inertia_axes,
     };
+    let inputs = block_inputs(&c);
     let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {
+        if model.parts().iter().any(|p| !in_range(p.mass_kg)) {
+            return Err(vec![OutOfRange::new(Quantity::Mass).named(&inputs).into()]);
+        }
         return Err(vec![InputProblem::new(
             "block.mass",
             "the total mass must be positive",
         )]);
     };
+    // Masses, positions and sizes valid one by one can still overflow the mass properties
+    // (Σ m·z, Σ m·d²) or make them vanish: checked here, once, before any load is moved to the
+    // C.G. with them (crate::range).
+    let mp = &mass_properties;
+    if !(in_range(mp.total_mass_kg)
+        && scale_in_range(mp.cg_m.iter())
+        && scale_in_range(mp.inertia_kg_m2.iter()))
+    {
+        return Err(vec![OutOfRange::new(Quantity::Mass).named(&inputs).into()]);
+    }
     Ok(ValidBlock {
         model,
         mass_properties,
         loads,
         points,
+        inputs,
     })
 }

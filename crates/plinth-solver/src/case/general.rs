@@ -16,6 +16,7 @@
 use super::law::{check_format_version, LawSpec};
 use crate::error::InputProblem;
 use crate::load::LoadComponent;
+use crate::range::{scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::system::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -166,7 +167,24 @@ impl GeneralCase {
         if !problems.is_empty() {
             return Err(problems);
         }
+        let mut inputs = Inputs::none();
+        inputs.add("", self);
+        // Entries finite one by one may still be too large or too small for the solves
+        // (crate::range): each matrix's scale is checked here.
+        for (q, m) in [
+            (Quantity::Mass, &mass),
+            (Quantity::Damping, &damping),
+            (Quantity::Stiffness, &stiffness),
+        ] {
+            if !scale_in_range(m.iter()) {
+                problems.push(OutOfRange::new(q).named(&inputs).into());
+            }
+        }
+        if !problems.is_empty() {
+            return Err(problems);
+        }
         Ok(ValidGeneral {
+            inputs,
             system: LinearSystem {
                 dof_names: names,
                 mass,
@@ -185,4 +203,6 @@ pub struct ValidGeneral {
     pub system: LinearSystem,
     /// The load components (patterns on the DOFs).
     pub loads: Vec<LoadComponent>,
+    /// The case's numeric inputs by dotted path ([`crate::range`]).
+    pub inputs: Inputs,
 }

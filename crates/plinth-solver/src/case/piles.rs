@@ -531,6 +531,7 @@ impl PileCase {
             .as_ref()
             .map_or_else(Vector3::zeros, |b| b.mass_properties.cg_m);
         let piles = self.piles_si(cg, &mut problems);
+        crate::error::dedup_problems(&mut problems);
         let Some(block) = block else {
             return Err(problems);
         };
@@ -538,6 +539,8 @@ impl PileCase {
             return Err(problems);
         }
         let (piles, origins) = piles.into_iter().unzip();
+        let mut block = block;
+        block.inputs.add("piles", &self.piles);
         Ok(ValidPiles {
             block,
             piles,
