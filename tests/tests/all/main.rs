@@ -9,6 +9,7 @@ mod block_reference;
 mod pile_case;
 mod pile_novak;
 mod pile_plane_strain;
+mod robust_numerics;
 mod solver_analysis;
 mod solver_case_format;
 mod solver_integrator;

@@ -1,0 +1,132 @@
+//! Regression cases of issue 12's numeric failures (hangs, panics, inf/NaN printed as results,
+//! wrong messages): every file of `tests/data/robustness/numerics/` is a preset with fields set
+//! (or a whole case) and what must come out, solved under a time budget.
+//!
+//! A file holds `failure` (the issue's number), `about`, `preset` or `case`, `set` (dotted path →
+//! JSON value) and `expect`: `error_field` (the first problem's field; `problems`, their count)
+//! or `amplitude` (`dof`, `min`, `max`, `rms`, compared to 1e-9 relative).
+
+use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
+use plinth_solver::assemble::assemble;
+use plinth_solver::case::path::Step;
+use plinth_solver::case::{case_from_value, validate};
+use plinth_solver::error::SolveError;
+use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::budget::within;
+use plinth_tests::cases::{preset_json, set_path};
+use plinth_tests::data;
+use serde_json::Value;
+
+/// Seconds each case may take (the slowest finishes in well under 0.1 s in a debug build).
+const BUDGET_S: f64 = 20.0;
+
+/// What a case gave: the problems' fields and messages, or the amplitudes `(dof, min, max, rms)`.
+type Outcome = Result<Vec<(String, f64, f64, f64)>, Vec<(String, String)>>;
+
+/// Set the field at `path`, adding it to its object when absent (an optional field).
+fn set_or_add(doc: &mut Value, path: &str, value: Value) {
+    if plinth_solver::case::path::get(doc, path).is_some() {
+        return set_path(doc, path, value);
+    }
+    let (parent, key) = path.rsplit_once('.').unwrap_or(("", path));
+    let object = if parent.is_empty() {
+        Some(&mut *doc)
+    } else {
+        plinth_solver::case::path::parse(parent)
+            .and_then(|steps| pointer(&steps))
+            .and_then(|p| doc.pointer_mut(&p))
+    };
+    match object.and_then(Value::as_object_mut) {
+        Some(o) => {
+            o.insert(key.to_string(), value);
+        }
+        None => panic!("no object at {parent} for {path}"),
+    }
+}
+
+/// The JSON pointer of a parsed path.
+fn pointer(steps: &[Step]) -> Option<String> {
+    Some(
+        steps
+            .iter()
+            .map(|s| match s {
+                Step::Key(k) => format!("/{k}"),
+                Step::Index(i) => format!("/{i}"),
+            })
+            .collect(),
+    )
+}
+
+fn run(doc: Value) -> Outcome {
+    let problems = |p: Vec<plinth_solver::error::InputProblem>| {
+        p.into_iter()
+            .map(|p| (p.field, p.message))
+            .collect::<Vec<_>>()
+    };
+    let case = case_from_value(&doc).map_err(|p| problems(vec![p]))?;
+    let valid = validate(&case).map_err(problems)?;
+    let assembled = assemble(&valid).map_err(problems)?;
+    match analyze_assembled(&assembled.assembled, &AnalysisOptions::full()) {
+        Ok(a) => Ok(a
+            .amplitudes
+            .expect("full analysis computes amplitudes")
+            .into_iter()
+            .map(|s| (s.dof, s.min, s.max, s.rms))
+            .collect()),
+        Err(SolveError::Invalid(p)) => Err(problems(p)),
+        Err(SolveError::OutOfRange(e)) => Err(vec![(e.field(), e.message())]),
+        Err(other) => Err(vec![("(solve)".into(), other.to_string())]),
+    }
+}
+
+#[test]
+fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() {
+    let dir = data::path("robustness/numerics");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .expect("tests/data/robustness/numerics")
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 20, "{} regression files", files.len());
+    for file in files {
+        let name = file.display().to_string();
+        let spec: Value = serde_json::from_str(&data::read(&file)).expect(&name);
+        let mut doc = match (&spec["preset"], &spec["case"]) {
+            (Value::String(p), _) => preset_json(p),
+            (_, c) if c.is_object() => c.clone(),
+            _ => panic!("{name}: needs `preset` or `case`"),
+        };
+        for (path, value) in spec["set"].as_object().expect("set").iter() {
+            set_or_add(&mut doc, path, value.clone());
+        }
+        let outcome = within(BUDGET_S, move || run(doc))
+            .unwrap_or_else(|| panic!("{name}: still running after {BUDGET_S} s"));
+        let expect = &spec["expect"];
+        if let Some(field) = expect["error_field"].as_str() {
+            let problems = match &outcome {
+                Err(p) => p,
+                Ok(a) => panic!("{name}: expected an error at {field}, got results {a:?}"),
+            };
+            assert_eq!(problems[0].0, field, "{name}: {problems:?}");
+            for (f, m) in problems {
+                assert!(
+                    !m.contains("singular") && !m.contains("NaN") && !m.contains("inf"),
+                    "{name}: {f}: {m}"
+                );
+            }
+            if let Some(n) = expect["problems"].as_u64() {
+                assert_eq!(problems.len() as u64, n, "{name}: {problems:?}");
+            }
+        }
+        if let Some(a) = expect["amplitude"].as_object() {
+            let stats = outcome.unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            let dof = a["dof"].as_str().expect("dof");
+            let s = stats.iter().find(|s| s.0 == dof).expect("the DOF");
+            for (what, got) in [("min", s.1), ("max", s.2), ("rms", s.3)] {
+                let want = a[what].as_f64().expect(what);
+                assert_close(&format!("{name}: {what}"), got, want, Tol::rel(1e-9));
+            }
+        }
+    }
+}
