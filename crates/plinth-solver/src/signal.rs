@@ -32,6 +32,10 @@ pub struct AmplitudeStats {
     pub t_max_s: f64,
 }
 
+/// Largest gap in the multiples of a periodic signal bridged by stepping the rotation `e^{iω0t}`
+/// (one complex product per step, about the cost of one `from_polar`'s sine and cosine over 16).
+const ROTATION_STEPS_MAX: u64 = 16;
+
 /// Value, first and second time derivative of one DOF at `t` from its harmonics.
 pub(crate) struct Evaluator<'a> {
     pub(crate) mean: f64,
@@ -50,6 +54,12 @@ impl Evaluator<'_> {
                 let mut rot = Complex64::new(1.0, 0.0);
                 let mut m_cur = 0u64;
                 for ((c, &w), &m) in self.coeffs.iter().zip(self.omegas).zip(mults) {
+                    if m - m_cur.min(m) > ROTATION_STEPS_MAX {
+                        // A gap in the multiples: one direct evaluation instead of stepping, so
+                        // an evaluation costs in proportion to the harmonics, not the multiples.
+                        rot = Complex64::from_polar(1.0, self.fundamental * t * m as f64);
+                        m_cur = m;
+                    }
                     while m_cur < m {
                         rot *= step;
                         m_cur += 1;
@@ -99,6 +109,10 @@ const GRID_SHORTFALL_FRACTION: f64 = 0.02;
 const MIN_GRID: usize = 16;
 /// Most grid points over a period (FFT) or a window (direct sums).
 const MAX_GRID: usize = 1 << 17;
+/// Most grid points × harmonics of a quasi-periodic signal's grid (direct sums, one complex
+/// product each): 2²⁴ products take about 0.05 s per DOF on the reference machine (measured in
+/// a release build, BENCHMARKS.md "Limits"), so a 6-DOF block stays well under a second.
+const QUASI_GRID_WORK: usize = 1 << 22;
 /// Most clusters refined per extremum (each costs a few evaluations).
 const MAX_CLUSTERS: usize = 64;
 /// Relative size of a Newton step's predicted gain below which an extremum's value is converged:
@@ -291,7 +305,11 @@ fn signal_stats(
             (span / n as f64, &work.grid)
         }
         None => {
-            let n = target_grid_len(mo).clamp(MIN_GRID, MAX_GRID);
+            // Direct sums cost grid points × harmonics: bounded by QUASI_GRID_WORK (a coarser
+            // grid only means more clusters to refine, not a less exact extremum within them).
+            let n = target_grid_len(mo)
+                .min(QUASI_GRID_WORK / ev.coeffs.len().max(1))
+                .clamp(MIN_GRID, MAX_GRID);
             let dt = span / (n - 1) as f64;
             work.grid.clear();
             work.grid.resize(n, ev.mean);

@@ -54,13 +54,13 @@ impl Stability {
     pub fn describe(&self) -> String {
         match self.class {
             StabilityClass::Stable => format!(
-                "stable: free vibrations decay (slowest decay rate {:.6} 1/s)",
-                -self.growth_rate_per_s
+                "stable: free vibrations decay (slowest decay rate {} 1/s)",
+                crate::number::short(-self.growth_rate_per_s)
             ),
             StabilityClass::Marginal => "marginally stable: some free vibration neither grows nor decays (an eigenvalue of the first-order system lies on the imaginary axis); the periodic solution exists but is not reached from rest".to_string(),
             StabilityClass::Unstable => format!(
-                "unstable: free vibrations grow at {:.6} 1/s (first-order eigenvalue with positive real part); the periodic solution exists but is not reached from rest",
-                self.growth_rate_per_s
+                "unstable: free vibrations grow at {} 1/s (first-order eigenvalue with positive real part); the periodic solution exists but is not reached from rest",
+                crate::number::short(self.growth_rate_per_s)
             ),
         }
     }

@@ -28,10 +28,22 @@ use std::f64::consts::TAU;
 /// (the LAPACK `xGECON`/`xGESVX` convention: `rcond < ε`).
 pub const SINGULAR_RCOND: f64 = f64::EPSILON;
 
-/// Largest multiple of the common fundamental kept as "periodic": beyond it the common period is
-/// so long (more than 8192 cycles of the fundamental) that the response is treated as
-/// quasi-periodic over a window, which keeps the extremum search bounded.
-pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
+/// Largest multiple of the common fundamental kept as "periodic": beyond it (a common period of
+/// more than 2²⁴ ≈ 16.8 million cycles of the fundamental) the response is described over a
+/// window as if quasi-periodic, with a warning that says so. Nothing in the periodic path costs
+/// in proportion to the multiple (the grids are FFTs of at most 2¹⁷ points, harmonic `m` in bin
+/// `m mod n`; the extremum refinement evaluates `e^{i m ω0 t}` directly), so the cap only keeps
+/// the multiples exact integers far below 2⁵³ with room for `m · ω0 · t`. It was 8192, which
+/// made a table of 16 386 samples (8193 harmonics) or loads at 1 and 9000 rad/s quasi-periodic,
+/// 5 s to 85 s of direct sums (issue 12).
+pub const MAX_PERIODIC_MULTIPLE: u64 = 1 << 24;
+
+/// Most distinct harmonics of a quasi-periodic response. Its statistics are direct sums (no FFT
+/// applies to a window that is not a period), each extremum refinement evaluates every harmonic:
+/// measured on the 1.5 m block with its 15 output points (release build, this machine),
+/// `plinth amplitudes` takes 0.35 s with 512 harmonics, 1.4 s with 2048 and 6.6 s with 8192.
+/// A periodic response has no such limit (its grids are FFTs).
+pub const QUASI_MAX_HARMONICS: usize = 2048;
 
 /// Up to this many harmonics a time history is summed directly; above it an inverse FFT is
 /// faster. Measured (BENCHMARKS.md, "Solver"): 1024 points, 3 harmonics on 3 DOFs: direct 13 µs,
@@ -417,12 +429,12 @@ pub fn common_period(
         );
     }
     let longest_s = TAU / fundamentals[0];
-    let w0 = common_fundamental(
+    let commensurate = common_fundamental(
         &fundamentals,
         options.commensurate_rel_tol,
         options.max_period_denominator,
-    )
-    .filter(|w0| {
+    );
+    let w0 = commensurate.filter(|w0| {
         spectrum.harmonics.iter().all(|h| {
             let m = (h.omega_rad_s / w0).round();
             m >= 1.0
@@ -451,6 +463,7 @@ pub fn common_period(
                     commensurate_rel_tol: options.commensurate_rel_tol,
                     max_denominator: options.max_period_denominator,
                     max_multiple: MAX_PERIODIC_MULTIPLE,
+                    common_period_too_long: commensurate.is_some(),
                     window_s: window,
                     window_given: options.window_s.is_some(),
                 }),
@@ -532,6 +545,15 @@ pub fn solve_spectrum(
     if !(range::in_range(period.period_s) && period.period_s > 0.0) {
         // ω = 1e-308 rad/s: a period of 6e308 s, infinite in f64.
         return Err(OutOfRange::new(Quantity::Period).into());
+    }
+    if period.kind == PeriodKind::QuasiPeriodic && spectrum.harmonics.len() > QUASI_MAX_HARMONICS {
+        return Err(SolveError::Invalid(vec![InputProblem::new(
+            "loads",
+            format!(
+                "the load periods are not rational multiples of each other, and a response that never repeats can be described with at most {QUASI_MAX_HARMONICS} distinct harmonics (these loads have {}): keep fewer harmonics of each table, or give periods that are rational multiples",
+                spectrum.harmonics.len()
+            ),
+        )]));
     }
     warnings.extend(warning);
     let zero = Complex64::new(0.0, 0.0);

@@ -1,5 +1,6 @@
 //! What an analysis warns about, typed: callers match on the kind, people read its `Display`.
 
+use crate::number::short;
 use std::f64::consts::TAU;
 use std::fmt;
 
@@ -46,6 +47,9 @@ pub enum Warning {
         max_denominator: u64,
         /// Largest multiple of the fundamental a common period may be.
         max_multiple: u64,
+        /// The periods are rational multiples, but a harmonic is more than `max_multiple` times
+        /// their common fundamental (so the response does repeat, after a very long time).
+        common_period_too_long: bool,
         /// The window (s).
         window_s: f64,
         /// Whether the window was given (else 20 times the longest period).
@@ -98,26 +102,43 @@ impl fmt::Display for Warning {
                 mode_omega_rad_s,
             } => write!(
                 f,
-                "resonance: {harmonics} load harmonic(s) lie within ±{:.0} % of the undamped natural frequency {mode_freq_hz:.4} Hz (mode dominated by {dominant_dof}); the closest is {:.4} Hz ({:+.1} %)",
+                "resonance: {harmonics} load harmonic(s) lie within ±{:.0} % of the undamped natural frequency {} Hz (mode dominated by {dominant_dof}); the closest is {} Hz ({:+.1} %)",
                 band * 100.0,
-                closest_omega_rad_s / TAU,
+                short(*mode_freq_hz),
+                short(closest_omega_rad_s / TAU),
                 (closest_omega_rad_s / mode_omega_rad_s - 1.0) * 100.0
             ),
             Warning::QuasiPeriodic {
                 commensurate_rel_tol,
                 max_denominator,
                 max_multiple,
+                common_period_too_long,
                 window_s,
                 window_given,
-            } => write!(
-                f,
-                "the load periods are not rational multiples of each other (within {commensurate_rel_tol:.0e}, denominators up to {max_denominator}, common period at most {max_multiple} cycles of the fundamental), so the response is quasi-periodic: it never repeats exactly; it is described over a window of {window_s:.6} s{}",
-                if *window_given {
-                    ""
+            } => {
+                if *common_period_too_long {
+                    write!(
+                        f,
+                        "the load periods are rational multiples of each other, but their common period is more than {max_multiple} cycles of its fundamental, too long to describe; the response is treated as quasi-periodic"
+                    )?;
                 } else {
-                    " (20 times the longest component period; set a window to change it)"
+                    write!(
+                        f,
+                        "the load periods are not rational multiples of each other (within {}, denominators up to {max_denominator}), so the response is quasi-periodic: it never repeats exactly",
+                        short(*commensurate_rel_tol)
+                    )?;
                 }
-            ),
+                write!(
+                    f,
+                    "; it is described over a window of {} s{}",
+                    short(*window_s),
+                    if *window_given {
+                        ""
+                    } else {
+                        " (20 times the longest component period; set a window to change it)"
+                    }
+                )
+            }
             Warning::IllConditionedStatic { rcond } => write!(
                 f,
                 "the static solve K A0 = F0 is ill-conditioned (reciprocal condition number {rcond:.1e}): the static response may carry large round-off errors"
@@ -129,8 +150,9 @@ impl fmt::Display for Warning {
                 worst_rcond,
             } => write!(
                 f,
-                "{count} harmonic solve(s) are ill-conditioned (reciprocal condition number below {threshold:.0e}); the worst is at {worst_omega_rad_s:.6} rad/s ({:.6} Hz) with {worst_rcond:.1e}: the response there may carry large round-off errors",
-                worst_omega_rad_s / TAU
+                "{count} harmonic solve(s) are ill-conditioned (reciprocal condition number below {threshold:.0e}); the worst is at {} rad/s ({} Hz) with {worst_rcond:.1e}: the response there may carry large round-off errors",
+                short(*worst_omega_rad_s),
+                short(worst_omega_rad_s / TAU)
             ),
         }
     }

@@ -4,24 +4,30 @@
 //!
 //! A file holds `failure` (the number), `about`, `preset` or `case`, `set` (dotted path →
 //! JSON value) and `expect`: `error_field` (the first problem's field; `problems`, their count)
-//! or `amplitude` (`dof`, `min`, `max`, `rms`, compared to 1e-9 relative).
+//! or `amplitude` (`dof`, `min`, `max`, `rms`, compared to 1e-9 relative) or `periodic` (the
+//! response found periodic, no quasi-periodic warning). `generate_table` (`path`, `samples`,
+//! `period_s`) puts a long generated table at `path`; `budget_s` overrides the time budget.
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::assemble::assemble;
 use plinth_solver::case::path::Step;
 use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::error::SolveError;
+use plinth_solver::steady_state::PeriodKind;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_solver::warning::Warning;
 use plinth_tests::budget::within;
 use plinth_tests::cases::{preset_json, set_path};
 use plinth_tests::data;
 use serde_json::Value;
+use std::f64::consts::TAU;
 
 /// Seconds each case may take (the slowest finishes in well under 0.1 s in a debug build).
 const BUDGET_S: f64 = 20.0;
 
-/// What a case gave: the problems' fields and messages, or the amplitudes `(dof, min, max, rms)`.
-type Outcome = Result<Vec<(String, f64, f64, f64)>, Vec<(String, String)>>;
+/// What a case gave: the problems' fields and messages, or the amplitudes `(dof, min, max, rms)`
+/// and whether the response was found periodic.
+type Outcome = Result<(Vec<(String, f64, f64, f64)>, bool), Vec<(String, String)>>;
 
 /// Set the field at `path`, adding it to its object when absent (an optional field).
 fn set_or_add(doc: &mut Value, path: &str, value: Value) {
@@ -67,12 +73,18 @@ fn run(doc: Value) -> Outcome {
     let valid = validate(&case).map_err(problems)?;
     let assembled = assemble(&valid).map_err(problems)?;
     match analyze_assembled(&assembled.assembled, &AnalysisOptions::full()) {
-        Ok(a) => Ok(a
-            .amplitudes
-            .expect("full analysis computes amplitudes")
-            .into_iter()
-            .map(|s| (s.dof, s.min, s.max, s.rms))
-            .collect()),
+        Ok(a) => Ok((
+            a.amplitudes
+                .expect("full analysis computes amplitudes")
+                .into_iter()
+                .map(|s| (s.dof, s.min, s.max, s.rms))
+                .collect(),
+            a.steady_state.period.kind == PeriodKind::Periodic
+                && !a
+                    .warnings
+                    .iter()
+                    .any(|w| matches!(w, Warning::QuasiPeriodic { .. })),
+        )),
         Err(SolveError::Invalid(p)) => Err(problems(p)),
         Err(SolveError::OutOfRange(e)) => Err(vec![(e.field(), e.message())]),
         Err(other) => Err(vec![("(solve)".into(), other.to_string())]),
@@ -100,8 +112,21 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
         for (path, value) in spec["set"].as_object().expect("set").iter() {
             set_or_add(&mut doc, path, value.clone());
         }
-        let outcome = within(BUDGET_S, move || run(doc))
-            .unwrap_or_else(|| panic!("{name}: still running after {BUDGET_S} s"));
+        if let Some(t) = spec.get("generate_table") {
+            // A long table, generated rather than stored: a smooth wave plus one spike.
+            let n = t["samples"].as_u64().expect("samples") as usize;
+            let values: Vec<f64> = (0..n)
+                .map(|j| {
+                    let x = TAU * j as f64 / n as f64;
+                    1e4 * (x.sin() + 0.3 * (7.0 * x).cos()) + if j == 5 { 1e3 } else { 0.0 }
+                })
+                .collect();
+            let law = serde_json::json!({"table": {"period_s": t["period_s"], "values": values}});
+            set_or_add(&mut doc, t["path"].as_str().expect("path"), law);
+        }
+        let budget = spec["budget_s"].as_f64().unwrap_or(BUDGET_S);
+        let outcome = within(budget, move || run(doc))
+            .unwrap_or_else(|| panic!("{name}: still running after {budget} s"));
         let expect = &spec["expect"];
         if let Some(field) = expect["error_field"].as_str() {
             let problems = match &outcome {
@@ -119,8 +144,12 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
                 assert_eq!(problems.len() as u64, n, "{name}: {problems:?}");
             }
         }
+        if let Some(periodic) = expect["periodic"].as_bool() {
+            let (_, got) = outcome.as_ref().unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            assert_eq!(*got, periodic, "{name}: periodic");
+        }
         if let Some(a) = expect["amplitude"].as_object() {
-            let stats = outcome.unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            let (stats, _) = outcome.unwrap_or_else(|p| panic!("{name}: {p:?}"));
             let dof = a["dof"].as_str().expect("dof");
             let s = stats.iter().find(|s| s.0 == dof).expect("the DOF");
             for (what, got) in [("min", s.1), ("max", s.2), ("rms", s.3)] {

@@ -166,7 +166,7 @@ fn positive(v: f64, field: &str, unit: &str, problems: &mut Vec<InputProblem>) {
     if !(v.is_finite() && v > 0.0) {
         problems.push(InputProblem::new(
             field,
-            format!("must be positive (got {v} {unit})"),
+            format!("must be positive (got {} {unit})", crate::number::short(v)),
         ));
     }
 }

@@ -82,7 +82,7 @@ fn matrix(
             if !v.is_finite() {
                 problems.push(InputProblem::new(
                     format!("{field}[{i}][{j}]"),
-                    format!("must be a finite number (got {v})"),
+                    format!("must be a finite number (got {})", crate::number::short(*v)),
                 ));
             } else if i < n && j < n {
                 m[(i, j)] = *v;

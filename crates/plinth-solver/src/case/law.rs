@@ -36,6 +36,8 @@
 
 use crate::error::InputProblem;
 use crate::load::{HarmonicTerm, SampledPeriod, TimeLaw};
+use crate::number::short;
+use crate::range::{in_range, SCALE_MAX, SCALE_MIN};
 use serde::{Deserialize, Serialize};
 
 /// One kilogram-force in newtons: the standard acceleration of gravity 9.80665 m/s² times 1 kg
@@ -141,7 +143,7 @@ fn check_finite(v: f64, field: &str, problems: &mut Vec<InputProblem>) -> bool {
     } else {
         problems.push(InputProblem::new(
             field,
-            format!("must be a finite number (got {v})"),
+            format!("must be a finite number (got {})", short(v)),
         ));
         false
     }
@@ -153,7 +155,7 @@ fn check_positive(v: f64, field: &str, unit: &str, problems: &mut Vec<InputProbl
     } else {
         problems.push(InputProblem::new(
             field,
-            format!("must be a positive finite number (got {v} {unit})"),
+            format!("must be a positive finite number (got {} {unit})", short(v)),
         ));
         false
     }
@@ -240,7 +242,8 @@ impl HarmonicSpec {
                         problems.push(InputProblem::new(
                             format!("{field}.amplitude"),
                             format!(
-                                "must not be negative (got {a}); use `phase_rad` to flip the sign"
+                                "must not be negative (got {}); use `phase_rad` to flip the sign",
+                                short(a)
                             ),
                         ));
                     }
@@ -353,6 +356,34 @@ impl TableSpec {
         if problems.len() != before {
             return None;
         }
+        // Inputs valid one by one can give a period or step of 0 or inf s (`speed_rpm` 1e308,
+        // `step_s` 1e-20 against a period of 1 s): checked as derived quantities (crate::range).
+        let derived = [("period", Some(period_s)), ("step", step_s)];
+        for (what, value) in derived {
+            if let Some(v) = value.filter(|v| !(*v > 0.0 && in_range(*v))) {
+                let given: Vec<String> = [
+                    ("period_s", self.period_s),
+                    ("step_s", self.step_s),
+                    ("period_deg", self.period_deg),
+                    ("step_deg", self.step_deg),
+                    ("speed_rpm", self.speed_rpm),
+                ]
+                .iter()
+                .filter_map(|(k, v)| v.map(|v| format!("{k} = {}", short(v))))
+                .collect();
+                problems.push(InputProblem::new(
+                    field,
+                    format!(
+                        "{} gives a {what} of {} s, outside the range the solver computes in ({} to {} s)",
+                        given.join(", "),
+                        short(v),
+                        short(SCALE_MIN),
+                        short(SCALE_MAX)
+                    ),
+                ));
+                return None;
+            }
+        }
         let n_given = self.values.len();
         let first = self.values.first().copied().unwrap_or(0.0);
         let last = self.values.last().copied().unwrap_or(0.0);
@@ -365,7 +396,21 @@ impl TableSpec {
                 if (steps - n_steps).abs() > STEP_COUNT_REL_TOL * steps || n_steps < 1.0 {
                     problems.push(InputProblem::new(
                         field,
-                        format!("the period is not a whole number of steps ({steps:.9} steps)"),
+                        format!(
+                            "the period is not a whole number of steps ({} steps)",
+                            short(steps)
+                        ),
+                    ));
+                    return None;
+                }
+                if n_steps > (n_given + 1) as f64 {
+                    // Compared as numbers: a step count beyond any table is not cast to an index.
+                    problems.push(InputProblem::new(
+                        values_field,
+                        format!(
+                            "the period holds {} steps, so the table needs as many values (or one more with the closing row); got {n_given}",
+                            short(n_steps)
+                        ),
                     ));
                     return None;
                 }
@@ -377,7 +422,9 @@ impl TableSpec {
                         problems.push(InputProblem::new(
                             format!("{values_field}[{}]", n_given - 1),
                             format!(
-                                "with {n_steps} steps per period this is the closing row at the period and must equal the first value (got {last}, first is {first})"
+                                "with {n_steps} steps per period this is the closing row at the period and must equal the first value (got {}, first is {})",
+                                short(last),
+                                short(first)
                             ),
                         ));
                         return None;

@@ -212,7 +212,8 @@ impl GridSpec {
                 problems.push(InputProblem::new(
                     f,
                     format!(
-                        "must be positive with more than one pile in that direction (got {s} m)"
+                        "must be positive with more than one pile in that direction (got {} m)",
+                        crate::number::short(s)
                     ),
                 ));
                 ok = false;
@@ -396,7 +397,10 @@ impl PileCase {
                 if !(value.is_finite() && ok(value)) {
                     problems.push(InputProblem::new(
                         path,
-                        format!("must be {rule} (got {value} {unit})"),
+                        format!(
+                            "must be {rule} (got {} {unit})",
+                            crate::number::short(value)
+                        ),
                     ));
                 }
                 value
@@ -493,7 +497,10 @@ impl PileCase {
         if !(p.soil_damping_ratio.is_finite() && p.soil_damping_ratio >= 0.0) {
             problems.push(InputProblem::new(
                 "piles.soil_damping_ratio",
-                format!("must be at least 0 (got {})", p.soil_damping_ratio),
+                format!(
+                    "must be at least 0 (got {})",
+                    crate::number::short(p.soil_damping_ratio)
+                ),
             ));
         }
         if !(p.reference_a0.is_finite() && p.reference_a0 > 0.0) {
