@@ -24,6 +24,7 @@ use crate::stability::stability;
 use crate::steady_state::{PeriodKind, SteadyState, TimeHistory};
 use crate::system::LinearSystem;
 use nalgebra::{DMatrix, DVector};
+use std::cell::Cell;
 
 /// How to reach the periodic solution.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,7 +52,10 @@ pub struct IntegratorOptions {
     pub max_settle_periods: f64,
     /// Comparison times per period (uniform).
     pub compare_points: usize,
-    /// Step budget for the whole verification.
+    /// Step budget for the whole verification, every run together (from rest, or the particular
+    /// and the 2n homogeneous runs of shooting, and the comparison run). A step under loads of
+    /// `T` harmonic terms counts as `1 + T / LOAD_TERMS_PER_STEP` steps (every right-hand side
+    /// sums every term), and a rejected trial step counts too.
     pub max_steps: usize,
     /// Keep at most this many harmonics of each table (must match the steady-state solve).
     pub max_table_harmonics: Option<usize>,
@@ -73,6 +77,12 @@ impl IntegratorOptions {
         }
     }
 }
+
+/// Harmonic terms of the load that cost about as much as one step of the integrator without
+/// load: a step evaluates the right-hand side 6 times, each three n×n products (for the 6-DOF
+/// block about 650 multiply-adds) against about 8 flops per load term and evaluation, so one
+/// step is about 20 terms; 16 errs on the side of counting loads as dear.
+pub const LOAD_TERMS_PER_STEP: usize = 16;
 
 /// Which method the verification used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -107,6 +117,8 @@ pub struct Verification {
 struct LoadEval {
     parts: Vec<(DVector<f64>, LawEval)>,
     n: usize,
+    /// Harmonic terms summed per evaluation.
+    terms: usize,
 }
 
 enum LawEval {
@@ -117,6 +129,14 @@ enum LawEval {
 
 impl LoadEval {
     fn new(loads: &[LoadComponent], n: usize, max_h: Option<usize>) -> Self {
+        let terms = loads
+            .iter()
+            .map(|l| match &l.law {
+                TimeLaw::Constant(_) => 0,
+                TimeLaw::Harmonics(t) => t.len(),
+                TimeLaw::Table(t) => (t.samples.len() / 2).min(max_h.unwrap_or(usize::MAX)),
+            })
+            .sum();
         let parts = loads
             .iter()
             .map(|l| {
@@ -130,7 +150,7 @@ impl LoadEval {
                 (l.pattern.clone(), law)
             })
             .collect();
-        Self { parts, n }
+        Self { parts, n, terms }
     }
 
     fn at(&self, t: f64, out: &mut DVector<f64>) {
@@ -223,7 +243,12 @@ struct Stepper<'a> {
     tmp: DVector<f64>,
     h: f64,
     steps: usize,
+    /// Step-equivalents left for the whole verification (shared by all its runs).
+    budget: &'a Cell<usize>,
+    /// The whole verification's budget, for the message.
     max_steps: usize,
+    /// What one trial step costs of `budget`.
+    step_cost: usize,
 }
 
 impl Stepper<'_> {
@@ -245,15 +270,17 @@ impl Stepper<'_> {
         }
         self.rhs.eval(t, y, &mut self.k[0]);
         while t < t1 {
-            if self.steps >= self.max_steps {
+            let left = self.budget.get();
+            if left < self.step_cost {
                 return Err(SolveError::Invalid(vec![InputProblem::new(
                     "verify",
                     format!(
-                        "the time integrator exceeded its budget of {} steps",
-                        self.max_steps
+                        "the time integrator exceeded its budget of {} steps for the whole verification (a step under these loads counts as {}: every step sums all their harmonic terms)",
+                        self.max_steps, self.step_cost
                     ),
                 )]));
             }
+            self.budget.set(left - self.step_cost);
             let target = if next_out < t_out.len() {
                 t_out[next_out].min(t1)
             } else {
@@ -448,6 +475,8 @@ pub fn verify(
         ));
     }
 
+    let budget = Cell::new(options.max_steps);
+    let load_cost = 1 + load.terms / LOAD_TERMS_PER_STEP;
     let make_stepper = |with_load: bool, atol: DVector<f64>| Stepper {
         rhs: Rhs {
             n,
@@ -464,7 +493,9 @@ pub fn verify(
         tmp: DVector::zeros(2 * n),
         h: period / 1000.0,
         steps: 0,
+        budget: &budget,
         max_steps: options.max_steps,
+        step_cost: if with_load { load_cost } else { 1 },
     };
 
     let mut steps = 0usize;

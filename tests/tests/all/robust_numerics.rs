@@ -159,3 +159,33 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
         }
     }
 }
+
+/// Issue 12, failure 8: `--verify`'s step budget held per run, so shooting (the particular run,
+/// 2n homogeneous runs and the comparison run) could take 2n + 2 times it (one case 230 M steps).
+/// The seed's 3-DOF case takes about 7 200 steps in all; with a budget of 3 000 the old code
+/// passed (under 1 000 per run), the budget now holds for the whole verification.
+#[test]
+fn the_verification_budget_holds_for_all_runs_together() {
+    use plinth_solver::integrate::{verify, IntegratorOptions};
+    let case = plinth_tests::cases::preset("paper-3dof");
+    let assembled = case.assemble().expect("valid");
+    let a = analyze_assembled(&assembled, &AnalysisOptions::full()).expect("solves");
+    for max_steps in [3_000, 100_000] {
+        let options = IntegratorOptions {
+            max_steps,
+            ..IntegratorOptions::standard()
+        };
+        match verify(
+            &assembled.system,
+            &assembled.loads,
+            &a.steady_state,
+            &options,
+        ) {
+            Ok(v) => assert!(v.steps <= max_steps, "{} steps > {max_steps}", v.steps),
+            Err(e) => {
+                assert!(max_steps < 7_000, "budget {max_steps}: {e}");
+                assert!(e.to_string().contains("budget"), "{e}");
+            }
+        }
+    }
+}
