@@ -19,6 +19,7 @@ pub mod case;
 mod complex_lu;
 pub mod error;
 pub mod fourier;
+mod harmonic_solves;
 pub mod integrate;
 pub mod load;
 pub mod mass;

@@ -488,7 +488,32 @@ fn gauss4() -> [(f64, f64); 4] {
 
 type C2 = [[Complex64; 2]; 2];
 
-fn fe(pile: &PileSoil, a0: f64, max_element: f64) -> Result<HeadImpedances, ReactionError> {
+/// Most nodes of one pile's finite-element mesh. Measured (release build, this machine): an
+/// element costs about 3.5 µs (16 plane-strain reactions), so 100 000 nodes take 0.35 s; a
+/// parabolic profile reaches it at about L/r0 = 50 000 (elements of 0.5 r0), far beyond real
+/// piles (L/r0 up to a few hundred). It was 2 000 000 (L/r0 = 9e5 took 4 s per pile).
+pub const FE_MAX_NODES: usize = 100_000;
+
+/// Most finite elements of all the pile solves of one case together (the reference constants of
+/// every distinct pile, and for frequency-dependent impedances every distinct pile at every
+/// harmonic): 1 000 000 elements take about 3.5 s on this machine (3.5 µs each, above).
+pub const FE_MAX_TOTAL_ELEMENTS: usize = 1_000_000;
+
+/// Finite elements of the mesh [`head_impedances`] uses for `pile` at `a0` (0 for the
+/// homogeneous profile, which is solved in closed form).
+pub fn fe_elements(pile: &PileSoil, a0: f64) -> Result<usize, ReactionError> {
+    match pile.profile {
+        SoilProfile::Homogeneous => Ok(0),
+        SoilProfile::Parabolic => {
+            pile.check()?;
+            check_a0(a0)?;
+            Ok(fe_nodes(pile, a0, FE_MAX_ELEMENT_R0)?.len() - 1)
+        }
+    }
+}
+
+/// The nodes of the finite-element mesh (in radii from the head), at most [`FE_MAX_NODES`].
+fn fe_nodes(pile: &PileSoil, a0: f64, max_element: f64) -> Result<Vec<f64>, ReactionError> {
     let len = pile.slenderness;
     let nu = pile.soil_poisson_ratio;
     let d = pile.soil_damping_ratio;
@@ -512,10 +537,21 @@ fn fe(pile: &PileSoil, a0: f64, max_element: f64) -> Result<HeadImpedances, Reac
         let h = (h_min + growth * s).min(h_max);
         let next = if s + 1.5 * h >= len { len } else { s + h };
         nodes.push(next);
-        if nodes.len() > 2_000_000 {
-            return Err(invalid("the pile needs too many finite elements".into()));
+        if nodes.len() > FE_MAX_NODES {
+            return Err(invalid(format!(
+                "the pile needs more than {FE_MAX_NODES} finite elements (its slenderness L/r0 is {}); at most about 50 000 is supported",
+                crate::number::short(len)
+            )));
         }
     }
+    Ok(nodes)
+}
+
+fn fe(pile: &PileSoil, a0: f64, max_element: f64) -> Result<HeadImpedances, ReactionError> {
+    let len = pile.slenderness;
+    let nu = pile.soil_poisson_ratio;
+    let d = pile.soil_damping_ratio;
+    let nodes = fe_nodes(pile, a0, max_element)?;
     let zero = Complex64::new(0.0, 0.0);
     let (kap_w, kap_t) = pile.tip_springs(a0);
     // Condensed stiffness of the part below the current node, on (w, w') for all three

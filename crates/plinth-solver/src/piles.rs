@@ -301,6 +301,7 @@ impl PileGroup {
     ) -> Result<Self, PileGroupError> {
         let mut heads = Vec::with_capacity(piles.len());
         let mut same_as = Vec::with_capacity(piles.len());
+        let mut fe_total = 0usize;
         for (i, p) in piles.iter().enumerate() {
             let ps = p.pile_soil(&soil);
             let first = (0..i)
@@ -316,8 +317,15 @@ impl PileGroup {
                         error: ReactionError::InvalidInput("internal pile order".into()),
                     })?
             } else {
-                novak::constants(&ps, reference_a0)
-                    .map_err(|error| PileGroupError { pile: i, error })?
+                let err = |error| PileGroupError { pile: i, error };
+                fe_total += novak::fe_elements(&ps, reference_a0).map_err(err)?;
+                if fe_total > novak::FE_MAX_TOTAL_ELEMENTS {
+                    return Err(err(ReactionError::InvalidInput(format!(
+                        "the distinct piles need more than {} finite elements together; use fewer distinct piles or shorter ones",
+                        novak::FE_MAX_TOTAL_ELEMENTS
+                    ))));
+                }
+                novak::constants(&ps, reference_a0).map_err(err)?
             };
             let (stiffness, damping) = p.head_stiffness_damping(&constants, &soil);
             heads.push(PileHead {
@@ -413,6 +421,23 @@ impl PileGroup {
             out.push(p.head_impedance(&f));
         }
         Ok(out)
+    }
+
+    /// Finite elements that [`PileGroup::head_impedances`] solves at `omega_rad_s` (every distinct
+    /// pile's mesh; 0 for constant impedances or the homogeneous profile, solved in closed form).
+    pub fn fe_elements_at(&self, omega_rad_s: f64) -> usize {
+        if omega_rad_s == 0.0 || self.mode == ImpedanceMode::Constant {
+            return 0;
+        }
+        self.piles
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| self.same_as[*i] == *i)
+            .map(|(_, p)| {
+                let a0 = p.a0(omega_rad_s, &self.soil);
+                novak::fe_elements(&p.pile_soil(&self.soil), a0).unwrap_or(0)
+            })
+            .sum()
     }
 
     /// `Σ Tᵀ Z_head(ω) T` at the C.G. (SI).
@@ -515,6 +540,10 @@ pub struct PileFoundation {
 impl DynamicStiffness for PileFoundation {
     fn n_dof(&self) -> usize {
         6
+    }
+
+    fn evaluation_cost(&self, omega_rad_s: f64) -> usize {
+        self.group.fe_elements_at(omega_rad_s)
     }
 
     fn at(&self, omega_rad_s: f64) -> DMatrix<Complex64> {

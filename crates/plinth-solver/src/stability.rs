@@ -97,7 +97,11 @@ pub fn first_order_matrix(system: &LinearSystem) -> Option<DMatrix<f64>> {
 
 /// Eigenvalues of the first-order system and the stability class.
 pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
-    let a = first_order_matrix(system).ok_or(StabilityError::SingularMass)?;
+    let mut a = first_order_matrix(system).ok_or(StabilityError::SingularMass)?;
+    // Balanced first (a diagonal similarity, exact in binary: LAPACK xGEBAL's Parlett–Reinsch
+    // scaling): the blocks of A differ in scale by ‖M⁻¹K‖ (1e28 for a mass of 1e-20 kg on
+    // soil), and the eigenvalues' round-off ε‖A‖ shrinks with the norm.
+    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
     let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 10_000)
         .ok_or(StabilityError::NoConvergence)?;
     let mut eigenvalues: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
@@ -115,6 +119,22 @@ pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
         .map(|l| l.re)
         .unwrap_or(f64::NEG_INFINITY);
     let scale = eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    if energy_decays(system) {
+        // Symmetric M, C, K, all positive definite: the energy ½(x'ᵀMx' + xᵀKx) falls at the
+        // rate x'ᵀCx' > 0, so every free motion decays (Meirovitch, *Principles and Techniques
+        // of Vibrations*, 1997, §4.10), whatever the scales; eigenvalues computed with a
+        // non-negative real part are round-off of widely spread magnitudes, left out of the rate.
+        let slowest = eigenvalues
+            .iter()
+            .map(|l| l.re)
+            .filter(|re| *re < 0.0)
+            .fold(f64::NEG_INFINITY, f64::max);
+        return Ok(Stability {
+            eigenvalues,
+            growth_rate_per_s: slowest,
+            class: StabilityClass::Stable,
+        });
+    }
     let class = if growth > MARGINAL_REL_TOL * scale {
         StabilityClass::Unstable
     } else if growth >= -MARGINAL_REL_TOL * scale {
@@ -127,6 +147,14 @@ pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
         growth_rate_per_s: growth,
         class,
     })
+}
+
+/// Whether M, C and K are symmetric and positive definite (Cholesky succeeds on each), so that
+/// free vibrations decay by the energy argument.
+fn energy_decays(system: &LinearSystem) -> bool {
+    [&system.mass, &system.damping, &system.stiffness]
+        .iter()
+        .all(|m| m.is_square() && is_symmetric(m) && (*m).clone().cholesky().is_some())
 }
 
 /// One undamped mode.

@@ -34,6 +34,13 @@ pub trait DynamicStiffness {
     fn n_dof(&self) -> usize;
     /// `Z(ω)` at `omega_rad_s` ≥ 0.
     fn at(&self, omega_rad_s: f64) -> DMatrix<Complex64>;
+
+    /// What one [`DynamicStiffness::at`] costs beyond its n×n matrix, in finite elements solved
+    /// (Novak's impedances of a parabolic profile); a steady state keeps the sum over its
+    /// harmonics within `crate::novak::FE_MAX_TOTAL_ELEMENTS`.
+    fn evaluation_cost(&self, _omega_rad_s: f64) -> usize {
+        0
+    }
 }
 
 impl DynamicStiffness for LinearSystem {

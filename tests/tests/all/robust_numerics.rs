@@ -5,7 +5,8 @@
 //! A file holds `failure` (the number), `about`, `preset` or `case`, `set` (dotted path →
 //! JSON value) and `expect`: `error_field` (the first problem's field; `problems`, their count)
 //! or `amplitude` (`dof`, `min`, `max`, `rms`, compared to 1e-9 relative) or `periodic` (the
-//! response found periodic, no quasi-periodic warning). `generate_table` (`path`, `samples`,
+//! response found periodic, no quasi-periodic warning) or `no_warning_containing` (a word no
+//! warning may contain). `generate_table` (`path`, `samples`,
 //! `period_s`) puts a long generated table at `path`; `budget_s` overrides the time budget.
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
@@ -27,7 +28,7 @@ const BUDGET_S: f64 = 20.0;
 
 /// What a case gave: the problems' fields and messages, or the amplitudes `(dof, min, max, rms)`
 /// and whether the response was found periodic.
-type Outcome = Result<(Vec<(String, f64, f64, f64)>, bool), Vec<(String, String)>>;
+type Outcome = Result<(Vec<(String, f64, f64, f64)>, bool, Vec<String>), Vec<(String, String)>>;
 
 /// Set the field at `path`, adding it to its object when absent (an optional field).
 fn set_or_add(doc: &mut Value, path: &str, value: Value) {
@@ -84,6 +85,7 @@ fn run(doc: Value) -> Outcome {
                     .warnings
                     .iter()
                     .any(|w| matches!(w, Warning::QuasiPeriodic { .. })),
+            a.warnings.iter().map(|w| w.to_string()).collect(),
         )),
         Err(SolveError::Invalid(p)) => Err(problems(p)),
         Err(SolveError::OutOfRange(e)) => Err(vec![(e.field(), e.message())]),
@@ -144,12 +146,19 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
                 assert_eq!(problems.len() as u64, n, "{name}: {problems:?}");
             }
         }
+        if let Some(word) = expect["no_warning_containing"].as_str() {
+            let (_, _, warnings) = outcome.as_ref().unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            assert!(
+                warnings.iter().all(|w| !w.contains(word)),
+                "{name}: {warnings:?}"
+            );
+        }
         if let Some(periodic) = expect["periodic"].as_bool() {
-            let (_, got) = outcome.as_ref().unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            let (_, got, _) = outcome.as_ref().unwrap_or_else(|p| panic!("{name}: {p:?}"));
             assert_eq!(*got, periodic, "{name}: periodic");
         }
         if let Some(a) = expect["amplitude"].as_object() {
-            let (stats, _) = outcome.unwrap_or_else(|p| panic!("{name}: {p:?}"));
+            let (stats, _, _) = outcome.unwrap_or_else(|p| panic!("{name}: {p:?}"));
             let dof = a["dof"].as_str().expect("dof");
             let s = stats.iter().find(|s| s.0 == dof).expect("the DOF");
             for (what, got) in [("min", s.1), ("max", s.2), ("rms", s.3)] {
