@@ -368,6 +368,21 @@ fn analyze_checked(
         }
     }
     let mut points = Vec::new();
+    let point_harmonics = assembled
+        .points
+        .len()
+        .saturating_mul(steady.harmonics.len());
+    if options.points && point_harmonics > crate::limits::MAX_POINT_HARMONICS {
+        return Err(SolveError::Invalid(vec![crate::error::InputProblem::new(
+            "points",
+            format!(
+                "{} output points (built-in ones included) at {} load harmonics would store too much (points × harmonics may be at most {}); give fewer points or keep fewer table harmonics",
+                assembled.points.len(),
+                steady.harmonics.len(),
+                crate::limits::MAX_POINT_HARMONICS
+            ),
+        )]));
+    }
     if options.points {
         for p in &assembled.points {
             let mapped = steady.map(&p.map, point_row_names(p.map.nrows()))?;

@@ -21,6 +21,7 @@ pub mod error;
 pub mod fourier;
 mod harmonic_solves;
 pub mod integrate;
+pub mod limits;
 pub mod load;
 pub mod mass;
 pub mod novak;

@@ -31,6 +31,18 @@ pub enum TimeLaw {
     Table(SampledPeriod),
 }
 
+impl TimeLaw {
+    /// Harmonic terms of the law's Fourier series: 0 for a constant, one per term, ⌊N/2⌋ for a
+    /// table of N samples.
+    pub fn harmonic_terms(&self) -> usize {
+        match self {
+            TimeLaw::Constant(_) => 0,
+            TimeLaw::Harmonics(t) => t.len(),
+            TimeLaw::Table(t) => t.samples.len() / 2,
+        }
+    }
+}
+
 /// `cos · cos(ω t) + sin · sin(ω t)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HarmonicTerm {

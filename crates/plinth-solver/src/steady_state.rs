@@ -361,6 +361,17 @@ pub fn solve_spectrum(
             ),
         )]));
     }
+    let work = (spectrum.harmonics.len() as u64).saturating_mul((n as u64).pow(3));
+    if work > crate::limits::MAX_SOLVE_WORK {
+        return Err(SolveError::Invalid(vec![InputProblem::new(
+            "loads",
+            format!(
+                "{} load harmonics on {n} DOFs need too many complex solves (harmonics × DOFs³ may be at most {}); keep fewer table harmonics",
+                spectrum.harmonics.len(),
+                crate::limits::MAX_SOLVE_WORK
+            ),
+        )]));
+    }
     if let Stiffness::Dynamic(d) = z {
         let mut elements = 0usize;
         for h in &spectrum.harmonics {

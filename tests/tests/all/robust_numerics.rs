@@ -7,7 +7,8 @@
 //! or `amplitude` (`dof`, `min`, `max`, `rms`, compared to 1e-9 relative) or `periodic` (the
 //! response found periodic, no quasi-periodic warning) or `no_warning_containing` (a word no
 //! warning may contain). `generate_table` (`path`, `samples`,
-//! `period_s`) puts a long generated table at `path`; `budget_s` overrides the time budget.
+//! `period_s`) puts a long generated table at `path`; `repeat_first_load` (a count) replaces the
+//! loads by that many copies of the first; `budget_s` overrides the time budget.
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::assemble::assemble;
@@ -125,6 +126,11 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
                 .collect();
             let law = serde_json::json!({"table": {"period_s": t["period_s"], "values": values}});
             set_or_add(&mut doc, t["path"].as_str().expect("path"), law);
+        }
+        if let Some(n) = spec["repeat_first_load"].as_u64() {
+            // Many load components: copies of the first.
+            let first = doc["loads"][0].clone();
+            doc["loads"] = Value::Array(vec![first; n as usize]);
         }
         let budget = spec["budget_s"].as_f64().unwrap_or(BUDGET_S);
         let outcome = within(budget, move || run(doc))

@@ -395,6 +395,12 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         finite3(&p.position, &format!("{f}.position"), &mut problems);
         points.push((p.name.clone(), Vector3::from(p.position)));
     }
+    crate::limits::check_counts(
+        c.loads.len(),
+        loads.iter().map(|l| &l.law),
+        c.points.len(),
+        &mut problems,
+    );
 
     if !problems.is_empty() {
         return Err(problems);

@@ -114,6 +114,17 @@ impl GeneralCase {
         check_format_version(self.version, "version", &mut problems);
         let names = self.names();
         let n = names.len();
+        if n > crate::limits::MAX_DOFS {
+            // Before any n × n matrix is built.
+            problems.push(InputProblem::new(
+                "mass",
+                format!(
+                    "a general system may have at most {} DOFs (got {n})",
+                    crate::limits::MAX_DOFS
+                ),
+            ));
+            return Err(problems);
+        }
         if n == 0 {
             problems.push(InputProblem::new(
                 "mass",
@@ -164,6 +175,12 @@ impl GeneralCase {
                 Err(p) => problems.extend(p),
             }
         }
+        crate::limits::check_counts(
+            self.loads.len(),
+            loads.iter().map(|l| &l.law),
+            0,
+            &mut problems,
+        );
         if !problems.is_empty() {
             return Err(problems);
         }

@@ -35,6 +35,7 @@
 //!   last sample legitimately equals its first must then give its step to be read as written.
 
 use crate::error::InputProblem;
+use crate::limits::MAX_TABLE_SAMPLES;
 use crate::load::{HarmonicTerm, SampledPeriod, TimeLaw};
 use crate::number::short;
 use crate::range::{in_range, SCALE_MAX, SCALE_MIN};
@@ -347,6 +348,16 @@ impl TableSpec {
             }
         };
         let values_field = format!("{field}.values");
+        if self.values.len() > MAX_TABLE_SAMPLES {
+            problems.push(InputProblem::new(
+                values_field,
+                format!(
+                    "a table may have at most {MAX_TABLE_SAMPLES} values (got {}); resample it more coarsely",
+                    self.values.len()
+                ),
+            ));
+            return None;
+        }
         for (i, v) in self.values.iter().enumerate() {
             // The field name is formatted only for a bad value: a sweep re-reads every table.
             if !v.is_finite() {
