@@ -129,6 +129,9 @@ pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
             .map(|l| l.re)
             .filter(|re| *re < 0.0)
             .fold(f64::NEG_INFINITY, f64::max);
+        // No eigenvalue came out with a negative real part (all round-off): the rate is unknown
+        // but not positive; 0 rather than -inf, which no report could print.
+        let slowest = if slowest.is_finite() { slowest } else { 0.0 };
         return Ok(Stability {
             eigenvalues,
             growth_rate_per_s: slowest,

@@ -419,8 +419,10 @@ impl TableSpec {
                     problems.push(InputProblem::new(
                         values_field,
                         format!(
-                            "the period holds {} steps, so the table needs as many values (or one more with the closing row); got {n_given}",
-                            short(n_steps)
+                            "the period holds {} steps, so the table needs {} values (or {} with the closing row); got {n_given}",
+                            short(n_steps),
+                            short(n_steps),
+                            short(n_steps + 1.0)
                         ),
                     ));
                     return None;
