@@ -25,8 +25,15 @@ impl InputProblem {
 /// Drop repeated problems (same field, same message), keeping the first of each in order: a
 /// property shared by many items (every pile of a layout has the layout's radius) is reported once.
 pub fn dedup_problems(problems: &mut Vec<InputProblem>) {
-    let mut seen = std::collections::HashSet::with_capacity(problems.len());
-    problems.retain(|p| seen.insert((p.field.clone(), p.message.clone())));
+    // A plain scan (no hash set, whose code the page's size budget would pay for): problems
+    // are few, and at most one per field of a case within the limits.
+    let mut kept: Vec<InputProblem> = Vec::with_capacity(problems.len());
+    for p in problems.drain(..) {
+        if !kept.contains(&p) {
+            kept.push(p);
+        }
+    }
+    *problems = kept;
 }
 
 impl fmt::Display for InputProblem {

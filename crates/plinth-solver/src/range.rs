@@ -219,10 +219,22 @@ impl Inputs {
         }
     }
 
-    /// [`Inputs::collect`] of a serializable part of the case under `prefix`.
-    pub fn add<T: serde::Serialize + ?Sized>(&mut self, prefix: &str, part: &T) {
-        if let Ok(v) = serde_json::to_value(part) {
-            self.collect(prefix, &v);
+    /// One input `value` at the dotted path `path`.
+    pub fn push(&mut self, path: impl Into<String>, value: f64) {
+        self.0.push((path.into(), value));
+    }
+
+    /// An optional input.
+    pub fn push_opt(&mut self, path: impl Into<String>, value: Option<f64>) {
+        if let Some(v) = value {
+            self.push(path, v);
+        }
+    }
+
+    /// The entries of a list at `path[i]`.
+    pub fn push_all(&mut self, path: &str, values: &[f64]) {
+        for (i, v) in values.iter().enumerate() {
+            self.push(format!("{path}[{i}]"), *v);
         }
     }
 

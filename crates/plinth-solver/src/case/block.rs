@@ -230,11 +230,32 @@ pub struct ValidBlock {
 /// The numeric inputs of the block part, by dotted path.
 fn block_inputs(c: &BlockParts<'_>) -> Inputs {
     let mut inputs = Inputs::none();
-    inputs.add("units", c.units);
-    inputs.add("block", c.block);
-    inputs.add("soil", c.soil);
-    inputs.add("loads", c.loads);
-    inputs.add("points", c.points);
+    for (i, u) in c.units.iter().enumerate() {
+        inputs.push(format!("units[{i}].mass"), u.mass);
+        inputs.push_all(&format!("units[{i}].position"), &u.position);
+        for (r, row) in u.inertia.iter().flatten().enumerate() {
+            inputs.push_all(&format!("units[{i}].inertia[{r}]"), row);
+        }
+    }
+    let b = c.block;
+    inputs.push("block.size_x", b.size_x);
+    inputs.push("block.size_y", b.size_y);
+    inputs.push("block.depth", b.depth);
+    inputs.push_all("block.centre", &b.centre);
+    inputs.push_opt("block.mass", b.mass);
+    inputs.push_opt("block.density", b.density);
+    inputs.push("soil.shear_modulus", c.soil.shear_modulus);
+    inputs.push("soil.poisson_ratio", c.soil.poisson_ratio);
+    inputs.push("soil.density", c.soil.density);
+    for (i, l) in c.loads.iter().enumerate() {
+        if let Some(PointRef::Coordinates(p)) = &l.point {
+            inputs.push_all(&format!("loads[{i}].point"), p);
+        }
+        l.law.inputs(&format!("loads[{i}].law"), &mut inputs);
+    }
+    for (i, p) in c.points.iter().enumerate() {
+        inputs.push_all(&format!("points[{i}].position"), &p.position);
+    }
     inputs
 }
 

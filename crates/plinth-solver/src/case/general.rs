@@ -185,7 +185,18 @@ impl GeneralCase {
             return Err(problems);
         }
         let mut inputs = Inputs::none();
-        inputs.add("", self);
+        for (name, m) in [
+            ("mass", &self.mass),
+            ("damping", &self.damping),
+            ("stiffness", &self.stiffness),
+        ] {
+            for (i, row) in m.iter().enumerate() {
+                inputs.push_all(&format!("{name}[{i}]"), row);
+            }
+        }
+        for (i, l) in self.loads.iter().enumerate() {
+            l.law.inputs(&format!("loads[{i}].law"), &mut inputs);
+        }
         // Entries finite one by one may still be too large or too small for the solves
         // (crate::range): each matrix's scale is checked here.
         for (q, m) in [

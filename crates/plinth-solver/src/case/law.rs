@@ -163,6 +163,41 @@ fn check_positive(v: f64, field: &str, unit: &str, problems: &mut Vec<InputProbl
 }
 
 impl LawSpec {
+    /// The law's numbers by dotted path under `field` ([`crate::range::Inputs`]).
+    pub fn inputs(&self, field: &str, inputs: &mut crate::range::Inputs) {
+        match self {
+            LawSpec::Constant(v) => inputs.push(format!("{field}.constant"), *v),
+            LawSpec::Harmonics(terms) => {
+                for (i, t) in terms.iter().enumerate() {
+                    let f = format!("{field}.harmonics[{i}]");
+                    for (k, v) in [
+                        ("omega_rad_s", t.omega_rad_s),
+                        ("freq_hz", t.freq_hz),
+                        ("cos", t.cos),
+                        ("sin", t.sin),
+                        ("amplitude", t.amplitude),
+                        ("phase_rad", t.phase_rad),
+                    ] {
+                        inputs.push_opt(format!("{f}.{k}"), v);
+                    }
+                }
+            }
+            LawSpec::Table(t) => {
+                let f = format!("{field}.table");
+                for (k, v) in [
+                    ("period_s", t.period_s),
+                    ("period_deg", t.period_deg),
+                    ("speed_rpm", t.speed_rpm),
+                    ("step_s", t.step_s),
+                    ("step_deg", t.step_deg),
+                ] {
+                    inputs.push_opt(format!("{f}.{k}"), v);
+                }
+                inputs.push_all(&format!("{f}.values"), &t.values);
+            }
+        }
+    }
+
     /// Validate and convert to the canonical SI law. `field` is the dotted path of this law in the
     /// case JSON (e.g. `loads[2].law`); every problem found is returned, each naming its field.
     pub fn to_time_law(&self, field: &str) -> Result<TimeLaw, Vec<InputProblem>> {

@@ -547,7 +547,38 @@ impl PileCase {
         }
         let (piles, origins) = piles.into_iter().unzip();
         let mut block = block;
-        block.inputs.add("piles", &self.piles);
+        let (inputs, p) = (&mut block.inputs, &self.piles);
+        let d = &p.properties;
+        for (k, v) in [
+            ("radius", d.radius),
+            ("length", d.length),
+            ("youngs_modulus", d.youngs_modulus),
+            ("poisson_ratio", d.poisson_ratio),
+            ("density", d.density),
+        ] {
+            inputs.push_opt(format!("piles.properties.{k}"), v);
+        }
+        for (i, e) in p.layout.iter().enumerate() {
+            let f = format!("piles.layout[{i}]");
+            inputs.push_all(&format!("{f}.position"), &e.position);
+            for (k, v) in [
+                ("radius", e.radius),
+                ("length", e.length),
+                ("youngs_modulus", e.youngs_modulus),
+                ("poisson_ratio", e.poisson_ratio),
+                ("density", e.density),
+            ] {
+                inputs.push_opt(format!("{f}.{k}"), v);
+            }
+        }
+        if let Some(g) = &p.grid {
+            inputs.push("piles.grid.spacing_x", g.spacing_x);
+            inputs.push("piles.grid.spacing_y", g.spacing_y);
+            inputs.push_all("piles.grid.centre", &g.centre);
+        }
+        inputs.push_opt("piles.head_z", p.head_z);
+        inputs.push("piles.soil_damping_ratio", p.soil_damping_ratio);
+        inputs.push("piles.reference_a0", p.reference_a0);
         Ok(ValidPiles {
             block,
             piles,
