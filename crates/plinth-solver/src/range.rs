@@ -241,27 +241,32 @@ impl Inputs {
     /// The inputs feeding `quantity` whose magnitude is furthest from 1 (in decades), most
     /// extreme first: the most extreme, and up to two more within 10 decades of it.
     pub fn responsible(&self, quantity: Quantity) -> Vec<(String, f64)> {
+        // |log2 x| from the exponent bits: no logarithm, no sort (both cost the page's code).
         let decades = |x: f64| {
-            if x == 0.0 {
-                0.0
+            if x == 0.0 || !x.is_finite() {
+                0
             } else {
-                x.abs().log10().abs()
+                (((x.to_bits() >> 52) & 0x7ff) as i64 - 1023).abs()
             }
         };
-        let mut fed: Vec<&(String, f64)> = self
-            .0
-            .iter()
-            .filter(|(p, x)| x.is_finite() && quantity.fed_by(p))
-            .collect();
-        crate::order::sort_by_f64_key(&mut fed, |(_, x)| -decades(*x));
-        let Some(top) = fed.first().map(|(_, x)| decades(*x)) else {
-            return Vec::new();
-        };
-        fed.into_iter()
-            .take(3)
-            .filter(|(_, x)| decades(*x) >= top - 10.0)
-            .cloned()
-            .collect()
+        let mut out: Vec<(String, f64)> = Vec::new();
+        let mut top = 0;
+        for (p, x) in &self.0 {
+            if !quantity.fed_by(p) {
+                continue;
+            }
+            let d = decades(*x);
+            if out.is_empty() || d > top {
+                top = d;
+                out.insert(0, (p.clone(), *x));
+            } else if d >= top - 33 && out.len() < 3 {
+                out.push((p.clone(), *x));
+            }
+            out.truncate(3);
+        }
+        // The most extreme first, then the others within about 10 decades (33 binary orders).
+        out.retain(|(_, x)| decades(*x) >= top - 33);
+        out
     }
 }
 
