@@ -32,6 +32,10 @@ pub struct AmplitudeStats {
     pub t_max_s: f64,
 }
 
+/// Largest gap in the multiples of a periodic signal bridged by stepping the rotation `e^{iω0t}`
+/// (one complex product per step, about the cost of one `from_polar`'s sine and cosine over 16).
+const ROTATION_STEPS_MAX: u64 = 16;
+
 /// Value, first and second time derivative of one DOF at `t` from its harmonics.
 pub(crate) struct Evaluator<'a> {
     pub(crate) mean: f64,
@@ -50,6 +54,12 @@ impl Evaluator<'_> {
                 let mut rot = Complex64::new(1.0, 0.0);
                 let mut m_cur = 0u64;
                 for ((c, &w), &m) in self.coeffs.iter().zip(self.omegas).zip(mults) {
+                    if m - m_cur.min(m) > ROTATION_STEPS_MAX {
+                        // A gap in the multiples: one direct evaluation instead of stepping, so
+                        // an evaluation costs in proportion to the harmonics, not the multiples.
+                        rot = Complex64::from_polar(1.0, self.fundamental * t * m as f64);
+                        m_cur = m;
+                    }
                     while m_cur < m {
                         rot *= step;
                         m_cur += 1;
@@ -99,6 +109,10 @@ const GRID_SHORTFALL_FRACTION: f64 = 0.02;
 const MIN_GRID: usize = 16;
 /// Most grid points over a period (FFT) or a window (direct sums).
 const MAX_GRID: usize = 1 << 17;
+/// Most grid points × harmonics of a quasi-periodic signal's grid (direct sums, one complex
+/// product each): 2²⁴ products take about 0.05 s per DOF on the reference machine (measured in
+/// a release build, BENCHMARKS.md "Limits"), so a 6-DOF block stays well under a second.
+const QUASI_GRID_WORK: usize = 1 << 22;
 /// Most clusters refined per extremum (each costs a few evaluations).
 const MAX_CLUSTERS: usize = 64;
 /// Relative size of a Newton step's predicted gain below which an extremum's value is converged:
@@ -121,7 +135,7 @@ pub(crate) fn amplitude_stats(
     names: &[String],
     span: f64,
 ) -> Vec<AmplitudeStats> {
-    let moments: Vec<Option<(f64, f64)>> =
+    let moments: Vec<Option<Moments>> =
         evaluators.iter().map(|ev| grid_moments(ev, span)).collect();
     let mut work = GridWork::default();
     let mut stats = Vec::with_capacity(evaluators.len());
@@ -132,10 +146,7 @@ pub(crate) fn amplitude_stats(
         // part): half the transforms of one per DOF.
         if let (Some(ma), Some(Some(mb))) = (moments[d], moments.get(d + 1).copied()) {
             let (a, b) = (&evaluators[d], &evaluators[d + 1]);
-            if let (Some(na), Some(nb)) = (
-                periodic_grid_len(a, ma, span),
-                periodic_grid_len(b, mb, span),
-            ) {
+            if let (Some(na), Some(nb)) = (periodic_grid_len(a, ma), periodic_grid_len(b, mb)) {
                 let n = na.max(nb);
                 periodic_grids(a, Some(b), n, &mut work);
                 let h = span / n as f64;
@@ -164,35 +175,72 @@ pub(crate) fn amplitude_stats(
     stats
 }
 
-/// The oscillating mean square `Σ|X_k|²/2` of a signal and `Σ|X_k| ω_k²`, the bound on `|x''|`
-/// that sets its grid; `None` for a signal that does not move (or an empty span).
-fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<(f64, f64)> {
-    let osc_ms: f64 = ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0;
-    // |X| as √(re² + im²), not `norm` (hypot, several times slower): responses in metres and
-    // radians are far from where their squares could overflow or underflow.
+/// What sets a signal's grid, in scaled form so that nothing overflows or underflows (a
+/// response of 1e-20 m at ω = 1e-100 rad/s has `|X| ω² = 1e-220`, of 1e200 m a square of 1e400):
+/// amplitudes relative to the largest, `ĉ_k = c_k / c_max`, and frequencies relative to the span,
+/// `ω̂_k = ω_k · span`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Moments {
+    /// The oscillating mean square relative to `c_max²`, `Σ|ĉ_k|²/2`.
+    osc_ms: f64,
+    /// `Σ|ĉ_k| ω̂_k²`: the bound on `|x''|` times `span² / c_max`.
+    m2: f64,
+    /// The largest `|c_k|` (m or rad).
+    c_max: f64,
+}
+
+/// The [`Moments`] of a signal; `None` for a signal that does not move (or an empty span).
+fn grid_moments(ev: &Evaluator<'_>, span: f64) -> Option<Moments> {
+    let c_max = ev
+        .coeffs
+        .iter()
+        .map(|c| c.re.abs().max(c.im.abs()))
+        .fold(0.0, f64::max);
+    if !(c_max > 0.0 && c_max.is_finite() && span > 0.0 && span.is_finite()) {
+        return None;
+    }
+    // |ĉ| as √(re² + im²), not `norm` (hypot, several times slower): scaled, its square cannot
+    // overflow, and a term whose square underflows is negligible beside the largest.
+    let scaled = |c: &Complex64| (c / c_max).norm_sqr();
+    let osc_ms: f64 = ev.coeffs.iter().map(scaled).sum::<f64>() / 2.0;
     let m2: f64 = ev
         .coeffs
         .iter()
         .zip(ev.omegas)
-        .map(|(c, w)| c.norm_sqr().sqrt() * w * w)
+        .map(|(c, w)| scaled(c).sqrt() * (w * span) * (w * span))
         .sum();
-    (osc_ms > 0.0 && m2 > 0.0 && span > 0.0).then_some((osc_ms, m2))
+    (osc_ms > 0.0 && m2 > 0.0).then_some(Moments { osc_ms, m2, c_max })
 }
 
-/// Grid points over `span` that keep a grid value's shortfall below a nearby extremum within
-/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`).
-fn target_grid_len(osc_ms: f64, m2: f64, span: f64) -> usize {
-    let h_target = (8.0 * GRID_SHORTFALL_FRACTION * osc_ms.sqrt() / m2).sqrt();
-    (span / h_target).ceil().min(MAX_GRID as f64) as usize
+/// The RMS `√(mean² + Σ|c_k|²/2)`, scaled by the largest magnitude so that it neither overflows
+/// (amplitudes above ~1e154) nor underflows.
+fn rms(mean: f64, coeffs: &[Complex64]) -> f64 {
+    let s = coeffs
+        .iter()
+        .map(|c| c.re.abs().max(c.im.abs()))
+        .fold(mean.abs(), f64::max);
+    if s == 0.0 || !s.is_finite() {
+        return s;
+    }
+    let m = mean / s;
+    s * (m * m + coeffs.iter().map(|c| (c / s).norm_sqr()).sum::<f64>() / 2.0).sqrt()
+}
+
+/// Grid points over the span that keep a grid value's shortfall below a nearby extremum within
+/// [`GRID_SHORTFALL_FRACTION`] of the oscillating RMS (`h²/8 · m2 ≤ fraction · RMS`; in the
+/// scaled [`Moments`], `n = √(m̂2 / (8 · fraction · √osĉ))`).
+fn target_grid_len(mo: Moments) -> usize {
+    let n = (mo.m2 / (8.0 * GRID_SHORTFALL_FRACTION * mo.osc_ms.sqrt())).sqrt();
+    n.ceil().min(MAX_GRID as f64) as usize
 }
 
 /// The FFT size of a periodic signal's grid, from its [`grid_moments`]; `None` when it is not
 /// periodic.
-fn periodic_grid_len(ev: &Evaluator<'_>, (osc_ms, m2): (f64, f64), span: f64) -> Option<usize> {
+fn periodic_grid_len(ev: &Evaluator<'_>, mo: Moments) -> Option<usize> {
     let mults = ev.multiples?;
     let k_max = *mults.last().unwrap_or(&1) as usize;
     Some(grid_fft_size(
-        target_grid_len(osc_ms, m2, span)
+        target_grid_len(mo)
             .min(GRID_POINTS_PER_SHORTEST_PERIOD * k_max)
             .clamp(MIN_GRID, MAX_GRID),
     ))
@@ -243,21 +291,25 @@ fn periodic_grids(a: &Evaluator<'_>, b: Option<&Evaluator<'_>>, n: usize, work: 
 /// [`grid_moments`] are `moments`.
 fn signal_stats(
     ev: &Evaluator<'_>,
-    moments: Option<(f64, f64)>,
+    moments: Option<Moments>,
     span: f64,
     work: &mut GridWork,
     name: String,
 ) -> AmplitudeStats {
-    let Some((osc_ms, m2)) = moments else {
+    let Some(mo) = moments else {
         return stats_on_grid(ev, None, &[], 0.0, span, name);
     };
-    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, (osc_ms, m2), span) {
+    let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, mo) {
         Some(n) => {
             periodic_grids(ev, None, n, work);
             (span / n as f64, &work.grid)
         }
         None => {
-            let n = target_grid_len(osc_ms, m2, span).clamp(MIN_GRID, MAX_GRID);
+            // Direct sums cost grid points × harmonics: bounded by QUASI_GRID_WORK (a coarser
+            // grid only means more clusters to refine, not a less exact extremum within them).
+            let n = target_grid_len(mo)
+                .min(QUASI_GRID_WORK / ev.coeffs.len().max(1))
+                .clamp(MIN_GRID, MAX_GRID);
             let dt = span / (n - 1) as f64;
             work.grid.clear();
             work.grid.resize(n, ev.mean);
@@ -284,15 +336,15 @@ fn signal_stats(
 /// move (the grid is then not read).
 fn stats_on_grid(
     ev: &Evaluator<'_>,
-    moments: Option<(f64, f64)>,
+    moments: Option<Moments>,
     grid: &[f64],
     h: f64,
     span: f64,
     name: String,
 ) -> AmplitudeStats {
     let mean = ev.mean;
-    let rms = (mean * mean + ev.coeffs.iter().map(|c| c.norm_sqr()).sum::<f64>() / 2.0).sqrt();
-    let Some((_, m2)) = moments.filter(|_| !grid.is_empty()) else {
+    let rms = rms(mean, ev.coeffs);
+    let Some(mo) = moments.filter(|_| !grid.is_empty()) else {
         return AmplitudeStats {
             dof: name,
             mean,
@@ -306,7 +358,7 @@ fn stats_on_grid(
         };
     };
     let periodic = ev.multiples.is_some();
-    let shortfall = h * h / 8.0 * m2;
+    let shortfall = (h / span) * (h / span) / 8.0 * mo.m2 * mo.c_max;
     let (t_max, max) = refine_extremum(ev, grid, h, periodic, span, shortfall, 1.0);
     let (t_min, min_neg) = refine_extremum(ev, grid, h, periodic, span, shortfall, -1.0);
     let min = -min_neg;

@@ -14,7 +14,9 @@
 use crate::complex_lu::{inverse_norm1, lu_factor, lu_solve, norm1};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectrum};
+use crate::harmonic_solves::{solve_harmonics, Filler};
 use crate::load::LoadComponent;
+use crate::range::{self, OutOfRange, Quantity};
 use crate::signal::{amplitude_stats, AmplitudeStats, Evaluator};
 use crate::system::{DynamicStiffness, LinearSystem};
 use crate::warning::Warning;
@@ -27,16 +29,33 @@ use std::f64::consts::TAU;
 /// (the LAPACK `xGECON`/`xGESVX` convention: `rcond < ε`).
 pub const SINGULAR_RCOND: f64 = f64::EPSILON;
 
-/// Largest multiple of the common fundamental kept as "periodic": beyond it the common period is
-/// so long (more than 8192 cycles of the fundamental) that the response is treated as
-/// quasi-periodic over a window, which keeps the extremum search bounded.
-pub const MAX_PERIODIC_MULTIPLE: u64 = 8192;
+/// Largest multiple of the common fundamental kept as "periodic": beyond it (a common period of
+/// more than 2²⁴ ≈ 16.8 million cycles of the fundamental) the response is described over a
+/// window as if quasi-periodic, with a warning that says so. Nothing in the periodic path costs
+/// in proportion to the multiple (the grids are FFTs of at most 2¹⁷ points, harmonic `m` in bin
+/// `m mod n`; the extremum refinement evaluates `e^{i m ω0 t}` directly), so the cap only keeps
+/// the multiples exact integers far below 2⁵³ with room for `m · ω0 · t`. It was 8192, which
+/// made a table of 16 386 samples (8193 harmonics) or loads at 1 and 9000 rad/s quasi-periodic,
+/// 5 s to 85 s of direct sums (issue 12).
+pub const MAX_PERIODIC_MULTIPLE: u64 = 1 << 24;
+
+/// Most distinct harmonics of a quasi-periodic response. Its statistics are direct sums (no FFT
+/// applies to a window that is not a period), each extremum refinement evaluates every harmonic:
+/// measured on the 1.5 m block with its 15 output points (release build, this machine),
+/// `plinth amplitudes` takes 0.35 s with 512 harmonics, 1.4 s with 2048 and 6.6 s with 8192.
+/// A periodic response has no such limit (its grids are FFTs).
+pub const QUASI_MAX_HARMONICS: usize = 2048;
 
 /// Up to this many harmonics a time history is summed directly; above it an inverse FFT is
 /// faster. Measured (BENCHMARKS.md, "Solver"): 1024 points, 3 harmonics on 3 DOFs: direct 13 µs,
 /// FFT 18 µs; 72 harmonics on 6 DOFs: direct 513 µs, FFT 39 µs; the costs per DOF are about
 /// 1.4 ns × points × harmonics (direct) and 6 ns × points (FFT), which cross at 4 to 5 harmonics.
 pub const DIRECT_SUM_MAX_HARMONICS: usize = 4;
+
+/// Iteration cap of the SVD that diagnoses a singular K: nalgebra's implicit QR sweeps converge
+/// in a few per singular value (Golub & Van Loan, *Matrix Computations*, 4th ed., §8.6.3, about
+/// two per value); 1000 is far above that for the solver's sizes and bounds a pathological input.
+const SVD_MAX_ITERATIONS: usize = 1000;
 
 /// Options of a steady-state solve. There is no `Default`: the caller decides;
 /// [`SteadyStateOptions::standard`] gives documented sensible values.
@@ -161,168 +180,6 @@ impl Stiffness<'_> {
     }
 }
 
-/// `Z(ω)` ready to be written row-major into a buffer: constant matrices are copied once into
-/// flat row-major arrays so that filling is a tight loop.
-enum Filler<'a> {
-    Linear {
-        k: Vec<f64>,
-        m: Vec<f64>,
-        c: Vec<f64>,
-    },
-    Dynamic(&'a dyn DynamicStiffness),
-}
-
-impl<'a> Filler<'a> {
-    fn new(z: Stiffness<'a>) -> Self {
-        match z {
-            Stiffness::Linear(s) => {
-                let flat = |a: &DMatrix<f64>| {
-                    let n = a.nrows();
-                    (0..n * n).map(|ij| a[(ij / n, ij % n)]).collect()
-                };
-                Filler::Linear {
-                    k: flat(&s.stiffness),
-                    m: flat(&s.mass),
-                    c: flat(&s.damping),
-                }
-            }
-            Stiffness::Dynamic(d) => Filler::Dynamic(d),
-        }
-    }
-
-    #[inline(always)]
-    fn fill(&self, omega: f64, n: usize, out: &mut [Complex64]) {
-        match self {
-            Filler::Linear { k, m, c } => {
-                let w2 = omega * omega;
-                for (((o, k), m), c) in out[..n * n].iter_mut().zip(k).zip(m).zip(c) {
-                    *o = Complex64::new(k - w2 * m, omega * c);
-                }
-            }
-            Filler::Dynamic(z) => {
-                let m = z.at(omega);
-                for i in 0..n {
-                    for j in 0..n {
-                        out[i * n + j] = m[(i, j)];
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Result of the loop over harmonics: responses and `(ω, rcond)` of ill-conditioned solves.
-type HarmonicsOut = (Vec<HarmonicResponse>, Vec<(f64, f64)>);
-
-/// One factorisation and solve per distinct harmonic, on caller-provided buffers of size ≥ n²
-/// and ≥ n. Inlined into the size-specialised caller so that the 6-DOF block runs with known bounds.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn harmonics_loop(
-    filler: &Filler<'_>,
-    spectrum: &LoadSpectrum,
-    options: &SteadyStateOptions,
-    w0: Option<f64>,
-    n: usize,
-    a: &mut [Complex64],
-    perm: &mut [usize],
-    rhs: &mut [Complex64],
-    col: &mut [Complex64],
-    tmp: &mut [Complex64],
-) -> Result<HarmonicsOut, SolveError> {
-    let mut harmonics = Vec::with_capacity(spectrum.harmonics.len());
-    let mut ill = Vec::new();
-    for h in &spectrum.harmonics {
-        let w = h.omega_rad_s;
-        filler.fill(w, n, a);
-        let norm = if options.check_conditioning {
-            norm1(a, n)
-        } else {
-            0.0
-        };
-        if !lu_factor(a, perm, n) {
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-        }
-        let rcond = if options.check_conditioning {
-            let r = 1.0 / (norm * inverse_norm1(a, perm, n, col, tmp));
-            if r.is_nan() || r < SINGULAR_RCOND {
-                return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-            }
-            if r < options.ill_conditioning_rcond {
-                ill.push((w, r));
-            }
-            Some(r)
-        } else {
-            None
-        };
-        rhs[..n].copy_from_slice(h.force.as_slice());
-        lu_solve(a, perm, n, rhs, tmp);
-        if rhs[..n]
-            .iter()
-            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
-        {
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
-        }
-        harmonics.push(HarmonicResponse {
-            omega_rad_s: w,
-            multiple: w0.map(|w0| (w / w0).round() as u64),
-            response: DVector::from_column_slice(&rhs[..n]),
-            rcond,
-        });
-    }
-    Ok((harmonics, ill))
-}
-
-/// [`harmonics_loop`] on stack buffers for a compile-time size `N`.
-fn harmonics_fixed<const N: usize>(
-    filler: &Filler<'_>,
-    spectrum: &LoadSpectrum,
-    options: &SteadyStateOptions,
-    w0: Option<f64>,
-) -> Result<HarmonicsOut, SolveError> {
-    let zero = Complex64::new(0.0, 0.0);
-    let mut a = [[zero; N]; N];
-    let mut perm = [0usize; N];
-    let (mut rhs, mut col, mut tmp) = ([zero; N], [zero; N], [zero; N]);
-    harmonics_loop(
-        filler,
-        spectrum,
-        options,
-        w0,
-        N,
-        a.as_flattened_mut(),
-        &mut perm,
-        &mut rhs,
-        &mut col,
-        &mut tmp,
-    )
-}
-
-/// All harmonic solves: size-specialised for the rigid block's 6 DOFs (on soil or piles: the
-/// models that are swept over G, a hundred solves per edit), heap buffers otherwise. Each
-/// specialisation is about 9 KB of the browser build, so the other sizes, solved once per edit,
-/// take the general loop.
-fn solve_harmonics(
-    filler: &Filler<'_>,
-    spectrum: &LoadSpectrum,
-    options: &SteadyStateOptions,
-    w0: Option<f64>,
-    n: usize,
-) -> Result<HarmonicsOut, SolveError> {
-    match n {
-        6 => harmonics_fixed::<6>(filler, spectrum, options, w0),
-        _ => {
-            let zero = Complex64::new(0.0, 0.0);
-            let mut a = vec![zero; n * n];
-            let mut perm = vec![0usize; n];
-            let (mut rhs, mut col, mut tmp) = (vec![zero; n], vec![zero; n], vec![zero; n]);
-            harmonics_loop(
-                filler, spectrum, options, w0, n, &mut a, &mut perm, &mut rhs, &mut col, &mut tmp,
-            )
-        }
-    }
-}
-
 /// Steady state of any `Z(ω)` under the given loads; DOFs are named `x1 … xn`.
 pub fn steady_state(
     z: &dyn DynamicStiffness,
@@ -378,12 +235,12 @@ pub fn common_period(
         );
     }
     let longest_s = TAU / fundamentals[0];
-    let w0 = common_fundamental(
+    let commensurate = common_fundamental(
         &fundamentals,
         options.commensurate_rel_tol,
         options.max_period_denominator,
-    )
-    .filter(|w0| {
+    );
+    let w0 = commensurate.filter(|w0| {
         spectrum.harmonics.iter().all(|h| {
             let m = (h.omega_rad_s / w0).round();
             m >= 1.0
@@ -412,6 +269,7 @@ pub fn common_period(
                     commensurate_rel_tol: options.commensurate_rel_tol,
                     max_denominator: options.max_period_denominator,
                     max_multiple: MAX_PERIODIC_MULTIPLE,
+                    common_period_too_long: commensurate.is_some(),
                     window_s: window,
                     window_given: options.window_s.is_some(),
                 }),
@@ -428,7 +286,17 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
         .filter(|(f, _)| **f != 0.0)
         .map(|(_, n)| n.as_str())
         .collect();
-    let svd = k.clone().svd(false, true);
+    // K is finite here (checked by the caller): nalgebra's SVD does not return on non-finite
+    // input. Its iterations are capped too, so the diagnosis terminates on any matrix.
+    let Some(svd) = k
+        .clone()
+        .try_svd(false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+    else {
+        return format!(
+            "the mean load acts on {}; the rank of K could not be found",
+            loaded.join(", ")
+        );
+    };
     let s_max = svd.singular_values.max();
     let tol = n as f64 * f64::EPSILON * s_max;
     let rank = svd.singular_values.iter().filter(|s| **s > tol).count();
@@ -480,6 +348,46 @@ pub fn solve_spectrum(
     }
     let mut warnings = Vec::new();
     let (period, warning) = common_period(spectrum, options);
+    if !(range::in_range(period.period_s) && period.period_s > 0.0) {
+        // ω = 1e-308 rad/s: a period of 6e308 s, infinite in f64.
+        return Err(OutOfRange::new(Quantity::Period).into());
+    }
+    if period.kind == PeriodKind::QuasiPeriodic && spectrum.harmonics.len() > QUASI_MAX_HARMONICS {
+        return Err(SolveError::Invalid(vec![InputProblem::new(
+            "loads",
+            format!(
+                "the load periods are not rational multiples of each other, and a response that never repeats can be described with at most {QUASI_MAX_HARMONICS} distinct harmonics (these loads have {}): keep fewer harmonics of each table, or give periods that are rational multiples",
+                spectrum.harmonics.len()
+            ),
+        )]));
+    }
+    let work = (spectrum.harmonics.len() as u64).saturating_mul((n as u64).pow(3));
+    if work > crate::limits::MAX_SOLVE_WORK {
+        return Err(SolveError::Invalid(vec![InputProblem::new(
+            "loads",
+            format!(
+                "{} load harmonics on {n} DOFs need too many complex solves (harmonics × DOFs³ may be at most {}); keep fewer table harmonics",
+                spectrum.harmonics.len(),
+                crate::limits::MAX_SOLVE_WORK
+            ),
+        )]));
+    }
+    if let Stiffness::Dynamic(d) = z {
+        let mut elements = 0usize;
+        for h in &spectrum.harmonics {
+            elements = elements.saturating_add(d.evaluation_cost(h.omega_rad_s));
+            if elements > crate::novak::FE_MAX_TOTAL_ELEMENTS {
+                return Err(SolveError::Invalid(vec![InputProblem::new(
+                    "piles.impedance",
+                    format!(
+                        "frequency-dependent impedances at the {} load harmonics need more than {} finite elements of the piles in all; use constant impedances, fewer table harmonics, or shorter piles",
+                        spectrum.harmonics.len(),
+                        crate::novak::FE_MAX_TOTAL_ELEMENTS
+                    ),
+                )]));
+            }
+        }
+    }
     warnings.extend(warning);
     let zero = Complex64::new(0.0, 0.0);
     let mut a = vec![zero; n * n];
@@ -498,6 +406,9 @@ pub fn solve_spectrum(
             for j in 0..n {
                 a[i * n + j] = Complex64::new(k_real[(i, j)], 0.0);
             }
+        }
+        if !range::scale_in_range(k_real.iter()) {
+            return Err(OutOfRange::new(Quantity::Stiffness).into());
         }
         let norm = norm1(&a, n);
         let ok = lu_factor(&mut a, &mut perm, n);
@@ -518,7 +429,11 @@ pub fn solve_spectrum(
             *r = Complex64::new(*f, 0.0);
         }
         lu_solve(&a, &perm, n, &mut rhs, &mut tmp);
-        DVector::from_iterator(n, rhs.iter().map(|c| c.re))
+        let x = DVector::from_iterator(n, rhs.iter().map(|c| c.re));
+        if !range::scale_in_range(x.iter()) {
+            return Err(OutOfRange::new(Quantity::StaticResponse).into());
+        }
+        x
     };
 
     let w0 = period.fundamental_omega_rad_s;

@@ -10,6 +10,7 @@ mod pile_case;
 mod pile_novak;
 mod pile_plane_strain;
 mod robust_format;
+mod robust_numerics;
 mod solver_analysis;
 mod solver_case_format;
 mod solver_integrator;

@@ -42,6 +42,7 @@ use crate::block::{BlockGeometry, BlockModel, LoadDirection};
 use crate::error::InputProblem;
 use crate::load::TimeLaw;
 use crate::mass::{MassProperties, Part, DEFAULT_CONCRETE_DENSITY_KG_M3};
+use crate::range::{in_range, scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -165,7 +166,7 @@ fn positive(v: f64, field: &str, unit: &str, problems: &mut Vec<InputProblem>) {
     if !(v.is_finite() && v > 0.0) {
         problems.push(InputProblem::new(
             field,
-            format!("must be positive (got {v} {unit})"),
+            format!("must be positive (got {} {unit})", crate::number::short(v)),
         ));
     }
 }
@@ -221,6 +222,41 @@ pub struct ValidBlock {
     pub loads: Vec<PlacedLoad>,
     /// The case's extra output points `(name, position in m)`.
     pub points: Vec<(String, Vector3<f64>)>,
+    /// The case's numeric inputs by dotted path, to name the inputs responsible when a derived
+    /// quantity leaves the representable range ([`crate::range`]).
+    pub inputs: Inputs,
+}
+
+/// The numeric inputs of the block part, by dotted path.
+fn block_inputs(c: &BlockParts<'_>) -> Inputs {
+    let mut inputs = Inputs::none();
+    for (i, u) in c.units.iter().enumerate() {
+        inputs.push(format!("units[{i}].mass"), u.mass);
+        inputs.push_all(&format!("units[{i}].position"), &u.position);
+        for (r, row) in u.inertia.iter().flatten().enumerate() {
+            inputs.push_all(&format!("units[{i}].inertia[{r}]"), row);
+        }
+    }
+    let b = c.block;
+    inputs.push("block.size_x", b.size_x);
+    inputs.push("block.size_y", b.size_y);
+    inputs.push("block.depth", b.depth);
+    inputs.push_all("block.centre", &b.centre);
+    inputs.push_opt("block.mass", b.mass);
+    inputs.push_opt("block.density", b.density);
+    inputs.push("soil.shear_modulus", c.soil.shear_modulus);
+    inputs.push("soil.poisson_ratio", c.soil.poisson_ratio);
+    inputs.push("soil.density", c.soil.density);
+    for (i, l) in c.loads.iter().enumerate() {
+        if let Some(PointRef::Coordinates(p)) = &l.point {
+            inputs.push_all(&format!("loads[{i}].point"), p);
+        }
+        l.law.inputs(&format!("loads[{i}].law"), &mut inputs);
+    }
+    for (i, p) in c.points.iter().enumerate() {
+        inputs.push_all(&format!("points[{i}].position"), &p.position);
+    }
+    inputs
 }
 
 /// A load component at its point of application (case coordinates).
@@ -380,6 +416,12 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         finite3(&p.position, &format!("{f}.position"), &mut problems);
         points.push((p.name.clone(), Vector3::from(p.position)));
     }
+    crate::limits::check_counts(
+        c.loads.len(),
+        loads.iter().map(|l| &l.law),
+        c.points.len(),
+        &mut problems,
+    );
 
     if !problems.is_empty() {
         return Err(problems);
@@ -414,16 +456,31 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         neglect_products_of_inertia: c.neglect_products_of_inertia,
         soil_inertia_axes: s.inertia_axes,
     };
+    let inputs = block_inputs(&c);
     let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {
+        if model.parts().iter().any(|p| !in_range(p.mass_kg)) {
+            return Err(vec![OutOfRange::new(Quantity::Mass).named(&inputs).into()]);
+        }
         return Err(vec![InputProblem::new(
             "block.mass",
             "the total mass must be positive",
         )]);
     };
+    // Masses, positions and sizes valid one by one can still overflow the mass properties
+    // (Σ m·z, Σ m·d²) or make them vanish: checked here, once, before any load is moved to the
+    // C.G. with them (crate::range).
+    let mp = &mass_properties;
+    if !(in_range(mp.total_mass_kg)
+        && scale_in_range(mp.cg_m.iter())
+        && scale_in_range(mp.inertia_kg_m2.iter()))
+    {
+        return Err(vec![OutOfRange::new(Quantity::Mass).named(&inputs).into()]);
+    }
     Ok(ValidBlock {
         model,
         mass_properties,
         loads,
         points,
+        inputs,
     })
 }

@@ -16,6 +16,7 @@
 use super::law::{check_format_version, LawSpec};
 use crate::error::InputProblem;
 use crate::load::LoadComponent;
+use crate::range::{scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::system::LinearSystem;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -81,7 +82,7 @@ fn matrix(
             if !v.is_finite() {
                 problems.push(InputProblem::new(
                     format!("{field}[{i}][{j}]"),
-                    format!("must be a finite number (got {v})"),
+                    format!("must be a finite number (got {})", crate::number::short(*v)),
                 ));
             } else if i < n && j < n {
                 m[(i, j)] = *v;
@@ -113,6 +114,17 @@ impl GeneralCase {
         check_format_version(self.version, "version", &mut problems);
         let names = self.names();
         let n = names.len();
+        if n > crate::limits::MAX_DOFS {
+            // Before any n × n matrix is built.
+            problems.push(InputProblem::new(
+                "mass",
+                format!(
+                    "a general system may have at most {} DOFs (got {n})",
+                    crate::limits::MAX_DOFS
+                ),
+            ));
+            return Err(problems);
+        }
         if n == 0 {
             problems.push(InputProblem::new(
                 "mass",
@@ -163,10 +175,44 @@ impl GeneralCase {
                 Err(p) => problems.extend(p),
             }
         }
+        crate::limits::check_counts(
+            self.loads.len(),
+            loads.iter().map(|l| &l.law),
+            0,
+            &mut problems,
+        );
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        let mut inputs = Inputs::none();
+        for (name, m) in [
+            ("mass", &self.mass),
+            ("damping", &self.damping),
+            ("stiffness", &self.stiffness),
+        ] {
+            for (i, row) in m.iter().enumerate() {
+                inputs.push_all(&format!("{name}[{i}]"), row);
+            }
+        }
+        for (i, l) in self.loads.iter().enumerate() {
+            l.law.inputs(&format!("loads[{i}].law"), &mut inputs);
+        }
+        // Entries finite one by one may still be too large or too small for the solves
+        // (crate::range): each matrix's scale is checked here.
+        for (q, m) in [
+            (Quantity::Mass, &mass),
+            (Quantity::Damping, &damping),
+            (Quantity::Stiffness, &stiffness),
+        ] {
+            if !scale_in_range(m.iter()) {
+                problems.push(OutOfRange::new(q).named(&inputs).into());
+            }
+        }
         if !problems.is_empty() {
             return Err(problems);
         }
         Ok(ValidGeneral {
+            inputs,
             system: LinearSystem {
                 dof_names: names,
                 mass,
@@ -185,4 +231,6 @@ pub struct ValidGeneral {
     pub system: LinearSystem,
     /// The load components (patterns on the DOFs).
     pub loads: Vec<LoadComponent>,
+    /// The case's numeric inputs by dotted path ([`crate::range`]).
+    pub inputs: Inputs,
 }

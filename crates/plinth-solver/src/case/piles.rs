@@ -212,7 +212,8 @@ impl GridSpec {
                 problems.push(InputProblem::new(
                     f,
                     format!(
-                        "must be positive with more than one pile in that direction (got {s} m)"
+                        "must be positive with more than one pile in that direction (got {} m)",
+                        crate::number::short(s)
                     ),
                 ));
                 ok = false;
@@ -396,7 +397,10 @@ impl PileCase {
                 if !(value.is_finite() && ok(value)) {
                     problems.push(InputProblem::new(
                         path,
-                        format!("must be {rule} (got {value} {unit})"),
+                        format!(
+                            "must be {rule} (got {} {unit})",
+                            crate::number::short(value)
+                        ),
                     ));
                 }
                 value
@@ -493,7 +497,10 @@ impl PileCase {
         if !(p.soil_damping_ratio.is_finite() && p.soil_damping_ratio >= 0.0) {
             problems.push(InputProblem::new(
                 "piles.soil_damping_ratio",
-                format!("must be at least 0 (got {})", p.soil_damping_ratio),
+                format!(
+                    "must be at least 0 (got {})",
+                    crate::number::short(p.soil_damping_ratio)
+                ),
             ));
         }
         if !(p.reference_a0.is_finite() && p.reference_a0 > 0.0) {
@@ -531,6 +538,7 @@ impl PileCase {
             .as_ref()
             .map_or_else(Vector3::zeros, |b| b.mass_properties.cg_m);
         let piles = self.piles_si(cg, &mut problems);
+        crate::error::dedup_problems(&mut problems);
         let Some(block) = block else {
             return Err(problems);
         };
@@ -538,6 +546,39 @@ impl PileCase {
             return Err(problems);
         }
         let (piles, origins) = piles.into_iter().unzip();
+        let mut block = block;
+        let (inputs, p) = (&mut block.inputs, &self.piles);
+        let d = &p.properties;
+        for (k, v) in [
+            ("radius", d.radius),
+            ("length", d.length),
+            ("youngs_modulus", d.youngs_modulus),
+            ("poisson_ratio", d.poisson_ratio),
+            ("density", d.density),
+        ] {
+            inputs.push_opt(format!("piles.properties.{k}"), v);
+        }
+        for (i, e) in p.layout.iter().enumerate() {
+            let f = format!("piles.layout[{i}]");
+            inputs.push_all(&format!("{f}.position"), &e.position);
+            for (k, v) in [
+                ("radius", e.radius),
+                ("length", e.length),
+                ("youngs_modulus", e.youngs_modulus),
+                ("poisson_ratio", e.poisson_ratio),
+                ("density", e.density),
+            ] {
+                inputs.push_opt(format!("{f}.{k}"), v);
+            }
+        }
+        if let Some(g) = &p.grid {
+            inputs.push("piles.grid.spacing_x", g.spacing_x);
+            inputs.push("piles.grid.spacing_y", g.spacing_y);
+            inputs.push_all("piles.grid.centre", &g.centre);
+        }
+        inputs.push_opt("piles.head_z", p.head_z);
+        inputs.push("piles.soil_damping_ratio", p.soil_damping_ratio);
+        inputs.push("piles.reference_a0", p.reference_a0);
         Ok(ValidPiles {
             block,
             piles,
