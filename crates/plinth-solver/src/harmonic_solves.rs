@@ -115,24 +115,9 @@ fn harmonics_loop(
         rhs[..n].copy_from_slice(h.force.as_slice());
         lu_solve(a, perm, n, rhs, tmp);
         if !response_in_range(&rhs[..n]) {
-            // Singular (a resonance) or well conditioned with a response out of range: tell
-            // them apart by the condition number, estimated here if the options skipped it.
-            let r = match rcond {
-                Some(r) => r,
-                None => {
-                    filler.fill(w, n, a);
-                    let norm = norm1(a, n);
-                    if lu_factor(a, perm, n) {
-                        1.0 / (norm * inverse_norm1(a, perm, n, col, tmp))
-                    } else {
-                        0.0
-                    }
-                }
-            };
-            if r >= SINGULAR_RCOND {
-                return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
-            }
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+            return Err(diagnose_response_out_of_range(
+                filler, w, n, rcond, a, perm, col, tmp,
+            ));
         }
         harmonics.push(HarmonicResponse {
             omega_rad_s: w,
@@ -142,6 +127,41 @@ fn harmonics_loop(
         });
     }
     Ok((harmonics, ill))
+}
+
+/// Why a harmonic's response left the range: singular (a resonance) or well conditioned with a
+/// response out of range, told apart by the condition number, estimated here if the options
+/// skipped it. Rare, so kept out of line: inlined, it doubled the size-specialised loop.
+#[inline(never)]
+#[cold]
+#[allow(clippy::too_many_arguments)]
+fn diagnose_response_out_of_range(
+    filler: &Filler<'_>,
+    w: f64,
+    n: usize,
+    rcond: Option<f64>,
+    a: &mut [Complex64],
+    perm: &mut [usize],
+    col: &mut [Complex64],
+    tmp: &mut [Complex64],
+) -> SolveError {
+    let r = match rcond {
+        Some(r) => r,
+        None => {
+            filler.fill(w, n, a);
+            let norm = norm1(a, n);
+            if lu_factor(a, perm, n) {
+                1.0 / (norm * inverse_norm1(a, perm, n, col, tmp))
+            } else {
+                0.0
+            }
+        }
+    };
+    if r >= SINGULAR_RCOND {
+        OutOfRange::new(Quantity::HarmonicResponse).into()
+    } else {
+        SolveError::SingularHarmonic { omega_rad_s: w }
+    }
 }
 
 /// Whether a complex response is finite with a scale in range ([`crate::range`]).
