@@ -24,12 +24,13 @@ fn value<T: std::str::FromStr>(args: &[String], i: usize, flag: &str) -> Result<
 fn print_summary(s: &Summary, first_seed: u64) {
     let rate = s.jobs as f64 / s.elapsed.as_secs_f64().max(1e-9);
     println!(
-        "{} jobs in {:.0} s ({rate:.0}/s) from seed {first_seed}: {} cases solved, {} refused in words, {} page-parser jobs, {} failed ({} distinct)",
+        "{} jobs in {:.0} s ({rate:.0}/s) from seed {first_seed}: {} cases solved, {} refused in words, {} page-parser and {} command-line jobs, {} failed ({} distinct)",
         s.jobs,
         s.elapsed.as_secs_f64(),
         s.solved,
         s.refused,
         s.page_jobs,
+        s.cli_jobs,
         s.failed,
         s.findings.len()
     );

@@ -114,7 +114,10 @@ pub fn jargon_in(message: &str) -> Option<String> {
     if let Some(j) = JARGON.iter().find(|j| message.contains(**j)) {
         return Some(format!("says `{j}`"));
     }
-    let words = message.split(|c: char| !c.is_ascii_alphanumeric());
+    // What the user typed may be quoted back as it was (`inf` is not a number); the message's
+    // own words and numbers are outside the quotes.
+    let own = unquoted(message);
+    let words = own.split(|c: char| !c.is_ascii_alphanumeric());
     if let Some(w) = words
         .clone()
         .find(|w| matches!(*w, "NaN" | "inf" | "Infinity" | "nan"))
@@ -129,6 +132,21 @@ pub fn jargon_in(message: &str) -> Option<String> {
         return Some("writes a number of more than 24 digits".into());
     }
     None
+}
+
+/// `message` without its quoted parts (between backticks or double quotes).
+fn unquoted(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut quote: Option<char> = None;
+    for c in message.chars() {
+        match quote {
+            Some(q) if c == q => quote = None,
+            Some(_) => {}
+            None if c == '`' || c == '"' => quote = Some(c),
+            None => out.push(c),
+        }
+    }
+    out
 }
 
 fn check_problems(problems: &[InputProblem]) -> Verdict {
@@ -274,6 +292,8 @@ mod tests {
             ),
             ("the period is infinite", false),
             ("got inf", true),
+            ("`inf` is not a number", false),
+            ("must be a number, not the text \"NaN\"", false),
             ("got 1000000000000000000000000000000000000", true),
             ("invalid type: string \"x\", expected f64", true),
         ];

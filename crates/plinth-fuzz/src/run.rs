@@ -2,12 +2,13 @@
 //! findings grouped by kind and message, the slowest job kept.
 //!
 //! Job `seed` is a mutated case ([`crate::mutate`]) judged by [`crate::oracle`], except one in
-//! [`PAGE_EVERY`], which exercises the page's parsers ([`crate::page`]). A job that overruns its
+//! [`PAGE_EVERY`], which exercises the page's parsers ([`crate::page`]), and one in
+//! [`CLI_EVERY`], which runs the command line ([`crate::cli`]). A job that overruns its
 //! budget is a hang: its thread cannot be stopped, so the campaign ends there (the finding is
 //! what matters) and the thread is left behind.
 
 use crate::oracle::{self, Failure, Stages, Verdict};
-use crate::{mutate, page};
+use crate::{cli, mutate, page};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::panic::{self, AssertUnwindSafe};
@@ -18,6 +19,8 @@ use std::time::{Duration, Instant};
 
 /// One job in this many exercises the page's parsers instead of a case.
 pub const PAGE_EVERY: u64 = 16;
+/// One job in this many runs the `plinth` command line (in-process) instead of a case.
+pub const CLI_EVERY: u64 = 16;
 /// One case in this many also runs the G sweep (page shortcuts and CLI plain path).
 pub const SWEEP_EVERY: u64 = 8;
 /// One case in this many also runs the time-integration cross-check (`--verify`).
@@ -64,6 +67,8 @@ pub struct Summary {
     pub refused: u64,
     /// Jobs of the page's parsers.
     pub page_jobs: u64,
+    /// Jobs of the command line.
+    pub cli_jobs: u64,
     /// Distinct failures, first seen first.
     pub findings: Vec<Finding>,
     /// Jobs that failed, in all.
@@ -76,11 +81,29 @@ pub struct Summary {
     pub ended_by_hang: bool,
 }
 
+/// What job `seed` is made of, without running it: its input and how it was made (for a job
+/// that panicked or hung).
+fn input(seed: u64) -> (String, String) {
+    if seed % PAGE_EVERY == PAGE_EVERY - 1 {
+        ("(random text: replay the seed)".into(), "page parsers".into())
+    } else if seed % CLI_EVERY == CLI_EVERY - 2 {
+        let (args, case) = cli::command_line(seed);
+        (format!("plinth {}  <<< {case}", args.join(" ")), "command line".into())
+    } else {
+        let g = mutate::case(seed);
+        (g.text, g.recipe)
+    }
+}
+
 /// The job `seed`: its verdict, the input tried and how it was made.
 pub fn job(seed: u64) -> (Verdict, String, String) {
     if seed % PAGE_EVERY == PAGE_EVERY - 1 {
         let (verdict, text) = page::check(seed);
         return (verdict, text, "page parsers".into());
+    }
+    if seed % CLI_EVERY == CLI_EVERY - 2 {
+        let (verdict, line) = cli::check(seed);
+        return (verdict, line, "command line".into());
     }
     let generated = mutate::case(seed);
     let stages = Stages {
@@ -132,12 +155,7 @@ pub fn job_caught(seed: u64) -> (Verdict, String, String) {
         Ok(result) => result,
         Err(_) => {
             let message = caught.unwrap_or_else(|| "(no message)".into());
-            let (text, recipe) = if seed % PAGE_EVERY == PAGE_EVERY - 1 {
-                (String::new(), "page parsers".into())
-            } else {
-                let g = mutate::case(seed);
-                (g.text, g.recipe)
-            };
+            let (text, recipe) = input(seed);
             (Verdict::Failed(Failure::Panic(message)), text, recipe)
         }
     }
@@ -234,8 +252,10 @@ pub fn run(campaign: &Campaign, mut progress: impl FnMut(&Summary)) -> Summary {
                 if summary.slowest.is_none_or(|(_, t)| took > t) {
                     summary.slowest = Some((seed, took));
                 }
-                if recipe == "page parsers" {
-                    summary.page_jobs += 1;
+                match recipe.as_str() {
+                    "page parsers" => summary.page_jobs += 1,
+                    "command line" => summary.cli_jobs += 1,
+                    _ => {}
                 }
                 match verdict {
                     Verdict::Solved => summary.solved += 1,
@@ -252,12 +272,7 @@ pub fn run(campaign: &Campaign, mut progress: impl FnMut(&Summary)) -> Summary {
         });
         if let Some((seed, _)) = hung {
             shared.stop.store(true, Ordering::Relaxed);
-            let (text, recipe) = if seed % PAGE_EVERY == PAGE_EVERY - 1 {
-                (String::new(), "page parsers".into())
-            } else {
-                let g = mutate::case(seed);
-                (g.text, g.recipe)
-            };
+            let (text, recipe) = input(seed);
             record(
                 &mut summary,
                 seed,
