@@ -8,7 +8,13 @@ use rand::rngs::Xoshiro256PlusPlus;
 use rand::{RngExt, SeedableRng};
 
 const COMMANDS: [&str; 7] = [
-    "solve", "amplitudes", "report", "sweep", "presets", "preset", "frobnicate",
+    "solve",
+    "amplitudes",
+    "report",
+    "sweep",
+    "presets",
+    "preset",
+    "frobnicate",
 ];
 
 const FLAGS: [&str; 8] = [
@@ -58,8 +64,14 @@ const PARAMS: [&str; 9] = [
 ];
 
 fn values_list(rng: &mut Xoshiro256PlusPlus) -> String {
-    let n = if rng.random_bool(0.02) { 1001 } else { rng.random_range(0..5) };
-    let pool = ["5e7", "1e8", "0", "-1", "1e308", "1e-300", "2", "3.5", "x", "1e400"];
+    let n = if rng.random_bool(0.02) {
+        1001
+    } else {
+        rng.random_range(0..5)
+    };
+    let pool = [
+        "5e7", "1e8", "0", "-1", "1e308", "1e-300", "2", "3.5", "x", "1e400",
+    ];
     (0..n)
         .map(|_| pool[rng.random_range(0..pool.len())])
         .collect::<Vec<_>>()
@@ -122,7 +134,11 @@ pub fn check(seed: u64) -> (Verdict, String) {
         );
     }
     // Messages: the lines before the usage text.
-    for line in outcome.stderr.lines().take_while(|l| !l.starts_with("usage:")) {
+    for line in outcome
+        .stderr
+        .lines()
+        .take_while(|l| !l.starts_with("usage:"))
+    {
         if let Some(why) = jargon_in(line) {
             return (
                 Verdict::Failed(Failure::Unclear(format!("{why}: {line}"))),
@@ -133,7 +149,14 @@ pub fn check(seed: u64) -> (Verdict, String) {
     let verdict = if outcome.code == 0 {
         Verdict::Solved
     } else {
-        Verdict::Refused(outcome.stderr.lines().next().unwrap_or_default().to_string())
+        Verdict::Refused(
+            outcome
+                .stderr
+                .lines()
+                .next()
+                .unwrap_or_default()
+                .to_string(),
+        )
     };
     (verdict, shown)
 }

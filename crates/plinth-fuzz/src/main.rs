@@ -1,13 +1,15 @@
 //! `plinth-fuzz`: a long fuzzing campaign from the command line (`cargo xtask fuzz` runs it),
 //! or one job replayed by its seed.
 
+use plinth_fuzz::mutate;
 use plinth_fuzz::run::{self, Campaign, Summary};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 const USAGE: &str = "usage: plinth-fuzz [--minutes M] [--jobs N] [--seed S] [--threads T] [--budget-s B] [--out DIR]
-       plinth-fuzz --replay SEED
+       plinth-fuzz --replay SEED     (run one job again and show its verdict)
+       plinth-fuzz --input SEED      (print a case job's input, for a regression file)
   --minutes M   stop starting jobs after M minutes (default 1)
   --jobs N      stop after N jobs (default: no limit)
   --seed S      first job's seed (default: from the clock, printed)
@@ -64,6 +66,12 @@ fn real_main(args: &[String]) -> Result<ExitCode, String> {
     let mut i = 0;
     while i < args.len() {
         match args[i].as_str() {
+            "--input" => {
+                // Only the job's input: for a regression file (`--input SEED > case.json`).
+                let s: u64 = value(args, i, "--input")?;
+                print!("{}", mutate::case(s).text);
+                return Ok(ExitCode::SUCCESS);
+            }
             "--replay" => {
                 let s: u64 = value(args, i, "--replay")?;
                 let (verdict, text, recipe) = run::job_caught(s);
@@ -119,8 +127,10 @@ fn real_main(args: &[String]) -> Result<ExitCode, String> {
     if let Some((seed, took)) = summary.slowest {
         println!("slowest job: seed {seed}, {:.2} s", took.as_secs_f64());
     }
-    if let Some(mb) = peak_memory_mb() {
-        println!("peak memory: {mb:.0} MB");
+    if let Some((seed, mb)) = summary.hungriest {
+        println!("largest peak memory of one job: seed {seed}, {mb:.0} MB");
+    } else if let Some(mb) = peak_memory_mb() {
+        println!("peak memory of the process (all threads): {mb:.0} MB");
     }
     if summary.findings.is_empty() {
         return Ok(ExitCode::SUCCESS);

@@ -83,12 +83,11 @@ pub fn case(seed: u64) -> Generated {
         let what = mutate(&mut rng, &mut doc, &path, &mut duplicate);
         recipe.push(format!("{} {what}", display(&path)));
     }
-    let mut text = if rng.random_bool(0.5) {
-        serde_json::to_string(&doc)
-    } else {
-        serde_json::to_string_pretty(&doc)
+    // Pretty-printed half of the time, unless deep nesting would make its indentation huge.
+    let mut text = serde_json::to_string(&doc).unwrap_or_default();
+    if rng.random_bool(0.5) && text.len() < 1_000_000 {
+        text = serde_json::to_string_pretty(&doc).unwrap_or_default();
     }
-    .unwrap_or_default();
     if let Some(at) = duplicate {
         // The marker key becomes a second copy of the object's first key.
         text = text.replacen(&format!("\"{DUP_MARK}"), "\"", 1);
@@ -234,6 +233,10 @@ fn mutate(
             Value::Array(a) if !a.is_empty() => {
                 let n = [2usize, 100, 1000, 10_000, 20_000][rng.random_range(0..5)];
                 let n = if rng.random_bool(0.01) { 100_000 } else { n };
+                // At most about 4 MB of text: a list of deep values grown 20 000 times is a
+                // gigabyte, which tests the generator, not the tool.
+                let entry = serde_json::to_string(&a[0]).map_or(1, |t| t.len() + 1);
+                let n = n.min(4_000_000 / entry).max(a.len());
                 let first = a.len();
                 let mut i = 0;
                 while a.len() < n {

@@ -303,14 +303,14 @@ mod tests {
     }
 
     #[test]
-    fn every_preset_solves() {
+    fn every_preset_solves_with_every_stage() {
         for name in plinth_solver::presets::names() {
             let text = plinth_solver::presets::get(name).expect("a preset");
             let verdict = check(
                 text,
                 Stages {
-                    sweep: false,
-                    verify: false,
+                    sweep: true,
+                    verify: true,
                 },
             );
             assert!(

@@ -77,6 +77,9 @@ pub struct Summary {
     pub elapsed: Duration,
     /// The slowest job: its seed and time.
     pub slowest: Option<(u64, Duration)>,
+    /// The job with the highest peak memory and that peak (MB): measured on one thread only
+    /// (Linux's peak resident size of the process, reset after each job), else `None`.
+    pub hungriest: Option<(u64, f64)>,
     /// Whether the campaign ended at a hang.
     pub ended_by_hang: bool,
 }
@@ -85,10 +88,16 @@ pub struct Summary {
 /// that panicked or hung).
 fn input(seed: u64) -> (String, String) {
     if seed % PAGE_EVERY == PAGE_EVERY - 1 {
-        ("(random text: replay the seed)".into(), "page parsers".into())
+        (
+            "(random text: replay the seed)".into(),
+            "page parsers".into(),
+        )
     } else if seed % CLI_EVERY == CLI_EVERY - 2 {
         let (args, case) = cli::command_line(seed);
-        (format!("plinth {}  <<< {case}", args.join(" ")), "command line".into())
+        (
+            format!("plinth {}  <<< {case}", args.join(" ")),
+            "command line".into(),
+        )
     } else {
         let g = mutate::case(seed);
         (g.text, g.recipe)
@@ -181,6 +190,21 @@ fn signature(f: &Failure) -> String {
     )
 }
 
+/// The process's peak resident memory since the last call (MB), where Linux tells it: read
+/// from `/proc/self/status`, then reset through `/proc/self/clear_refs`.
+fn take_peak_memory_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb: f64 = status
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))?
+        .split_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()?;
+    std::fs::write("/proc/self/clear_refs", "5").ok()?;
+    Some(kb / 1024.0)
+}
+
 struct Shared {
     next: AtomicU64,
     stop: AtomicBool,
@@ -218,7 +242,12 @@ pub fn run(campaign: &Campaign, mut progress: impl FnMut(&Summary)) -> Summary {
             *shared.running[w].lock().unwrap_or_else(|e| e.into_inner()) = Some((seed, began));
             let result = job_caught(seed);
             *shared.running[w].lock().unwrap_or_else(|e| e.into_inner()) = None;
-            if tx.send((seed, began.elapsed(), result)).is_err() {
+            let peak = if threads == 1 {
+                take_peak_memory_mb()
+            } else {
+                None
+            };
+            if tx.send((seed, began.elapsed(), peak, result)).is_err() {
                 break;
             }
         }));
@@ -247,8 +276,13 @@ pub fn run(campaign: &Campaign, mut progress: impl FnMut(&Summary)) -> Summary {
         };
     loop {
         match rx.recv_timeout(Duration::from_millis(100)) {
-            Ok((seed, took, (verdict, text, recipe))) => {
+            Ok((seed, took, peak, (verdict, text, recipe))) => {
                 summary.jobs += 1;
+                if let Some(mb) = peak {
+                    if summary.hungriest.is_none_or(|(_, m)| mb > m) {
+                        summary.hungriest = Some((seed, mb));
+                    }
+                }
                 if summary.slowest.is_none_or(|(_, t)| took > t) {
                     summary.slowest = Some((seed, took));
                 }

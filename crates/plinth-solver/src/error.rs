@@ -1,6 +1,18 @@
 //! Typed errors: input problems that name their field, and numerical failures of a solve.
 
 use crate::range::OutOfRange;
+
+/// The most characters of a user's own text (a name, a key, a value) a message quotes back.
+pub const MAX_QUOTED_CHARS: usize = 40;
+
+/// `text` as a message quotes it back: whole up to [`MAX_QUOTED_CHARS`] characters, else its
+/// start and `…`, so a message stays a sentence whatever was typed.
+pub fn clip(text: &str) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(MAX_QUOTED_CHARS) {
+        Some((at, _)) => format!("{}…", &text[..at]).into(),
+        None => text.into(),
+    }
+}
 use std::fmt;
 
 /// One thing wrong with the input, located by a dotted path into the case JSON.

@@ -102,6 +102,10 @@ fn harmonics_loop(
         }
         let rcond = if options.check_conditioning {
             let r = 1.0 / (norm * inverse_norm1(a, perm, n, col, tmp));
+            if r.is_infinite() {
+                // ‖Z‖·‖Z⁻¹‖ underflowed: Z's entries are beyond the range computed in.
+                return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
+            }
             if r.is_nan() || r < SINGULAR_RCOND {
                 return Err(SolveError::SingularHarmonic { omega_rad_s: w });
             }

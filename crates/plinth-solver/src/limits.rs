@@ -41,6 +41,12 @@ pub fn check_counts<'a>(
     }
 }
 
+/// The largest case text (bytes): 16 MB. The largest tables and pile layouts the other limits
+/// accept are a few MB of JSON (65 536 values of 25 characters: 1.6 MB; 10 000 piles: about
+/// 1 MB); a 15 MB case (a table of 800 000 values, refused) took 0.2 s and 89 MB here, and a 124 MB case had peaked at
+/// 2.2 GB before any other limit applied.
+pub const MAX_CASE_TEXT_BYTES: usize = 16_000_000;
+
 /// Most samples of one load table. Measured: the 1.5 m block under one table of 65 536 samples
 /// (32 768 harmonics) solves in 0.5 s and 110 MB (`plinth amplitudes`), 131 072 samples in 1.1 s
 /// and 215 MB; real crank-angle tables have tens to a few thousand rows.

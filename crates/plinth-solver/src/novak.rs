@@ -60,6 +60,7 @@
 //! stiffness (S → 0 as a0 → 0, docs/theory.md §2.2), so, as in Novak's charts, a small finite `a0`
 //! stands in for slow loading. This is what this crate computes for that column (tip hinged).
 
+use crate::number::short;
 use crate::plane_strain::{self, ReactionError};
 use nalgebra::{Matrix4, Vector4};
 use num_complex::Complex64;
@@ -230,25 +231,28 @@ impl PileSoil {
         ];
         for (what, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(invalid(format!("{what} must be positive (got {v})")));
+                return Err(invalid(format!(
+                    "{what} must be positive (got {})",
+                    short(v)
+                )));
             }
         }
         if !(self.density_ratio.is_finite() && self.density_ratio >= 0.0) {
             return Err(invalid(format!(
                 "pile over soil density ratio must be >= 0 (got {})",
-                self.density_ratio
+                short(self.density_ratio)
             )));
         }
         if !(self.soil_poisson_ratio.is_finite() && (0.0..0.5).contains(&self.soil_poisson_ratio)) {
             return Err(invalid(format!(
                 "soil Poisson's ratio must be in [0, 0.5) (got {})",
-                self.soil_poisson_ratio
+                short(self.soil_poisson_ratio)
             )));
         }
         if !(self.soil_damping_ratio.is_finite() && self.soil_damping_ratio >= 0.0) {
             return Err(invalid(format!(
                 "soil damping ratio must be >= 0 (got {})",
-                self.soil_damping_ratio
+                short(self.soil_damping_ratio)
             )));
         }
         Ok(())

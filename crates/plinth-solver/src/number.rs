@@ -14,10 +14,13 @@ pub fn exact(x: f64) -> String {
 }
 
 /// `x` to 4 significant digits, trailing zeros dropped, with an exponent outside
-/// `1e-3 ≤ |x| < 1e6`: for messages (`1.235e300`, `0.3`, `2500`).
+/// `1e-3 ≤ |x| < 1e6`: for messages (`1.235e300`, `0.3`, `2500`; an infinity as `∞`).
 pub fn short(x: f64) -> String {
     let a = x.abs();
-    if x == 0.0 || !x.is_finite() {
+    if x.is_infinite() {
+        return if x > 0.0 { "∞".into() } else { "-∞".into() };
+    }
+    if x == 0.0 || x.is_nan() {
         return format!("{x}");
     }
     if !(1e-3..1e6).contains(&a) {
@@ -79,6 +82,7 @@ mod tests {
             (1e6, "1e6"),
             (std::f64::consts::PI, "3.142"),
             (0.0, "0"),
+            (f64::INFINITY, "∞"),
         ];
         for (x, want) in cases {
             assert_eq!(short(x), want, "{x}");

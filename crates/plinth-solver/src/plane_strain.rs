@@ -67,7 +67,8 @@ fn check_common(a0: f64, damping_ratio: f64) -> Result<(), ReactionError> {
     }
     if !(damping_ratio.is_finite() && damping_ratio >= 0.0) {
         return Err(ReactionError::InvalidInput(format!(
-            "soil hysteretic damping ratio D must be finite and >= 0 (got {damping_ratio})"
+            "soil hysteretic damping ratio D must be finite and >= 0 (got {})",
+            crate::number::short(damping_ratio)
         )));
     }
     Ok(())
@@ -123,7 +124,8 @@ pub fn horizontal(
     check_common(a0, damping_ratio)?;
     if !(poisson_ratio.is_finite() && (0.0..0.5).contains(&poisson_ratio)) {
         return Err(ReactionError::InvalidInput(format!(
-            "soil Poisson's ratio must be in [0, 0.5) for the plane-strain reaction (got {poisson_ratio})"
+            "soil Poisson's ratio must be in [0, 0.5) for the plane-strain reaction (got {})",
+            crate::number::short(poisson_ratio)
         )));
     }
     if a0 == 0.0 {
@@ -159,7 +161,8 @@ pub fn reactions(
     check_common(a0, damping_ratio)?;
     if !(poisson_ratio.is_finite() && (0.0..0.5).contains(&poisson_ratio)) {
         return Err(ReactionError::InvalidInput(format!(
-            "soil Poisson's ratio must be in [0, 0.5) for the plane-strain reaction (got {poisson_ratio})"
+            "soil Poisson's ratio must be in [0, 0.5) for the plane-strain reaction (got {})",
+            crate::number::short(poisson_ratio)
         )));
     }
     let g = complex_modulus(damping_ratio);

@@ -352,7 +352,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             "soil.poisson_ratio",
             format!(
                 "must be at least 0 and less than 0.5 (got {}); the formulas of seed Table A1.1 need 1 − ν > 0 and 7 − 8ν > 0",
-                s.poisson_ratio
+                crate::number::short(s.poisson_ratio)
             ),
         ));
     }
@@ -372,7 +372,11 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                     let known: Vec<&str> = c.units.iter().map(|u| u.name.as_str()).collect();
                     problems.push(InputProblem::new(
                         format!("{f}.point"),
-                        format!("no unit is named {name:?} (units: {known:?})"),
+                        format!(
+                            "no unit is named \"{}\" (units: {})",
+                            crate::error::clip(name),
+                            crate::error::clip(&known.join(", "))
+                        ),
                     ));
                     (name.clone(), None)
                 }

@@ -140,7 +140,7 @@ impl GeneralCase {
             } else if names[..i].contains(name) {
                 problems.push(InputProblem::new(
                     format!("dof_names[{i}]"),
-                    format!("`{name}` is used twice"),
+                    format!("`{}` is used twice", crate::error::clip(name)),
                 ));
             }
         }
@@ -155,8 +155,8 @@ impl GeneralCase {
                     format!("loads[{i}].dof"),
                     format!(
                         "`{}` is not a DOF of this case (DOFs: {})",
-                        load.dof,
-                        names.join(", ")
+                        crate::error::clip(&load.dof),
+                        crate::error::clip(&names.join(", "))
                     ),
                 ));
             }

@@ -9,7 +9,8 @@
 
 use super::path;
 use super::schema::{self, Bound, Bounds, Kind, Quantity};
-use crate::error::InputProblem;
+use crate::error::{clip, InputProblem};
+use crate::limits::MAX_CASE_TEXT_BYTES;
 use serde_json::Value;
 
 /// The JSON text of a case as a value, refusing duplicate keys; a syntax error names its line and
@@ -18,6 +19,16 @@ use serde_json::Value;
 /// serde_json reads the value; [`duplicate_key`] then scans the text (one pass, no generic code:
 /// the page's wasm carries this).
 pub fn document(text: &str) -> Result<Value, InputProblem> {
+    if text.len() > MAX_CASE_TEXT_BYTES {
+        return Err(InputProblem::new(
+            "(case)",
+            format!(
+                "the case is {} MB of text, more than the {} MB a case may be (the largest tables and pile layouts the solver accepts take a few MB)",
+                crate::number::short(text.len() as f64 / 1e6),
+                MAX_CASE_TEXT_BYTES / 1_000_000
+            ),
+        ));
+    }
     let value: Value = serde_json::from_str(text).map_err(|e| {
         InputProblem::new(
             format!("line {} column {}", e.line(), e.column()),
@@ -191,11 +202,11 @@ fn is_object(pattern: &str) -> bool {
 pub fn problem(field: &str, message: &str) -> InputProblem {
     // serde quotes names in backticks: `name`, then the known ones.
     let ticked: Vec<&str> = message.split('`').skip(1).step_by(2).collect();
-    let name = ticked.first().copied().unwrap_or("");
+    let name = clip(ticked.first().copied().unwrap_or(""));
     let known = ticked.get(1..).unwrap_or(&[]).join(", ");
     let parent = path::parent(field).unwrap_or("");
     let (at, words) = if message.starts_with("missing field") {
-        let at = path::child_key(if field == "(case)" { "" } else { field }, name);
+        let at = path::child_key(if field == "(case)" { "" } else { field }, &name);
         let words = format!("is missing: it must hold {}", hold(&at, ""));
         (at, words)
     } else if message.starts_with("unknown field") {
@@ -274,7 +285,7 @@ pub fn problem(field: &str, message: &str) -> InputProblem {
 /// What serde says it found, in words: `string "deep"` → the text "deep", `map` → an object.
 fn found_words(found: &str) -> String {
     if let Some(text) = found.strip_prefix("string ") {
-        return format!("the text {text}");
+        return format!("the text {}", clip(text));
     }
     match found {
         "map" => "an object {...}".into(),

@@ -82,7 +82,10 @@ pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> 
         "piles" => from_value_naming_fields(&value).map(Case::Piles),
         other => Err(InputProblem::new(
             "kind",
-            format!("unknown kind `{other}`: expected general, block or piles"),
+            format!(
+                "unknown kind `{}`: expected general, block or piles",
+                crate::error::clip(other)
+            ),
         )),
     }
 }

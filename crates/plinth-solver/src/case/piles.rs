@@ -48,6 +48,7 @@ use super::block::{
 };
 use crate::error::InputProblem;
 use crate::novak::{AxialTip, SoilProfile};
+use crate::number::short;
 use crate::piles::{ImpedanceMode, Pile, PileSoilProperties, PileTip};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -459,11 +460,13 @@ impl PileCase {
                 problems.push(InputProblem::new(
                     if grid { "piles.grid".to_string() } else { format!("{field}.position") },
                     format!(
-                        "the pile head at ({x:.4}, {y:.4}) m (case coordinates) lies outside the block's plan, x in [{:.4}, {:.4}] m and y in [{:.4}, {:.4}] m",
-                        cx - hx,
-                        cx + hx,
-                        cy - hy,
-                        cy + hy
+                        "the pile head at ({}, {}) m (case coordinates) lies outside the block's plan, x in [{}, {}] m and y in [{}, {}] m",
+                        short(x),
+                        short(y),
+                        short(cx - hx),
+                        short(cx + hx),
+                        short(cy - hy),
+                        short(cy + hy)
                     ),
                 ));
             }
@@ -476,7 +479,11 @@ impl PileCase {
                     } else {
                         format!("{field}.position")
                     },
-                    format!("two piles have their heads at ({x:.4}, {y:.4}) m"),
+                    format!(
+                        "two piles have their heads at ({}, {}) m",
+                        short(x),
+                        short(y)
+                    ),
                 ));
             }
             out.push((
@@ -508,7 +515,7 @@ impl PileCase {
                 "piles.reference_a0",
                 format!(
                     "must be positive (got {}); the plane-strain soil has no static stiffness, so Novak's constants need a0 > 0",
-                    p.reference_a0
+                    short(p.reference_a0)
                 ),
             ));
         }
