@@ -385,9 +385,18 @@ fn beam_exact(
             .filter(|m| m.re > 0.0 || (m.re == 0.0 && m.im > 0.0))
             .collect();
         if mus.len() != 2 {
-            return Err(invalid(format!(
-                "the pile's bending equation degenerates at k = {k} (no soil reaction)"
-            )));
+            return Err(invalid(if k.re.is_finite() && k.im.is_finite() {
+                format!(
+                    "the pile's bending equation degenerates at k = {} {} {}i (no soil reaction)",
+                    short(k.re),
+                    if k.im < 0.0 { "−" } else { "+" },
+                    short(k.im.abs())
+                )
+            } else {
+                "the soil's reaction on the pile is not a finite number at this frequency: the \
+                 dimensionless frequency a0 is out of the range the solver computes in"
+                    .to_string()
+            }));
         }
     }
     let (m1, m2) = (mus[0], mus[1]);

@@ -95,13 +95,71 @@ pub fn first_order_matrix(system: &LinearSystem) -> Option<DMatrix<f64>> {
     Some(a)
 }
 
+/// Sweeps of [`balance`] at most. It converges in a few sweeps on the matrices of a foundation
+/// (each sweep moves a row/column pair's norms within a factor 2 of each other); the cap only
+/// stops the rare input whose scales never settle. Balancing is an aid to accuracy, exact
+/// whenever it stops, so stopping early costs nothing but that aid.
+const MAX_BALANCING_SWEEPS: usize = 100;
+
+/// The 2-norm of `xs` without overflow or underflow of the squares (scaled by the largest
+/// magnitude).
+fn norm2(xs: impl Iterator<Item = f64> + Clone) -> f64 {
+    let largest = xs.clone().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest * xs.map(|x| (x / largest).powi(2)).sum::<f64>().sqrt()
+}
+
+/// Parlett–Reinsch balancing in place, `A ← D⁻¹ A D` with `D` diagonal of powers of 2 (exact in
+/// binary arithmetic), as LAPACK's xGEBAL without its permutations and as nalgebra's
+/// `balance_parlett_reinsch` (the 2-norms of each column and row, the diagonal included, brought
+/// within a factor 2 when that lowers their squares' sum by 5 %). Unlike nalgebra's, whose loop
+/// runs until convergence and never ends on some inputs with entries 300 decades apart, the
+/// norms are scaled, the factors bounded and the sweeps capped, so it ends on any input.
+fn balance(a: &mut DMatrix<f64>) {
+    let n = a.nrows();
+    for _ in 0..MAX_BALANCING_SWEEPS {
+        let mut converged = true;
+        for i in 0..n {
+            let c = norm2(a.column(i).iter().copied());
+            let r = norm2(a.row(i).iter().copied());
+            if c == 0.0 || r == 0.0 || !c.is_finite() || !r.is_finite() {
+                continue;
+            }
+            let (mut cc, mut rr, mut f) = (c, r, 1.0_f64);
+            while cc < rr / 2.0 && f < 1e300 {
+                cc *= 2.0;
+                rr /= 2.0;
+                f *= 2.0;
+            }
+            while cc >= rr * 2.0 && f > 1e-300 {
+                cc /= 2.0;
+                rr *= 2.0;
+                f /= 2.0;
+            }
+            let s = c.max(r);
+            let before = (c / s).powi(2) + (r / s).powi(2);
+            let after = (cc / s).powi(2) + (rr / s).powi(2);
+            if after < 0.95 * before {
+                converged = false;
+                a.column_mut(i).scale_mut(f);
+                a.row_mut(i).unscale_mut(f);
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+}
+
 /// Eigenvalues of the first-order system and the stability class.
 pub fn stability(system: &LinearSystem) -> Result<Stability, StabilityError> {
     let mut a = first_order_matrix(system).ok_or(StabilityError::SingularMass)?;
     // Balanced first (a diagonal similarity, exact in binary: LAPACK xGEBAL's Parlett–Reinsch
     // scaling): the blocks of A differ in scale by ‖M⁻¹K‖ (1e28 for a mass of 1e-20 kg on
     // soil), and the eigenvalues' round-off ε‖A‖ shrinks with the norm.
-    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut a);
+    balance(&mut a);
     let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 10_000)
         .ok_or(StabilityError::NoConvergence)?;
     let mut eigenvalues: Vec<Complex64> = schur.complex_eigenvalues().iter().copied().collect();
@@ -264,6 +322,42 @@ pub fn undamped_modes(system: &LinearSystem) -> Modes {
     Modes::Found {
         modes,
         non_positive,
+    }
+}
+
+#[cfg(test)]
+mod balancing_tests {
+    use super::*;
+
+    #[test]
+    fn balancing_keeps_the_eigenvalues_and_ends_on_extreme_scales() {
+        // A similarity: the eigenvalues stay (a 2×2 with eigenvalues 1 and 3, badly scaled).
+        let mut a = DMatrix::from_row_slice(2, 2, &[2.0, 1e6, 1e-6, 2.0]);
+        balance(&mut a);
+        let eig = a.complex_eigenvalues();
+        let mut re: Vec<f64> = eig.iter().map(|l| l.re).collect();
+        re.sort_by(f64::total_cmp);
+        crate::tolerance::assert_close(
+            "eigenvalue 1",
+            re[0],
+            1.0,
+            crate::tolerance::Tol::rel(1e-12),
+        );
+        crate::tolerance::assert_close(
+            "eigenvalue 3",
+            re[1],
+            3.0,
+            crate::tolerance::Tol::rel(1e-12),
+        );
+        assert!(a[(0, 1)].abs() < 1e2 && a[(1, 0)].abs() > 1e-2, "{a}");
+        // Entries 300 decades apart (the fuzzer's case that kept nalgebra's loop running).
+        let mut b = DMatrix::from_row_slice(
+            3,
+            3,
+            &[0.0, 1.0, 0.0, 1e-300, 0.0, 1e155, 1e300, 1e-300, 1.0],
+        );
+        balance(&mut b);
+        assert!(b.iter().all(|x| !x.is_nan()));
     }
 }
 
