@@ -85,29 +85,37 @@ fn harmonics_loop(
     for h in &spectrum.harmonics {
         let w = h.omega_rad_s;
         filler.fill(w, n, a);
-        if a[..n * n]
-            .iter()
-            .any(|c| !(c.re.is_finite() && c.im.is_finite()))
-        {
-            // ω² M or Z(ω) overflowed: out of range, not a resonance.
-            return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
-        }
         let norm = if options.check_conditioning {
             norm1(a, n)
         } else {
             0.0
         };
         if !lu_factor(a, perm, n) {
-            return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+            return Err(diagnose_response_out_of_range(
+                filler,
+                w,
+                n,
+                Some(0.0),
+                a,
+                perm,
+                col,
+                tmp,
+            ));
         }
         let rcond = if options.check_conditioning {
             let r = 1.0 / (norm * inverse_norm1(a, perm, n, col, tmp));
-            if r.is_infinite() {
-                // ‖Z‖·‖Z⁻¹‖ underflowed: Z's entries are beyond the range computed in.
-                return Err(OutOfRange::new(Quantity::HarmonicResponse).into());
-            }
-            if r.is_nan() || r < SINGULAR_RCOND {
-                return Err(SolveError::SingularHarmonic { omega_rad_s: w });
+            if r.is_infinite() || r.is_nan() || r < SINGULAR_RCOND {
+                // ‖Z‖·‖Z⁻¹‖ underflowed or overflowed, or Z is singular.
+                return Err(diagnose_response_out_of_range(
+                    filler,
+                    w,
+                    n,
+                    Some(if r.is_infinite() { 1.0 } else { 0.0 }),
+                    a,
+                    perm,
+                    col,
+                    tmp,
+                ));
             }
             if r < options.ill_conditioning_rcond {
                 ill.push((w, r));
@@ -133,9 +141,11 @@ fn harmonics_loop(
     Ok((harmonics, ill))
 }
 
-/// Why a harmonic's response left the range: singular (a resonance) or well conditioned with a
-/// response out of range, told apart by the condition number, estimated here if the options
-/// skipped it. Rare, so kept out of line: inlined, it doubled the size-specialised loop.
+/// Why a harmonic's solve failed or its response left the range: `Z(ω)` itself not finite (`ω² M`
+/// or the supports' impedance overflowed: out of range, not a resonance), else singular (a
+/// resonance) or well conditioned with a response out of range, told apart by the condition
+/// number `rcond` (estimated here if the options skipped it). Rare, so kept out of line: the
+/// common path then scans nothing more than the solve itself.
 #[inline(never)]
 #[cold]
 #[allow(clippy::too_many_arguments)]
@@ -149,10 +159,16 @@ fn diagnose_response_out_of_range(
     col: &mut [Complex64],
     tmp: &mut [Complex64],
 ) -> SolveError {
+    filler.fill(w, n, a);
+    if a[..n * n]
+        .iter()
+        .any(|c| !(c.re.is_finite() && c.im.is_finite()))
+    {
+        return OutOfRange::new(Quantity::HarmonicResponse).into();
+    }
     let r = match rcond {
         Some(r) => r,
         None => {
-            filler.fill(w, n, a);
             let norm = norm1(a, n);
             if lu_factor(a, perm, n) {
                 1.0 / (norm * inverse_norm1(a, perm, n, col, tmp))
