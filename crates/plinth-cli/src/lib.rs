@@ -128,17 +128,26 @@ fn problem_lines(problems: &[InputProblem]) -> String {
     s.trim_end().to_string()
 }
 
+/// The case text of `path` (`-`: standard input), read no further than one byte past the
+/// solver's limit (`limits::MAX_CASE_TEXT_BYTES`), so a huge file is refused by the parser's
+/// message without being read whole.
 fn read_case_text(path: &str, stdin: &mut dyn Read) -> Result<String, Failure> {
-    if path == "-" {
-        let mut s = String::new();
-        stdin
-            .read_to_string(&mut s)
-            .map_err(|e| Failure::Case(format!("error: cannot read standard input: {e}")))?;
-        Ok(s)
+    let limit = plinth_solver::limits::MAX_CASE_TEXT_BYTES as u64 + 1;
+    let mut s = String::new();
+    let read = if path == "-" {
+        stdin.take(limit).read_to_string(&mut s)
     } else {
-        std::fs::read_to_string(path)
-            .map_err(|e| Failure::Case(format!("error: cannot read `{path}`: {e}")))
-    }
+        std::fs::File::open(path).and_then(|f| f.take(limit).read_to_string(&mut s))
+    };
+    read.map_err(|e| {
+        let what = if path == "-" {
+            "standard input".to_string()
+        } else {
+            format!("`{path}`")
+        };
+        Failure::Case(format!("error: cannot read {what}: {e}"))
+    })?;
+    Ok(s)
 }
 
 fn parse(text: &str) -> Result<Case, Failure> {

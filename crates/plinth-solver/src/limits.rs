@@ -41,11 +41,18 @@ pub fn check_counts<'a>(
     }
 }
 
-/// The largest case text (bytes): 16 MB. The largest tables and pile layouts the other limits
-/// accept are a few MB of JSON (65 536 values of 25 characters: 1.6 MB; 10 000 piles: about
-/// 1 MB); a 15 MB case (a table of 800 000 values, refused) took 0.2 s and 89 MB here, and a 124 MB case had peaked at
-/// 2.2 GB before any other limit applied.
-pub const MAX_CASE_TEXT_BYTES: usize = 16_000_000;
+/// The largest case text (bytes): 4 MB. The largest tables and pile layouts the other limits
+/// accept are under 2 MB of JSON even pretty-printed (65 536 values of up to 20 characters, one a
+/// line: 1.9 MB; 10 000 piles listed: about 0.5 MB). Reading text costs memory in proportion
+/// to its values: 4 MB of one-key objects (`[{"x":1},…]`, the hungriest text) peaked at 833 MB
+/// and 1.2 s to be refused here, 16 MB at 3.3 GB.
+pub const MAX_CASE_TEXT_BYTES: usize = 4_000_000;
+
+/// The deepest nesting of a case's values: 16 levels. The case format's deepest field is 5
+/// levels down (`loads[0].law.table.values[0]`); the limit leaves room for fields to come and
+/// stops a case nested far deeper (serde_json reads up to 128) before the paths of its error
+/// messages are laid out, which costs depth × size (4 MB nested 122 deep: 1.6 GB, 3.4 s).
+pub const MAX_CASE_DEPTH: usize = 16;
 
 /// Most samples of one load table. Measured: the 1.5 m block under one table of 65 536 samples
 /// (32 768 harmonics) solves in 0.5 s and 110 MB (`plinth amplitudes`), 131 072 samples in 1.1 s

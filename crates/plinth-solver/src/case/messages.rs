@@ -10,7 +10,7 @@
 use super::path;
 use super::schema::{self, Bound, Bounds, Kind, Quantity};
 use crate::error::{clip, InputProblem};
-use crate::limits::MAX_CASE_TEXT_BYTES;
+use crate::limits::{MAX_CASE_DEPTH, MAX_CASE_TEXT_BYTES};
 use serde_json::Value;
 
 /// The JSON text of a case as a value, refusing duplicate keys; a syntax error names its line and
@@ -23,8 +23,7 @@ pub fn document(text: &str) -> Result<Value, InputProblem> {
         return Err(InputProblem::new(
             "(case)",
             format!(
-                "the case is {} MB of text, more than the {} MB a case may be (the largest tables and pile layouts the solver accepts take a few MB)",
-                crate::number::short(text.len() as f64 / 1e6),
+                "the case text is larger than the {} MB a case may be (the largest tables and pile layouts the solver accepts take under 2 MB)",
                 MAX_CASE_TEXT_BYTES / 1_000_000
             ),
         ));
@@ -35,6 +34,14 @@ pub fn document(text: &str) -> Result<Value, InputProblem> {
             syntax_words(&e),
         )
     })?;
+    if let Some(at) = too_deep(&value, 0, "") {
+        return Err(InputProblem::new(
+            at,
+            format!(
+                "is nested more than {MAX_CASE_DEPTH} levels deep; no field of a case is (the deepest, a table's value, is 5)"
+            ),
+        ));
+    }
     let (keys, duplicate) = duplicate_key(text);
     match duplicate {
         Some(field) => Err(InputProblem::new(
@@ -47,6 +54,31 @@ pub fn document(text: &str) -> Result<Value, InputProblem> {
             "a field is given twice in one object (written once with escapes): give each field once",
         )),
         None => Ok(value),
+    }
+}
+
+/// The path of the first value below `v` (itself at `depth`, path `at`) nested deeper than
+/// [`MAX_CASE_DEPTH`], if any: found before anything lays the case out by paths, whose cost
+/// grows with depth times size (a 4 MB case nested 122 deep had taken 1.6 GB).
+fn too_deep(v: &Value, depth: usize, at: &str) -> Option<String> {
+    if depth > MAX_CASE_DEPTH {
+        return Some(if at.is_empty() {
+            "(case)".into()
+        } else {
+            at.to_string()
+        });
+    }
+    match v {
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .filter(|(_, item)| item.is_array() || item.is_object() || depth == MAX_CASE_DEPTH)
+            .find_map(|(i, item)| too_deep(item, depth + 1, &path::child_index(at, i))),
+        Value::Object(map) => map
+            .iter()
+            .filter(|(_, item)| item.is_array() || item.is_object() || depth == MAX_CASE_DEPTH)
+            .find_map(|(k, item)| too_deep(item, depth + 1, &path::child_key(at, k))),
+        _ => None,
     }
 }
 
@@ -414,5 +446,35 @@ fn si_unit(q: Quantity) -> &'static str {
         CouplingDashpot => "N·s/rad",
         Velocity => "m/s",
         Ratio | Count | Plain => "",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_case_nested_too_deep_is_refused_at_its_first_deep_value() {
+        // Issue 12's fuzzer: 122 levels (serde_json reads 128) with a long list inside had taken
+        // 1.6 GB to explain; now the depth is refused before anything is laid out by paths.
+        let deep = format!("{}1{}", "[".repeat(20), "]".repeat(20));
+        let text = format!(r#"{{"kind": "block", "name": {deep}}}"#);
+        let p = document(&text).expect_err("too deep");
+        assert!(p.field.starts_with("name[0][0]"), "{p}");
+        assert!(p.message.contains("more than 16 levels"), "{p}");
+        let shallow = format!(
+            r#"{{"kind": "block", "name": {}1{}}}"#,
+            "[".repeat(15),
+            "]".repeat(15)
+        );
+        assert!(document(&shallow).is_ok());
+    }
+
+    #[test]
+    fn a_case_text_over_the_limit_is_refused_unread() {
+        let text = format!("[{}]", "0,".repeat(MAX_CASE_TEXT_BYTES / 2) + "0");
+        let p = document(&text).expect_err("too large");
+        assert_eq!(p.field, "(case)");
+        assert!(p.message.contains("larger than the 4 MB"), "{p}");
     }
 }
