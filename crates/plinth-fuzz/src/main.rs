@@ -122,7 +122,15 @@ fn real_main(args: &[String]) -> Result<ExitCode, String> {
             .unwrap_or_default(),
         jobs.map(|n| format!(", {n} jobs")).unwrap_or_default()
     );
-    let summary = run::run(&campaign, |s| print_summary(s, first_seed));
+    let mut shown = 0;
+    let summary = run::run(&campaign, |s| {
+        print_summary(s, first_seed);
+        // New findings as they come, so a long run tells early what it found.
+        for f in &s.findings[shown..] {
+            println!("  found [{}] seed {}: {}", f.failure.kind(), f.seed, f.failure);
+        }
+        shown = s.findings.len();
+    });
     print_summary(&summary, first_seed);
     if let Some((seed, took)) = summary.slowest {
         println!("slowest job: seed {seed}, {:.2} s", took.as_secs_f64());
