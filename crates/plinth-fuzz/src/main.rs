@@ -127,7 +127,12 @@ fn real_main(args: &[String]) -> Result<ExitCode, String> {
         print_summary(s, first_seed);
         // New findings as they come, so a long run tells early what it found.
         for f in &s.findings[shown..] {
-            println!("  found [{}] seed {}: {}", f.failure.kind(), f.seed, f.failure);
+            println!(
+                "  found [{}] seed {}: {}",
+                f.failure.kind(),
+                f.seed,
+                f.failure
+            );
         }
         shown = s.findings.len();
     });

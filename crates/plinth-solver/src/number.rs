@@ -16,6 +16,14 @@ pub fn exact(x: f64) -> String {
 /// `x` to 4 significant digits, trailing zeros dropped, with an exponent outside
 /// `1e-3 ≤ |x| < 1e6`: for messages (`1.235e300`, `0.3`, `2500`; an infinity as `∞`).
 pub fn short(x: f64) -> String {
+    significant(x, 4, 1e-3..1e6)
+}
+
+/// `x` to `digits` significant digits (at least 1), trailing zeros dropped, plain inside
+/// `plain` (for `|x|`) and with an exponent outside it; `0` as `0`, an infinity as `∞`. The
+/// page shows its numbers this way with 6 digits, messages with 4 ([`short`]).
+pub fn significant(x: f64, digits: usize, plain: std::ops::Range<f64>) -> String {
+    let digits = digits.max(1);
     let a = x.abs();
     if x.is_infinite() {
         return if x > 0.0 { "∞".into() } else { "-∞".into() };
@@ -23,13 +31,13 @@ pub fn short(x: f64) -> String {
     if x == 0.0 || x.is_nan() {
         return format!("{x}");
     }
-    if !(1e-3..1e6).contains(&a) {
-        let s = format!("{x:.3e}");
+    if !plain.contains(&a) {
+        let s = format!("{x:.prec$e}", prec = digits - 1);
         let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
         return format!("{}e{exp}", trim_zeros(mantissa));
     }
-    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-    trim_zeros(&format!("{x:.digits$}")).to_string()
+    let decimals = (digits as i32 - 1 - a.log10().floor() as i32).clamp(0, 17) as usize;
+    trim_zeros(&format!("{x:.decimals$}")).to_string()
 }
 
 fn trim_zeros(s: &str) -> &str {

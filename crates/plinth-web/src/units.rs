@@ -155,28 +155,10 @@ pub fn parse_number(text: &str) -> Result<f64, String> {
     }
 }
 
-/// Up to 6 significant digits, no trailing zeros, exponent for very large or small values.
+/// Up to 6 significant digits, no trailing zeros, exponent for very large or small values
+/// (outside `1e-4 ≤ |v| < 1e7`).
 pub fn format_number(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-4..1e7).contains(&a) {
-        let s = format!("{v:.5e}");
-        let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
-        let mantissa = trim_zeros(mantissa);
-        return format!("{mantissa}e{exp}");
-    }
-    let digits = (5 - a.log10().floor() as i32).clamp(0, 10) as usize;
-    trim_zeros(&format!("{v:.digits$}")).to_string()
-}
-
-fn trim_zeros(s: &str) -> &str {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        s
-    }
+    plinth_solver::number::significant(v, 6, 1e-4..1e7)
 }
 
 #[cfg(test)]
