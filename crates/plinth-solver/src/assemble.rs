@@ -58,6 +58,28 @@ pub struct PiledBlock {
 pub fn assemble(valid: &ValidCase) -> Result<AssembledCase, Vec<InputProblem>> {
     let assembled = assemble_unchecked(valid)?;
     check_range(&assembled.assembled).map_err(|e| vec![e.into()])?;
+    if let Foundation::Block(block) = &assembled.foundation {
+        // The report shows them: a mass ratio m/(ρ r0³) of a soil density of 1e-320 is infinite
+        // while K and C stay in range.
+        let constants = block.soil_constants.iter().flat_map(|c| {
+            [
+                c.equivalent_radius_m,
+                c.inertia,
+                c.stiffness,
+                c.mass_ratio,
+                c.damping_ratio,
+                c.dashpot,
+            ]
+        });
+        if !constants
+            .into_iter()
+            .all(|x| x.is_finite() && (x == 0.0 || crate::range::in_range(x)))
+        {
+            return Err(vec![OutOfRange::new(Quantity::SoilConstants)
+                .named(&assembled.assembled.inputs)
+                .into()]);
+        }
+    }
     Ok(assembled)
 }
 

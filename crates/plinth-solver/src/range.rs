@@ -72,6 +72,9 @@ pub enum Quantity {
     TimeHistory,
     /// The response at an output point.
     PointResponse,
+    /// The soil's lumped constants of a block (seed Table A1.1: springs, mass ratios, damping
+    /// ratios, dashpots).
+    SoilConstants,
 }
 
 impl Quantity {
@@ -87,6 +90,7 @@ impl Quantity {
             Quantity::LoadPattern => matches!(top, "loads" | "units" | "block"),
             Quantity::LoadSum | Quantity::Period => top == "loads",
             Quantity::PointResponse => true,
+            Quantity::SoilConstants => matches!(top, "soil" | "block" | "units"),
             Quantity::StaticResponse
             | Quantity::HarmonicResponse
             | Quantity::Amplitudes
@@ -109,6 +113,7 @@ impl fmt::Display for Quantity {
             Quantity::Amplitudes => "the amplitude statistics",
             Quantity::TimeHistory => "the time history",
             Quantity::PointResponse => "the response at an output point",
+            Quantity::SoilConstants => "the soil's constants (springs, mass and damping ratios)",
         })
     }
 }

@@ -485,3 +485,25 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
         .collect();
     assert!(models[0].is_none() && models[1].is_none() && models[2].is_some());
 }
+
+/// Issue 12's fuzzer: 100 000 listed piles had not been refused or solved after 30 s (every pair
+/// is checked for a shared head); a layout is now bounded like a grid, and said so at once.
+#[test]
+fn a_layout_of_more_piles_than_a_grid_may_have_is_refused_at_once() {
+    let mut doc = cases::preset_json("paper-piles");
+    let one = doc["piles"]["layout"][0].clone();
+    let n = plinth_solver::case::piles::MAX_GRID_PILES as usize + 1;
+    cases::set_path(
+        &mut doc,
+        "piles.layout",
+        serde_json::Value::from(vec![one; n]),
+    );
+    let problems = pile_case(&doc).validate().expect_err("too many piles");
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].field, "piles.layout");
+    assert!(
+        problems[0].message.contains("more than the 10000"),
+        "{}",
+        problems[0]
+    );
+}

@@ -341,6 +341,19 @@ impl PileCase {
             problems.push(InputProblem::new("piles.head_z", "must be finite (m)"));
         }
 
+        // The same bound as a grid's: each pile is checked against every other for a shared
+        // head, so 100 000 listed piles (the fuzzer's) had not finished in 30 s; 10 000 listed
+        // piles are analysed in 0.9 s and 170 MB (`plinth amplitudes`, paper-piles).
+        if p.layout.len() as u64 > MAX_GRID_PILES {
+            problems.push(InputProblem::new(
+                "piles.layout",
+                format!(
+                    "lists {} piles, more than the {MAX_GRID_PILES} a case may have",
+                    p.layout.len()
+                ),
+            ));
+            return Vec::new();
+        }
         let mut entries: Vec<(String, Option<String>, [f64; 2], PilePropertiesSpec)> = Vec::new();
         for (i, s) in p.layout.iter().enumerate() {
             entries.push((
