@@ -27,9 +27,18 @@ use std::sync::Arc;
 /// A planned FFT: its length, direction and algorithm.
 type Plan = (usize, FftDirection, Arc<dyn Fft<f64>>);
 
+/// Plans the cache keeps, the most recently used: a sweep or an edit uses a few lengths (the
+/// grids' powers of two and each load table's own length). Unbounded, every table length ever
+/// seen stayed cached (a Bluestein plan of a 65 536-value table holds several MB), in each
+/// thread for its life: a page open for a long while, or the fuzzer's long run, which went
+/// through 890 000 cases of many table lengths on two threads and was killed at 24 GB (the
+/// likely cause; no single case of those seeds used more than 400 MB).
+const MAX_PLANS: usize = 16;
+
 thread_local! {
-    /// The thread's FFT plans (twiddle tables), by length and direction: the many equal-size
-    /// transforms of a sweep are planned once. Pure memoisation, no I/O.
+    /// The thread's FFT plans (twiddle tables), by length and direction, the most recently used
+    /// last, at most [`MAX_PLANS`]: the many equal-size transforms of a sweep are planned once.
+    /// Pure memoisation, no I/O.
     static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
 }
 
@@ -44,8 +53,14 @@ thread_local! {
 fn plan(n: usize, direction: FftDirection) -> Arc<dyn Fft<f64>> {
     PLANS.with(|plans| {
         let mut plans = plans.borrow_mut();
-        if let Some((_, _, fft)) = plans.iter().find(|(m, d, _)| *m == n && *d == direction) {
-            return Arc::clone(fft);
+        if let Some(i) = plans
+            .iter()
+            .position(|(m, d, _)| *m == n && *d == direction)
+        {
+            let hit = plans.remove(i);
+            let fft = Arc::clone(&hit.2);
+            plans.push(hit);
+            return fft;
         }
         // Length 0 (an empty buffer, never transformed by the solver) takes the length-1 plan.
         let fft: Arc<dyn Fft<f64>> = if n <= 1 || n.is_power_of_two() {
@@ -54,6 +69,9 @@ fn plan(n: usize, direction: FftDirection) -> Arc<dyn Fft<f64>> {
             let inner = Arc::new(Radix4::new((2 * n - 1).next_power_of_two(), direction));
             Arc::new(BluesteinsAlgorithm::new(n, inner))
         };
+        if plans.len() >= MAX_PLANS {
+            plans.remove(0);
+        }
         plans.push((n, direction, Arc::clone(&fft)));
         fft
     })
@@ -435,6 +453,19 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_plan_cache_keeps_only_the_most_recent_plans() {
+        for n in 2..200 {
+            let _ = fft_forward(n);
+        }
+        let _ = fft_forward(7);
+        PLANS.with(|p| {
+            let p = p.borrow();
+            assert_eq!(p.len(), MAX_PLANS);
+            assert_eq!(p.last().map(|e| e.0), Some(7));
+        });
     }
 
     #[test]
