@@ -71,6 +71,17 @@ impl Flags {
     }
 }
 
+/// Every flag the commands take (each command allows its own subset).
+pub const FLAGS: [&str; 7] = [
+    "--verify",
+    "--points",
+    "--param",
+    "--values",
+    "--max-harmonics",
+    "--window-s",
+    "--resonance-band",
+];
+
 /// Options every solving command accepts.
 pub const SOLVER_FLAGS: [&str; 3] = ["--max-harmonics", "--window-s", "--resonance-band"];
 
@@ -170,15 +181,7 @@ mod tests {
         a.iter().map(|s| s.to_string()).collect()
     }
 
-    const ALL: [&str; 7] = [
-        "--verify",
-        "--points",
-        "--param",
-        "--values",
-        "--max-harmonics",
-        "--window-s",
-        "--resonance-band",
-    ];
+    const ALL: [&str; 7] = FLAGS;
 
     #[test]
     fn every_numeric_flag_is_bounded_with_a_message_that_gives_the_range() {

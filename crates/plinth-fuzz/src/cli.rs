@@ -17,17 +17,6 @@ const COMMANDS: [&str; 7] = [
     "frobnicate",
 ];
 
-const FLAGS: [&str; 8] = [
-    "--verify",
-    "--points",
-    "--param",
-    "--values",
-    "--max-harmonics",
-    "--window-s",
-    "--resonance-band",
-    "--unknown",
-];
-
 const NASTY: [&str; 20] = [
     "0",
     "-1",
@@ -97,7 +86,10 @@ pub fn command_line(seed: u64) -> (Vec<String>, String) {
         args.push(values_list(&mut rng));
     }
     for _ in 0..rng.random_range(0..4) {
-        let flag = FLAGS[rng.random_range(0..FLAGS.len())];
+        // The CLI's own flags, and one it does not have (one draw in eight).
+        let flags = plinth_cli::flags::FLAGS;
+        let i = rng.random_range(0..=flags.len());
+        let flag = flags.get(i).copied().unwrap_or("--unknown");
         // The time-integration cross-check is slow: rarely.
         if flag == "--verify" && !rng.random_bool(0.15) {
             continue;
