@@ -11,81 +11,14 @@
 //! (its sine part vanishes at every sample and is taken as zero, the usual symmetric choice), so
 //! `X_{N/2} = c_{N/2}`, real.
 //!
-//! The DFT uses `rustfft` (radix-4 and Bluestein's algorithm, see `plan`). Harmonic terms are taken as given; a constant adds to the mean.
+//! The DFT is [`crate::fft`]'s (radix-2, and Bluestein's algorithm for other lengths). Harmonic terms are taken as given; a constant adds to the mean.
 
 use crate::error::{InputProblem, SolveError};
 use crate::load::{LoadComponent, SampledPeriod, TimeLaw};
 use crate::range::{OutOfRange, Quantity};
 use nalgebra::DVector;
 use num_complex::Complex64;
-use rustfft::algorithm::{BluesteinsAlgorithm, Radix4};
-use rustfft::{Fft, FftDirection};
-use std::cell::RefCell;
 use std::f64::consts::TAU;
-use std::sync::Arc;
-
-/// A planned FFT: its length, direction and algorithm.
-type Plan = (usize, FftDirection, Arc<dyn Fft<f64>>);
-
-/// Plans the cache keeps, the most recently used: a sweep or an edit uses a few lengths (the
-/// grids' powers of two and each load table's own length). Unbounded, every table length ever
-/// seen stayed cached (a Bluestein plan of a 65 536-value table holds several MB), in each
-/// thread for its life: a page open for a long while, or the fuzzer's long run, which went
-/// through 890 000 cases of many table lengths on two threads and was killed at 24 GB (the
-/// likely cause; no single case of those seeds used more than 400 MB).
-const MAX_PLANS: usize = 16;
-
-thread_local! {
-    /// The thread's FFT plans (twiddle tables), by length and direction, the most recently used
-    /// last, at most [`MAX_PLANS`]: the many equal-size transforms of a sweep are planned once.
-    /// Pure memoisation, no I/O.
-    static PLANS: RefCell<Vec<Plan>> = const { RefCell::new(Vec::new()) };
-}
-
-/// An FFT of length `n` in `direction`, from the thread's plan cache.
-///
-/// Two of rustfft's algorithms, chosen here rather than by its planner, which compiles every
-/// algorithm and butterfly it might pick (a third of the solver's code in the browser build):
-/// radix-4 for a power of two, and for any other length Bluestein's algorithm, exact like any
-/// DFT (a chirp convolution done by a power-of-two FFT of length ≥ 2n − 1; Bluestein 1970,
-/// rustfft's `BluesteinsAlgorithm`). The solver's own grids are powers of two; other lengths are
-/// the user's tables, transformed once per load edit.
-fn plan(n: usize, direction: FftDirection) -> Arc<dyn Fft<f64>> {
-    PLANS.with(|plans| {
-        let mut plans = plans.borrow_mut();
-        if let Some(i) = plans
-            .iter()
-            .position(|(m, d, _)| *m == n && *d == direction)
-        {
-            let hit = plans.remove(i);
-            let fft = Arc::clone(&hit.2);
-            plans.push(hit);
-            return fft;
-        }
-        // Length 0 (an empty buffer, never transformed by the solver) takes the length-1 plan.
-        let fft: Arc<dyn Fft<f64>> = if n <= 1 || n.is_power_of_two() {
-            Arc::new(Radix4::new(n.max(1), direction))
-        } else {
-            let inner = Arc::new(Radix4::new((2 * n - 1).next_power_of_two(), direction));
-            Arc::new(BluesteinsAlgorithm::new(n, inner))
-        };
-        if plans.len() >= MAX_PLANS {
-            plans.remove(0);
-        }
-        plans.push((n, direction, Arc::clone(&fft)));
-        fft
-    })
-}
-
-/// A forward FFT of length `n` from the thread's plan cache.
-pub(crate) fn fft_forward(n: usize) -> Arc<dyn Fft<f64>> {
-    plan(n, FftDirection::Forward)
-}
-
-/// An inverse (unnormalised) FFT of length `n` from the thread's plan cache.
-pub(crate) fn fft_inverse(n: usize) -> Arc<dyn Fft<f64>> {
-    plan(n, FftDirection::Inverse)
-}
 
 /// The Fourier series of one table: mean and complex amplitudes of harmonics `1..=K`.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,7 +73,7 @@ pub fn table_spectrum(table: &SampledPeriod) -> TableSpectrum {
         .iter()
         .map(|&v| Complex64::new(v, 0.0))
         .collect();
-    fft_forward(n).process(&mut buf);
+    crate::fft::forward(n).process(&mut buf);
     let inv_n = 1.0 / n as f64;
     let k_max = n / 2;
     let coefficients = (1..=k_max)
@@ -424,48 +357,6 @@ mod tests {
                 assert_close("sample", s.value_at(t, None), *v, Tol::abs(1e-11));
             }
         }
-    }
-
-    #[test]
-    fn every_length_transforms_as_the_dft_by_its_definition() {
-        // Radix-4 for powers of two and Bluestein's algorithm for the rest (`plan`), against the
-        // DFT summed from its definition in long form. Tolerance: both are round-off of sums of
-        // n terms of size ≤ 2 (cos + sin samples), so 1e-12 absolute for n ≤ 360 (n ε · a few).
-        for n in (1..=40).chain([64, 72, 97, 144, 256, 360]) {
-            let x: Vec<Complex64> = (0..n)
-                .map(|j| Complex64::new((j as f64 * 0.37).cos(), (j as f64 * 1.3).sin()))
-                .collect();
-            for (direction, sign) in [(FftDirection::Forward, -1.0), (FftDirection::Inverse, 1.0)] {
-                let mut fast = x.clone();
-                plan(n, direction).process(&mut fast);
-                for (k, got) in fast.iter().enumerate() {
-                    let want: Complex64 = x
-                        .iter()
-                        .enumerate()
-                        .map(|(j, v)| {
-                            let angle = sign * TAU * ((j * k) % n) as f64 / n as f64;
-                            v * Complex64::from_polar(1.0, angle)
-                        })
-                        .sum();
-                    let what = format!("n = {n}, bin {k}, {direction:?}");
-                    assert_close(&format!("{what} re"), got.re, want.re, Tol::abs(1e-12));
-                    assert_close(&format!("{what} im"), got.im, want.im, Tol::abs(1e-12));
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn the_plan_cache_keeps_only_the_most_recent_plans() {
-        for n in 2..200 {
-            let _ = fft_forward(n);
-        }
-        let _ = fft_forward(7);
-        PLANS.with(|p| {
-            let p = p.borrow();
-            assert_eq!(p.len(), MAX_PLANS);
-            assert_eq!(p.last().map(|e| e.0), Some(7));
-        });
     }
 
     #[test]

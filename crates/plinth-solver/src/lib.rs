@@ -20,6 +20,7 @@ pub mod checks;
 pub mod compare;
 mod complex_lu;
 pub mod error;
+pub mod fft;
 pub mod fourier;
 pub mod gazetas;
 mod harmonic_solves;

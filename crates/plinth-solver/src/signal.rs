@@ -4,7 +4,6 @@
 //! Its extrema are bracketed on a grid (an inverse FFT when periodic, from
 //! [`crate::fourier`]'s plan cache) and refined by Newton's method; the RMS is exact (Parseval).
 
-use crate::fourier::fft_inverse;
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -168,7 +167,6 @@ const VALUE_ROUND_OFF: f64 = 1e-15;
 #[derive(Default)]
 struct GridWork {
     buf: Vec<Complex64>,
-    scratch: Vec<Complex64>,
     grid: Vec<f64>,
     grid_b: Vec<f64>,
 }
@@ -322,11 +320,7 @@ fn add_spectrum(ev: &Evaluator<'_>, scale: Complex64, buf: &mut [Complex64]) {
 
 /// The inverse FFT of `buf` in place.
 fn inverse_fft_in_place(work: &mut GridWork) {
-    let zero = Complex64::new(0.0, 0.0);
-    let fft = fft_inverse(work.buf.len());
-    work.scratch.clear();
-    work.scratch.resize(fft.get_inplace_scratch_len(), zero);
-    fft.process_with_scratch(&mut work.buf, &mut work.scratch);
+    crate::fft::inverse(work.buf.len()).process(&mut work.buf);
 }
 
 /// The `n`-point grid of the real periodic signal `a` into `work.grid`, and of `b`, if given,

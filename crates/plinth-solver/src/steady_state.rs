@@ -13,7 +13,7 @@
 
 use crate::complex_lu::{inverse_norm1, lu_factor, lu_solve, norm1};
 use crate::error::{InputProblem, SolveError};
-use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectrum};
+use crate::fourier::{common_fundamental, load_spectrum, LoadSpectrum};
 use crate::harmonic_solves::{solve_harmonics, Filler};
 use crate::load::LoadComponent;
 use crate::range::{self, OutOfRange, Quantity};
@@ -514,7 +514,7 @@ impl SteadyState {
         if self.period.kind != PeriodKind::Periodic || n == 0 {
             return self.time_history_direct(n_points);
         }
-        let fft = fft_inverse(n);
+        let fft = crate::fft::inverse(n);
         let mut buf = vec![Complex64::new(0.0, 0.0); n];
         let mut values = Vec::with_capacity(self.n_dof());
         for d in 0..self.n_dof() {
