@@ -12,6 +12,7 @@ use crate::case::{validate, Case, ValidCase};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::law_spectrum;
 use crate::gazetas::A0_MAX;
+use crate::interaction::Interaction;
 use crate::load::LoadComponent;
 use crate::piles::{ImpedanceMode, PileFoundation, PileGroup};
 use crate::range::{scale_in_range, OutOfRange, Quantity};
@@ -251,8 +252,9 @@ fn gazetas_warnings(v: &ValidBlock, freq_hz: f64, a0: f64, every_harmonic: bool)
 fn assemble_piles(v: &ValidPiles) -> Result<(Assembled, PiledBlock), Vec<InputProblem>> {
     let (mut assembled, block) = assemble_block(&v.block);
     let cg = block.cg_m();
-    let group =
-        PileGroup::new(v.piles.clone(), v.soil, cg, v.impedance, v.reference_a0).map_err(|e| {
+    let group = PileGroup::new(v.piles.clone(), v.soil, cg, v.impedance, v.reference_a0)
+        .and_then(|g| g.with_interaction(v.interaction))
+        .map_err(|e| {
             vec![InputProblem::new(
                 v.origins
                     .get(e.pile)
@@ -321,8 +323,9 @@ impl PileModel {
         base_k: Matrix6<f64>,
         base_c: Matrix6<f64>,
     ) -> Self {
-        let frequency_dependent =
-            (group.mode() == ImpedanceMode::FrequencyDependent).then(|| PileFoundation {
+        let frequency_dependent = (group.mode() == ImpedanceMode::FrequencyDependent
+            || group.interaction() == Interaction::Dynamic)
+            .then(|| PileFoundation {
                 group: group.clone(),
                 mass: to_matrix6(mass),
                 base_stiffness: base_k,

@@ -22,6 +22,7 @@ pub mod fourier;
 pub mod gazetas;
 mod harmonic_solves;
 pub mod integrate;
+pub mod interaction;
 pub mod limits;
 pub mod load;
 pub mod mass;

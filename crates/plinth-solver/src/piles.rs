@@ -27,6 +27,7 @@
 //! stands for the static one.
 
 use crate::error::SolveError;
+use crate::interaction::{self, Interaction};
 use crate::novak::{
     self, AxialTip, BendingTip, HeadImpedances, PileConstants, PileSoil, SoilProfile,
 };
@@ -287,6 +288,10 @@ pub struct PileGroup {
     /// Index into `piles` of the first pile with the same Novak parameters and radius, so that
     /// identical piles share one evaluation per frequency.
     same_as: Vec<usize>,
+    /// Pile–soil–pile interaction, and what its static factors add to the constant stiffness
+    /// and damping at the C.G. ([`crate::interaction`]).
+    interaction: Interaction,
+    static_extra: [Matrix6<f64>; 2],
 }
 
 impl PileGroup {
@@ -343,7 +348,32 @@ impl PileGroup {
             reference_a0,
             heads,
             same_as,
+            interaction: Interaction::None,
+            static_extra: [Matrix6::zeros(); 2],
         })
+    }
+
+    /// The group with pile–soil–pile interaction `interaction` (docs/theory.md §11); an error
+    /// when the static factors' matrix is singular.
+    pub fn with_interaction(mut self, interaction: Interaction) -> Result<Self, PileGroupError> {
+        self.interaction = interaction;
+        if !interaction.is_none() {
+            let t: Vec<Matrix6<f64>> = self.heads.iter().map(|h| h.transform).collect();
+            let alpha = interaction::factors(&self, 0.0);
+            for (k, pick) in [|h: &PileHead| h.stiffness, |h: &PileHead| h.damping]
+                .into_iter()
+                .enumerate()
+            {
+                let z: Vec<Complex64> = self.heads.iter().map(|h| pick(h)[(2, 2)].into()).collect();
+                self.static_extra[k] = interaction::correction(&t, &z, &alpha)?.map(|v| v.re);
+            }
+        }
+        Ok(self)
+    }
+
+    /// The pile–soil–pile interaction.
+    pub fn interaction(&self) -> Interaction {
+        self.interaction
     }
 
     /// The piles.
@@ -378,18 +408,30 @@ impl PileGroup {
 
     /// `Σ Tᵀ K_head T` at the C.G. (reference `a0`; N/m, N, N·m/rad).
     pub fn stiffness_at_cg(&self) -> Matrix6<f64> {
-        self.heads
+        let sum = self
+            .heads
             .iter()
             .map(|h| h.transform.transpose() * h.stiffness * h.transform)
-            .sum()
+            .sum::<Matrix6<f64>>();
+        if self.interaction.is_none() {
+            sum
+        } else {
+            sum + self.static_extra[0]
+        }
     }
 
     /// `Σ Tᵀ C_head T` at the C.G. (reference `a0`; N·s/m, N·s, N·m·s/rad).
     pub fn damping_at_cg(&self) -> Matrix6<f64> {
-        self.heads
+        let sum = self
+            .heads
             .iter()
             .map(|h| h.transform.transpose() * h.damping * h.transform)
-            .sum()
+            .sum::<Matrix6<f64>>();
+        if self.interaction.is_none() {
+            sum
+        } else {
+            sum + self.static_extra[1]
+        }
     }
 
     /// Every pile's complex head impedance at `omega_rad_s` (global axes at the head, SI):
@@ -440,18 +482,9 @@ impl PileGroup {
             .sum()
     }
 
-    /// `Σ Tᵀ Z_head(ω) T` at the C.G. (SI).
+    /// `Σ Tᵀ Z_head(ω) T` at the C.G. (SI), with what interaction adds (docs/theory.md §11).
     pub fn impedance_at_cg(&self, omega_rad_s: f64) -> Result<Matrix6<Complex64>, PileGroupError> {
-        let z = self.head_impedances(omega_rad_s)?;
-        Ok(self
-            .heads
-            .iter()
-            .zip(z)
-            .map(|(h, z)| {
-                let t = h.transform.map(|v| Complex64::new(v, 0.0));
-                t.transpose() * z * t
-            })
-            .sum())
+        Ok(interaction::group_and_sum(self, self.cg_m, omega_rad_s)?.0)
     }
 
     /// Force and moment applied by the cap to each pile head (global axes at the head; N, N·m),
@@ -481,6 +514,24 @@ impl PileGroup {
             .map(|s| s.to_string())
             .collect();
         let x0 = Vector6::from_iterator(cg.static_response.iter().copied());
+        // With interaction, each head's vertical force is the group's `P = D α⁻¹ w` (w the heads'
+        // vertical motion) instead of its own `z_i w_i` (docs/theory.md §11).
+        let vertical = |z: Vec<Complex64>, x: &Vector6<Complex64>, omega: f64| {
+            let w: Vec<Complex64> = self
+                .heads
+                .iter()
+                .map(|h| (h.transform.map(Complex64::from) * x)[2])
+                .collect();
+            let p = interaction::vertical_forces(&interaction::factors(self, omega), &z, &w)?;
+            Ok::<_, PileGroupError>(
+                p.iter()
+                    .zip(&z)
+                    .zip(&w)
+                    .map(|((p, z), w)| p - z * w)
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let inter = !self.interaction.is_none();
         let mut out: Vec<SteadyState> = self
             .heads
             .iter()
@@ -495,6 +546,17 @@ impl PileGroup {
                 }
             })
             .collect();
+        if inter {
+            let z = self
+                .heads
+                .iter()
+                .map(|h| h.stiffness[(2, 2)].into())
+                .collect();
+            let extra = vertical(z, &x0.map(Complex64::from), 0.0).map_err(to_err)?;
+            for (o, e) in out.iter_mut().zip(extra) {
+                o.static_response[2] += e.re;
+            }
+        }
         let transforms: Vec<Matrix6<Complex64>> = self
             .heads
             .iter()
@@ -503,10 +565,19 @@ impl PileGroup {
         for hr in &cg.harmonics {
             let z = self.head_impedances(hr.omega_rad_s).map_err(to_err)?;
             let x = nalgebra::Vector6::from_iterator(hr.response.iter().copied());
-            for ((t, zi), o) in transforms.iter().zip(z).zip(out.iter_mut()) {
+            let extra = if inter {
+                vertical(z.iter().map(|z| z[(2, 2)]).collect(), &x, hr.omega_rad_s)
+                    .map_err(to_err)?
+            } else {
+                Vec::new()
+            };
+            for (i, ((t, zi), o)) in transforms.iter().zip(z).zip(out.iter_mut()).enumerate() {
                 // The head's motion first (a vector), then its force: two matrix-vector products
                 // rather than a matrix-matrix one.
-                let f = zi * (t * x);
+                let mut f = zi * (t * x);
+                if let Some(e) = extra.get(i) {
+                    f[2] += e;
+                }
                 o.harmonics.push(HarmonicResponse {
                     omega_rad_s: hr.omega_rad_s,
                     multiple: hr.multiple,

@@ -365,6 +365,23 @@ pub struct PileGroupReport {
     pub damping_at_cg: [[f64; 6]; 6],
     /// `p q r theta_x theta_y theta_z`.
     pub dof_order: [&'static str; 6],
+    /// With interaction: each mode's group efficiency at the reference frequency, and the
+    /// factors of every pile pair (docs/theory.md §11).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub interaction: Option<InteractionReport>,
+}
+
+/// What `piles.interaction` gives a pile group's report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InteractionReport {
+    /// `static` or `dynamic`.
+    pub interaction: crate::interaction::Interaction,
+    /// The reference frequency of the efficiency and the factors (Hz): the first pile's `a0`.
+    pub reference_frequency_hz: f64,
+    /// Group over the sum of single piles, per mode, about the centroid of the heads.
+    pub efficiency: Option<crate::interaction::Efficiency>,
+    /// The factors of every pair.
+    pub interaction_factors: Vec<crate::interaction::PairFactors>,
 }
 
 /// Pile head forces, or why they could not be computed.
@@ -591,9 +608,21 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
             stiffness_at_cg: rows6(&g.stiffness_at_cg()),
             damping_at_cg: rows6(&g.damping_at_cg()),
             dof_order: ["p", "q", "r", "theta_x", "theta_y", "theta_z"],
+            interaction: interaction_report(g),
         }),
         pile_head_forces: Some(head_forces),
     }
+}
+
+fn interaction_report(g: &crate::piles::PileGroup) -> Option<InteractionReport> {
+    use crate::interaction as i;
+    let w = g.piles()[0].omega_rad_s(g.reference_a0(), g.soil());
+    (!g.interaction().is_none()).then(|| InteractionReport {
+        interaction: g.interaction(),
+        reference_frequency_hz: w / std::f64::consts::TAU,
+        efficiency: i::efficiency(g, w).ok(),
+        interaction_factors: i::pair_factors(g, w),
+    })
 }
 
 fn force_component(a: AmplitudeStats) -> ForceComponent {

@@ -190,6 +190,7 @@ pub fn pile_model_at(
         piled.group.mode(),
         piled.group.reference_a0(),
     )
+    .and_then(|g| g.with_interaction(piled.group.interaction()))
     .ok()?;
     let system = &first.assembled.system;
     Some(PileModel::new(

@@ -8,6 +8,7 @@ mod block_physics;
 mod block_reference;
 mod fuzz;
 mod pile_case;
+mod pile_interaction;
 mod pile_novak;
 mod pile_plane_strain;
 mod robust_format;

@@ -47,6 +47,7 @@ use super::block::{
     validate_block, BlockParts, BlockSpec, LoadSpec, PointSpec, SoilSpec, UnitSpec, ValidBlock,
 };
 use crate::error::InputProblem;
+use crate::interaction::Interaction;
 use crate::novak::{AxialTip, SoilProfile};
 use crate::number::short;
 use crate::piles::{ImpedanceMode, Pile, PileSoilProperties, PileTip};
@@ -285,6 +286,9 @@ pub struct PilesSpec {
     /// Also the soil under the block's base.
     #[serde(default)]
     pub base_soil: bool,
+    /// Pile–soil–pile interaction (docs/theory.md §11).
+    #[serde(default, skip_serializing_if = "Interaction::is_none")]
+    pub interaction: Interaction,
 }
 
 fn default_profile() -> SoilProfile {
@@ -315,6 +319,8 @@ pub struct ValidPiles {
     pub soil: PileSoilProperties,
     /// Constant or frequency-dependent impedances.
     pub impedance: ImpedanceMode,
+    /// Pile–soil–pile interaction.
+    pub interaction: Interaction,
     /// Dimensionless frequency of the constants.
     pub reference_a0: f64,
     /// The soil under the block's base is a support too.
@@ -523,6 +529,7 @@ impl PileCase {
                 ),
             ));
         }
+        check_interaction(p, &out, problems);
         if !(p.reference_a0.is_finite() && p.reference_a0 > 0.0) {
             problems.push(InputProblem::new(
                 "piles.reference_a0",
@@ -617,11 +624,59 @@ impl PileCase {
                 profile: self.piles.soil_profile,
             },
             impedance: self.piles.impedance,
+            interaction: self.piles.interaction,
             reference_a0: self.piles.reference_a0,
             base_soil: self.piles.base_soil,
         })
     }
 }
+
+/// The problems of `piles.interaction` with the piles `out` (docs/theory.md §11): at most
+/// [`MAX_INTERACTION_PILES`] piles, no two overlapping, dynamic factors in homogeneous soil only.
+fn check_interaction(p: &PilesSpec, out: &[(Pile, String)], problems: &mut Vec<InputProblem>) {
+    let field = "piles.interaction";
+    if p.interaction.is_none() {
+        return;
+    }
+    if p.interaction == Interaction::Dynamic && p.soil_profile != SoilProfile::Homogeneous {
+        problems.push(InputProblem::new(
+            field,
+            "dynamic interaction factors are for homogeneous soil only (in a parabolic profile the waves from a pile are not cylindrical): use static, or a homogeneous soil profile",
+        ));
+    }
+    if out.len() > MAX_INTERACTION_PILES {
+        problems.push(InputProblem::new(
+            field,
+            format!(
+                "interaction is computed for at most {MAX_INTERACTION_PILES} piles (this group has {})",
+                out.len()
+            ),
+        ));
+        return;
+    }
+    for (i, (a, _)) in out.iter().enumerate() {
+        for (b, _) in &out[..i] {
+            let (dx, dy) = (a.head_m.x - b.head_m.x, a.head_m.y - b.head_m.y);
+            let s = (dx * dx + dy * dy).sqrt();
+            if s < a.radius_m + b.radius_m {
+                problems.push(InputProblem::new(
+                    field,
+                    format!(
+                        "{} and {} overlap: their axes are {} m apart, less than the sum of their radii",
+                        b.name,
+                        a.name,
+                        short(s)
+                    ),
+                ));
+                return;
+            }
+        }
+    }
+}
+
+/// Most piles of a group with interaction: one n × n complex factorisation per load harmonic.
+/// Measured (release, 2 cores): 400 piles, dynamic factors, the seed's loads (BENCHMARKS.md).
+pub const MAX_INTERACTION_PILES: usize = 400;
 
 /// Where a pile added to a layout may go: the point of the block's plan farthest from every
 /// pile head already there (so "+ Add" never puts a pile on another), relative to the layout

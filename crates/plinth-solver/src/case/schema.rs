@@ -314,6 +314,17 @@ const IMPEDANCES: &[Choice] = &[
         "frequency dependent (at every harmonic)",
     ),
 ];
+/// `piles.interaction`: [`crate::interaction::Interaction`].
+const INTERACTIONS: &[Choice] = &[
+    c("none", "none (the sum of single piles)"),
+    c("static", "static (Randolph & Wroth factors)"),
+    c(
+        "dynamic",
+        "dynamic (Dobry & Gazetas factors at every harmonic)",
+    ),
+];
+/// Help of `piles.interaction`.
+const INTERACTION_HELP: &str = "Pile–soil–pile interaction of the heads' vertical motion (vertical and rocking modes): static factors, or dynamic ones at every harmonic (homogeneous soil; the modes use the static ones). Sliding and torsion stay the sum of single piles.";
 
 /// Help of `units`.
 const UNITS_HELP: &str = "Each unit's mass and the position of its C.G. (m, z up, any origin). Point masses unless an own inertia is given. Seed Appendix 3.";
@@ -466,6 +477,10 @@ pub static FIELDS: &[FieldSchema] = &[
     choice("piles.soil_profile", "Soil profile", SOIL_PROFILES),
     bounded("piles.soil_damping_ratio", "Soil damping ratio", Q::Ratio, &NON_NEGATIVE),
     choice("piles.impedance", "Impedance", IMPEDANCES),
+    FieldSchema {
+        help: Some(INTERACTION_HELP),
+        ..choice("piles.interaction", "Interaction", INTERACTIONS)
+    },
     bounded("piles.reference_a0", "Reference a0", Q::Ratio, &POSITIVE),
     flag("piles.base_soil", "Base soil"),
 ];
@@ -509,6 +524,7 @@ mod tests {
     use crate::case::law::ValueUnit;
     use crate::case::piles::LayoutOrigin;
     use crate::case::Case;
+    use crate::interaction::Interaction;
     use crate::novak::{AxialTip, SoilProfile};
     use crate::piles::{ImpedanceMode, PileTip};
     use serde::{de::DeserializeOwned, Serialize};
@@ -649,6 +665,10 @@ mod tests {
             ImpedanceMode::Constant | ImpedanceMode::FrequencyDependent => (),
         };
         let impedances = [ImpedanceMode::Constant, ImpedanceMode::FrequencyDependent];
+        let _ = |i: Interaction| match i {
+            Interaction::None | Interaction::Static | Interaction::Dynamic => (),
+        };
+        let interactions = [Interaction::None, Interaction::Static, Interaction::Dynamic];
 
         let mut checked = vec!["kind"];
         let mut check = |pattern, f: &dyn Fn(&str)| {
@@ -696,6 +716,9 @@ mod tests {
         });
         check("piles.impedance", &|p| {
             assert_lists_every_variant(p, &impedances)
+        });
+        check("piles.interaction", &|p| {
+            assert_lists_every_variant(p, &interactions)
         });
 
         // `kind` tags the case: each choice is a kind the reader knows (it then asks for that

@@ -1,0 +1,307 @@
+//! Pile–soil–pile interaction under a rigid cap: the vertical interaction factors of every pile
+//! pair and the group impedance they give (docs/theory.md §11).
+//!
+//! The superposition method (Poulos' definition of an interaction factor): the head of pile `i`
+//! moves `w_i = Σ_j α_ij P_j / z_j` under the head forces `P_j`, with `z_j` pile `j`'s own
+//! vertical impedance and `α_ii = 1`. So the vertical head impedance of the group is
+//! `K = D α⁻¹` (`D = diag z`), and a rigid cap that moves the heads by `w = A X` (`A` the
+//! vertical rows of each head's transform `T`) meets the forces `P = D α⁻¹ A X`. Only the heads'
+//! vertical motion interacts: it carries the group's vertical and rocking modes. Sliding,
+//! torsion, the heads' rotations and each head's sway–rocking coupling stay those of the single
+//! piles (the lateral factors could not be confirmed in a second source, docs/theory.md §11.2).
+//!
+//! Factors (docs/theory.md §11.1–11.2): static, Randolph & Wroth (1979)
+//! `α = ln(r_m/s) / ln(r_m/r0)`, `r_m = 2.5 ρ L (1 − ν)`, 0 beyond `r_m`; dynamic, Dobry & Gazetas
+//! (1988), `α = √(r0/s) · exp(−D ω s/V_s) · exp(−i ω s/V_s)` (homogeneous soil only).
+
+use crate::complex_lu::{lu_factor, lu_solve};
+use crate::novak::SoilProfile;
+use crate::piles::{Pile, PileGroup, PileGroupError};
+use crate::plane_strain::ReactionError;
+use crate::rigid::point_transform;
+use nalgebra::{Matrix6, Vector3};
+use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
+
+/// Which pile–soil–pile interaction the group includes (`piles.interaction`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Interaction {
+    /// None: the sum of the single piles (the seed's method).
+    #[default]
+    None,
+    /// Static factors (Randolph & Wroth) at every frequency.
+    Static,
+    /// Dynamic factors (Dobry & Gazetas) at every load harmonic; the static ones at ω = 0 and
+    /// for the constant matrices (modes, stability, the time-integration cross-check).
+    Dynamic,
+}
+
+impl Interaction {
+    /// `true` for [`Interaction::None`] (the field is then left out of a written case).
+    pub fn is_none(&self) -> bool {
+        *self == Interaction::None
+    }
+}
+
+/// Randolph & Wroth's static factor on a pile at plan distance `s_m` from a loaded pile of radius
+/// `r0_m` and length `length_m` in soil of Poisson's ratio `nu` (docs/theory.md §11.1).
+pub fn static_factor(s_m: f64, r0_m: f64, length_m: f64, nu: f64, profile: SoilProfile) -> f64 {
+    // ρ = G(L/2)/G(L): 1 for homogeneous soil, √(1/2) for G ∝ √z.
+    let rho = match profile {
+        SoilProfile::Homogeneous => 1.0,
+        SoilProfile::Parabolic => std::f64::consts::FRAC_1_SQRT_2,
+    };
+    let rm = 2.5 * rho * length_m * (1.0 - nu);
+    if s_m >= rm || rm <= r0_m {
+        0.0
+    } else {
+        (rm / s_m).ln() / (rm / r0_m).ln()
+    }
+}
+
+/// Dobry & Gazetas' dynamic factor at `omega_rad_s` (docs/theory.md §11.2): a cylindrical wave
+/// from the loaded pile (radius `r0_m`) reaching a pile `s_m` away in soil of shear-wave velocity
+/// `vs_m_s` and hysteretic damping ratio `damping`. Time factor `e^{iωt}`: the lag is `e^{−iωs/V_s}`.
+pub fn dynamic_factor(
+    s_m: f64,
+    r0_m: f64,
+    vs_m_s: f64,
+    damping: f64,
+    omega_rad_s: f64,
+) -> Complex64 {
+    let t = omega_rad_s * s_m / vs_m_s;
+    Complex64::from_polar((r0_m / s_m).sqrt() * (-damping * t).exp(), -t)
+}
+
+fn plan_distance(a: &Pile, b: &Pile) -> f64 {
+    let (dx, dy) = (a.head_m.x - b.head_m.x, a.head_m.y - b.head_m.y);
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// `α_ij` (row-major, n × n): the effect on pile `i` of the load on pile `j` at `omega_rad_s`:
+/// dynamic factors for [`Interaction::Dynamic`] at ω > 0, static ones otherwise.
+pub fn factors(group: &PileGroup, omega_rad_s: f64) -> Vec<Complex64> {
+    let (piles, soil) = (group.piles(), group.soil());
+    let n = piles.len();
+    let dynamic = group.interaction() == Interaction::Dynamic && omega_rad_s > 0.0;
+    let vs = soil.shear_wave_velocity_m_s();
+    let mut a = vec![Complex64::new(0.0, 0.0); n * n];
+    for i in 0..n {
+        for (j, pj) in piles.iter().enumerate() {
+            a[i * n + j] = if i == j {
+                Complex64::new(1.0, 0.0)
+            } else {
+                let s = plan_distance(&piles[i], pj);
+                if dynamic {
+                    dynamic_factor(s, pj.radius_m, vs, soil.damping_ratio, omega_rad_s)
+                } else {
+                    let f = static_factor(
+                        s,
+                        pj.radius_m,
+                        pj.length_m,
+                        soil.poisson_ratio,
+                        soil.profile,
+                    );
+                    Complex64::new(f, 0.0)
+                }
+            };
+        }
+    }
+    a
+}
+
+/// The vertical head forces `P = D α⁻¹ w` of the group whose heads move vertically by `w`, with
+/// the piles' own vertical impedances `z` and the factors `alpha` (row-major, n × n). An error
+/// when the factors' matrix is singular.
+pub fn vertical_forces(
+    alpha: &[Complex64],
+    z: &[Complex64],
+    w: &[Complex64],
+) -> Result<Vec<Complex64>, PileGroupError> {
+    let n = z.len();
+    let mut lu = alpha.to_vec();
+    let mut perm = vec![0; n];
+    if !lu_factor(&mut lu, &mut perm, n) {
+        return Err(PileGroupError {
+            pile: 0,
+            error: ReactionError::InvalidInput(
+                "the matrix of the piles' interaction factors is singular at this frequency".into(),
+            ),
+        });
+    }
+    let mut y = w.to_vec();
+    let mut tmp = vec![Complex64::new(0.0, 0.0); n];
+    lu_solve(&lu, &perm, n, &mut y, &mut tmp);
+    Ok(y.iter().zip(z).map(|(y, z)| y * z).collect())
+}
+
+/// What interaction adds to `Σ Tᵀ Z T` of the heads whose transforms are `transforms` (rows
+/// `p q r θx θy θz`), vertical impedances `z` and factors `alpha`: `Aᵀ D (α⁻¹ − I) A`.
+pub fn correction(
+    transforms: &[Matrix6<f64>],
+    z: &[Complex64],
+    alpha: &[Complex64],
+) -> Result<Matrix6<Complex64>, PileGroupError> {
+    let mut out = Matrix6::from_element(Complex64::new(0.0, 0.0));
+    for c in 0..6 {
+        let w: Vec<Complex64> = transforms
+            .iter()
+            .map(|t| Complex64::new(t[(2, c)], 0.0))
+            .collect();
+        let p = vertical_forces(alpha, z, &w)?;
+        for (i, t) in transforms.iter().enumerate() {
+            let extra = p[i] - z[i] * w[i];
+            for r in 0..6 {
+                out[(r, c)] += extra * t[(2, r)];
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The group impedance with interaction and the sum of the single piles, both about `about_m`
+/// (case coordinates) at `omega_rad_s`: `(Z_group, Z_sum)`.
+pub fn group_and_sum(
+    group: &PileGroup,
+    about_m: Vector3<f64>,
+    omega_rad_s: f64,
+) -> Result<(Matrix6<Complex64>, Matrix6<Complex64>), PileGroupError> {
+    let z = group.head_impedances(omega_rad_s)?;
+    let t: Vec<Matrix6<f64>> = group
+        .piles()
+        .iter()
+        .map(|p| point_transform(p.head_m - about_m))
+        .collect();
+    let sum: Matrix6<Complex64> = t
+        .iter()
+        .zip(&z)
+        .map(|(t, z)| {
+            let t = t.map(|v| Complex64::new(v, 0.0));
+            t.transpose() * z * t
+        })
+        .sum();
+    if group.interaction().is_none() {
+        return Ok((sum, sum));
+    }
+    let zv: Vec<Complex64> = z.iter().map(|z| z[(2, 2)]).collect();
+    let corr = correction(&t, &zv, &factors(group, omega_rad_s))?;
+    Ok((sum + corr, sum))
+}
+
+/// One mode's group efficiency: the group's value over the sum of the single piles'.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ModeEfficiency {
+    /// Of the stiffness (real part of the impedance).
+    pub stiffness: f64,
+    /// Of the damping (imaginary part over ω).
+    pub damping: f64,
+}
+
+/// The group efficiency of each mode, about the centroid of the pile heads (docs/theory.md §11.4).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Efficiency {
+    /// Sliding along x.
+    pub horizontal_x: ModeEfficiency,
+    /// Sliding along y.
+    pub horizontal_y: ModeEfficiency,
+    /// Vertical.
+    pub vertical: ModeEfficiency,
+    /// Rocking about x.
+    pub rocking_x: ModeEfficiency,
+    /// Rocking about y.
+    pub rocking_y: ModeEfficiency,
+    /// Torsion about z.
+    pub torsion: ModeEfficiency,
+}
+
+impl Efficiency {
+    /// The six modes in DOF order `p q r θx θy θz`.
+    pub fn modes(&self) -> [ModeEfficiency; 6] {
+        [
+            self.horizontal_x,
+            self.horizontal_y,
+            self.vertical,
+            self.rocking_x,
+            self.rocking_y,
+            self.torsion,
+        ]
+    }
+}
+
+/// The centroid of the pile heads (case coordinates, m).
+pub fn head_centroid(group: &PileGroup) -> Vector3<f64> {
+    let p = group.piles();
+    p.iter().map(|p| p.head_m).sum::<Vector3<f64>>() / p.len().max(1) as f64
+}
+
+/// The group efficiency at `omega_rad_s` (> 0), about the centroid of the pile heads: each
+/// diagonal entry of the group impedance over that of the sum of single piles, real parts for
+/// the stiffness, imaginary parts for the damping. A mode the piles do not resist (an entry of
+/// the sum that is zero) has efficiency 1.
+pub fn efficiency(group: &PileGroup, omega_rad_s: f64) -> Result<Efficiency, PileGroupError> {
+    let (g, s) = group_and_sum(group, head_centroid(group), omega_rad_s)?;
+    let ratio = |a: f64, b: f64| if b == 0.0 { 1.0 } else { a / b };
+    let m = |d: usize| ModeEfficiency {
+        stiffness: ratio(g[(d, d)].re, s[(d, d)].re),
+        damping: ratio(g[(d, d)].im, s[(d, d)].im),
+    };
+    Ok(Efficiency {
+        horizontal_x: m(0),
+        horizontal_y: m(1),
+        vertical: m(2),
+        rocking_x: m(3),
+        rocking_y: m(4),
+        torsion: m(5),
+    })
+}
+
+/// The interaction factors of one pile pair (pile `j` loaded, pile `i` affected), as reported.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairFactors {
+    /// Names of the affected and the loaded pile.
+    pub piles: [String; 2],
+    /// Their plan distance (m).
+    pub spacing_m: f64,
+    /// The static factor (dimensionless).
+    pub static_factor: f64,
+    /// The dynamic factor at the reference frequency, `[real, imaginary]`, with dynamic
+    /// interaction.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dynamic_factor: Option<[f64; 2]>,
+}
+
+/// The factors of every pair `i < j` at `omega_rad_s` (affected `i`, loaded `j`; with equal
+/// radii and lengths they are symmetric).
+pub fn pair_factors(group: &PileGroup, omega_rad_s: f64) -> Vec<PairFactors> {
+    let (piles, soil) = (group.piles(), group.soil());
+    let dynamic = group.interaction() == Interaction::Dynamic;
+    let mut out = Vec::new();
+    for (i, pi) in piles.iter().enumerate() {
+        for pj in &piles[i + 1..] {
+            let s = plan_distance(pi, pj);
+            out.push(PairFactors {
+                piles: [pi.name.clone(), pj.name.clone()],
+                spacing_m: s,
+                static_factor: static_factor(
+                    s,
+                    pj.radius_m,
+                    pj.length_m,
+                    soil.poisson_ratio,
+                    soil.profile,
+                ),
+                dynamic_factor: dynamic.then(|| {
+                    let a = dynamic_factor(
+                        s,
+                        pj.radius_m,
+                        soil.shear_wave_velocity_m_s(),
+                        soil.damping_ratio,
+                        omega_rad_s,
+                    );
+                    [a.re, a.im]
+                }),
+            });
+        }
+    }
+    out
+}
