@@ -111,48 +111,60 @@ pub fn factors(group: &PileGroup, omega_rad_s: f64) -> Vec<Complex64> {
     a
 }
 
-/// The vertical head forces `P = D α⁻¹ w` of the group whose heads move vertically by `w`, with
-/// the piles' own vertical impedances `z` and the factors `alpha` (row-major, n × n). An error
-/// when the factors' matrix is singular.
-pub fn vertical_forces(
-    alpha: &[Complex64],
-    z: &[Complex64],
-    w: &[Complex64],
-) -> Result<Vec<Complex64>, PileGroupError> {
-    let n = z.len();
-    let mut lu = alpha.to_vec();
-    let mut perm = vec![0; n];
-    if !lu_factor(&mut lu, &mut perm, n) {
-        return Err(PileGroupError {
-            pile: 0,
-            error: ReactionError::InvalidInput(
-                "the matrix of the piles' interaction factors is singular at this frequency".into(),
-            ),
-        });
+/// The factors `alpha` (row-major, n × n) factorised once, to apply `D α⁻¹` to many motions.
+pub struct Factorised {
+    lu: Vec<Complex64>,
+    perm: Vec<usize>,
+    tmp: Vec<Complex64>,
+}
+
+impl Factorised {
+    /// Factorise `alpha`; an error when it is singular.
+    pub fn new(mut alpha: Vec<Complex64>, n: usize) -> Result<Self, PileGroupError> {
+        let mut perm = vec![0; n];
+        if !lu_factor(&mut alpha, &mut perm, n) {
+            return Err(PileGroupError {
+                pile: 0,
+                error: ReactionError::InvalidInput(
+                    "the matrix of the piles' interaction factors is singular at this frequency"
+                        .into(),
+                ),
+            });
+        }
+        Ok(Self {
+            lu: alpha,
+            perm,
+            tmp: vec![Complex64::new(0.0, 0.0); n],
+        })
     }
-    let mut y = w.to_vec();
-    let mut tmp = vec![Complex64::new(0.0, 0.0); n];
-    lu_solve(&lu, &perm, n, &mut y, &mut tmp);
-    Ok(y.iter().zip(z).map(|(y, z)| y * z).collect())
+
+    /// What interaction adds to the vertical head forces, `P − D w = D (α⁻¹ − I) w`, of heads
+    /// that move vertically by `w` (overwritten), the piles' own vertical impedances being `z`.
+    pub fn extra_forces(&mut self, z: &[Complex64], w: &mut [Complex64]) {
+        let n = z.len();
+        let w0 = w.to_vec();
+        lu_solve(&self.lu, &self.perm, n, w, &mut self.tmp);
+        for ((w, w0), z) in w.iter_mut().zip(w0).zip(z) {
+            *w = z * (*w - w0);
+        }
+    }
 }
 
 /// What interaction adds to `Σ Tᵀ Z T` of the heads whose transforms are `transforms` (rows
-/// `p q r θx θy θz`), vertical impedances `z` and factors `alpha`: `Aᵀ D (α⁻¹ − I) A`.
+/// `p q r θx θy θz`), vertical impedances `z` and factors `alpha`: `Aᵀ D (α⁻¹ − I) A`, A the
+/// transforms' vertical rows (nonzero in the r, θx and θy columns only).
 pub fn correction(
     transforms: &[Matrix6<f64>],
     z: &[Complex64],
-    alpha: &[Complex64],
+    alpha: Vec<Complex64>,
 ) -> Result<Matrix6<Complex64>, PileGroupError> {
+    let mut f = Factorised::new(alpha, z.len())?;
     let mut out = Matrix6::from_element(Complex64::new(0.0, 0.0));
-    for c in 0..6 {
-        let w: Vec<Complex64> = transforms
-            .iter()
-            .map(|t| Complex64::new(t[(2, c)], 0.0))
-            .collect();
-        let p = vertical_forces(alpha, z, &w)?;
-        for (i, t) in transforms.iter().enumerate() {
-            let extra = p[i] - z[i] * w[i];
-            for r in 0..6 {
+    for c in 2..5 {
+        let mut w: Vec<Complex64> = transforms.iter().map(|t| t[(2, c)].into()).collect();
+        f.extra_forces(z, &mut w);
+        for (extra, t) in w.iter().zip(transforms) {
+            for r in 2..5 {
                 out[(r, c)] += extra * t[(2, r)];
             }
         }
@@ -185,7 +197,7 @@ pub fn group_and_sum(
         return Ok((sum, sum));
     }
     let zv: Vec<Complex64> = z.iter().map(|z| z[(2, 2)]).collect();
-    let corr = correction(&t, &zv, &factors(group, omega_rad_s))?;
+    let corr = correction(&t, &zv, factors(group, omega_rad_s))?;
     Ok((sum + corr, sum))
 }
 
@@ -304,4 +316,42 @@ pub fn pair_factors(group: &PileGroup, omega_rad_s: f64) -> Vec<PairFactors> {
         }
     }
     out
+}
+
+/// Points of the page's efficiency chart.
+pub const CURVE_POINTS: usize = 60;
+
+/// The group efficiency of the piles of `case` against frequency, for a chart: [`CURVE_POINTS`]
+/// frequencies (Hz) evenly from `f_max/CURVE_POINTS` to `f_max`, `f_max` 1.1 times the highest
+/// load harmonic of `steady_state` (or the frequency of `a0 = 1` without harmonics). Empty
+/// without interaction; frequencies where the impedances cannot be evaluated are left out.
+pub fn efficiency_curve(
+    case: &crate::assemble::AssembledCase,
+    steady_state: &crate::steady_state::SteadyState,
+) -> Vec<(f64, Efficiency)> {
+    let crate::assemble::Foundation::Piles(p) = &case.foundation else {
+        return Vec::new();
+    };
+    let g = &p.group;
+    if g.interaction().is_none() {
+        return Vec::new();
+    }
+    let top = steady_state
+        .harmonics
+        .iter()
+        .map(|h| h.omega_rad_s)
+        .fold(0.0, f64::max);
+    let w_max = if top > 0.0 {
+        1.1 * top
+    } else {
+        g.piles()[0].omega_rad_s(1.0, g.soil())
+    };
+    (1..=CURVE_POINTS)
+        .filter_map(|i| {
+            let w = w_max * i as f64 / CURVE_POINTS as f64;
+            efficiency(g, w)
+                .ok()
+                .map(|e| (w / std::f64::consts::TAU, e))
+        })
+        .collect()
 }

@@ -365,7 +365,8 @@ impl PileGroup {
                 .enumerate()
             {
                 let z: Vec<Complex64> = self.heads.iter().map(|h| pick(h)[(2, 2)].into()).collect();
-                self.static_extra[k] = interaction::correction(&t, &z, &alpha)?.map(|v| v.re);
+                self.static_extra[k] =
+                    interaction::correction(&t, &z, alpha.clone())?.map(|v| v.re);
             }
         }
         Ok(self)
@@ -517,19 +518,15 @@ impl PileGroup {
         // With interaction, each head's vertical force is the group's `P = D α⁻¹ w` (w the heads'
         // vertical motion) instead of its own `z_i w_i` (docs/theory.md §11).
         let vertical = |z: Vec<Complex64>, x: &Vector6<Complex64>, omega: f64| {
-            let w: Vec<Complex64> = self
+            let mut w: Vec<Complex64> = self
                 .heads
                 .iter()
                 .map(|h| (h.transform.map(Complex64::from) * x)[2])
                 .collect();
-            let p = interaction::vertical_forces(&interaction::factors(self, omega), &z, &w)?;
-            Ok::<_, PileGroupError>(
-                p.iter()
-                    .zip(&z)
-                    .zip(&w)
-                    .map(|((p, z), w)| p - z * w)
-                    .collect::<Vec<_>>(),
-            )
+            let n = z.len();
+            interaction::Factorised::new(interaction::factors(self, omega), n)?
+                .extra_forces(&z, &mut w);
+            Ok::<_, PileGroupError>(w)
         };
         let inter = !self.interaction.is_none();
         let mut out: Vec<SteadyState> = self

@@ -674,9 +674,28 @@ fn check_interaction(p: &PilesSpec, out: &[(Pile, String)], problems: &mut Vec<I
     }
 }
 
-/// Most piles of a group with interaction: one n × n complex factorisation per load harmonic.
-/// Measured (release, 2 cores): 400 piles, dynamic factors, the seed's loads (BENCHMARKS.md).
-pub const MAX_INTERACTION_PILES: usize = 400;
+/// `piles.interaction`'s choices in words ([`Interaction`]; every variant, [`ALL`]).
+pub(crate) const INTERACTIONS: &[super::schema::Choice] = &[
+    choice("none", "none (the sum of single piles)"),
+    choice(
+        "static",
+        "static (Randolph & Wroth factors: vertical and rocking)",
+    ),
+    choice(
+        "dynamic",
+        "dynamic (Dobry & Gazetas factors at every harmonic; homogeneous soil)",
+    ),
+];
+
+const fn choice(value: &'static str, label: &'static str) -> super::schema::Choice {
+    super::schema::Choice { value, label }
+}
+
+/// Most piles of a group with interaction: one n × n complex factorisation per load harmonic
+/// (n³/3). Measured on the seed's loads (72 harmonics), one full analysis with dynamic factors,
+/// release, this loaded 2-core VM: 100 piles in 0.17 s (0.03 s without; BENCHMARKS.md, "Pile–soil–pile
+/// interaction"); 400 piles took 53 s before the factors were factorised once per harmonic.
+pub const MAX_INTERACTION_PILES: usize = 100;
 
 /// Where a pile added to a layout may go: the point of the block's plan farthest from every
 /// pile head already there (so "+ Add" never puts a pile on another), relative to the layout
@@ -724,6 +743,22 @@ pub fn free_head_position(
 #[cfg(test)]
 mod free_position_tests {
     use super::*;
+
+    #[test]
+    fn the_interaction_choices_are_every_variant_in_words() {
+        let _ = |i: Interaction| match i {
+            Interaction::None | Interaction::Static | Interaction::Dynamic => (),
+        };
+        let all = [Interaction::None, Interaction::Static, Interaction::Dynamic];
+        assert_eq!(INTERACTIONS.len(), all.len());
+        for (c, want) in INTERACTIONS.iter().zip(all) {
+            let got: Interaction = serde_json::from_value(c.value.into()).unwrap();
+            assert_eq!(got, want);
+            assert!(c.label.starts_with(c.value) && c.label.len() > c.value.len() + 3);
+        }
+        let f = super::super::schema::field("piles.interaction").unwrap();
+        assert_eq!(f.choices(), INTERACTIONS);
+    }
 
     fn block() -> BlockSpec {
         BlockSpec {

@@ -314,17 +314,6 @@ const IMPEDANCES: &[Choice] = &[
         "frequency dependent (at every harmonic)",
     ),
 ];
-/// `piles.interaction`: [`crate::interaction::Interaction`].
-const INTERACTIONS: &[Choice] = &[
-    c("none", "none (the sum of single piles)"),
-    c("static", "static (Randolph & Wroth factors)"),
-    c(
-        "dynamic",
-        "dynamic (Dobry & Gazetas factors at every harmonic)",
-    ),
-];
-/// Help of `piles.interaction`.
-const INTERACTION_HELP: &str = "Pile–soil–pile interaction of the heads' vertical motion (vertical and rocking modes): static factors, or dynamic ones at every harmonic (homogeneous soil; the modes use the static ones). Sliding and torsion stay the sum of single piles.";
 
 /// Help of `units`.
 const UNITS_HELP: &str = "Each unit's mass and the position of its C.G. (m, z up, any origin). Point masses unless an own inertia is given. Seed Appendix 3.";
@@ -477,10 +466,7 @@ pub static FIELDS: &[FieldSchema] = &[
     choice("piles.soil_profile", "Soil profile", SOIL_PROFILES),
     bounded("piles.soil_damping_ratio", "Soil damping ratio", Q::Ratio, &NON_NEGATIVE),
     choice("piles.impedance", "Impedance", IMPEDANCES),
-    FieldSchema {
-        help: Some(INTERACTION_HELP),
-        ..choice("piles.interaction", "Interaction", INTERACTIONS)
-    },
+    choice("piles.interaction", "Interaction", super::piles::INTERACTIONS),
     bounded("piles.reference_a0", "Reference a0", Q::Ratio, &POSITIVE),
     flag("piles.base_soil", "Base soil"),
 ];
@@ -524,7 +510,6 @@ mod tests {
     use crate::case::law::ValueUnit;
     use crate::case::piles::LayoutOrigin;
     use crate::case::Case;
-    use crate::interaction::Interaction;
     use crate::novak::{AxialTip, SoilProfile};
     use crate::piles::{ImpedanceMode, PileTip};
     use serde::{de::DeserializeOwned, Serialize};
@@ -569,7 +554,7 @@ mod tests {
             "tip": "fixed", "axial_tip": "end_bearing"});
         v["piles"]["grid"] = json!({"rows": 1, "columns": 2, "spacing_x": 0.5, "spacing_y": 0,
             "centre": [0, 0]});
-        v["piles"]["head_z"] = json!(-2.596);
+        (v["piles"]["head_z"], v["piles"]["interaction"]) = (json!(-2.596), json!("static"));
         v["soil"]["model"] = json!("gazetas_1991");
         v["soil"]["impedance"] = json!("constant");
         v["soil"]["reference_frequency_hz"] = json!(12.5);
@@ -665,10 +650,6 @@ mod tests {
             ImpedanceMode::Constant | ImpedanceMode::FrequencyDependent => (),
         };
         let impedances = [ImpedanceMode::Constant, ImpedanceMode::FrequencyDependent];
-        let _ = |i: Interaction| match i {
-            Interaction::None | Interaction::Static | Interaction::Dynamic => (),
-        };
-        let interactions = [Interaction::None, Interaction::Static, Interaction::Dynamic];
 
         let mut checked = vec!["kind"];
         let mut check = |pattern, f: &dyn Fn(&str)| {
@@ -717,9 +698,7 @@ mod tests {
         check("piles.impedance", &|p| {
             assert_lists_every_variant(p, &impedances)
         });
-        check("piles.interaction", &|p| {
-            assert_lists_every_variant(p, &interactions)
-        });
+        check("piles.interaction", &|_| {}); // Its variants: case::piles::tests.
 
         // `kind` tags the case: each choice is a kind the reader knows (it then asks for that
         // kind's fields, not about the kind), and every variant of `Case` is one.

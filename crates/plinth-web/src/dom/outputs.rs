@@ -253,6 +253,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         }
         shown.plan = Some(plan_key);
     }
+    draw_chart("chart-efficiency", views::efficiency_chart(app).as_ref());
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
     if let Some(tables) = by_id("tables") {

@@ -157,6 +157,7 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
         ("chart-resonance", "Resonance picture", 260),
         ("chart-load", "Load component and its Fourier series", 240),
         ("chart-plan", "Plan view", 420),
+        ("chart-efficiency", "Pile group efficiency", 300),
     ] {
         let figure = el(doc, "figure", "chart");
         figure.set_id(&format!("{id}-figure"));

@@ -85,6 +85,8 @@ pub struct Results {
     pub sections: Sections,
     /// The case's named output points (their response is mapped from the DOFs when shown).
     pub points: Vec<ResponsePoint>,
+    /// The pile group's efficiency against frequency (Hz), with interaction on (else empty).
+    pub efficiency: Vec<(f64, plinth_solver::interaction::Efficiency)>,
 }
 
 /// The built-in time integration run against the Fourier result (the seed's comparison).

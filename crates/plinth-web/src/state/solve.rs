@@ -58,6 +58,10 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             }
             app.results = Some(Results {
                 sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
+                efficiency: plinth_solver::interaction::efficiency_curve(
+                    &assembled,
+                    &analysis.steady_state,
+                ),
                 analysis,
                 points: assembled.assembled.points,
             });
@@ -118,7 +122,7 @@ pub fn cross_check(app: &App) -> Result<Verification, String> {
         .assemble()
         .map_err(|p| SolveError::Invalid(p).to_string())?;
     if assembled.frequency_dependent.is_some() {
-        return Err("the supports are frequency dependent (Novak's impedances at every harmonic): a time integrator cannot represent them; switch the pile impedance to constant to compare".into());
+        return Err("the supports are frequency dependent (Novak's impedances, or the dynamic pile interaction, at every harmonic): a time integrator cannot represent them; set the pile impedance to constant and the interaction to none or static to compare".into());
     }
     let results = app
         .results

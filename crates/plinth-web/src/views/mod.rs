@@ -392,6 +392,68 @@ pub fn resonance_chart(app: &App) -> ChartSpec {
     spec
 }
 
+/// The pile group's efficiency against frequency (docs/theory.md §11.4): stiffness (lines) and
+/// damping (dashed) of the modes interaction changes, the load harmonics as stems of height 1.
+pub fn efficiency_chart(app: &App) -> Option<ChartSpec> {
+    let results = app.results.as_ref()?;
+    let curve = &results.efficiency;
+    if curve.is_empty() {
+        return None;
+    }
+    let mut spec = ChartSpec::new(
+        "Pile group efficiency: group ÷ sum of single piles (sliding and torsion stay 1)",
+        "frequency (Hz)",
+        "efficiency (–)",
+    );
+    for (color, (mode, pick)) in [
+        ("vertical", 2),
+        ("rocking about x", 3),
+        ("rocking about y", 4),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for (part, style) in [("stiffness", Style::Line), ("damping", Style::Dashed)] {
+            let points = curve
+                .iter()
+                .map(|(f, e)| {
+                    let m = e.modes()[pick];
+                    (
+                        *f,
+                        if style == Style::Line {
+                            m.stiffness
+                        } else {
+                            m.damping
+                        },
+                    )
+                })
+                .collect();
+            spec.series.push(Series {
+                label: format!("{mode}, {part}"),
+                points,
+                color,
+                style,
+            });
+        }
+    }
+    let f_max = curve.last().map_or(0.0, |p| p.0);
+    spec.series.push(Series {
+        label: "load harmonics".into(),
+        points: results
+            .analysis
+            .steady_state
+            .harmonics
+            .iter()
+            .map(|h| (h.omega_rad_s / std::f64::consts::TAU, 1.0))
+            .filter(|p| p.0 <= f_max)
+            .collect(),
+        color: 6,
+        style: Style::Stems,
+    });
+    spec.stale = app.stale;
+    Some(spec)
+}
+
 /// The selected load component: its samples and its Fourier reconstruction.
 pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
     let loads = app.doc.get("loads")?.as_array()?;

@@ -406,3 +406,70 @@ fn plan_chart_draws_pile_heads_about_the_cg_inside_the_block() {
     assert_close("block C.G. y", c.1, cg_of(&block.doc)[1], Tol::abs(1e-12));
     assert!(plan_chart(&solved("paper-3dof")).is_none());
 }
+
+#[test]
+fn efficiency_chart_shows_the_group_over_the_sum_of_single_piles() {
+    // The seed's four piles at the corners of a 1.3 m × 5.285 m rectangle: uniform settlement is
+    // an eigenvector of α with eigenvalue 1 + a_x + a_y + a_d (the neighbours across x, across y
+    // and across the diagonal), so the vertical stiffness efficiency is
+    // Re(4z/(1 + a_x + a_y + a_d)) / Re(4z), z the single pile's vertical impedance at ω and each
+    // a the Dobry & Gazetas factor written out here (docs/theory.md §11.2–11.3).
+    let mut app = solved("paper-piles");
+    assert!(efficiency_chart(&app).is_none(), "no interaction, no chart");
+    for (path, value) in [
+        ("piles.interaction", "dynamic"),
+        ("piles.soil_damping_ratio", "0.05"),
+    ] {
+        update(
+            &mut app,
+            Msg::SetChoice {
+                path: path.into(),
+                value: value.into(),
+            },
+        );
+    }
+    assert!(
+        !app.stale,
+        "{:?} {:?}",
+        app.case_problems, app.field_problems
+    );
+    let spec = efficiency_chart(&app).expect("a chart with interaction");
+    let stiffness = &series(&spec, "vertical, stiffness").points;
+    assert_eq!(stiffness.len(), plinth_solver::interaction::CURVE_POINTS);
+    let doc = &app.doc;
+    let g = doc["soil"]["shear_modulus"].as_f64().unwrap();
+    let vs = (g / doc["soil"]["density"].as_f64().unwrap()).sqrt();
+    let case = plinth_solver::case::case_from_value(doc).unwrap();
+    let assembled = plinth_solver::assemble::assemble_case(&case).unwrap();
+    let plinth_solver::assemble::Foundation::Piles(p) = &assembled.foundation else {
+        panic!("a pile case")
+    };
+    let heads: Vec<_> = p.group.piles().iter().map(|p| p.head_m).collect();
+    let (sx, sy) = (
+        (heads[0].x - heads[1].x)
+            .abs()
+            .max((heads[0].x - heads[2].x).abs()),
+        (heads[0].y - heads[1].y)
+            .abs()
+            .max((heads[0].y - heads[2].y).abs()),
+    );
+    for &(f, got) in stiffness.iter().step_by(7) {
+        let w = std::f64::consts::TAU * f;
+        let a = |s: f64| {
+            let t = w * s / vs;
+            num_complex::Complex64::from_polar((0.2 / s).sqrt() * (-0.05 * t).exp(), -t)
+        };
+        let z = p.group.head_impedances(w).unwrap()[0][(2, 2)];
+        let want = (4.0 * z / (1.0 + a(sx) + a(sy) + a(sx.hypot(sy)))).re / (4.0 * z.re);
+        assert_close(
+            &format!("vertical efficiency at {f} Hz"),
+            got,
+            want,
+            Tol::rel(1e-9),
+        );
+    }
+    // The load harmonics are marked as stems of height 1, within the curve's range.
+    let stems = series(&spec, "load harmonics");
+    assert!(!stems.points.is_empty() && stems.points.iter().all(|p| p.1 == 1.0));
+    assert!(stems.points.last().unwrap().0 <= stiffness.last().unwrap().0);
+}
