@@ -413,9 +413,16 @@ fn head_forces_with_interaction_balance_the_cap() {
 
 #[test]
 fn none_is_the_seed_sum_and_the_report_lists_efficiency_and_factors() {
-    let plain = cases::preset_json("paper-piles");
-    let mut none = plain.clone();
-    none["piles"]["interaction"] = "none".into();
+    let mut plain = cases::preset_json("paper-piles");
+    let none = plain.clone();
+    assert_eq!(
+        none["piles"]["interaction"], "none",
+        "the preset lists the field"
+    );
+    plain["piles"]
+        .as_object_mut()
+        .unwrap()
+        .remove("interaction");
     let report = |v: &Value| {
         let case = parse_case(&v.to_string()).unwrap();
         let a = analyze(&case, &AnalysisOptions::sweep()).unwrap();

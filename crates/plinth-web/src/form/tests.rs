@@ -184,6 +184,7 @@ fn every_enumeration_is_a_choice_and_only_names_are_free_text() {
         "piles.layout_origin",
         "piles.soil_profile",
         "piles.impedance",
+        "piles.interaction",
     ];
     assert_eq!(enumerations, expected.into_iter().collect());
 }
