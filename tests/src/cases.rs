@@ -58,7 +58,7 @@ pub fn into_block(case: Case) -> BlockCase {
 #[track_caller]
 pub fn into_piles(case: Case) -> PileCase {
     match case {
-        Case::Piles(p) => p,
+        Case::Piles(p) => *p,
         _ => panic!("not a pile case"),
     }
 }

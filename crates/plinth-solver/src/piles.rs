@@ -26,6 +26,7 @@
 //! (docs/theory.md §2.2), so, as in Novak's practice, the stiffness at the small reference `a0`
 //! stands for the static one.
 
+use crate::batter::Batter;
 use crate::error::SolveError;
 use crate::interaction::{self, Interaction};
 use crate::novak::{
@@ -100,6 +101,8 @@ pub struct Pile {
     pub tip: PileTip,
     /// Vertical and torsional tip condition.
     pub axial_tip: AxialTip,
+    /// Batter (vertical by default); the head matrices are turned into the case axes by it.
+    pub batter: Batter,
 }
 
 /// The soil around the piles, SI.
@@ -187,10 +190,11 @@ impl Pile {
     }
 
     /// Complex 6×6 head impedance at the head (global axes, SI) from complex dimensionless
-    /// impedances (module doc).
+    /// impedances (module doc), turned by the pile's batter (docs/theory.md §12).
     pub fn head_impedance(&self, f: &HeadImpedances) -> Matrix6<Complex64> {
         let [sl, sr, sc, sv, st] = self.scales();
-        head_pattern(f.f11 * sl, f.f7 * sr, f.f9 * sc, f.f18 * sv, f.ft * st)
+        let local = head_pattern(f.f11 * sl, f.f7 * sr, f.f9 * sc, f.f18 * sv, f.ft * st);
+        self.batter.to_case_axes(&local)
     }
 
     /// Real head stiffness (N/m, N/rad, N·m/rad) and damping (N·s/m, N·s/rad, N·m·s/rad)
@@ -216,7 +220,8 @@ impl Pile {
             sv * c.f18_2 * t,
             st * c.ft_2 * t,
         );
-        (k, d)
+        let b = &self.batter;
+        (b.to_case_axes_real(&k), b.to_case_axes_real(&d))
     }
 }
 
@@ -453,7 +458,7 @@ impl PileGroup {
         let mut out: Vec<Matrix6<Complex64>> = Vec::with_capacity(self.piles.len());
         for (i, p) in self.piles.iter().enumerate() {
             let first = self.same_as[i];
-            if first < i {
+            if first < i && p.batter == self.piles[first].batter {
                 let z = out[first];
                 out.push(z);
                 continue;
@@ -656,6 +661,7 @@ mod tests {
             density_kg_m3: 2400.0,
             tip: PileTip::Hinged,
             axial_tip: AxialTip::Floating,
+            batter: Batter::default(),
         }
     }
 

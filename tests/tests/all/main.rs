@@ -7,6 +7,7 @@ mod block_case;
 mod block_physics;
 mod block_reference;
 mod fuzz;
+mod pile_batter;
 mod pile_case;
 mod pile_interaction;
 mod pile_novak;

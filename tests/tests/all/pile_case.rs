@@ -61,7 +61,7 @@ fn preset_states_the_seed_data() {
 #[test]
 fn report_lists_pile_constants_as_the_issue_asks() {
     let p = preset();
-    let extras = report_sections(&Case::Piles(p.clone()), None);
+    let extras = report_sections(&Case::Piles(Box::new(p.clone())), None);
     let list = extras["pile_constants"].as_array().unwrap();
     assert_eq!(list.len(), 4);
     // Independent path: Novak's constants straight from the dimensionless parameters.
@@ -129,7 +129,7 @@ fn symmetric_layout_leaves_q_r_theta_x_at_rest() {
     // x–z plane through the C.G.'s x; with the piles symmetric about the C.G. the support matrix
     // has no q–p, r–p or θx–θy coupling (docs/theory.md §3.1), and the units sit at x = 0, so
     // q, r and θx are not excited at all.
-    let a = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
+    let a = analyze(&Case::Piles(Box::new(preset())), &AnalysisOptions::sweep()).unwrap();
     let amps = a.amplitudes.unwrap();
     let p_amp = amps[0].max_abs;
     for i in [1, 2, 3] {
@@ -174,7 +174,7 @@ fn frequency_dependent_mode_equals_constant_mode_at_the_reference_frequency() {
     assert_eq!(dependent.piles.impedance, ImpedanceMode::FrequencyDependent);
     let assembled = dependent.assemble().unwrap();
     assert!(assembled.frequency_dependent.is_some());
-    let a = analyze(&Case::Piles(constant), &AnalysisOptions::sweep()).unwrap();
+    let a = analyze(&Case::Piles(Box::new(constant)), &AnalysisOptions::sweep()).unwrap();
     let b = analyze_assembled(&assembled, &AnalysisOptions::sweep()).unwrap();
     let (xa, xb) = (&a.steady_state.harmonics[0], &b.steady_state.harmonics[0]);
     let scale = xa.response.iter().map(|z| z.norm()).fold(0.0, f64::max);
@@ -192,8 +192,12 @@ fn frequency_dependent_preset_solves_and_differs_from_constant_mode() {
     // K at ω = 0 by definition) must agree exactly.
     let mut v = preset_json();
     v["piles"]["impedance"] = "frequency_dependent".into();
-    let fd = analyze(&Case::Piles(pile_case(&v)), &AnalysisOptions::sweep()).unwrap();
-    let c = analyze(&Case::Piles(preset()), &AnalysisOptions::sweep()).unwrap();
+    let fd = analyze(
+        &Case::Piles(Box::new(pile_case(&v))),
+        &AnalysisOptions::sweep(),
+    )
+    .unwrap();
+    let c = analyze(&Case::Piles(Box::new(preset())), &AnalysisOptions::sweep()).unwrap();
     for i in 0..6 {
         assert_close(
             "static",
@@ -312,7 +316,9 @@ fn base_soil_adds_the_block_case_springs() {
             assert_close("K", both.system.stiffness[(i, j)], sum, tol);
         }
     }
-    assert!(report_sections(&Case::Piles(with.clone()), None).contains_key("soil_constants"));
+    assert!(
+        report_sections(&Case::Piles(Box::new(with.clone())), None).contains_key("soil_constants")
+    );
 }
 
 #[test]
@@ -351,7 +357,11 @@ fn shear_modulus_sweep_of_the_seed_runs_through_the_json_path() {
     for g_kgf in [0.05e7, 0.2e7, 0.5e7, 1e7, 2e7] {
         let mut v = preset_json();
         v["soil"]["shear_modulus"] = (g_kgf * KGF_N).into();
-        let a = analyze(&Case::Piles(pile_case(&v)), &AnalysisOptions::sweep()).unwrap();
+        let a = analyze(
+            &Case::Piles(Box::new(pile_case(&v))),
+            &AnalysisOptions::sweep(),
+        )
+        .unwrap();
         let theta_z = a.amplitudes.unwrap()[5].half_peak_to_peak;
         assert!(
             theta_z < last,
@@ -387,8 +397,11 @@ fn extras_from_an_analysis_already_solved_are_those_solved_afresh() {
     // case a second time; both are the same linear solve, so the sections agree to round-off.
     let p = preset();
     let analysis = analyze_assembled(&p.assemble().unwrap(), &AnalysisOptions::full()).unwrap();
-    let given = report_sections(&Case::Piles(p.clone()), Some(&analysis.steady_state));
-    let fresh = report_sections(&Case::Piles(p.clone()), None);
+    let given = report_sections(
+        &Case::Piles(Box::new(p.clone())),
+        Some(&analysis.steady_state),
+    );
+    let fresh = report_sections(&Case::Piles(Box::new(p.clone())), None);
     assert_eq!(
         given.keys().collect::<Vec<_>>(),
         fresh.keys().collect::<Vec<_>>()
@@ -433,7 +446,7 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
         v["piles"]["impedance"] = mode.into();
         v["piles"]["base_soil"] = base.into();
         let case = pile_case(&v);
-        let first = assemble_case(&Case::Piles(case.clone())).unwrap();
+        let first = assemble_case(&Case::Piles(Box::new(case.clone()))).unwrap();
         let Foundation::Piles(piled) = &first.foundation else {
             panic!("a pile case assembles piles")
         };
@@ -474,7 +487,7 @@ fn sweep_models_are_the_case_assembled_at_each_shear_modulus() {
     }
     // A non-positive G has no model (the sweep then solves the case as given, which names the
     // field); the rest of the sweep still has.
-    let first = assemble_case(&Case::Piles(preset())).unwrap();
+    let first = assemble_case(&Case::Piles(Box::new(preset()))).unwrap();
     let Foundation::Piles(piled) = &first.foundation else {
         panic!("a pile case assembles piles")
     };

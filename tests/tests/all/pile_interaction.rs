@@ -38,6 +38,7 @@ fn pile(x: f64, y: f64) -> Pile {
         density_kg_m3: 2400.0,
         tip: PileTip::Hinged,
         axial_tip: AxialTip::Floating,
+        batter: Default::default(),
     }
 }
 
@@ -288,7 +289,7 @@ fn steady_state_with_dynamic_interaction_matches_a_direct_harmonic_solve() {
     // Z_G = Σ Tᵢᵀ Zᵢ Tᵢ + Aᵀ (K_v − diag z) A.
     let p = pile_case(&preset_with("dynamic", "frequency_dependent"));
     let assembled = p.assemble().unwrap();
-    let a = analyze(&Case::Piles(p.clone()), &AnalysisOptions::sweep()).unwrap();
+    let a = analyze(&Case::Piles(Box::new(p.clone())), &AnalysisOptions::sweep()).unwrap();
     let g = p.pile_group().unwrap();
     let m = Matrix6::from_fn(|i, j| Complex64::from(assembled.system.mass[(i, j)]));
     let spectrum = plinth_solver::fourier::load_spectrum(&assembled.loads, 6, None, 1e-9).unwrap();
@@ -357,7 +358,7 @@ fn head_forces_with_interaction_balance_the_cap() {
     ] {
         let p = pile_case(&preset_with(mode, imp));
         let assembled = p.assemble().unwrap();
-        let a = analyze(&Case::Piles(p.clone()), &AnalysisOptions::sweep()).unwrap();
+        let a = analyze(&Case::Piles(Box::new(p.clone())), &AnalysisOptions::sweep()).unwrap();
         let forces = p.pile_head_forces(&a.steady_state).unwrap();
         let g = p.pile_group().unwrap();
         let m = Matrix6::from_fn(|i, j| Complex64::from(assembled.system.mass[(i, j)]));

@@ -28,8 +28,8 @@ pub enum Case {
     General(general::GeneralCase),
     /// A rigid block on soil (seed Eqs. 1–5, Appendix 1).
     Block(block::BlockCase),
-    /// A rigid block on piles (seed Eq. 6, Appendix 2).
-    Piles(piles::PileCase),
+    /// A rigid block on piles (seed Eq. 6, Appendix 2); boxed, being twice the size of the others.
+    Piles(Box<piles::PileCase>),
 }
 
 /// Parse a case from JSON text, with errors that name the field.

@@ -22,7 +22,9 @@
 //!   sections), `length` L (m), `youngs_modulus` E_p (Pa), `poisson_ratio` ν_p, `density` ρ_p
 //!   (kg/m³), `tip` (`hinged`, `fixed`, `free` or `static`, the seed's "case of static load":
 //!   tip hinged, pile inertia neglected) and `axial_tip` (`floating` or `end_bearing`; also used
-//!   for torsion).
+//!   for torsion); optionally `batter` (degrees from the vertical, 0 ≤ β < 90, default 0) and
+//!   `batter_azimuth` (degrees from +x towards +y, the plan direction of the tip; default 0):
+//!   a raked pile (docs/theory.md §12).
 //! * `layout[i]`: `position` `[x, y]` of the head in plan (m), optional `name`, and any of the
 //!   `properties` fields to override them for this pile.
 //! * `grid` (optional): `rows` (along y) × `columns` (along x) piles at `spacing_y`, `spacing_x`
@@ -46,6 +48,7 @@
 use super::block::{
     validate_block, BlockParts, BlockSpec, LoadSpec, PointSpec, SoilSpec, UnitSpec, ValidBlock,
 };
+use crate::batter::Batter;
 use crate::error::InputProblem;
 use crate::interaction::Interaction;
 use crate::novak::{AxialTip, SoilProfile};
@@ -110,6 +113,13 @@ pub struct PilePropertiesSpec {
     /// Vertical and torsional tip condition.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
+    /// Batter: the pile axis's angle from the vertical (degrees, 0 ≤ β < 90; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter: Option<f64>,
+    /// The plan direction, from the head towards the tip, of a battered pile (degrees from +x
+    /// towards +y; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter_azimuth: Option<f64>,
 }
 
 /// One pile of the layout: its position and, optionally, its own properties.
@@ -142,6 +152,12 @@ pub struct PileSpec {
     /// Vertical and torsional tip condition; default `piles.properties.axial_tip`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
+    /// Batter (degrees); default `piles.properties.batter`, else 0 (vertical).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter: Option<f64>,
+    /// Batter direction in plan (degrees); default `piles.properties.batter_azimuth`, else 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter_azimuth: Option<f64>,
 }
 
 impl PileSpec {
@@ -155,6 +171,8 @@ impl PileSpec {
             density: self.density,
             tip: self.tip,
             axial_tip: self.axial_tip,
+            batter: self.batter,
+            batter_azimuth: self.batter_azimuth,
         }
     }
 }
@@ -452,6 +470,26 @@ impl PileCase {
                 &|v| v >= 0.0,
                 "at least 0",
             );
+            let batter = Batter {
+                angle_rad: num(
+                    over.batter,
+                    d.batter.or(Some(0.0)),
+                    "batter",
+                    "°",
+                    &|v| (0.0..90.0).contains(&v),
+                    "at least 0° and less than 90° (the pile's axis from the vertical)",
+                )
+                .to_radians(),
+                azimuth_rad: num(
+                    over.batter_azimuth,
+                    d.batter_azimuth.or(Some(0.0)),
+                    "batter_azimuth",
+                    "°",
+                    &|_| true,
+                    "finite",
+                )
+                .to_radians(),
+            };
             let tip = over.tip.or(d.tip).unwrap_or_else(|| {
                 problems.push(InputProblem::new(
                     at("tip"),
@@ -516,6 +554,7 @@ impl PileCase {
                     density_kg_m3: rho,
                     tip,
                     axial_tip,
+                    batter,
                 },
                 field,
             ));
@@ -643,6 +682,16 @@ fn check_interaction(p: &PilesSpec, out: &[(Pile, String)], problems: &mut Vec<I
             field,
             "dynamic interaction factors are for homogeneous soil only (in a parabolic profile the waves from a pile are not cylindrical): use static, or a homogeneous soil profile",
         ));
+    }
+    if let Some((a, _)) = out.iter().find(|(a, _)| !a.batter.is_vertical()) {
+        problems.push(InputProblem::new(
+            field,
+            format!(
+                "the interaction factors are for vertical piles, and {} has a batter: use none, or vertical piles",
+                a.name
+            ),
+        ));
+        return;
     }
     if out.len() > MAX_INTERACTION_PILES {
         problems.push(InputProblem::new(

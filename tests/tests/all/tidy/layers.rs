@@ -11,7 +11,8 @@ use super::{check, sources, Source};
 const SOLVER_SRC: &str = "crates/plinth-solver/src";
 
 /// The domain modules: what the case format, the assembly and the analysis are built from.
-const DOMAIN: [&str; 17] = [
+const DOMAIN: [&str; 18] = [
+    "batter",
     "block",
     "piles",
     "soil",
