@@ -293,6 +293,10 @@ pub struct PileConstantsRow {
     pub tip: PileTip,
     /// Vertical and torsional tip condition.
     pub axial_tip: AxialTip,
+    /// Of a raked pile: its batter from the vertical and the plan direction of its tip, degrees
+    /// (docs/theory.md §12); the head stiffness and damping below are then in the case axes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub batter_deg: Option<[f64; 2]>,
     /// Novak's constants (f9 < 0).
     #[serde(flatten)]
     pub constants: PileConstants,
@@ -552,6 +556,10 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
                 modulus_ratio_ep_over_g: pile.youngs_modulus_pa / soil.shear_modulus_pa,
                 tip: pile.tip,
                 axial_tip: pile.axial_tip,
+                batter_deg: (!pile.batter.is_vertical()).then(|| {
+                    let b = &pile.batter;
+                    [b.angle_rad.to_degrees(), b.azimuth_rad.to_degrees()]
+                }),
                 constants: h.constants,
                 head_stiffness: HeadStiffness {
                     k_x_n_m: k[(0, 0)],

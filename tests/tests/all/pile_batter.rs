@@ -234,6 +234,35 @@ fn a_battered_group_turned_in_plan_gives_the_turned_impedance() {
 }
 
 #[test]
+fn the_report_lists_the_batter_of_raked_piles_only() {
+    let mut v = cases::preset_json("paper-piles");
+    v["piles"]["layout"][2]["batter"] = json!(14.04);
+    v["piles"]["layout"][2]["batter_azimuth"] = json!(90);
+    let case = parse_case(&v.to_string()).unwrap();
+    let sections = plinth_tests::report::report_sections(&case, None);
+    let rows = &sections["pile_constants"];
+    for (i, row) in rows.as_array().unwrap().iter().enumerate() {
+        let batter = &row["batter_deg"];
+        if i == 2 {
+            assert_close(
+                "batter",
+                batter[0].as_f64().unwrap(),
+                14.04,
+                Tol::rel(1e-14),
+            );
+            assert_close(
+                "direction",
+                batter[1].as_f64().unwrap(),
+                90.0,
+                Tol::rel(1e-14),
+            );
+        } else {
+            assert!(batter.is_null(), "pile {i} is vertical: {row}");
+        }
+    }
+}
+
+#[test]
 fn the_case_refuses_a_batter_out_of_range_and_interaction_with_battered_piles() {
     let problems = |edit: &dyn Fn(&mut serde_json::Value)| {
         let mut v = cases::preset_json("paper-piles");
