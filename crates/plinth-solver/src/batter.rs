@@ -1,5 +1,5 @@
 //! Battered (raked) piles: a pile's head impedance, given in its own axes, turned into the case
-//! axes (docs/theory.md §12).
+//! axes (docs/theory.md §13).
 //!
 //! A pile with batter `β` (the angle of its axis from the vertical) leaning towards the plan
 //! azimuth `φ` (from +x towards +y: the direction in which its tip lies from its head) has the

@@ -1,5 +1,5 @@
 //! Pile–soil–pile interaction under a rigid cap: the vertical interaction factors of every pile
-//! pair and the group impedance they give (docs/theory.md §11).
+//! pair and the group impedance they give (docs/theory.md §12).
 //!
 //! The superposition method (Poulos' definition of an interaction factor): the head of pile `i`
 //! moves `w_i = Σ_j α_ij P_j / z_j` under the head forces `P_j`, with `z_j` pile `j`'s own
@@ -8,9 +8,9 @@
 //! vertical rows of each head's transform `T`) meets the forces `P = D α⁻¹ A X`. Only the heads'
 //! vertical motion interacts: it carries the group's vertical and rocking modes. Sliding,
 //! torsion, the heads' rotations and each head's sway–rocking coupling stay those of the single
-//! piles (the lateral factors could not be confirmed in a second source, docs/theory.md §11.2).
+//! piles (the lateral factors could not be confirmed in a second source, docs/theory.md §12.2).
 //!
-//! Factors (docs/theory.md §11.1–11.2): static, Randolph & Wroth (1979)
+//! Factors (docs/theory.md §12.1–12.2): static, Randolph & Wroth (1979)
 //! `α = ln(r_m/s) / ln(r_m/r0)`, `r_m = 2.5 ρ L (1 − ν)`, 0 beyond `r_m`; dynamic, Dobry & Gazetas
 //! (1988), `α = √(r0/s) · exp(−D ω s/V_s) · exp(−i ω s/V_s)` (homogeneous soil only).
 
@@ -45,7 +45,7 @@ impl Interaction {
 }
 
 /// Randolph & Wroth's static factor on a pile at plan distance `s_m` from a loaded pile of radius
-/// `r0_m` and length `length_m` in soil of Poisson's ratio `nu` (docs/theory.md §11.1).
+/// `r0_m` and length `length_m` in soil of Poisson's ratio `nu` (docs/theory.md §12.1).
 pub fn static_factor(s_m: f64, r0_m: f64, length_m: f64, nu: f64, profile: SoilProfile) -> f64 {
     // ρ = G(L/2)/G(L): 1 for homogeneous soil, √(1/2) for G ∝ √z.
     let rho = match profile {
@@ -60,7 +60,7 @@ pub fn static_factor(s_m: f64, r0_m: f64, length_m: f64, nu: f64, profile: SoilP
     }
 }
 
-/// Dobry & Gazetas' dynamic factor at `omega_rad_s` (docs/theory.md §11.2): a cylindrical wave
+/// Dobry & Gazetas' dynamic factor at `omega_rad_s` (docs/theory.md §12.2): a cylindrical wave
 /// from the loaded pile (radius `r0_m`) reaching a pile `s_m` away in soil of shear-wave velocity
 /// `vs_m_s` and hysteretic damping ratio `damping`. Time factor `e^{iωt}`: the lag is `e^{−iωs/V_s}`.
 pub fn dynamic_factor(
@@ -210,7 +210,7 @@ pub struct ModeEfficiency {
     pub damping: f64,
 }
 
-/// The group efficiency of each mode, about the centroid of the pile heads (docs/theory.md §11.4).
+/// The group efficiency of each mode, about the centroid of the pile heads (docs/theory.md §12.4).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Efficiency {
     /// Sliding along x.

@@ -190,7 +190,7 @@ impl Pile {
     }
 
     /// Complex 6×6 head impedance at the head (global axes, SI) from complex dimensionless
-    /// impedances (module doc), turned by the pile's batter (docs/theory.md §12).
+    /// impedances (module doc), turned by the pile's batter (docs/theory.md §13).
     pub fn head_impedance(&self, f: &HeadImpedances) -> Matrix6<Complex64> {
         let [sl, sr, sc, sv, st] = self.scales();
         let local = head_pattern(f.f11 * sl, f.f7 * sr, f.f9 * sc, f.f18 * sv, f.ft * st);
@@ -358,7 +358,7 @@ impl PileGroup {
         })
     }
 
-    /// The group with pile–soil–pile interaction `interaction` (docs/theory.md §11); an error
+    /// The group with pile–soil–pile interaction `interaction` (docs/theory.md §12); an error
     /// when the static factors' matrix is singular.
     pub fn with_interaction(mut self, interaction: Interaction) -> Result<Self, PileGroupError> {
         self.interaction = interaction;
@@ -488,7 +488,7 @@ impl PileGroup {
             .sum()
     }
 
-    /// `Σ Tᵀ Z_head(ω) T` at the C.G. (SI), with what interaction adds (docs/theory.md §11).
+    /// `Σ Tᵀ Z_head(ω) T` at the C.G. (SI), with what interaction adds (docs/theory.md §12).
     pub fn impedance_at_cg(&self, omega_rad_s: f64) -> Result<Matrix6<Complex64>, PileGroupError> {
         Ok(interaction::group_and_sum(self, self.cg_m, omega_rad_s)?.0)
     }
@@ -521,7 +521,7 @@ impl PileGroup {
             .collect();
         let x0 = Vector6::from_iterator(cg.static_response.iter().copied());
         // With interaction, each head's vertical force is the group's `P = D α⁻¹ w` (w the heads'
-        // vertical motion) instead of its own `z_i w_i` (docs/theory.md §11).
+        // vertical motion) instead of its own `z_i w_i` (docs/theory.md §12).
         let vertical = |z: Vec<Complex64>, x: &Vector6<Complex64>, omega: f64| {
             let mut w: Vec<Complex64> = self
                 .heads

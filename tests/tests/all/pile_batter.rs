@@ -1,4 +1,4 @@
-//! Battered piles (`piles.…batter`, docs/theory.md §12): a batter of 0° is the vertical pile
+//! Battered piles (`piles.…batter`, docs/theory.md §13): a batter of 0° is the vertical pile
 //! exactly; a battered pile's head impedance in the case axes equals its closed form (axial and
 //! lateral stiffness split by the direction cosines of its axis); a pair raked symmetrically has
 //! the closed-form sway stiffness; a battered group turned in plan (positions and batter

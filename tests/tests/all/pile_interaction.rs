@@ -1,4 +1,4 @@
-//! Pile–soil–pile interaction (`piles.interaction`, docs/theory.md §11): the factors against
+//! Pile–soil–pile interaction (`piles.interaction`, docs/theory.md §12): the factors against
 //! their closed forms, the rigid-cap group against hand eigen-solutions of symmetric groups, the
 //! limits (one pile, piles far apart), a rotated group, the steady state against a direct
 //! harmonic solve, the cap's equilibrium with the head forces, and the digitised NIST curves.
@@ -194,7 +194,7 @@ fn two_piles_follow_the_closed_form_and_far_apart_tend_to_the_sum() {
 fn square_group_vertical_and_rocking_match_its_eigen_solution() {
     // 2×2 square of side s: α has adjacent factors a1 (s) and diagonal a2 (s√2). Uniform
     // settlement is an eigenvector with eigenvalue 1 + 2a1 + a2, rocking about x (w ∝ y) one with
-    // 1 − a2 (docs/theory.md §11.3). Sliding and torsion do not change.
+    // 1 − a2 (docs/theory.md §12.3). Sliding and torsion do not change.
     let s = 1.0;
     let at = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
     for (mode, a0) in [
@@ -484,13 +484,13 @@ fn interaction_refuses_what_its_factors_do_not_cover() {
 fn square_groups_against_the_digitised_nist_efficiency_curves() {
     // tests/data/piles/nist_group_efficiency_vertical.csv: the vertical stiffness efficiency of
     // 2×2 and 3×3 groups read from the NIST GCR 12-917-21 curves (secondary; parameters not
-    // stated by the figures: s/d = 5 and a0 = ω d/V_s, D = 0.05 assumed, docs/theory.md §11.5).
+    // stated by the figures: s/d = 5 and a0 = ω d/V_s, D = 0.05 assumed, docs/theory.md §12.5).
     // Checked: the efficiency below 1 at low frequency and within a factor 2 of the curve at
     // a0 = 0.1; a resonance peak above 1.5, within ±0.1 of the digitised peak's a0 (one
     // digitisation step) and within a factor 2 of its height. The factor 2 is a coarse bound for
     // a figure of unstated parameters, not a measured accuracy of the method; in the trough
     // before the peak (a0 ≈ 0.3–0.4) the superposition's efficiency is 2–3 times lower than the
-    // curve, which is not checked (docs/theory.md §11.5).
+    // curve, which is not checked (docs/theory.md §12.5).
     let data = plinth_tests::data::csv("piles/nist_group_efficiency_vertical.csv");
     for (name, k) in [("2x2", 2usize), ("3x3", 3)] {
         let d = 2.0 * R0;

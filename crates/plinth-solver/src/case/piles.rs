@@ -24,7 +24,7 @@
 //!   tip hinged, pile inertia neglected) and `axial_tip` (`floating` or `end_bearing`; also used
 //!   for torsion); optionally `batter` (degrees from the vertical, 0 ≤ β < 90, default 0) and
 //!   `batter_azimuth` (degrees from +x towards +y, the plan direction of the tip; default 0):
-//!   a raked pile (docs/theory.md §12).
+//!   a raked pile (docs/theory.md §13).
 //! * `layout[i]`: `position` `[x, y]` of the head in plan (m), optional `name`, and any of the
 //!   `properties` fields to override them for this pile.
 //! * `grid` (optional): `rows` (along y) × `columns` (along x) piles at `spacing_y`, `spacing_x`
@@ -304,7 +304,7 @@ pub struct PilesSpec {
     /// Also the soil under the block's base.
     #[serde(default)]
     pub base_soil: bool,
-    /// Pile–soil–pile interaction (docs/theory.md §11).
+    /// Pile–soil–pile interaction (docs/theory.md §12).
     #[serde(default, skip_serializing_if = "Interaction::is_none")]
     pub interaction: Interaction,
 }
@@ -670,7 +670,7 @@ impl PileCase {
     }
 }
 
-/// The problems of `piles.interaction` with the piles `out` (docs/theory.md §11): at most
+/// The problems of `piles.interaction` with the piles `out` (docs/theory.md §12): at most
 /// [`MAX_INTERACTION_PILES`] piles, no two overlapping, dynamic factors in homogeneous soil only.
 fn check_interaction(p: &PilesSpec, out: &[(Pile, String)], problems: &mut Vec<InputProblem>) {
     let field = "piles.interaction";

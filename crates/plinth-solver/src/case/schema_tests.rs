@@ -165,11 +165,8 @@ fn every_choice_list_is_exactly_its_enums_variants() {
     check("soil.inertia_axes", &|p| {
         assert_lists_every_variant(p, &axes)
     });
-    let _ = |m: SoilModel| match m {
-        SoilModel::RichartLysmer | SoilModel::Gazetas1991 => (),
-    };
     check("soil.model", &|p| {
-        assert_lists_every_variant(p, &[SoilModel::RichartLysmer, SoilModel::Gazetas1991])
+        assert_lists_every_variant(p, &SoilModel::ALL)
     });
     check("soil.impedance", &|p| {
         assert_lists_every_variant(p, &impedances)

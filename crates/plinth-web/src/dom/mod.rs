@@ -12,10 +12,14 @@
 //! - `form`: the inputs derived from the case, and the problems next to them;
 //! - `outputs`: charts, tables, messages, view controls and the status line;
 //! - `storage`: autosave, share link, the first case, import, export and downloads;
-//! - `sweeper`: the G sweep off the edits (a Web Worker, or idle time where none starts).
+//! - `sweeper`: the G sweep off the edits (a Web Worker, or idle time where none starts);
+//! - `scene3d`: the animated 3-D view and its frame loop;
+//! - `focus`: the arrow keys inside a grid, the focus kept across a redraw.
 
+mod focus;
 mod form;
 mod outputs;
+mod scene3d;
 mod skeleton;
 mod storage;
 mod sweeper;
@@ -41,6 +45,11 @@ const FRAME_MS: f64 = 16.0;
 /// about the pause between bursts of typing; the slider stays live.
 const TYPING_PAUSE_MS: i32 = 300;
 
+/// A slider's moves are autosaved once it rests this long (ms), and at once when the page is
+/// left or hidden: writing the case to local storage at every move cost 0.8 ms of each (a CPU
+/// profile in Chromium: `setItem` and the case's JSON text), a fifth of the slider's budget.
+const SLIDE_SAVE_PAUSE_MS: i32 = 250;
+
 /// Everything the page keeps between events.
 struct Page {
     /// The state: the case, its results and the view choices.
@@ -57,6 +66,10 @@ struct Page {
     updates: u64,
     /// Where the sweeps are computed, and the request under way.
     sweeper: sweeper::Sweeper,
+    /// The timer of an autosave put off while a slider moves ([`SLIDE_SAVE_PAUSE_MS`]).
+    save_timer: Option<i32>,
+    /// The 3-D view's frame loop.
+    anim: scene3d::Anim,
 }
 
 /// The one handle to the page, cloned into every callback that needs it.
@@ -171,6 +184,8 @@ fn mount() {
         typed: None,
         updates: 0,
         sweeper: sweeper::Sweeper::default(),
+        save_timer: None,
+        anim: scene3d::Anim::default(),
     })));
     page.install_listeners(&doc);
     page.start_sweeper();
@@ -179,9 +194,10 @@ fn mount() {
     // other charts are built (BENCHMARKS.md, "First plot").
     let t0 = now_ms();
     {
-        let p = page.0.borrow();
-        skeleton::sync_header(&p.app);
-        outputs::render_first_plot(&p.app);
+        let mut p = page.0.borrow_mut();
+        let Page { app, shown, .. } = &mut *p;
+        skeleton::sync_header(app);
+        outputs::render_first_plot(app, shown);
     }
     let plotted = now_ms();
     page.send_pending_sweep();
@@ -191,7 +207,7 @@ fn mount() {
         let mut p = rest.0.borrow_mut();
         let Page { app, shown, .. } = &mut *p;
         shown.form_rebuilt();
-        form::render(app);
+        form::render(app, &mut shown.problems);
         // Every chart and table (the load previews live in the form, drawn now that it is there).
         outputs::render(app, shown, false);
         let end = now_ms();
@@ -303,8 +319,9 @@ impl Handle {
             ..
         } = &mut *page;
         let t0 = now_ms();
-        let focused = focus_selectors();
+        let focused = focus::focus_selectors();
         let edits_case = msg.edits_case();
+        let slide = matches!(msg, Msg::Slide { .. });
         let redraw = state::update(app, msg);
         if edits_case {
             storage::drop_link();
@@ -312,7 +329,7 @@ impl Handle {
         let t1 = now_ms();
         if redraw.form {
             shown.form_rebuilt();
-            form::render(app);
+            form::render(app, &mut shown.problems);
         } else {
             for table in &redraw.refresh_tables {
                 form::refresh_table(app, table);
@@ -326,14 +343,16 @@ impl Handle {
                 }
             }
         }
-        form::render_problems(app);
+        form::render_problems(app, &mut shown.problems);
         skeleton::sync_header(app);
         let t_form = now_ms();
         if redraw.outputs {
             outputs::render(app, shown, redraw.only_g);
+        } else if redraw.motion {
+            scene3d::draw(app, shown);
         }
         let t_outputs = now_ms();
-        restore_focus(&focused);
+        focus::restore_focus(&focused);
         let t2 = now_ms();
         // Where the draw time goes beyond the outputs' own parts (`data-draw-parts`).
         if let Some(status) = by_id("status") {
@@ -355,10 +374,47 @@ impl Handle {
         if let Some(status) = by_id("status") {
             let _ = status.set_attribute("data-updates", &updates.to_string());
         }
-        storage::autosave(app);
+        let timer = page.save_timer.take();
+        if let (Some(timer), Some(w)) = (timer, web_sys::window()) {
+            w.clear_timeout_with_handle(timer);
+        }
+        if slide {
+            page.save_timer = self.save_later();
+        } else {
+            storage::autosave(&page.app);
+        }
         drop(page);
         self.send_pending_sweep();
         t1 - t0
+    }
+
+    /// Autosave after [`SLIDE_SAVE_PAUSE_MS`]; the timer, or `None` (then saved at once).
+    fn save_later(&self) -> Option<i32> {
+        let page = self.clone();
+        let cb = Closure::once_into_js(move || page.save_now());
+        let timer = web_sys::window().and_then(|w| {
+            w.set_timeout_with_callback_and_timeout_and_arguments_0(
+                cb.unchecked_ref(),
+                SLIDE_SAVE_PAUSE_MS,
+            )
+            .ok()
+        });
+        if timer.is_none() {
+            storage::autosave(&self.0.borrow().app);
+        }
+        timer
+    }
+
+    /// An autosave put off is done now.
+    fn save_now(&self) {
+        if let Ok(mut page) = self.0.try_borrow_mut() {
+            if let Some(timer) = page.save_timer.take() {
+                if let Some(w) = web_sys::window() {
+                    w.clear_timeout_with_handle(timer);
+                }
+                storage::autosave(&page.app);
+            }
+        }
     }
 
     fn with_app(&self, f: impl FnOnce(&App)) {
@@ -375,10 +431,22 @@ impl Handle {
         // its typing pause: nothing typed is lost.
         if let Some(w) = web_sys::window() {
             let page = self.clone();
-            let cb = Closure::wrap(
-                Box::new(move |_: web_sys::Event| page.flush_typed()) as Box<dyn FnMut(_)>
-            );
+            let cb = Closure::wrap(Box::new(move |_: web_sys::Event| {
+                page.flush_typed();
+                page.save_now();
+            }) as Box<dyn FnMut(_)>);
             let _ = w.add_event_listener_with_callback("pagehide", cb.as_ref().unchecked_ref());
+            cb.forget();
+            // A phone may end a hidden page without a `pagehide`: hiding it saves too.
+            let page = self.clone();
+            let cb = Closure::wrap(Box::new(move |_: web_sys::Event| {
+                if document().hidden() {
+                    page.flush_typed();
+                    page.save_now();
+                }
+            }) as Box<dyn FnMut(_)>);
+            let _ = doc
+                .add_event_listener_with_callback("visibilitychange", cb.as_ref().unchecked_ref());
             cb.forget();
         }
         // A window resized (a phone turned): the charts are drawn again at their new width, once
@@ -395,7 +463,7 @@ impl Handle {
                     queued.set(false);
                     if let Ok(mut p) = page.0.try_borrow_mut() {
                         let Page { app, shown, .. } = &mut *p;
-                        *shown = outputs::Shown::default();
+                        shown.resized();
                         outputs::render(app, shown, false);
                     }
                 });
@@ -428,7 +496,8 @@ impl Handle {
         on(&body, "change", Box::new(move |e| page.body_change(&e)));
         let page = self.clone();
         on(&body, "keydown", Box::new(move |e| page.undo_key(&e)));
-        on(&form_box, "keydown", Box::new(grid_key));
+        on(&form_box, "keydown", Box::new(focus::grid_key));
+        scene3d::install(self);
     }
 
     /// Ctrl+Z (⌘Z) undoes an edit of the case, Ctrl+Shift+Z and Ctrl+Y redo it, wherever the
@@ -485,7 +554,17 @@ impl Handle {
             }
             "export-json" => self.with_app(storage::export_case),
             "export-csv" => self.with_app(storage::export_results),
-            _ => {}
+            "compare-soil" => {
+                self.dispatch(Msg::CompareSoilModels);
+            }
+            _ => {
+                if let Some(model) = target.get_attribute("data-soil-model") {
+                    self.dispatch(Msg::SetChoice {
+                        path: "soil.model".into(),
+                        value: model,
+                    });
+                }
+            }
         }
     }
 
@@ -695,151 +774,6 @@ impl Handle {
             },
             _ => return,
         });
-    }
-}
-
-/// A grid of controls (a load table's samples, a row table, a matrix: `form::make_grid`) is one
-/// stop of the Tab order; inside it the arrow keys move: ↓ ↑ to the same column of the next or
-/// previous row (Page Down / Page Up ten rows; not in a select, whose ↓ ↑ choose), → ← to the
-/// next or previous cell of the row once the caret is at the end or start of the text,
-/// Ctrl+Home / Ctrl+End to the first and last cell. The cell left last is where Tab comes back.
-fn grid_key(e: web_sys::Event) {
-    let k = e.unchecked_ref::<web_sys::KeyboardEvent>();
-    let Some(target) = e.target().and_then(|t| t.dyn_into::<Element>().ok()) else {
-        return;
-    };
-    let Some(grid) = target.closest("[role=grid]").ok().flatten() else {
-        return;
-    };
-    let select = target.tag_name() == "SELECT";
-    // Where the caret is in a text field: (at its start, at its end); elsewhere both.
-    let (at_start, at_end) = match target.dyn_ref::<HtmlInputElement>() {
-        Some(i) if i.type_() == "text" => {
-            let len = i.value().encode_utf16().count() as u32;
-            let (a, b) = (
-                i.selection_start().ok().flatten(),
-                i.selection_end().ok().flatten(),
-            );
-            (
-                a == Some(0) && b == Some(0),
-                a == Some(len) && b == Some(len),
-            )
-        }
-        _ => (true, true),
-    };
-    let (dr, dc): (isize, isize) = match (k.key().as_str(), k.ctrl_key()) {
-        ("ArrowDown", _) if !select => (1, 0),
-        ("ArrowUp", _) if !select => (-1, 0),
-        ("PageDown", _) => (10, 0),
-        ("PageUp", _) => (-10, 0),
-        ("ArrowRight", false) if at_end => (0, 1),
-        ("ArrowLeft", false) if at_start => (0, -1),
-        ("End", true) => (isize::MAX / 2, isize::MAX / 2),
-        ("Home", true) => (-(isize::MAX / 2), -(isize::MAX / 2)),
-        _ => return,
-    };
-    // The grid's controls, row by row.
-    let mut rows: Vec<Vec<Element>> = Vec::new();
-    if let Ok(trs) = grid.query_selector_all("tr") {
-        for r in 0..trs.length() {
-            let Some(tr) = trs.item(r).and_then(|t| t.dyn_into::<Element>().ok()) else {
-                continue;
-            };
-            let cells: Vec<Element> = tr
-                .query_selector_all("input, select, button")
-                .map(|l| {
-                    (0..l.length())
-                        .filter_map(|c| l.item(c).and_then(|c| c.dyn_into::<Element>().ok()))
-                        .collect()
-                })
-                .unwrap_or_default();
-            if !cells.is_empty() {
-                rows.push(cells);
-            }
-        }
-    }
-    let Some((r, c)) = rows
-        .iter()
-        .enumerate()
-        .find_map(|(r, cells)| cells.iter().position(|x| *x == target).map(|c| (r, c)))
-    else {
-        return;
-    };
-    let last_row = rows.len() as isize - 1;
-    let r2 = (r as isize).saturating_add(dr).clamp(0, last_row) as usize;
-    let width = rows[r2].len() as isize - 1;
-    let c2 = if dc == 0 {
-        (c as isize).min(width)
-    } else {
-        (c as isize).saturating_add(dc).clamp(0, width)
-    } as usize;
-    if (r2, c2) == (r, c) {
-        return;
-    }
-    if let Some(next) = rows[r2][c2].dyn_ref::<web_sys::HtmlElement>() {
-        e.prevent_default();
-        let _ = target.set_attribute("tabindex", "-1");
-        let _ = next.set_attribute("tabindex", "0");
-        let _ = next.focus();
-    }
-}
-
-/// Where the focus is, as CSS selectors to find it again after a redraw rebuilt it (issue 18,
-/// point 14: changing a select, toggling a series or removing a row lost the focus): its id;
-/// for a row button, which has none, its list, action and row, then the row before (a removed
-/// last row); for a series switch, its series.
-fn focus_selectors() -> Vec<String> {
-    let Some(active) = document().active_element() else {
-        return Vec::new();
-    };
-    let id = active.id();
-    if !id.is_empty() {
-        return vec![format!("#{id}")];
-    }
-    if let Some(series) = active.get_attribute("data-series") {
-        return vec![format!("[data-series=\"{series}\"]")];
-    }
-    match (
-        active.get_attribute("data-list"),
-        active.get_attribute("data-row-action"),
-        active
-            .get_attribute("data-index")
-            .and_then(|i| i.parse::<usize>().ok()),
-    ) {
-        (Some(list), Some(action), Some(index)) => {
-            let at = |i: usize| {
-                format!("[data-list=\"{list}\"][data-row-action=\"{action}\"][data-index=\"{i}\"]")
-            };
-            let mut s = vec![at(index)];
-            if index > 0 {
-                s.push(at(index - 1));
-            }
-            s.push(format!("[data-list=\"{list}\"][data-row-action=\"add\"]"));
-            s
-        }
-        _ => Vec::new(),
-    }
-}
-
-/// Give the focus back to the first of `selectors` found, if a redraw took it away.
-fn restore_focus(selectors: &[String]) {
-    let doc = document();
-    let lost = doc
-        .active_element()
-        .is_none_or(|a| doc.body().is_some_and(|b| a == *b.as_ref()));
-    if !lost {
-        return;
-    }
-    for s in selectors {
-        if let Some(e) = doc
-            .query_selector(s)
-            .ok()
-            .flatten()
-            .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
-        {
-            let _ = e.focus();
-            return;
-        }
     }
 }
 

@@ -37,37 +37,96 @@ pub(super) struct Shown {
     loads: Option<LoadKey>,
     /// What the plan view was drawn from.
     plan: Option<PlanKey>,
+    /// The time chart without its cursor, drawn off screen (the cursor moves every frame).
+    pub(super) time: Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
+    /// The 3-D view's scene and its controls.
+    pub(super) scene: super::scene3d::Shown3d,
     /// The message list.
     messages: Vec<(bool, String)>,
     /// The view controls' options and state.
     controls: String,
+    /// Each chart's width (px) from its figure's room, read once: reading the room after any
+    /// change of the page forces a layout, which cost 1.8 ms of every G-slider move (a CPU
+    /// profile in Chromium). The figures change width only with the window, whose resize
+    /// starts anew ([`Shown::resized`]).
+    widths: Vec<(String, u32)>,
+    /// The field problems the form shows.
+    pub(super) problems: super::form::ProblemsShown,
+    /// The soil-model comparison shown.
+    comparison: Option<views::Comparison>,
 }
 
 impl Shown {
-    /// The form was rebuilt: it holds the load preview canvases, new ones that must be drawn.
+    /// The window was resized: every chart is drawn again at its figure's new width (the form
+    /// and its problems stay as they are).
+    pub(super) fn resized(&mut self) {
+        let problems = std::mem::take(&mut self.problems);
+        *self = Shown {
+            problems,
+            ..Shown::default()
+        };
+    }
+
+    /// The form was rebuilt: it holds the load preview canvases, new ones that must be drawn, and
+    /// new, empty problem spans.
     pub(super) fn form_rebuilt(&mut self) {
         self.loads = None;
+        self.problems = Default::default();
     }
 }
 
 /// The sweep curves do not depend on the current G: they are drawn once into an off-screen
 /// canvas, and a G change only copies that image and draws the current-G marker on it.
 fn draw_sweep(app: &App, shown: &mut Shown) {
-    let Some(mut spec) = views::sweep_chart(app) else {
-        draw_chart("chart-sweep", None);
+    let Some(spec) = views::sweep_chart(app) else {
+        draw_chart("chart-sweep", None, &mut shown.widths);
         return;
     };
-    let Some(canvas) = by_id("chart-sweep").and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok())
-    else {
+    draw_layered("chart-sweep", spec, &mut shown.sweep, &mut shown.widths);
+}
+
+/// The time chart: its curves drawn once off screen, its cursor (the 3-D view's `t`) on top.
+fn draw_time(app: &App, shown: &mut Shown) {
+    draw_layered(
+        "chart-time",
+        views::time_chart(app),
+        &mut shown.time,
+        &mut shown.widths,
+    );
+}
+
+/// The time chart's cursor moved (a frame of the 3-D view, the scrubber): the cached curves
+/// copied and the cursor drawn on them.
+pub(super) fn draw_time_cursor(app: &App, shown: &mut Shown) {
+    if let Some((_, image, map)) = &shown.time {
+        overlay("chart-time", image, *map, vec![views::time_cursor(app)]);
+    }
+}
+
+/// Where the time chart puts `px` (a pixel column) in time (s), if it is drawn.
+pub(super) fn time_at(shown: &Shown, px: f64) -> Option<f64> {
+    let [(t0, p0), (t1, p1)] = shown.time.as_ref()?.2.x;
+    Some(t0 + (px - f64::from(p0)) / f64::from(p1 - p0) * (t1 - t0))
+}
+
+/// A chart whose markers move more often than its curves: the curves drawn into an off-screen
+/// canvas kept in `cache` (redrawn when the spec less its markers changes), the markers on top.
+fn draw_layered(
+    id: &str,
+    mut spec: ChartSpec,
+    cache: &mut Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
+    widths: &mut Vec<(String, u32)>,
+) {
+    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
         return;
     };
-    if let Some(f) = by_id("chart-sweep-figure") {
-        fit_to_figure(&canvas, &f);
+    let figure = by_id(&format!("{id}-figure"));
+    if let Some(f) = &figure {
+        fit_to_figure(&canvas, f, id, widths);
     }
     let markers = std::mem::take(&mut spec.markers);
     let key = spec.clone();
-    let cached = shown
-        .sweep
+    let cached = cache
         .as_ref()
         .filter(|(k, image, _)| *k == key && image.width() == canvas.width())
         .map(|(_, image, map)| (image.clone(), *map));
@@ -94,13 +153,21 @@ fn draw_sweep(app: &App, shown: &mut Shown) {
                 }
             };
             let _ = backend.present();
-            shown.sweep = Some((key, image.clone(), map));
+            *cache = Some((key, image.clone(), map));
             (image, map)
         }
     };
-    if let Some(f) = by_id("chart-sweep-figure") {
+    if let Some(f) = figure {
         let _ = f.remove_attribute("hidden");
     }
+    overlay(id, &image, map, markers);
+}
+
+/// Copy `image` onto the canvas `id` and draw the marker lines on it.
+fn overlay(id: &str, image: &HtmlCanvasElement, map: PixelMap, markers: Vec<(f64, String)>) {
+    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
+        return;
+    };
     let Some(ctx) = canvas
         .get_context("2d")
         .ok()
@@ -109,7 +176,7 @@ fn draw_sweep(app: &App, shown: &mut Shown) {
     else {
         return;
     };
-    let _ = ctx.draw_image_with_html_canvas_element(&image, 0.0, 0.0);
+    let _ = ctx.draw_image_with_html_canvas_element(image, 0.0, 0.0);
     for (x, label) in markers {
         let px = map.x_px(x);
         let (top, bottom) = map.top_bottom();
@@ -136,7 +203,7 @@ fn draw_sweep(app: &App, shown: &mut Shown) {
     }
 }
 
-fn draw_chart(id: &str, spec: Option<&ChartSpec>) {
+fn draw_chart(id: &str, spec: Option<&ChartSpec>, widths: &mut Vec<(String, u32)>) {
     let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
         return;
     };
@@ -148,8 +215,10 @@ fn draw_chart(id: &str, spec: Option<&ChartSpec>) {
         return;
     };
     if let Some(f) = &figure {
-        let _ = f.remove_attribute("hidden");
-        fit_to_figure(&canvas, f);
+        if f.has_attribute("hidden") {
+            let _ = f.remove_attribute("hidden");
+        }
+        fit_to_figure(&canvas, f, id, widths);
     }
     let Some(mut backend) = Canvas::new(canvas) else {
         return;
@@ -162,20 +231,33 @@ fn draw_chart(id: &str, spec: Option<&ChartSpec>) {
 
 /// Draw a chart at the width its figure shows it, never wider than its own (the skeleton's
 /// `data-natural-width`): on a phone a 760 px chart scaled to 370 px had its text at half size
-/// (issue 18, point 15). Charts below 240 px keep their own width (scaled down instead).
-fn fit_to_figure(canvas: &HtmlCanvasElement, figure: &Element) {
-    let Some(natural) = canvas
-        .get_attribute("data-natural-width")
-        .and_then(|w| w.parse::<u32>().ok())
-    else {
-        return;
-    };
-    // The figure's padding (0.3 rem each side) and border.
-    let room = u32::try_from(figure.client_width() - 12).unwrap_or(0);
-    let width = if room >= 240 {
-        room.min(natural)
-    } else {
-        natural
+/// (issue 18, point 15). Charts below 240 px keep their own width (scaled down instead). The
+/// width is found once per figure (`widths`); a figure with no room yet (hidden, or in a closed
+/// section) is measured again at its next draw.
+fn fit_to_figure(
+    canvas: &HtmlCanvasElement,
+    figure: &Element,
+    id: &str,
+    widths: &mut Vec<(String, u32)>,
+) {
+    let width = match widths.iter().find(|(k, _)| k == id) {
+        Some(&(_, width)) => width,
+        None => {
+            let Some(natural) = canvas
+                .get_attribute("data-natural-width")
+                .and_then(|w| w.parse::<u32>().ok())
+            else {
+                return;
+            };
+            // The figure's padding (0.3 rem each side) and border.
+            let room = u32::try_from(figure.client_width() - 12).unwrap_or(0);
+            if room < 240 {
+                natural
+            } else {
+                widths.push((id.to_string(), room.min(natural)));
+                room.min(natural)
+            }
+        }
     };
     if canvas.width() != width {
         canvas.set_width(width);
@@ -184,8 +266,12 @@ fn fit_to_figure(canvas: &HtmlCanvasElement, figure: &Element) {
 
 /// The first thing the page draws: the time history of the response (the rest follows in the
 /// next task, `render`).
-pub(super) fn render_first_plot(app: &App) {
-    draw_chart("chart-time", Some(&views::time_chart(app)));
+pub(super) fn render_first_plot(app: &App, shown: &mut Shown) {
+    draw_chart(
+        "chart-time",
+        Some(&views::time_chart(app)),
+        &mut shown.widths,
+    );
 }
 
 /// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
@@ -200,7 +286,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     };
     // Charts first: the DOM updates below invalidate style and layout, which the first canvas
     // call after them would otherwise pay for synchronously.
-    draw_chart("chart-time", Some(&views::time_chart(app)));
+    draw_time(app, shown);
     let (amplitudes, note) = views::amplitude_view(app).unzip();
     if let Some(p) = by_id("chart-time-note") {
         set_text(&p, note.flatten().as_deref());
@@ -208,7 +294,11 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     lap("time", &mut parts);
     draw_sweep(app, shown);
     lap("sweep", &mut parts);
-    draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
+    draw_chart(
+        "chart-resonance",
+        Some(&views::resonance_chart(app)),
+        &mut shown.widths,
+    );
     lap("resonance", &mut parts);
     // The load and plan charts depend on a few parts of the case only: redraw them when those
     // changed (never on a G edit).
@@ -229,6 +319,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         draw_chart(
             "chart-load",
             views::load_chart(app, app.view.load_index).as_ref(),
+            &mut shown.widths,
         );
         let n_loads = app
             .doc
@@ -239,12 +330,17 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
             draw_chart(
                 &format!("load-preview-{i}"),
                 views::load_chart(app, i).as_ref(),
+                &mut shown.widths,
             );
         }
         shown.loads = Some(load_key);
     }
     if !only_g && shown.plan.as_ref() != Some(&plan_key) {
-        draw_chart("chart-plan", views::plan_chart(app).as_ref());
+        draw_chart(
+            "chart-plan",
+            views::plan_chart(app).as_ref(),
+            &mut shown.widths,
+        );
         if let Some(holder) = by_id("plan-table") {
             holder.set_text_content(None);
             if let Some(t) = views::plan_table(app) {
@@ -266,9 +362,12 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         render_tables(&doc, &tables, &all, &mut shown.tables);
     }
     lap("tables", &mut parts);
+    render_comparison(&doc, app, &mut shown.comparison);
     render_messages(&doc, app, &mut shown.messages);
     render_view_controls(&doc, app, &mut shown.controls);
     lap("controls", &mut parts);
+    super::scene3d::render(app, shown);
+    lap("3-D", &mut parts);
     if let Some(status) = by_id("status") {
         let text: Vec<String> = parts.iter().map(|(n, ms)| format!("{n}:{ms:.1}")).collect();
         let _ = status.set_attribute("data-draw-parts", &text.join(" "));
@@ -443,6 +542,39 @@ fn render_table(doc: &Document, t: &Table) -> Element {
     wrap
 }
 
+/// The soil-model comparison (block cases only): its tables once computed for this case, and for
+/// each model but the case's a button making it the case's model (`data-soil-model`, an
+/// undoable edit).
+fn render_comparison(doc: &Document, app: &App, shown: &mut Option<views::Comparison>) {
+    if let Some(section) = by_id("soil-comparison") {
+        let block = app.doc.get("kind").and_then(|k| k.as_str()) == Some("block");
+        let _ = section.toggle_attribute_with_force("hidden", !block);
+    }
+    let c = views::soil_comparison(app);
+    if *shown == c {
+        return;
+    }
+    let Some(holder) = by_id("soil-comparison-tables") else {
+        return;
+    };
+    holder.set_text_content(None);
+    if let Some(c) = &c {
+        let _ = holder.append_child(&render_table(doc, &c.table));
+        let buttons = el(doc, "p", "");
+        for ((key, mine), row) in c.models.iter().zip(&c.table.rows) {
+            if !mine {
+                let b = text(doc, "button", "small", &format!("Use {}", row[0]));
+                let _ = b.set_attribute("type", "button");
+                let _ = b.set_attribute("data-soil-model", key);
+                let _ = buttons.append_child(&b);
+            }
+        }
+        let _ = holder.append_child(&buttons);
+        let _ = holder.append_child(&render_table(doc, &c.points));
+    }
+    *shown = c;
+}
+
 /// Redraw the G sweep's chart alone (a reply of the sweep's engine).
 pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
@@ -475,7 +607,9 @@ pub(super) fn set_sweep_status(app: &App, long: bool) {
         }
     }
     if let Some(status) = by_id("status") {
-        let stage = job.stage.map_or("", |s| s.label());
+        let stage = job
+            .stage(crate::state::SweepKey::ShearModulus)
+            .map_or("", |s| s.label());
         for (key, value) in [
             ("data-sweep-revision", job.revision.to_string()),
             ("data-sweep-stage", stage.to_string()),

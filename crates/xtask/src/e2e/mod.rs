@@ -18,6 +18,7 @@ mod basics;
 mod driver;
 mod form_details;
 mod interaction;
+mod motion3d;
 mod readable;
 mod soil_models;
 mod student;
@@ -41,6 +42,7 @@ const SUBJECTS: &[&[(&str, Scenario)]] = &[
     form_details::SCENARIOS,
     soil_models::SCENARIOS,
     interaction::SCENARIOS,
+    motion3d::SCENARIOS,
 ];
 
 /// One scenario: a driver and the page's URL; `Err` says what a user would have seen.
