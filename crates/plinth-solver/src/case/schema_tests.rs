@@ -55,6 +55,7 @@ fn every_optional_field() -> Value {
     v["soil"]["model"] = json!("gazetas_1991");
     v["soil"]["impedance"] = json!("constant");
     v["soil"]["reference_frequency_hz"] = json!(12.5);
+    v["soil"]["damping_ratio"] = json!(0.05);
     v
 }
 
@@ -312,6 +313,7 @@ fn bounds_are_those_validation_enforces() {
         json!({"table": {"period_s": 0.06, "step_s": 0.02, "values": [1, 2, 3]}});
     density["soil"]["model"] = json!("gazetas_1991");
     density["soil"]["reference_frequency_hz"] = json!(20);
+    density["soil"]["damping_ratio"] = json!(0.05);
     cases.push(density);
     let mut piles = preset("paper-piles");
     piles["piles"]["layout"][0] = json!({"position": [0.65, 2.6425], "radius": 0.2,
