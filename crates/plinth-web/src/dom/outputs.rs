@@ -349,7 +349,11 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         }
         shown.plan = Some(plan_key);
     }
-    draw_chart("chart-efficiency", views::efficiency_chart(app).as_ref());
+    draw_chart(
+        "chart-efficiency",
+        views::efficiency_chart(app).as_ref(),
+        &mut shown.widths,
+    );
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
     if let Some(tables) = by_id("tables") {
