@@ -13,6 +13,7 @@
 
 pub mod analysis;
 pub mod assemble;
+pub mod batter;
 pub mod bessel;
 pub mod block;
 pub mod case;
@@ -25,6 +26,7 @@ pub mod fourier;
 pub mod gazetas;
 mod harmonic_solves;
 pub mod integrate;
+pub mod interaction;
 pub mod limits;
 pub mod load;
 pub mod mass;

@@ -22,7 +22,9 @@
 //!   sections), `length` L (m), `youngs_modulus` E_p (Pa), `poisson_ratio` ν_p, `density` ρ_p
 //!   (kg/m³), `tip` (`hinged`, `fixed`, `free` or `static`, the seed's "case of static load":
 //!   tip hinged, pile inertia neglected) and `axial_tip` (`floating` or `end_bearing`; also used
-//!   for torsion).
+//!   for torsion); optionally `batter` (degrees from the vertical, 0 ≤ β < 90, default 0) and
+//!   `batter_azimuth` (degrees from +x towards +y, the plan direction of the tip; default 0):
+//!   a raked pile (docs/theory.md §14).
 //! * `layout[i]`: `position` `[x, y]` of the head in plan (m), optional `name`, and any of the
 //!   `properties` fields to override them for this pile.
 //! * `grid` (optional): `rows` (along y) × `columns` (along x) piles at `spacing_y`, `spacing_x`
@@ -46,7 +48,9 @@
 use super::block::{
     validate_block, BlockParts, BlockSpec, LoadSpec, PointSpec, SoilSpec, UnitSpec, ValidBlock,
 };
+use crate::batter::Batter;
 use crate::error::InputProblem;
+use crate::interaction::Interaction;
 use crate::novak::{AxialTip, SoilProfile};
 use crate::number::short;
 use crate::piles::{ImpedanceMode, Pile, PileSoilProperties, PileTip};
@@ -114,6 +118,13 @@ pub struct PilePropertiesSpec {
     /// Vertical and torsional tip condition.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
+    /// Batter: the pile axis's angle from the vertical (degrees, 0 ≤ β < 90; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter: Option<f64>,
+    /// The plan direction, from the head towards the tip, of a battered pile (degrees from +x
+    /// towards +y; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter_azimuth: Option<f64>,
 }
 
 /// One pile of the layout: its position and, optionally, its own properties.
@@ -146,6 +157,12 @@ pub struct PileSpec {
     /// Vertical and torsional tip condition; default `piles.properties.axial_tip`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
+    /// Batter (degrees); default `piles.properties.batter`, else 0 (vertical).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter: Option<f64>,
+    /// Batter direction in plan (degrees); default `piles.properties.batter_azimuth`, else 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub batter_azimuth: Option<f64>,
 }
 
 impl PileSpec {
@@ -159,6 +176,8 @@ impl PileSpec {
             density: self.density,
             tip: self.tip,
             axial_tip: self.axial_tip,
+            batter: self.batter,
+            batter_azimuth: self.batter_azimuth,
         }
     }
 }
@@ -290,6 +309,9 @@ pub struct PilesSpec {
     /// Also the soil under the block's base.
     #[serde(default)]
     pub base_soil: bool,
+    /// Pile–soil–pile interaction (docs/theory.md §13).
+    #[serde(default, skip_serializing_if = "Interaction::is_none")]
+    pub interaction: Interaction,
 }
 
 fn default_profile() -> SoilProfile {
@@ -320,6 +342,8 @@ pub struct ValidPiles {
     pub soil: PileSoilProperties,
     /// Constant or frequency-dependent impedances.
     pub impedance: ImpedanceMode,
+    /// Pile–soil–pile interaction.
+    pub interaction: Interaction,
     /// Dimensionless frequency of the constants.
     pub reference_a0: f64,
     /// The soil under the block's base is a support too.
@@ -451,6 +475,26 @@ impl PileCase {
                 &|v| v >= 0.0,
                 "at least 0",
             );
+            let batter = Batter {
+                angle_rad: num(
+                    over.batter,
+                    d.batter.or(Some(0.0)),
+                    "batter",
+                    "°",
+                    &|v| (0.0..90.0).contains(&v),
+                    "at least 0° and less than 90° (the pile's axis from the vertical)",
+                )
+                .to_radians(),
+                azimuth_rad: num(
+                    over.batter_azimuth,
+                    d.batter_azimuth.or(Some(0.0)),
+                    "batter_azimuth",
+                    "°",
+                    &|_| true,
+                    "finite",
+                )
+                .to_radians(),
+            };
             let tip = over.tip.or(d.tip).unwrap_or_else(|| {
                 problems.push(InputProblem::new(
                     at("tip"),
@@ -515,6 +559,7 @@ impl PileCase {
                     density_kg_m3: rho,
                     tip,
                     axial_tip,
+                    batter,
                 },
                 field,
             ));
@@ -528,6 +573,7 @@ impl PileCase {
                 ),
             ));
         }
+        check_interaction(p, &out, problems);
         if !(p.reference_a0.is_finite() && p.reference_a0 > 0.0) {
             problems.push(InputProblem::new(
                 "piles.reference_a0",
@@ -622,11 +668,88 @@ impl PileCase {
                 profile: self.piles.soil_profile,
             },
             impedance: self.piles.impedance,
+            interaction: self.piles.interaction,
             reference_a0: self.piles.reference_a0,
             base_soil: self.piles.base_soil,
         })
     }
 }
+
+/// The problems of `piles.interaction` with the piles `out` (docs/theory.md §13): at most
+/// [`MAX_INTERACTION_PILES`] piles, no two overlapping, dynamic factors in homogeneous soil only.
+fn check_interaction(p: &PilesSpec, out: &[(Pile, String)], problems: &mut Vec<InputProblem>) {
+    let field = "piles.interaction";
+    if p.interaction.is_none() {
+        return;
+    }
+    if p.interaction == Interaction::Dynamic && p.soil_profile != SoilProfile::Homogeneous {
+        problems.push(InputProblem::new(
+            field,
+            "dynamic interaction factors are for homogeneous soil only (in a parabolic profile the waves from a pile are not cylindrical): use static, or a homogeneous soil profile",
+        ));
+    }
+    if let Some((a, _)) = out.iter().find(|(a, _)| !a.batter.is_vertical()) {
+        problems.push(InputProblem::new(
+            field,
+            format!(
+                "the interaction factors are for vertical piles, and {} has a batter: use none, or vertical piles",
+                a.name
+            ),
+        ));
+        return;
+    }
+    if out.len() > MAX_INTERACTION_PILES {
+        problems.push(InputProblem::new(
+            field,
+            format!(
+                "interaction is computed for at most {MAX_INTERACTION_PILES} piles (this group has {})",
+                out.len()
+            ),
+        ));
+        return;
+    }
+    for (i, (a, _)) in out.iter().enumerate() {
+        for (b, _) in &out[..i] {
+            let (dx, dy) = (a.head_m.x - b.head_m.x, a.head_m.y - b.head_m.y);
+            let s = (dx * dx + dy * dy).sqrt();
+            if s < a.radius_m + b.radius_m {
+                problems.push(InputProblem::new(
+                    field,
+                    format!(
+                        "{} and {} overlap: their axes are {} m apart, less than the sum of their radii",
+                        b.name,
+                        a.name,
+                        short(s)
+                    ),
+                ));
+                return;
+            }
+        }
+    }
+}
+
+/// `piles.interaction`'s choices in words ([`Interaction`]; every variant, [`ALL`]).
+pub(crate) const INTERACTIONS: &[super::schema::Choice] = &[
+    choice("none", "none (the sum of single piles)"),
+    choice(
+        "static",
+        "static (Randolph & Wroth factors: vertical and rocking)",
+    ),
+    choice(
+        "dynamic",
+        "dynamic (Dobry & Gazetas factors at every harmonic; homogeneous soil)",
+    ),
+];
+
+const fn choice(value: &'static str, label: &'static str) -> super::schema::Choice {
+    super::schema::Choice { value, label }
+}
+
+/// Most piles of a group with interaction: one n × n complex factorisation per load harmonic
+/// (n³/3). Measured on the seed's loads (72 harmonics), one full analysis with dynamic factors,
+/// release, this loaded 2-core VM: 100 piles in 0.17 s (0.03 s without; BENCHMARKS.md, "Pile–soil–pile
+/// interaction"); 400 piles took 53 s before the factors were factorised once per harmonic.
+pub const MAX_INTERACTION_PILES: usize = 100;
 
 /// Where a pile added to a layout may go: the point of the block's plan farthest from every
 /// pile head already there (so "+ Add" never puts a pile on another), relative to the layout
@@ -674,6 +797,22 @@ pub fn free_head_position(
 #[cfg(test)]
 mod free_position_tests {
     use super::*;
+
+    #[test]
+    fn the_interaction_choices_are_every_variant_in_words() {
+        let _ = |i: Interaction| match i {
+            Interaction::None | Interaction::Static | Interaction::Dynamic => (),
+        };
+        let all = [Interaction::None, Interaction::Static, Interaction::Dynamic];
+        assert_eq!(INTERACTIONS.len(), all.len());
+        for (c, want) in INTERACTIONS.iter().zip(all) {
+            let got: Interaction = serde_json::from_value(c.value.into()).unwrap();
+            assert_eq!(got, want);
+            assert!(c.label.starts_with(c.value) && c.label.len() > c.value.len() + 3);
+        }
+        let f = super::super::schema::field("piles.interaction").unwrap();
+        assert_eq!(f.choices(), INTERACTIONS);
+    }
 
     fn block() -> BlockSpec {
         BlockSpec {

@@ -18,6 +18,7 @@ mod basics;
 mod checks;
 mod driver;
 mod form_details;
+mod interaction;
 mod motion3d;
 mod readable;
 mod soil_models;
@@ -42,6 +43,7 @@ const SUBJECTS: &[&[(&str, Scenario)]] = &[
     form_details::SCENARIOS,
     soil_models::SCENARIOS,
     checks::SCENARIOS,
+    interaction::SCENARIOS,
     motion3d::SCENARIOS,
 ];
 
