@@ -56,45 +56,39 @@ use crate::piles::ImpedanceMode;
 use crate::range::{in_range, scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// A block-on-soil case (seed Eqs. 1–5, Appendix 1); see the module doc for the JSON form.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BlockCase {
     /// Case format version; must equal [`super::FORMAT_VERSION`].
     pub version: u32,
     /// Case name.
     pub name: String,
     /// Free text: where the data come from.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     /// Machine units on the block.
-    #[serde(default)]
     pub units: Vec<UnitSpec>,
     /// The concrete block.
     pub block: BlockSpec,
     /// The soil under the base.
     pub soil: SoilSpec,
     /// Drop the products of inertia from the mass matrix (seed Eq. 5's diagonal M).
-    #[serde(default)]
     pub neglect_products_of_inertia: bool,
     /// Load components, each at its point.
-    #[serde(default)]
     pub loads: Vec<LoadSpec>,
     /// Extra output points.
-    #[serde(default)]
     pub points: Vec<PointSpec>,
     /// Design checks (absent: the defaults), as written: read by [`super::checks::read`]. Set by
     /// [`super::case_from_value`] from the case's JSON, not deserialized (a derived
     /// `Option<Value>` field costs the page 3 KB of code).
-    #[serde(skip_deserializing, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub checks: Option<serde_json::Value>,
 }
 
 /// A machine unit.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct UnitSpec {
     /// Unique name (e.g. `engine`).
     pub name: String,
@@ -103,13 +97,12 @@ pub struct UnitSpec {
     /// Position of its C.G. (m).
     pub position: [f64; 3],
     /// Its own inertia tensor about its C.G. (kg·m²); absent for a point mass.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub inertia: Option<[[f64; 3]; 3]>,
 }
 
 /// The rectangular concrete block.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct BlockSpec {
     /// Plan dimension along x (m), > 0.
     pub size_x: f64,
@@ -119,22 +112,21 @@ pub struct BlockSpec {
     pub depth: f64,
     /// Position of the centre of its top face (m); not with `centre`. The centre is then
     /// `depth / 2` below it, so that a change of depth keeps the top where it is.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub top_centre: Option<[f64; 3]>,
     /// Position of its centre (m), given directly; not with `top_centre`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub centre: Option<[f64; 3]>,
     /// Mass (kg), > 0, given directly; not with `density`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub mass: Option<f64>,
     /// Concrete density (kg/m³), > 0; not with `mass`. Default 2400 kg/m³.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub density: Option<f64>,
 }
 
 /// Soil properties.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SoilSpec {
     /// Shear modulus G (Pa), > 0.
     pub shear_modulus: f64,
@@ -143,21 +135,18 @@ pub struct SoilSpec {
     /// Mass density ρ (kg/m³), > 0.
     pub density: f64,
     /// Axes of the inertias in the rocking and torsion mass ratios (default `combined_cg`).
-    #[serde(default)]
     pub inertia_axes: SoilInertiaAxes,
     /// The soil model (default `richart_lysmer`, the seed's).
-    #[serde(default)]
     pub model: SoilModel,
     /// The model's impedances at the reference frequency (`constant`, default) or at every load
     /// harmonic (`frequency_dependent`).
-    #[serde(default)]
     pub impedance: ImpedanceMode,
     /// The reference frequency (Hz), > 0; default the lowest load harmonic of a non-negligible
     /// share ([`reference_omega_rad_s`]).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub reference_frequency_hz: Option<f64>,
     /// The hysteretic material damping ratio D (dimensionless), ≥ 0; default 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
 }
 
@@ -187,7 +176,7 @@ pub fn reference_omega_rad_s(laws: &[&TimeLaw]) -> f64 {
 }
 
 /// Where a load acts.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum PointRef {
     /// At the C.G. of the named unit.
@@ -197,14 +186,13 @@ pub enum PointRef {
 }
 
 /// One load component.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct LoadSpec {
     /// Label (default `<direction> at <point>`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Where it acts (default the first unit's C.G.).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub point: Option<PointRef>,
     /// Force along or moment about an axis.
     pub direction: LoadDirection,
@@ -213,8 +201,7 @@ pub struct LoadSpec {
 }
 
 /// An extra output point.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PointSpec {
     /// Name (e.g. `bearing 1`).
     pub name: String,

@@ -19,21 +19,20 @@ use crate::load::LoadComponent;
 use crate::range::{scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::system::LinearSystem;
 use nalgebra::{DMatrix, DVector};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// A general system case (seed Eq. 8; the seed's Eq. 14 example is the `paper-3dof` preset).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GeneralCase {
     /// Case format version; must equal [`super::FORMAT_VERSION`].
     pub version: u32,
     /// Case name.
     pub name: String,
     /// Optional description (free text).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     /// One name per DOF (default `x1 … xn`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub dof_names: Option<Vec<String>>,
     /// Mass matrix M as a list of rows (kg, kg·m, kg·m² by DOF kind).
     pub mass: Vec<Vec<f64>>,
@@ -46,18 +45,17 @@ pub struct GeneralCase {
     /// Design checks (absent: the defaults), as written: read by [`super::checks::read`]. Set by
     /// [`super::case_from_value`] from the case's JSON, not deserialized (a derived
     /// `Option<Value>` field costs the page 3 KB of code).
-    #[serde(skip_deserializing, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub checks: Option<serde_json::Value>,
 }
 
 /// One load component of a general case.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GeneralLoad {
     /// Name of the DOF the load acts on (one of the case's DOF names).
     pub dof: String,
     /// Optional label (default `F<i>`), used in messages.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Time law (N for a translation, N·m for a rotation).
     pub law: LawSpec,

@@ -39,7 +39,7 @@ use crate::limits::MAX_TABLE_SAMPLES;
 use crate::load::{HarmonicTerm, SampledPeriod, TimeLaw};
 use crate::number::short;
 use crate::range::{in_range, SCALE_MAX, SCALE_MIN};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// One kilogram-force in newtons: the standard acceleration of gravity 9.80665 m/s² times 1 kg
 /// (3rd CGPM, 1901; exact by definition).
@@ -53,8 +53,8 @@ const CLOSING_WITH_STEP_REL_TOL: f64 = 1e-9;
 pub const CLOSING_WITHOUT_STEP_REL_TOL: f64 = 1e-12;
 
 /// The JSON form of a scalar periodic time law (N or N·m), externally tagged.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum LawSpec {
     /// A constant value (N or N·m, SI).
     Constant(f64),
@@ -65,60 +65,58 @@ pub enum LawSpec {
 }
 
 /// One harmonic term; see the module doc for the allowed combinations.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct HarmonicSpec {
     /// Circular frequency (rad/s), > 0. Exactly one of `omega_rad_s` and `freq_hz`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub omega_rad_s: Option<f64>,
     /// Frequency (Hz), > 0. Exactly one of `omega_rad_s` and `freq_hz`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub freq_hz: Option<f64>,
     /// Coefficient of `cos ωt` (N or N·m; 0 when missing).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub cos: Option<f64>,
     /// Coefficient of `sin ωt` (N or N·m; 0 when missing).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub sin: Option<f64>,
     /// Amplitude A of `A cos(ωt − φ)` (N or N·m), ≥ 0; not with `cos`/`sin`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub amplitude: Option<f64>,
     /// Phase lag φ of `A cos(ωt − φ)` (rad); only with `amplitude` (0 when missing).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub phase_rad: Option<f64>,
     /// Unit of `cos`, `sin` and `amplitude` (default SI).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub unit: Option<ValueUnit>,
 }
 
 /// A table sampled uniformly over one period; see the module doc for the closing-row rule.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct TableSpec {
     /// Period (s), > 0. Either this, or `period_deg` with `speed_rpm`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub period_s: Option<f64>,
     /// Period as a crank angle (degrees), > 0; needs `speed_rpm`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub period_deg: Option<f64>,
     /// Machine speed (revolutions per minute), > 0; only with `period_deg`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub speed_rpm: Option<f64>,
     /// Sample spacing (s), > 0; only with `period_s`. Optional.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub step_s: Option<f64>,
     /// Sample spacing as a crank angle (degrees), > 0; only with `period_deg`. Optional.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub step_deg: Option<f64>,
     /// Unit of the values (default SI).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub unit: Option<ValueUnit>,
     /// The samples, first at `t = 0` (N or N·m, or kgf / kgf·m with `"unit": "kgf"`).
     pub values: Vec<f64>,
 }
 
 /// Unit of load values in a law.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum ValueUnit {
     /// N for forces, N·m for moments.
     #[serde(rename = "SI")]
@@ -533,7 +531,8 @@ mod tests {
     use crate::tolerance::{assert_close, Tol};
 
     fn parse(json: &str) -> LawSpec {
-        serde_json::from_str(json).expect("valid law JSON")
+        let value = serde_json::from_str(json).expect("JSON");
+        crate::case::read::law(&value, "law").expect("valid law JSON")
     }
 
     #[test]
@@ -629,11 +628,8 @@ mod tests {
             parse(r#"{"table": {"period_s": 1, "step_s": 0.25, "values": [1, 2, 3, 4, 5]}}"#);
         let problems = spec.to_time_law("x").unwrap_err();
         assert_eq!(problems[0].field, "x.table.values[4]");
-        assert!(serde_json::from_str::<LawSpec>(
-            r#"{"table": {"period_hz": 1, "values": [1, 2]}}"#
-        )
-        .unwrap_err()
-        .to_string()
-        .contains("period_hz"));
+        let value = serde_json::json!({"table": {"period_hz": 1, "values": [1, 2]}});
+        let problem = crate::case::read::law(&value, "law").unwrap_err();
+        assert_eq!(problem.field, "law.table.period_hz");
     }
 }

@@ -13,16 +13,17 @@ pub mod law;
 pub mod messages;
 pub mod path;
 pub mod piles;
+pub mod read;
 pub mod schema;
 
 use crate::error::InputProblem;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Current version of the case format; written by every export and checked on import.
 pub const FORMAT_VERSION: u32 = 1;
 
 /// A case of any kind, tagged by its `kind` field.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Case {
     /// A general n-DOF system given by its matrices (seed Eq. 8, 14).
@@ -38,9 +39,7 @@ pub enum Case {
 /// JSON syntax errors give their line and column; a key given twice in one object is an error
 /// naming it ([`messages::document`]). Everything else names the dotted path of the
 /// offending field (e.g. `stiffness[2][1]`, `loads[0].law.table.period_s`): the `kind` tag is read
-/// first (an internally tagged enum buffers its content and would lose the position), then the
-/// kind's own struct is deserialized from the case re-written by [`PathLines`], one key, value or
-/// bracket per line, so the line of serde's error is the line of the offending field.
+/// first, then the kind's own fields by [`read`].
 pub fn parse_case(json: &str) -> Result<Case, InputProblem> {
     case_from_value(&messages::document(json)?)
 }
@@ -73,16 +72,10 @@ pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> 
             ))
         }
     };
-    let value = Value::Object(
-        case.iter()
-            .filter(|(k, _)| *k != "kind" && *k != "checks")
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect(),
-    );
     let mut read = match kind.as_str() {
-        "general" => from_value_naming_fields(&value).map(Case::General),
-        "block" => from_value_naming_fields(&value).map(Case::Block),
-        "piles" => from_value_naming_fields(&value).map(Case::Piles),
+        "general" => read::general_case(value).map(Case::General),
+        "block" => read::block_case(value).map(Case::Block),
+        "piles" => read::pile_case(value).map(|c| Case::Piles(Box::new(c))),
         other => Err(InputProblem::new(
             "kind",
             format!(
@@ -100,119 +93,6 @@ pub fn case_from_value(value: &serde_json::Value) -> Result<Case, InputProblem> 
         *slot = case.get("checks").cloned();
     }
     read
-}
-
-/// Deserialize `value` as a `T`; an error names the dotted path of the field it is about (`(case)`
-/// for the whole value), and says what the field must hold in words ([`messages::problem`]).
-///
-/// Used for every typed read of case JSON, so each type's deserializer is compiled once, for
-/// serde_json's text reader (a path-tracking wrapper such as serde_path_to_error compiles a second
-/// copy of every one: 90 KB of the browser build).
-pub fn from_value_naming_fields<T: serde::de::DeserializeOwned>(
-    value: &serde_json::Value,
-) -> Result<T, InputProblem> {
-    // The compact text first: laying the case out with its paths costs several times the parse
-    // (a path per table value), so it is done only to explain an error. Both texts are the same
-    // JSON, so they fail alike.
-    if let Ok(parsed) = serde_json::from_str(&value.to_string()) {
-        return Ok(parsed);
-    }
-    let lines = PathLines::new(value);
-    serde_json::from_str(&lines.text).map_err(|e| {
-        let at = format!(" at line {} column {}", e.line(), e.column());
-        let message = e.to_string();
-        let message = message.strip_suffix(&at).unwrap_or(&message).to_string();
-        let buffered = message.starts_with("data did not match any variant");
-        let field = lines.path_of_line(e.line(), buffered).unwrap_or("(case)");
-        messages::problem(field, &message)
-    })
-}
-
-/// A JSON value written with one scalar, key or bracket per line, and the dotted path of what each
-/// line holds: `loads[0].law` for the line that opens or closes that object and for the lines of
-/// its scalars' keys and values, `""` for the outermost brackets.
-///
-/// serde_json reports an error at the line of the token it was reading: a wrong or unknown value
-/// or key on its own line, a missing field or a short array at the closing bracket of its object
-/// or array. So the line's path is the field the error is about, with one exception: a value that
-/// matched no variant of an untagged enum (read whole before it is tried) is reported after the
-/// token that follows it, which is the closing bracket when it is its object's last field; for
-/// that error a closing line gives the path of its container's last child.
-struct PathLines {
-    text: String,
-    paths: Vec<String>,
-    /// For a closing bracket's line, the path of the last child of what it closes.
-    last_child: Vec<Option<String>>,
-}
-
-impl PathLines {
-    fn new(value: &serde_json::Value) -> Self {
-        let mut lines = PathLines {
-            text: String::new(),
-            paths: Vec::new(),
-            last_child: Vec::new(),
-        };
-        lines.write(value, "", "", "");
-        lines
-    }
-
-    /// The path of the 1-based `line` (of its last child's, for a closing line and an error in a
-    /// `buffered` value), `None` for the outermost value or beyond the text.
-    fn path_of_line(&self, line: usize, buffered: bool) -> Option<&str> {
-        let i = line.checked_sub(1)?;
-        let path = match self.last_child.get(i)? {
-            Some(child) if buffered => child,
-            _ => self.paths.get(i)?,
-        };
-        (!path.is_empty()).then_some(path.as_str())
-    }
-
-    fn line(&mut self, path: &str, parts: [&str; 3]) {
-        for part in parts {
-            self.text.push_str(part);
-        }
-        self.text.push('\n');
-        self.paths.push(path.to_string());
-        self.last_child.push(None);
-    }
-
-    /// A closing line: `line`, and the path of the last child it closes.
-    fn closing_line(&mut self, path: &str, last_child: String, parts: [&str; 3]) {
-        self.line(path, parts);
-        if let Some(slot) = self.last_child.last_mut() {
-            *slot = Some(last_child);
-        }
-    }
-
-    /// Write `value` at `path`, after `key` (`"name": ` or nothing) and before `comma`.
-    fn write(&mut self, value: &serde_json::Value, path: &str, key: &str, comma: &str) {
-        use serde_json::Value;
-        match value {
-            Value::Object(map) if !map.is_empty() => {
-                self.line(path, [key, "{", ""]);
-                let mut child = String::new();
-                for (i, (k, v)) in map.iter().enumerate() {
-                    child = path::child_key(path, k);
-                    let key = format!("{}: ", Value::String(k.clone()));
-                    let comma = if i + 1 < map.len() { "," } else { "" };
-                    self.write(v, &child, &key, comma);
-                }
-                self.closing_line(path, child, ["}", comma, ""]);
-            }
-            Value::Array(items) if !items.is_empty() => {
-                self.line(path, [key, "[", ""]);
-                let mut child = String::new();
-                for (i, v) in items.iter().enumerate() {
-                    child = path::child_index(path, i);
-                    let comma = if i + 1 < items.len() { "," } else { "" };
-                    self.write(v, &child, "", comma);
-                }
-                self.closing_line(path, child, ["]", comma, ""]);
-            }
-            // Scalars and empty containers, in compact JSON.
-            other => self.line(path, [key, &other.to_string(), comma]),
-        }
-    }
 }
 
 impl Case {
@@ -423,15 +303,5 @@ mod tests {
             assert_eq!(problem.field, at, "{text}");
             assert!(problem.message.contains(words), "{text}: {problem}");
         }
-    }
-
-    #[test]
-    fn the_rewritten_case_is_the_same_json() {
-        // PathLines only re-lays the text out: the value it parses back is the one it was given.
-        let value: Value =
-            serde_json::from_str(crate::presets::get("paper-piles").unwrap()).unwrap();
-        let lines = PathLines::new(&value);
-        assert_eq!(serde_json::from_str::<Value>(&lines.text).unwrap(), value);
-        assert_eq!(lines.paths.len(), lines.text.lines().count());
     }
 }

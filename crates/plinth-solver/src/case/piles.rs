@@ -55,113 +55,106 @@ use crate::novak::{AxialTip, SoilProfile};
 use crate::number::short;
 use crate::piles::{ImpedanceMode, Pile, PileSoilProperties, PileTip};
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// A block-on-piles case (seed Eq. 6, Appendix 2); see the module doc for the JSON form.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PileCase {
     /// Case format version; must equal [`super::FORMAT_VERSION`].
     pub version: u32,
     /// Case name.
     pub name: String,
     /// Free text: where the data come from.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub description: Option<String>,
     /// Machine units on the block.
-    #[serde(default)]
     pub units: Vec<UnitSpec>,
     /// The concrete block (the pile cap).
     pub block: BlockSpec,
     /// The soil (around the piles, and under the base when `piles.base_soil`).
     pub soil: SoilSpec,
     /// Drop the products of inertia from the mass matrix (seed Eq. 6's diagonal M).
-    #[serde(default)]
     pub neglect_products_of_inertia: bool,
     /// Load components, each at its point.
-    #[serde(default)]
     pub loads: Vec<LoadSpec>,
     /// Extra output points.
-    #[serde(default)]
     pub points: Vec<PointSpec>,
     /// The piles.
     pub piles: PilesSpec,
     /// Design checks (absent: the defaults), as written: read by [`super::checks::read`]. Set by
     /// [`super::case_from_value`] from the case's JSON, not deserialized (a derived
     /// `Option<Value>` field costs the page 3 KB of code).
-    #[serde(skip_deserializing, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub checks: Option<serde_json::Value>,
 }
 
 /// Pile properties; in `properties` the defaults, in `layout[i]` overrides.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct PilePropertiesSpec {
     /// Radius r0 (m), > 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Length L (m), > 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub length: Option<f64>,
     /// Young's modulus E_p (Pa), > 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub youngs_modulus: Option<f64>,
     /// Poisson's ratio ν_p (dimensionless), −1 < ν_p ≤ 0.5.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub poisson_ratio: Option<f64>,
     /// Mass density ρ_p (kg/m³), ≥ 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub density: Option<f64>,
     /// Bending tip condition.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tip: Option<PileTip>,
     /// Vertical and torsional tip condition.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
     /// Batter: the pile axis's angle from the vertical (degrees, 0 ≤ β < 90; default 0).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub batter: Option<f64>,
     /// The plan direction, from the head towards the tip, of a battered pile (degrees from +x
     /// towards +y; default 0).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub batter_azimuth: Option<f64>,
 }
 
 /// One pile of the layout: its position and, optionally, its own properties.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PileSpec {
     /// Label (default `pile <n>`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Head position in plan `[x, y]` (m), relative to `layout_origin`.
     pub position: [f64; 2],
     /// Radius r0 (m), > 0; default `piles.properties.radius`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
     /// Length L (m), > 0; default `piles.properties.length`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub length: Option<f64>,
     /// Young's modulus E_p (Pa), > 0; default `piles.properties.youngs_modulus`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub youngs_modulus: Option<f64>,
     /// Poisson's ratio ν_p; default `piles.properties.poisson_ratio`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub poisson_ratio: Option<f64>,
     /// Mass density ρ_p (kg/m³); default `piles.properties.density`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub density: Option<f64>,
     /// Bending tip condition; default `piles.properties.tip`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub tip: Option<PileTip>,
     /// Vertical and torsional tip condition; default `piles.properties.axial_tip`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub axial_tip: Option<AxialTip>,
     /// Batter (degrees); default `piles.properties.batter`, else 0 (vertical).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub batter: Option<f64>,
     /// Batter direction in plan (degrees); default `piles.properties.batter_azimuth`, else 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub batter_azimuth: Option<f64>,
 }
 
@@ -183,21 +176,17 @@ impl PileSpec {
 }
 
 /// A rectangular grid of piles.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GridSpec {
     /// Number of rows (along y), ≥ 1.
     pub rows: u32,
     /// Number of columns (along x), ≥ 1.
     pub columns: u32,
     /// Spacing of the columns along x (m), > 0 when `columns` > 1.
-    #[serde(default)]
     pub spacing_x: f64,
     /// Spacing of the rows along y (m), > 0 when `rows` > 1.
-    #[serde(default)]
     pub spacing_y: f64,
     /// Centre of the grid in plan (m), relative to `layout_origin`.
-    #[serde(default)]
     pub centre: [f64; 2],
 }
 
@@ -265,7 +254,7 @@ impl GridSpec {
 }
 
 /// What the plan positions of the piles are relative to.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum LayoutOrigin {
     /// The case coordinates.
@@ -276,54 +265,37 @@ pub enum LayoutOrigin {
 }
 
 /// The `piles` section.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PilesSpec {
     /// Defaults for every pile.
-    #[serde(default)]
     pub properties: PilePropertiesSpec,
     /// Individual piles.
-    #[serde(default)]
     pub layout: Vec<PileSpec>,
     /// A generated grid of piles (after `layout`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub grid: Option<GridSpec>,
     /// What the plan positions are relative to.
-    #[serde(default)]
     pub layout_origin: LayoutOrigin,
     /// Level of the pile heads (m); default the block's base.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub head_z: Option<f64>,
     /// Variation of the soil modulus with depth.
-    #[serde(default = "default_profile")]
     pub soil_profile: SoilProfile,
     /// Hysteretic damping ratio of the soil around the piles (dimensionless), ≥ 0.
-    #[serde(default)]
     pub soil_damping_ratio: f64,
     /// Constant or frequency-dependent impedances.
-    #[serde(default)]
     pub impedance: ImpedanceMode,
     /// Dimensionless frequency of the constants (default 0.3), > 0.
-    #[serde(default = "default_a0")]
     pub reference_a0: f64,
     /// Also the soil under the block's base.
-    #[serde(default)]
     pub base_soil: bool,
     /// Pile–soil–pile interaction (docs/theory.md §13).
-    #[serde(default, skip_serializing_if = "Interaction::is_none")]
+    #[serde(skip_serializing_if = "Interaction::is_none")]
     pub interaction: Interaction,
-}
-
-fn default_profile() -> SoilProfile {
-    SoilProfile::Homogeneous
 }
 
 /// Novak's charts are drawn for a0 = 0.3 (docs/theory.md §2.3, §2.5).
 pub const DEFAULT_REFERENCE_A0: f64 = 0.3;
-
-fn default_a0() -> f64 {
-    DEFAULT_REFERENCE_A0
-}
 
 /// Tolerance for "inside the block's plan" (m): round-off of typed coordinates.
 const PLAN_TOL_M: f64 = 1e-9;

@@ -4,10 +4,12 @@ use super::*;
 use crate::block::{LoadDirection, SoilInertiaAxes, SoilModel};
 use crate::case::law::ValueUnit;
 use crate::case::piles::LayoutOrigin;
+use crate::case::read::choices;
 use crate::case::Case;
+use crate::interaction::Interaction;
 use crate::novak::{AxialTip, SoilProfile};
 use crate::piles::{ImpedanceMode, PileTip};
-use serde::{de::DeserializeOwned, Serialize};
+use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeSet;
 
@@ -82,15 +84,19 @@ fn every_field_of_every_preset_has_an_entry_and_every_entry_is_a_field() {
 }
 
 /// Checks that the choices at `pattern` are exactly the JSON values of `all`, every variant of
-/// the solver's enum `T`.
-fn assert_lists_every_variant<T>(pattern: &str, all: &[T])
+/// the solver's enum `T`, and that the reader's words `read` for them are the same.
+fn assert_lists_every_variant<T>(pattern: &str, all: &[T], read: &[(&str, T)])
 where
-    T: Serialize + DeserializeOwned + PartialEq + std::fmt::Debug,
+    T: Serialize + PartialEq + std::fmt::Debug + Copy,
 {
     let choices = at(pattern).choices();
+    assert_eq!(read.len(), all.len(), "{pattern}: the reader's words");
     for c in choices {
-        let parsed: T = serde_json::from_value(Value::from(c.value))
-            .unwrap_or_else(|e| panic!("{pattern}: `{}` is not a value: {e}", c.value));
+        let parsed: T = read
+            .iter()
+            .find(|(word, _)| *word == c.value)
+            .map(|(_, v)| *v)
+            .unwrap_or_else(|| panic!("{pattern}: `{}` is not a value", c.value));
         assert!(all.contains(&parsed), "{pattern}: {parsed:?}");
         assert!(
             !c.label.is_empty() && c.label != c.value,
@@ -155,45 +161,51 @@ fn every_choice_list_is_exactly_its_enums_variants() {
         checked.push(pattern);
     };
     check("loads[].direction", &|p| {
-        assert_lists_every_variant(p, &directions)
+        assert_lists_every_variant(p, &directions, choices::DIRECTIONS)
     });
     check("loads[].law.harmonics[].unit", &|p| {
-        assert_lists_every_variant(p, &units)
+        assert_lists_every_variant(p, &units, choices::VALUE_UNITS)
     });
     check("loads[].law.table.unit", &|p| {
-        assert_lists_every_variant(p, &units)
+        assert_lists_every_variant(p, &units, choices::VALUE_UNITS)
     });
     check("soil.inertia_axes", &|p| {
-        assert_lists_every_variant(p, &axes)
+        assert_lists_every_variant(p, &axes, choices::INERTIA_AXES)
     });
     check("soil.model", &|p| {
-        assert_lists_every_variant(p, &SoilModel::ALL)
+        assert_lists_every_variant(p, &SoilModel::ALL, choices::SOIL_MODELS)
     });
     check("soil.impedance", &|p| {
-        assert_lists_every_variant(p, &impedances)
+        assert_lists_every_variant(p, &impedances, choices::IMPEDANCES)
     });
     check("piles.properties.tip", &|p| {
-        assert_lists_every_variant(p, &tips)
+        assert_lists_every_variant(p, &tips, choices::TIPS)
     });
     check("piles.layout[].tip", &|p| {
-        assert_lists_every_variant(p, &tips)
+        assert_lists_every_variant(p, &tips, choices::TIPS)
     });
     check("piles.properties.axial_tip", &|p| {
-        assert_lists_every_variant(p, &axial)
+        assert_lists_every_variant(p, &axial, choices::AXIAL_TIPS)
     });
     check("piles.layout[].axial_tip", &|p| {
-        assert_lists_every_variant(p, &axial)
+        assert_lists_every_variant(p, &axial, choices::AXIAL_TIPS)
     });
     check("piles.layout_origin", &|p| {
-        assert_lists_every_variant(p, &origins)
+        assert_lists_every_variant(p, &origins, choices::LAYOUT_ORIGINS)
     });
     check("piles.soil_profile", &|p| {
-        assert_lists_every_variant(p, &profiles)
+        assert_lists_every_variant(p, &profiles, choices::SOIL_PROFILES)
     });
     check("piles.impedance", &|p| {
-        assert_lists_every_variant(p, &impedances)
+        assert_lists_every_variant(p, &impedances, choices::IMPEDANCES)
     });
-    check("piles.interaction", &|_| {}); // Its variants: case::piles::tests.
+    let interactions = [Interaction::None, Interaction::Static, Interaction::Dynamic];
+    let _ = |i: Interaction| match i {
+        Interaction::None | Interaction::Static | Interaction::Dynamic => (),
+    };
+    check("piles.interaction", &|p| {
+        assert_lists_every_variant(p, &interactions, choices::INTERACTIONS)
+    });
 
     // `kind` tags the case: each choice is a kind the reader knows (it then asks for that
     // kind's fields, not about the kind), and every variant of `Case` is one.

@@ -150,7 +150,7 @@ pub(super) fn pile_grid(
 pub(super) fn block_given(doc: &Value, what: BlockInput, directly: bool) -> Result<Value, String> {
     let block: BlockSpec = doc
         .get("block")
-        .and_then(|b| plinth_solver::case::from_value_naming_fields(b).ok())
+        .and_then(|b| plinth_solver::case::read::block(b, "block").ok())
         .ok_or("correct the block's fields first: its mass and centre can then be switched")?;
     let switched = match (what, directly) {
         (BlockInput::Mass, true) => block.with_mass_given(),
@@ -193,7 +193,7 @@ pub(super) fn block_given(doc: &Value, what: BlockInput, directly: bool) -> Resu
 pub(super) fn place_new_pile(doc: &Value, row: &mut Value, cg: Option<[f64; 3]>) {
     let Some(block) = doc
         .get("block")
-        .and_then(|b| plinth_solver::case::from_value_naming_fields::<BlockSpec>(b).ok())
+        .and_then(|b| plinth_solver::case::read::block(b, "block").ok())
     else {
         return;
     };

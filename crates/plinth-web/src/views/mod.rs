@@ -476,7 +476,7 @@ pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
         .and_then(Value::as_str)
         .map(str::to_string)
         .unwrap_or(format!("load {}", index + 1));
-    let spec_law: LawSpec = plinth_solver::case::from_value_naming_fields(law_value).ok()?;
+    let spec_law: LawSpec = plinth_solver::case::read::law(law_value, "law").ok()?;
     let law = spec_law.to_time_law("law").ok()?;
     // Shown in the chosen set (a force or a moment, from the load's direction); a general
     // system's loads are in the model's own units. A table's own unit is the form's.
@@ -570,8 +570,7 @@ pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
 /// given directly and compared with the dimensions), its centre and top face. `None` when the
 /// case has no block or its fields do not read as one.
 pub fn block_readout(app: &App) -> Option<String> {
-    let block: plinth_solver::case::block::BlockSpec =
-        plinth_solver::case::from_value_naming_fields(app.doc.get("block")?).ok()?;
+    let block = plinth_solver::case::read::block(app.doc.get("block")?, "block").ok()?;
     let d = block.derived();
     let n = |v: f64| format_number(v);
     let (rho_unit, _) = Quantity::Density.unit(app.units);
@@ -626,8 +625,7 @@ pub fn block_readout(app: &App) -> Option<String> {
 /// mass properties. The chart draws these; the table under it lists them.
 fn plan_items(app: &App) -> Option<Vec<(&'static str, String, f64, f64)>> {
     // The block as the solver reads it (its centre given, or half its depth below its top face).
-    let block: plinth_solver::case::block::BlockSpec =
-        plinth_solver::case::from_value_naming_fields(app.doc.get("block")?).ok()?;
+    let block = plinth_solver::case::read::block(app.doc.get("block")?, "block").ok()?;
     let (hx, hy) = (block.size_x / 2.0, block.size_y / 2.0);
     let [cx, cy, _] = block.centre_m();
     let mut items = Vec::new();
