@@ -1,9 +1,16 @@
-//! Hand-built linear systems and loads for the solver-level tests: matrices typed row by row, a
-//! load on one DOF, harmonic terms from (ω, cos, sin) triples.
+//! Hand-built linear systems, loads and piles for the solver-level tests: matrices typed row by row, a
+//! load on one DOF, harmonic terms from (ω, cos, sin) triples, the seed's pile at any head, and
+//! the comparison of two 6×6 complex matrices.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
+use num_complex::Complex64;
+use plinth_solver::batter::Batter;
 use plinth_solver::load::{HarmonicTerm, LoadComponent, TimeLaw};
+use plinth_solver::novak::AxialTip;
+use plinth_solver::piles::{Pile, PileTip};
+use plinth_solver::soil::Soil;
 use plinth_solver::system::LinearSystem;
+use plinth_solver::tolerance::{assert_close, Tol};
 
 /// `M ẍ + C ẋ + K x = f` with the matrices given row by row (`n × n` for `n` DOF names).
 pub fn system(mass: &[f64], damping: &[f64], stiffness: &[f64], names: &[&str]) -> LinearSystem {
@@ -39,4 +46,44 @@ pub fn harmonics(terms: &[(f64, f64, f64)]) -> TimeLaw {
             })
             .collect(),
     )
+}
+
+/// The seed's pile (Appendix 2: r0 = 0.2 m, L = 6 m, E_p = 1.373e10 Pa, ν_p = 0.25, 2400 kg/m³,
+/// hinged, floating) of radius `radius_m`, its head at (`x`, `y`, −1 m), raked by `batter`.
+pub fn seed_pile(x: f64, y: f64, radius_m: f64, batter: Batter) -> Pile {
+    Pile {
+        name: format!("({x}, {y})"),
+        head_m: Vector3::new(x, y, -1.0),
+        radius_m,
+        length_m: 6.0,
+        youngs_modulus_pa: 1.373e10,
+        poisson_ratio: 0.25,
+        density_kg_m3: 2400.0,
+        tip: PileTip::Hinged,
+        axial_tip: AxialTip::Floating,
+        batter,
+    }
+}
+
+/// Every entry of `got` equals `want`'s, real and imaginary parts, within `rel` times the
+/// largest magnitude in `want` (the scale of the round-off of sums of such entries).
+pub fn assert_matrix6(what: &str, got: &Matrix6<Complex64>, want: &Matrix6<Complex64>, rel: f64) {
+    let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let tol = Tol::abs(rel * scale);
+    for r in 0..6 {
+        for c in 0..6 {
+            let (g, w) = (got[(r, c)], want[(r, c)]);
+            assert_close(&format!("{what} Re[{r},{c}]"), g.re, w.re, tol);
+            assert_close(&format!("{what} Im[{r},{c}]"), g.im, w.im, tol);
+        }
+    }
+}
+
+/// The seed's soil (G = 500 kgf/cm² = 4.9e7 Pa, 1700 kg/m³) with Poisson's ratio `nu`.
+pub fn seed_soil(nu: f64) -> Soil {
+    Soil {
+        shear_modulus_pa: 4.9e7,
+        poisson_ratio: nu,
+        density_kg_m3: 1700.0,
+    }
 }

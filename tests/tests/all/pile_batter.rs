@@ -10,10 +10,11 @@ use num_complex::Complex64;
 use plinth_solver::analysis::{analyze, AnalysisOptions};
 use plinth_solver::batter::Batter;
 use plinth_solver::case::parse_case;
-use plinth_solver::novak::{AxialTip, SoilProfile};
-use plinth_solver::piles::{ImpedanceMode, Pile, PileGroup, PileSoilProperties, PileTip};
+use plinth_solver::novak::SoilProfile;
+use plinth_solver::piles::{ImpedanceMode, Pile, PileGroup, PileSoilProperties};
 use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_tests::cases;
+use plinth_tests::model::{assert_matrix6, seed_pile};
 use serde_json::json;
 
 /// Rounding of a few products of sines and cosines, relative to the largest entry.
@@ -39,21 +40,6 @@ fn soil() -> PileSoilProperties {
     }
 }
 
-fn pile(x: f64, y: f64, batter: Batter) -> Pile {
-    Pile {
-        name: format!("({x}, {y})"),
-        head_m: Vector3::new(x, y, -1.0),
-        radius_m: 0.2,
-        length_m: 6.0,
-        youngs_modulus_pa: 1.373e10,
-        poisson_ratio: 0.25,
-        density_kg_m3: 2400.0,
-        tip: PileTip::Hinged,
-        axial_tip: AxialTip::Floating,
-        batter,
-    }
-}
-
 /// The piles under a cap whose C.G. is at the origin.
 fn group(piles: Vec<Pile>) -> PileGroup {
     group_about(piles, Vector3::zeros())
@@ -61,27 +47,6 @@ fn group(piles: Vec<Pile>) -> PileGroup {
 
 fn group_about(piles: Vec<Pile>, cg_m: Vector3<f64>) -> PileGroup {
     PileGroup::new(piles, soil(), cg_m, ImpedanceMode::FrequencyDependent, 0.3).unwrap()
-}
-
-fn assert_matrix(what: &str, got: &Matrix6<Complex64>, want: &Matrix6<Complex64>) {
-    let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    let tol = Tol::abs(ROUND * scale);
-    for r in 0..6 {
-        for c in 0..6 {
-            assert_close(
-                &format!("{what} Re[{r},{c}]"),
-                got[(r, c)].re,
-                want[(r, c)].re,
-                tol,
-            );
-            assert_close(
-                &format!("{what} Im[{r},{c}]"),
-                got[(r, c)].im,
-                want[(r, c)].im,
-                tol,
-            );
-        }
-    }
 }
 
 /// The translational block of a pile's head impedance from its lateral `kx` and axial `kz`
@@ -119,12 +84,12 @@ fn a_battered_head_splits_its_axial_and_lateral_stiffness_by_its_axis() {
     // written out here).
     let omega = 60.0;
     let head = Vector3::new(0.0, 0.0, -1.0);
-    let vertical = group_about(vec![pile(0.0, 0.0, Batter::default())], head)
+    let vertical = group_about(vec![seed_pile(0.0, 0.0, 0.2, Batter::default())], head)
         .impedance_at_cg(omega)
         .unwrap();
     let (kx, kz) = (vertical[(0, 0)], vertical[(2, 2)]);
     for b in samples() {
-        let z = group_about(vec![pile(0.0, 0.0, b)], head)
+        let z = group_about(vec![seed_pile(0.0, 0.0, 0.2, b)], head)
             .impedance_at_cg(omega)
             .unwrap();
         let u = b.axis();
@@ -148,7 +113,7 @@ fn a_battered_head_splits_its_axial_and_lateral_stiffness_by_its_axis() {
         q.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
         let q = q.map(|v| Complex64::new(v, 0.0));
         let want = q * vertical * q.transpose();
-        assert_matrix(&format!("batter {b:?}"), &z, &want);
+        assert_matrix6(&format!("batter {b:?}"), &z, &want, ROUND);
     }
 }
 
@@ -158,7 +123,7 @@ fn a_symmetric_raked_pair_has_the_closed_form_sway_stiffness() {
     // them towards ±x: the sway stiffness along x is 2 (kx cos²β + kz sin²β), the vertical one
     // 2 (kx sin²β + kz cos²β), and the sway–vertical coupling cancels.
     let omega = 40.0;
-    let single = group(vec![pile(0.0, 0.0, Batter::default())])
+    let single = group(vec![seed_pile(0.0, 0.0, 0.2, Batter::default())])
         .impedance_at_cg(omega)
         .unwrap();
     let (kx, kz) = (single[(0, 0)], single[(2, 2)]);
@@ -173,9 +138,12 @@ fn a_symmetric_raked_pair_has_the_closed_form_sway_stiffness() {
                 azimuth_rad: 0.0,
             },
         );
-        let z = group(vec![pile(0.0, 1.0, left), pile(0.0, -1.0, right)])
-            .impedance_at_cg(omega)
-            .unwrap();
+        let z = group(vec![
+            seed_pile(0.0, 1.0, 0.2, left),
+            seed_pile(0.0, -1.0, 0.2, right),
+        ])
+        .impedance_at_cg(omega)
+        .unwrap();
         let (s2, c2) = (b.angle_rad.sin().powi(2), b.angle_rad.cos().powi(2));
         let tol = Tol::abs(ROUND * kz.norm());
         let pp = (kx * c2 + kz * s2) * 2.0;
@@ -208,9 +176,13 @@ fn a_battered_group_turned_in_plan_gives_the_turned_impedance() {
     let b = samples();
     let base: Vec<(f64, f64, Batter)> =
         vec![(1.0, 0.5, b[3]), (-0.8, 0.2, b[5]), (0.1, -1.1, b[6])];
-    let z0 = group(base.iter().map(|&(x, y, b)| pile(x, y, b)).collect())
-        .impedance_at_cg(omega)
-        .unwrap();
+    let z0 = group(
+        base.iter()
+            .map(|&(x, y, b)| seed_pile(x, y, 0.2, b))
+            .collect(),
+    )
+    .impedance_at_cg(omega)
+    .unwrap();
     for psi in [0.4_f64, 2.0, -1.3] {
         let (s, c) = psi.sin_cos();
         let turned = base
@@ -220,7 +192,7 @@ fn a_battered_group_turned_in_plan_gives_the_turned_impedance() {
                     angle_rad: b.angle_rad,
                     azimuth_rad: b.azimuth_rad + psi,
                 };
-                pile(c * x - s * y, s * x + c * y, batter)
+                seed_pile(c * x - s * y, s * x + c * y, 0.2, batter)
             })
             .collect();
         let z = group(turned).impedance_at_cg(omega).unwrap();
@@ -229,7 +201,12 @@ fn a_battered_group_turned_in_plan_gives_the_turned_impedance() {
         q.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
         q.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
         let q = q.map(|v| Complex64::new(v, 0.0));
-        assert_matrix(&format!("turned by {psi}"), &z, &(q * z0 * q.transpose()));
+        assert_matrix6(
+            &format!("turned by {psi}"),
+            &z,
+            &(q * z0 * q.transpose()),
+            ROUND,
+        );
     }
 }
 

@@ -6,13 +6,15 @@
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 use num_complex::Complex64;
 use plinth_solver::analysis::{analyze, AnalysisOptions};
+use plinth_solver::batter::Batter;
 use plinth_solver::case::{parse_case, Case};
 use plinth_solver::interaction::{self, dynamic_factor, static_factor, Interaction};
-use plinth_solver::novak::{AxialTip, SoilProfile};
-use plinth_solver::piles::{ImpedanceMode, Pile, PileGroup, PileSoilProperties, PileTip};
+use plinth_solver::novak::SoilProfile;
+use plinth_solver::piles::{ImpedanceMode, PileGroup, PileSoilProperties};
 use plinth_solver::rigid::point_transform;
 use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_tests::cases::{self, pile_case};
+use plinth_tests::model::{assert_matrix6, seed_pile};
 use serde_json::{json, Value};
 
 const R0: f64 = 0.2;
@@ -27,24 +29,11 @@ fn soil(damping: f64) -> PileSoilProperties {
     }
 }
 
-fn pile(x: f64, y: f64) -> Pile {
-    Pile {
-        name: format!("({x}, {y})"),
-        head_m: Vector3::new(x, y, -1.0),
-        radius_m: R0,
-        length_m: 6.0,
-        youngs_modulus_pa: 1.373e10,
-        poisson_ratio: 0.25,
-        density_kg_m3: 2400.0,
-        tip: PileTip::Hinged,
-        axial_tip: AxialTip::Floating,
-        batter: Default::default(),
-    }
-}
-
 fn group(at: &[(f64, f64)], interaction: Interaction, damping: f64) -> PileGroup {
     PileGroup::new(
-        at.iter().map(|&(x, y)| pile(x, y)).collect(),
+        at.iter()
+            .map(|&(x, y)| seed_pile(x, y, R0, Batter::default()))
+            .collect(),
         soil(damping),
         Vector3::zeros(),
         ImpedanceMode::FrequencyDependent,
@@ -61,27 +50,6 @@ fn vs() -> f64 {
 /// ω (rad/s) of `a0 = ω r0 / V_s`.
 fn omega(a0: f64) -> f64 {
     a0 * vs() / R0
-}
-
-fn assert_matrix(what: &str, got: &Matrix6<Complex64>, want: &Matrix6<Complex64>, rel: f64) {
-    let scale = want.iter().map(|z| z.norm()).fold(0.0, f64::max);
-    for r in 0..6 {
-        for c in 0..6 {
-            let tol = Tol::abs(rel * scale);
-            assert_close(
-                &format!("{what} Re[{r},{c}]"),
-                got[(r, c)].re,
-                want[(r, c)].re,
-                tol,
-            );
-            assert_close(
-                &format!("{what} Im[{r},{c}]"),
-                got[(r, c)].im,
-                want[(r, c)].im,
-                tol,
-            );
-        }
-    }
 }
 
 #[test]
@@ -142,7 +110,7 @@ fn one_pile_with_interaction_is_the_single_pile() {
                 with.impedance_at_cg(w).unwrap(),
                 without.impedance_at_cg(w).unwrap(),
             );
-            assert_matrix("one pile", &a, &b, 1e-15);
+            assert_matrix6("one pile", &a, &b, 1e-15);
         }
         assert_eq!(with.stiffness_at_cg(), without.stiffness_at_cg());
     }
@@ -269,7 +237,7 @@ fn a_group_rotated_in_plan_gives_the_rotated_impedance() {
             let z1 = interaction::group_and_sum(&g1, Vector3::new(0.0, 0.0, -1.0), omega(a0))
                 .unwrap()
                 .0;
-            assert_matrix("rotated", &z1, &(r * z0 * r.transpose()), 1e-12);
+            assert_matrix6("rotated", &z1, &(r * z0 * r.transpose()), 1e-12);
         }
     }
 }

@@ -14,19 +14,12 @@ use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_solver::warning::Warning;
 use plinth_tests::cases::{block_on_model, preset_json, three_harmonics};
 use plinth_tests::data;
+use plinth_tests::model::seed_soil;
 use serde_json::{json, Value};
 use std::f64::consts::{PI, TAU};
 
 /// Round-off of a few floating-point operations.
 const EXACT: Tol = Tol::rel(1e-12);
-
-fn soil(nu: f64) -> Soil {
-    Soil {
-        shear_modulus_pa: 4.9e7,
-        poisson_ratio: nu,
-        density_kg_m3: 1700.0,
-    }
-}
 
 /// The soil of a case document.
 fn doc_soil(doc: &Value) -> Soil {
@@ -44,12 +37,12 @@ fn gazetas_case(impedance: &str, loads: Option<Value>) -> Value {
 
 #[test]
 fn square_footing_static_stiffness_matches_the_printed_check() {
-    // FORMULAS' square-footing check (the SASSI benchmark catalogue, row "Gazetas"), ν = 1/3, in
+    // The square-footing check of docs/theory.md §1.6 (the SASSI-type benchmark note), ν = 1/3, in
     // units of G·B (translation) and G·B³ (rotation), B the half-side; printed to 3–5 digits, and
     // Table 1's formulas give them to that rounding: tolerance 1e-4 relative.
     let s = Soil {
         poisson_ratio: 1.0 / 3.0,
-        ..soil(0.3)
+        ..seed_soil(0.3)
     };
     let (g, b) = (s.shear_modulus_pa, 1.5);
     let k = static_stiffness(&s, &Rectangle::new(2.0 * b, 2.0 * b).base);
@@ -67,7 +60,7 @@ fn a_disk_approaches_its_closed_forms() {
     // I = πR⁴/4) against the exact disk of Bycroft/Reissner (4GR/(1−ν), 8GR/(2−ν),
     // 8GR³/(3(1−ν)), 16GR³/3). Tolerances: the fits' own discrepancies, measured here (0.7 %,
     // 0.9 %, 9.3 % and 6.1 %), rounded up; the source claims no accuracy for a disk.
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     let (g, nu, r) = (s.shear_modulus_pa, s.poisson_ratio, 2.0_f64);
     let i = PI * r.powi(4) / 4.0;
     let disk = Base {
@@ -181,7 +174,7 @@ fn closed_form_coefficients_follow_table_1() {
 
 #[test]
 fn at_zero_frequency_the_impedance_is_the_static_stiffness() {
-    let z = impedance(&soil(0.3), 2.0, 5.985, 0.0);
+    let z = impedance(&seed_soil(0.3), 2.0, 5.985, 0.0);
     assert_eq!(z.a0, [0.0; 6]);
     for i in 0..6 {
         assert_close("k(0) = 1", z.dynamic_factor[i], 1.0, EXACT);
@@ -189,7 +182,7 @@ fn at_zero_frequency_the_impedance_is_the_static_stiffness() {
     }
     // …and close to it at a0 → 0: within 1 % at a0 = 0.01 (the charts' slopes are below 1.2).
     let vs = (4.9e7f64 / 1700.0).sqrt();
-    let small = impedance(&soil(0.3), 2.0, 5.985, 0.01 * vs / 1.0);
+    let small = impedance(&seed_soil(0.3), 2.0, 5.985, 0.01 * vs / 1.0);
     assert_close("a0", small.a0[0], 0.01, EXACT);
     for i in 0..6 {
         assert_close(
@@ -215,7 +208,7 @@ fn beyond_the_charts_every_coefficient_is_held_at_a0_2() {
 fn a_block_turned_by_90_degrees_swaps_its_impedances() {
     // The same base with its long side along x, then along y: every mode along x becomes the
     // mode along y and rocking about x rocking about y, exactly (the modes follow geometry).
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     for omega in [0.0, 60.0, 400.0, 3000.0] {
         let along_y = impedance(&s, 2.0, 5.985, omega);
         let along_x = impedance(&s, 5.985, 2.0, omega);
@@ -236,7 +229,7 @@ fn the_long_side_along_y_gets_gazetas_long_side_formulas() {
     // case's sliding along y is his K_x (long direction: the smaller of the two, 0.2/(0.75−ν)…
     // less), the case's rocking about y (in the x–z plane, across the short side) is his K_rx
     // (about the long axis, I_bx = long·short³/12: the softer rocking).
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     let z = impedance(&s, 2.0, 5.985, 0.0);
     let r = Rectangle::new(2.0, 5.985);
     assert!(!r.long_along_x);

@@ -15,20 +15,13 @@ use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_solver::{pais_kausel, veletsos_verbic};
 use plinth_tests::cases::{block_on_model, preset_json, three_harmonics};
 use plinth_tests::data;
+use plinth_tests::model::seed_soil;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
 
 /// Round-off of a few floating-point operations.
 const EXACT: Tol = Tol::rel(1e-12);
 const MODES: [&str; 6] = ["x", "y", "z", "xx", "yy", "zz"];
-
-fn soil(nu: f64) -> Soil {
-    Soil {
-        shear_modulus_pa: 4.9e7,
-        poisson_ratio: nu,
-        density_kg_m3: 1700.0,
-    }
-}
 
 fn assemble(doc: &Value) -> AssembledCase {
     assemble_case(&case_from_value(doc).unwrap()).unwrap()
@@ -43,9 +36,9 @@ fn model_case(model: &str, impedance: &str, d: f64, loads: Option<Value>) -> Val
 
 #[test]
 fn pais_kausel_square_footing_matches_the_printed_check() {
-    // FORMULAS' square-footing check (the SASSI benchmark catalogue, row "Pais & Kausel"), ν = 1/3,
+    // The square-footing check of docs/theory.md §1.7 (the SASSI-type benchmark note), ν = 1/3,
     // in units of G·B and G·B³, B the half-side, printed to 5 digits: tolerance 1e-4 relative.
-    let s = soil(1.0 / 3.0);
+    let s = seed_soil(1.0 / 3.0);
     let (g, b) = (s.shear_modulus_pa, 1.5);
     let k = pais_kausel::static_stiffness(&s, b, b);
     let printed = Tol::rel(1e-4);
@@ -81,7 +74,7 @@ fn pais_kausel_at_high_frequency_radiates_plane_waves() {
     // sliding, ρ V_La A for the vertical and ρ V_La I for rocking (Gazetas 1991's normalisation,
     // docs/theory.md §1.6), with Pais & Kausel's V_La = ψ V_s. Exact algebra of the formulas
     // (their c at a0 → ∞): 1e-9 relative at a0 = 1e4.
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     let (lx, ly) = (3.0, 8.0);
     let (l, b) = (ly / 2.0, lx / 2.0);
     let vs = (s.shear_modulus_pa / s.density_kg_m3).sqrt();
@@ -178,7 +171,7 @@ fn veletsos_verbic_at_high_frequency_approach_plane_waves() {
 fn at_zero_frequency_each_model_gives_its_static_stiffness() {
     // a0 → 0: k = 1 for every mode, K = K̄; Veletsos–Verbic's K̄ are the disk's closed forms
     // (Bycroft/Reissner: 4GR/(1−ν), 8GR/(2−ν), 8GR³/(3(1−ν)), 16GR³/3) on each mode's disk.
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     let (g, nu) = (s.shear_modulus_pa, s.poisson_ratio);
     let (sx, sy) = (2.0, 5.985);
     let seed = soil_constants(&s, sx, sy, 5e4, [2e5, 4e4, 2.2e5]);
@@ -213,12 +206,12 @@ fn at_zero_frequency_each_model_gives_its_static_stiffness() {
 fn richart_lysmer_and_veletsos_verbic_agree_at_low_frequency_as_their_sources_explain() {
     // Same equivalent disks. Static: vertical, rocking and torsion are the same closed forms;
     // sliding differs by Hall's 32(1−ν)/(7−8ν) against Bycroft's 8/(2−ν) (both for a disk;
-    // 2.6 % at ν = 1/3, FORMULAS §1.5): that ratio exactly. Vertical dashpot: Lysmer's analog
+    // 2.6 % at ν = 1/3, docs/theory.md §1.2 and §1.5): that ratio exactly. Vertical dashpot: Lysmer's analog
     // 3.4 r0²√(ρG)/(1−ν) is a frequency-independent fit; it lies between Veletsos–Verbic's at
     // a0 = 0 (4γ4) and at a0 → ∞ (4(γ4 + γ1γ2)) where the table has vertical columns (ν ≤ 1/3;
     // at ν = 0.45, between its 1/3 and 1/2 columns, Lysmer's 3.4 is 0.6 % above the range).
     for nu in [0.0, 0.25, 1.0 / 3.0] {
-        let s = soil(nu);
+        let s = seed_soil(nu);
         let seed = soil_constants(&s, 2.0, 5.985, 5e4, [2e5, 4e4, 2.2e5]);
         let vv = SoilModel::VeletsosVerbic1973.impedance(&s, [2.0, 5.985], 0.0, &seed);
         for i in [2, 3, 4, 5] {
@@ -255,7 +248,7 @@ fn richart_lysmer_and_veletsos_verbic_agree_at_low_frequency_as_their_sources_ex
 
 #[test]
 fn a_square_turned_by_90_degrees_is_the_same_and_a_rectangle_swaps() {
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     for model in [SoilModel::PaisKausel1988, SoilModel::VeletsosVerbic1973] {
         for omega in [0.0, 60.0, 400.0] {
             let seed_y = soil_constants(&s, 2.0, 5.985, 5e4, [2e5, 4e4, 2.2e5]);
@@ -284,7 +277,7 @@ fn direct_solve(doc: &Value, model: SoilModel, d: f64) -> Vec<(f64, DVector<Comp
     let Foundation::Block(b) = &a.foundation else {
         panic!("a block")
     };
-    let s = soil(0.3);
+    let s = seed_soil(0.3);
     let s = Soil {
         shear_modulus_pa: doc["soil"]["shear_modulus"].as_f64().unwrap(),
         ..s
