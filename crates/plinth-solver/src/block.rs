@@ -137,12 +137,27 @@ impl SoilModel {
         (self == SoilModel::Gazetas1991).then_some(crate::gazetas::A0_MAX)
     }
 
-    /// The model's impedance of the base `size_x × size_y` (m) at `omega_rad_s`; `seed` holds
-    /// the seed's constants (the Richart–Lysmer model itself, and Veletsos–Verbic's torsion).
+    /// The model's impedance of the surface base `size_x × size_y` (m) at `omega_rad_s`; `seed`
+    /// holds the seed's constants (the Richart–Lysmer model itself, and Veletsos–Verbic's
+    /// torsion).
     pub fn impedance(
         self,
         soil: &Soil,
         size_m: [f64; 2],
+        omega_rad_s: f64,
+        seed: &[ModeConstants; 6],
+    ) -> Impedance {
+        self.embedded_impedance(soil, size_m, 0.0, omega_rad_s, seed)
+    }
+
+    /// [`Self::impedance`] of the base embedded `embedment_m` (m): Pais & Kausel's embedment
+    /// factors; the other models are of surface bases and take 0 only (the case's validation
+    /// refuses an embedment with them).
+    pub fn embedded_impedance(
+        self,
+        soil: &Soil,
+        size_m: [f64; 2],
+        embedment_m: f64,
         omega_rad_s: f64,
         seed: &[ModeConstants; 6],
     ) -> Impedance {
@@ -157,7 +172,9 @@ impl SoilModel {
                 dashpot: seed.map(|c| c.dashpot),
             },
             SoilModel::Gazetas1991 => crate::gazetas::impedance(soil, sx, sy, omega_rad_s),
-            SoilModel::PaisKausel1988 => crate::pais_kausel::impedance(soil, sx, sy, omega_rad_s),
+            SoilModel::PaisKausel1988 => {
+                crate::pais_kausel::impedance(soil, sx, sy, embedment_m, omega_rad_s)
+            }
             SoilModel::VeletsosVerbic1973 => {
                 crate::veletsos_verbic::impedance(soil, sx, sy, omega_rad_s, seed[5].dashpot)
             }
@@ -197,6 +214,9 @@ pub struct BlockModel {
     pub soil_reference_omega_rad_s: f64,
     /// The soil's hysteretic material damping ratio D (dimensionless), ≥ 0.
     pub soil_damping_ratio: f64,
+    /// The depth D of the base below the ground surface (m), ≥ 0; 0 for a surface base, the
+    /// only depth of a model other than Pais & Kausel's.
+    pub soil_embedment_m: f64,
 }
 
 /// The assembled block: properties shown to the engineer and the 6-DOF system at the C.G.
@@ -316,7 +336,7 @@ impl BlockModel {
         let model = self.soil_model;
         let seed = constants;
         let impedance = (model != SoilModel::RichartLysmer).then(|| {
-            let z = model.impedance(&self.soil, [sx, sy], w, &seed);
+            let z = model.embedded_impedance(&self.soil, [sx, sy], self.soil_embedment_m, w, &seed);
             for (i, c) in constants.iter_mut().enumerate() {
                 c.stiffness = z.stiffness[i];
                 c.dashpot = z.dashpot[i];
@@ -370,6 +390,7 @@ impl BlockModel {
                 model: self.soil_model,
                 seed: assembly.seed_constants,
                 damping_ratio: self.soil_damping_ratio,
+                embedment_m: self.soil_embedment_m,
             })
     }
 
@@ -407,6 +428,8 @@ pub struct BlockImpedance {
     pub seed: [ModeConstants; 6],
     /// The soil's material damping ratio D.
     pub damping_ratio: f64,
+    /// The base's embedment (m).
+    pub embedment_m: f64,
 }
 
 impl DynamicStiffness for BlockImpedance {
@@ -416,7 +439,9 @@ impl DynamicStiffness for BlockImpedance {
 
     fn at(&self, omega_rad_s: f64) -> DMatrix<Complex64> {
         let w = omega_rad_s;
-        let z = self.model.impedance(&self.soil, self.size_m, w, &self.seed);
+        let z =
+            self.model
+                .embedded_impedance(&self.soil, self.size_m, self.embedment_m, w, &self.seed);
         let a = self.base_from_cg_m;
         let k = transfer_diagonal(Vector6::from(z.stiffness), a);
         let d = self.damping_ratio;
@@ -561,6 +586,7 @@ mod tests {
             soil_impedance: ImpedanceMode::Constant,
             soil_reference_omega_rad_s: 0.0,
             soil_damping_ratio: 0.0,
+            soil_embedment_m: 0.0,
         };
         let asm = model.assemble().unwrap();
         let cg = asm.cg_m();

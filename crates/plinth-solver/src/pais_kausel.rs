@@ -6,6 +6,11 @@
 //! and the decisions where they disagree). The dashpot is `C = 2 K̄ α β/ω`, written here as
 //! `C = K̄ c B/V_s` with `c = 2αβ/a0`, which stays finite at `a0 = 0`.
 //!
+//! A base embedded to the depth `D` (`soil.embedment_depth`) has its static stiffness multiplied
+//! by Pais & Kausel's embedment factors `η(L/B, D/B)` ([`embedment_factors`]); the dynamic
+//! modifiers are the surface ones, and the dashpots stay the surface base's (the side walls'
+//! radiation is left out: docs/theory.md §1.7, "Embedment").
+//!
 //! Like Gazetas', the formulas put x along the long side: the modes are mapped by geometry with
 //! [`crate::gazetas::Rectangle`]. The source states no range of `a0` for its fits, none could be
 //! read, so none is imposed (docs/theory.md §1.7).
@@ -32,6 +37,21 @@ pub fn static_stiffness(soil: &Soil, l_m: f64, b_m: f64) -> [f64; 6] {
     let n = normalised_static_stiffness(l_m / b_m, soil.poisson_ratio);
     let g = soil.shear_modulus_pa;
     std::array::from_fn(|i| n[i] * g * if i < 3 { b_m } else { b_m.powi(3) })
+}
+
+/// Pais & Kausel's embedment factors `[η_x, η_y, η_z, η_xx, η_yy, η_zz]` of the static stiffness,
+/// in its own axes, of aspect `r = L/B` ≥ 1 and relative embedment `e = D/B` ≥ 0 (NIST GCR
+/// 12-917-21 Table 2-3a, docs/theory.md §1.7): 1 at the surface, and growing with `D`.
+pub fn embedment_factors(r: f64, e: f64) -> [f64; 6] {
+    let h = 1.0 + (0.33 + 1.34 / (1.0 + r)) * e.powf(0.8);
+    [
+        h,
+        h,
+        1.0 + (0.25 + 0.25 / r) * e.powf(0.8),
+        1.0 + e + 1.6 / (0.35 + r) * e * e,
+        1.0 + e + 1.6 / (0.35 + r.powi(4)) * e * e,
+        1.0 + (1.3 + 1.32 / r) * e.powf(0.9),
+    ]
 }
 
 /// `α(a0)` (dimensionless, `K = K̄ α`) and `c = 2αβ/a0` (dimensionless, `C = K̄ c B/V_s`) of
@@ -61,25 +81,36 @@ pub fn coefficients(r: f64, nu: f64, a0: f64) -> Coefficients {
     Coefficients { k, c }
 }
 
-/// Pais & Kausel's impedance of the base `size_x × size_y` (m) at `omega_rad_s` ≥ 0, in the
-/// case's DOF order.
-pub fn impedance(soil: &Soil, size_x_m: f64, size_y_m: f64, omega_rad_s: f64) -> Impedance {
+/// Pais & Kausel's impedance of the base `size_x × size_y` (m), embedded `embedment_m` ≥ 0 (m;
+/// 0 at the surface), at `omega_rad_s` ≥ 0, in the case's DOF order: the embedded static
+/// stiffness `η K̄`, its dynamic modifiers, and the surface base's dashpots, so that
+/// `dashpot = static_stiffness · dashpot_factor · B/V_s` holds with `dashpot_factor = c/η`.
+pub fn impedance(
+    soil: &Soil,
+    size_x_m: f64,
+    size_y_m: f64,
+    embedment_m: f64,
+    omega_rad_s: f64,
+) -> Impedance {
     let rect = Rectangle::new(size_x_m, size_y_m);
     let (l, b) = (rect.base.l_m, rect.base.b_m);
     let vs = shear_wave_velocity(soil);
     let a0 = omega_rad_s * b / vs;
     let co = coefficients(l / b, soil.poisson_ratio, a0);
-    let k0 = static_stiffness(soil, l, b);
-    let (mut k, mut c) = ([0.0; 6], [0.0; 6]);
-    for (i, k0) in k0.iter().enumerate() {
-        k[i] = k0 * co.k[i];
-        c[i] = k0 * co.c[i] * b / vs;
+    let surface = static_stiffness(soil, l, b);
+    let eta = embedment_factors(l / b, embedment_m / b);
+    let (mut k0, mut k, mut c, mut cf) = ([0.0; 6], [0.0; 6], [0.0; 6], [0.0; 6]);
+    for i in 0..6 {
+        k0[i] = surface[i] * eta[i];
+        k[i] = k0[i] * co.k[i];
+        c[i] = surface[i] * co.c[i] * b / vs;
+        cf[i] = co.c[i] / eta[i];
     }
     Impedance {
         a0: [a0; 6],
         static_stiffness: rect.to_case(k0),
         dynamic_factor: rect.to_case(co.k),
-        dashpot_factor: rect.to_case(co.c),
+        dashpot_factor: rect.to_case(cf),
         stiffness: rect.to_case(k),
         dashpot: rect.to_case(c),
     }

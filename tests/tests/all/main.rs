@@ -15,6 +15,7 @@ mod pile_novak;
 mod pile_plane_strain;
 mod robust_format;
 mod robust_numerics;
+mod soil_embedment;
 mod soil_gazetas;
 mod soil_models;
 mod solver_analysis;

@@ -79,7 +79,7 @@ fn pais_kausel_at_high_frequency_radiates_plane_waves() {
     let (l, b) = (ly / 2.0, lx / 2.0);
     let vs = (s.shear_modulus_pa / s.density_kg_m3).sqrt();
     let w = 1e4 * vs / b;
-    let z = pais_kausel::impedance(&s, lx, ly, w);
+    let z = pais_kausel::impedance(&s, lx, ly, 0.0, w);
     let psi = (2.0 * 0.7 / 0.4f64).sqrt();
     let rho = s.density_kg_m3;
     let area = 4.0 * l * b;

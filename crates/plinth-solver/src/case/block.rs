@@ -33,7 +33,8 @@
 //!   `"pais_kausel_1988"` (a rectangle's impedances, [`crate::gazetas`], [`crate::pais_kausel`])
 //!   or `"veletsos_verbic_1973"` (the equivalent disks, [`crate::veletsos_verbic`]);
 //!   `damping_ratio` D (default 0): hysteretic material damping, `2D|k|` added to every
-//!   impedance (docs/theory.md §1.10); `impedance`: `"constant"` (default, the
+//!   impedance (docs/theory.md §1.10); `embedment_depth` (m, default 0): the base's depth below
+//!   the ground, Pais & Kausel's embedment factors (docs/theory.md §1.7); `impedance`: `"constant"` (default, the
 //!   model at `reference_frequency_hz`, default the lowest load harmonic that matters) or
 //!   `"frequency_dependent"` (at every load harmonic). Richart–Lysmer is frequency independent:
 //!   both modes give its constants.
@@ -148,6 +149,10 @@ pub struct SoilSpec {
     /// The hysteretic material damping ratio D (dimensionless), ≥ 0; default 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
+    /// The depth of the base below the ground surface (m), 0 ≤ D ≤ the block's depth; default 0
+    /// (a surface base); above 0 with the Pais & Kausel model only (docs/theory.md §1.7).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub embedment_depth: Option<f64>,
 }
 
 /// A load harmonic whose amplitude is below this share of its load's largest one does not set
@@ -304,6 +309,7 @@ fn block_inputs(c: &BlockParts<'_>) -> Inputs {
     inputs.push("soil.density", c.soil.density);
     inputs.push_opt("soil.reference_frequency_hz", c.soil.reference_frequency_hz);
     inputs.push_opt("soil.damping_ratio", c.soil.damping_ratio);
+    inputs.push_opt("soil.embedment_depth", c.soil.embedment_depth);
     for (i, l) in c.loads.iter().enumerate() {
         if let Some(PointRef::Coordinates(p)) = &l.point {
             inputs.push_all(&format!("loads[{i}].point"), p);
@@ -445,6 +451,26 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             format!("must be zero or positive (got {})", crate::number::short(d)),
         ));
     }
+    if let Some(d) = s.embedment_depth {
+        let field = "soil.embedment_depth";
+        if !(d.is_finite() && d >= 0.0) {
+            let message = format!(
+                "must be zero or positive (got {} m)",
+                crate::number::short(d)
+            );
+            problems.push(InputProblem::new(field, message));
+        } else if d > b.depth && b.depth > 0.0 {
+            let message = format!(
+                "must be at most the block's depth, {} m: the base cannot lie deeper than the block is tall (got {} m)",
+                crate::number::short(b.depth),
+                crate::number::short(d)
+            );
+            problems.push(InputProblem::new(field, message));
+        } else if d > 0.0 && s.model != SoilModel::PaisKausel1988 {
+            let message = "an embedded base is modelled with Pais & Kausel's factors only: choose the soil model Pais & Kausel (1988), or give 0";
+            problems.push(InputProblem::new(field, message));
+        }
+    }
 
     // Loads: points and laws.
     let mut loads = Vec::with_capacity(c.loads.len());
@@ -555,6 +581,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             None => reference_omega_rad_s(&loads.iter().map(|l| &l.law).collect::<Vec<_>>()),
         },
         soil_damping_ratio: s.damping_ratio.unwrap_or(0.0),
+        soil_embedment_m: s.embedment_depth.unwrap_or(0.0),
     };
     let inputs = block_inputs(&c);
     let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {

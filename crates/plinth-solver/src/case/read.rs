@@ -429,6 +429,7 @@ fn soil(v: &Value, at: &str) -> Read<SoilSpec> {
         "impedance",
         "reference_frequency_hz",
         "damping_ratio",
+        "embedment_depth",
     ];
     let o = Obj::new(v, at, &fields, &[])?;
     Ok(SoilSpec {
@@ -452,6 +453,7 @@ fn soil(v: &Value, at: &str) -> Read<SoilSpec> {
         )?,
         reference_frequency_hz: o.opt("reference_frequency_hz", number)?,
         damping_ratio: o.opt("damping_ratio", number)?,
+        embedment_depth: o.opt("embedment_depth", number)?,
     })
 }
 

@@ -54,10 +54,11 @@ fn every_optional_field() -> Value {
     v["piles"]["grid"] = json!({"rows": 1, "columns": 2, "spacing_x": 0.5, "spacing_y": 0,
         "centre": [0, 0]});
     (v["piles"]["head_z"], v["piles"]["interaction"]) = (json!(-2.596), json!("static"));
-    v["soil"]["model"] = json!("gazetas_1991");
+    v["soil"]["model"] = json!("pais_kausel_1988");
     v["soil"]["impedance"] = json!("constant");
     v["soil"]["reference_frequency_hz"] = json!(12.5);
     v["soil"]["damping_ratio"] = json!(0.05);
+    v["soil"]["embedment_depth"] = json!(0.5);
     v
 }
 
@@ -327,6 +328,10 @@ fn bounds_are_those_validation_enforces() {
     density["soil"]["reference_frequency_hz"] = json!(20);
     density["soil"]["damping_ratio"] = json!(0.05);
     cases.push(density);
+    let mut embedded = preset("paper-block-1.5m");
+    embedded["soil"]["model"] = json!("pais_kausel_1988");
+    embedded["soil"]["embedment_depth"] = json!(0.5);
+    cases.push(embedded);
     let mut piles = preset("paper-piles");
     piles["piles"]["layout"][0] = json!({"position": [0.65, 2.6425], "radius": 0.2,
         "length": 6, "youngs_modulus": 1.4e10, "poisson_ratio": 0.25, "density": 2400,
