@@ -102,8 +102,8 @@ impl Scene {
     /// A machine unit is drawn as a cube of its mass at the block's density about its C.G. (the
     /// case gives a unit no size; a cube of the same material as the block makes the units'
     /// sizes compare as their masses do; the density is the block's mass over its volume). A pile is a line from its head down its length; the
-    /// ground is the block's plan widened by half each way, at the block's base
-    /// (`docs/theory.md §11.3`).
+    /// ground is the block's plan widened by half each way, at the block's base raised by its
+    /// embedment (`docs/theory.md §11.3`).
     pub fn of(app: &App) -> Option<Scene> {
         let results = app.results.as_ref()?;
         let analysis = &results.analysis;
@@ -145,9 +145,11 @@ impl Scene {
                 moving: 1,
             });
         }
+        let embedment = app.doc["soil"]["embedment_depth"].as_f64().unwrap_or(0.0);
         let mut ground = Vec::with_capacity(5);
         for (sx, sy) in RING {
-            ground.push([c[0] + 1.5 * sx * h[0], c[1] + 1.5 * sy * h[1], c[2] - h[2]]);
+            let z = c[2] - h[2] + embedment;
+            ground.push([c[0] + 1.5 * sx * h[0], c[1] + 1.5 * sy * h[1], z]);
         }
         lines.push(Line {
             part: Part::Ground,

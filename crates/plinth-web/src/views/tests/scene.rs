@@ -330,3 +330,35 @@ fn the_scrubber_the_frames_and_the_time_charts_cursor_share_t() {
     // The view's messages are not edits of the case: nothing to undo, no re-solve.
     assert!(!Msg::Motion(MotionMsg::Play(false)).edits_case());
 }
+
+/// The ground ring lies at the base, raised by the base's embedment: a typed depth moves it up
+/// by exactly that much (the block and its base do not move).
+#[test]
+fn the_ground_is_at_the_base_raised_by_its_embedment() {
+    let mut app = solved("paper-block-1.5m");
+    let ground_z = |app: &App| {
+        let scene = Scene::of(app).unwrap();
+        let line = scene.lines.iter().find(|l| l.part == Part::Ground).unwrap();
+        line.points.iter().map(|p| p[2]).collect::<Vec<f64>>()
+    };
+    let surface = ground_z(&app);
+    for (path, text) in [
+        ("soil.model", "pais_kausel_1988"),
+        ("soil.embedment_depth", "0.5"),
+    ] {
+        let msg = Msg::Edit {
+            path: path.into(),
+            text: text.into(),
+        };
+        update(&mut app, msg);
+    }
+    crate::state::complete_sweep(&mut app);
+    assert!(
+        !app.stale,
+        "{:?} {:?}",
+        app.case_problems, app.field_problems
+    );
+    for (a, b) in ground_z(&app).iter().zip(&surface) {
+        assert_close("ground z", *a - *b, 0.5, Tol::abs(1e-12));
+    }
+}
