@@ -6,7 +6,7 @@
 //! and the decisions where they disagree). The dashpot is `C = 2 K̄ α β/ω`, written here as
 //! `C = K̄ c B/V_s` with `c = 2αβ/a0`, which stays finite at `a0 = 0`.
 //!
-//! A base embedded to the depth `D` (`soil.embedment_depth`) has its static stiffness multiplied
+//! A base embedded to the depth `D` (`block.embedment.depth`) has its static stiffness multiplied
 //! by Pais & Kausel's embedment factors `η(L/B, D/B)` ([`embedment_factors`]); the dynamic
 //! modifiers are the surface ones, and the dashpots stay the surface base's (the side walls'
 //! radiation is left out: docs/theory.md §1.7, "Embedment").

@@ -1,4 +1,4 @@
-//! An embedded base (`soil.embedment_depth`, Pais & Kausel's factors, docs/theory.md §1.7): the factors against a second transcription, the surface as the limit, stiffer with depth, the same dashpots, and the case's checks.
+//! An embedded base (`block.embedment`, Pais & Kausel's factors, docs/theory.md §1.7): the factors against a second transcription, the surface as the limit, stiffer with depth, the same dashpots, and the case's checks.
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::assemble::{assemble_case, AssembledCase, Foundation};
@@ -26,7 +26,7 @@ fn block(a: &AssembledCase) -> &BlockAssembly {
 /// The seed's 1.5 m block on Pais & Kausel's soil, its base `d` m below the ground.
 fn embedded(impedance: &str, d: f64) -> Value {
     let mut v = block_on_model("pais_kausel_1988", impedance, Some(three_harmonics()));
-    v["soil"]["embedment_depth"] = json!(d);
+    v["block"]["embedment"] = json!({"depth": d});
     v
 }
 
@@ -132,21 +132,25 @@ fn a_deeper_base_is_never_softer() {
 
 #[test]
 fn the_case_refuses_an_embedment_it_cannot_model() {
-    // Negative, deeper than the block is tall (1.5 m), or with a model of surface bases only.
+    // Negative, deeper than the block is tall (1.5 m), with a model of surface bases only, or under
+    // a pile cap (its side soil is not modelled).
     let mut gazetas = block_on_model("gazetas_1991", "constant", None);
-    gazetas["soil"]["embedment_depth"] = json!(0.5);
+    gazetas["block"]["embedment"] = json!({"depth": 0.5});
+    let mut cap = plinth_tests::cases::preset_json("paper-piles");
+    cap["block"]["embedment"] = json!({"depth": 0.5});
     let cases = [
         (embedded("constant", -0.1), true),
         (embedded("constant", 1.6), true),
         (gazetas, true),
+        (cap, true),
         (embedded("constant", 1.5), false),
         (embedded("frequency_dependent", 0.5), false),
     ];
     for (doc, refused) in cases {
         let fields = refused_at(&doc);
-        let d = &doc["soil"]["embedment_depth"];
+        let d = &doc["block"]["embedment"]["depth"];
         assert_eq!(
-            fields.contains(&"soil.embedment_depth".to_string()),
+            fields.iter().any(|f| f.starts_with("block.embedment")),
             refused,
             "{d}: {fields:?}"
         );

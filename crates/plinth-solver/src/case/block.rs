@@ -26,6 +26,8 @@
 //!   the dimensions) or `mass` (kg, given directly; flagged when it differs from the dimensions
 //!   at 2400 kg/m³ by more than 10 %, [`super::block_derived`]). Its own inertia is that of a
 //!   prism.
+//!   `embedment` (optional): `{"depth": D}`, the base's depth below the ground (m), Pais &
+//!   Kausel's embedment factors (docs/theory.md §1.7).
 //! * `soil`: `shear_modulus` G (Pa), `poisson_ratio` ν (0 ≤ ν < 0.5), `density` ρ (kg/m³; the
 //!   mass density, i.e. a unit weight in kgf/m³ read as kg/m³), and `inertia_axes`:
 //!   `"combined_cg"` (default, the seed) or `"base"` (Richart) for the rocking and torsion mass
@@ -33,8 +35,7 @@
 //!   `"pais_kausel_1988"` (a rectangle's impedances, [`crate::gazetas`], [`crate::pais_kausel`])
 //!   or `"veletsos_verbic_1973"` (the equivalent disks, [`crate::veletsos_verbic`]);
 //!   `damping_ratio` D (default 0): hysteretic material damping, `2D|k|` added to every
-//!   impedance (docs/theory.md §1.10); `embedment_depth` (m, default 0): the base's depth below
-//!   the ground, Pais & Kausel's embedment factors (docs/theory.md §1.7); `impedance`: `"constant"` (default, the
+//!   impedance (docs/theory.md §1.10); `impedance`: `"constant"` (default, the
 //!   model at `reference_frequency_hz`, default the lowest load harmonic that matters) or
 //!   `"frequency_dependent"` (at every load harmonic). Richart–Lysmer is frequency independent:
 //!   both modes give its constants.
@@ -124,6 +125,16 @@ pub struct BlockSpec {
     /// Concrete density (kg/m³), > 0; not with `mass`. Default 2400 kg/m³.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub density: Option<f64>,
+    /// How deep its base lies below the ground surface; absent: on the surface.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub embedment: Option<EmbedmentSpec>,
+}
+
+/// A block's embedment (docs/theory.md §1.7): with the Pais & Kausel soil model only.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EmbedmentSpec {
+    /// The depth D of the base below the ground surface (m), 0 ≤ D ≤ the block's depth.
+    pub depth: f64,
 }
 
 /// Soil properties.
@@ -149,10 +160,6 @@ pub struct SoilSpec {
     /// The hysteretic material damping ratio D (dimensionless), ≥ 0; default 0.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
-    /// The depth of the base below the ground surface (m), 0 ≤ D ≤ the block's depth; default 0
-    /// (a surface base); above 0 with the Pais & Kausel model only (docs/theory.md §1.7).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub embedment_depth: Option<f64>,
 }
 
 /// A load harmonic whose amplitude is below this share of its load's largest one does not set
@@ -309,7 +316,6 @@ fn block_inputs(c: &BlockParts<'_>) -> Inputs {
     inputs.push("soil.density", c.soil.density);
     inputs.push_opt("soil.reference_frequency_hz", c.soil.reference_frequency_hz);
     inputs.push_opt("soil.damping_ratio", c.soil.damping_ratio);
-    inputs.push_opt("soil.embedment_depth", c.soil.embedment_depth);
     for (i, l) in c.loads.iter().enumerate() {
         if let Some(PointRef::Coordinates(p)) = &l.point {
             inputs.push_all(&format!("loads[{i}].point"), p);
@@ -451,8 +457,8 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             format!("must be zero or positive (got {})", crate::number::short(d)),
         ));
     }
-    if let Some(d) = s.embedment_depth {
-        let field = "soil.embedment_depth";
+    if let Some(d) = b.embedment.as_ref().map(|e| e.depth) {
+        let field = "block.embedment.depth";
         if !(d.is_finite() && d >= 0.0) {
             let message = format!(
                 "must be zero or positive (got {} m)",
@@ -581,7 +587,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             None => reference_omega_rad_s(&loads.iter().map(|l| &l.law).collect::<Vec<_>>()),
         },
         soil_damping_ratio: s.damping_ratio.unwrap_or(0.0),
-        soil_embedment_m: s.embedment_depth.unwrap_or(0.0),
+        soil_embedment_m: b.embedment.as_ref().map_or(0.0, |e| e.depth),
     };
     let inputs = block_inputs(&c);
     let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {

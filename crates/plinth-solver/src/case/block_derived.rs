@@ -148,6 +148,7 @@ mod tests {
             centre: None,
             mass: None,
             density: Some(2400.0),
+            embedment: None,
         }
     }
 

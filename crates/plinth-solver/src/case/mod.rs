@@ -198,7 +198,7 @@ mod tests {
             ("long array", "/block/top_centre", Some(json!([0, 1, 2, 3])), "block.top_centre",
              "has more than 3 entries: it must hold exactly 3"),
             ("unknown field", "/soil/shear_modulus_mpa", Some(json!(49)), "soil.shear_modulus_mpa",
-             "`shear_modulus_mpa` is not a field of soil (its fields are shear_modulus, poisson_ratio, density, inertia_axes, model, impedance, reference_frequency_hz, damping_ratio, embedment_depth); check the spelling"),
+             "`shear_modulus_mpa` is not a field of soil (its fields are shear_modulus, poisson_ratio, density, inertia_axes, model, impedance, reference_frequency_hz, damping_ratio); check the spelling"),
             ("missing field", "/block/size_x", None, "block.size_x",
              "is missing: it must hold a number in m above 0"),
             ("no untagged variant", "/loads/0/point", Some(json!(7)), "loads[0].point",

@@ -587,6 +587,12 @@ impl PileCase {
                 "the soil under the base of a pile cap is taken at its reference frequency only: set it to constant (piles.impedance sets the piles' own)",
             ));
         }
+        if self.block.embedment.is_some() {
+            problems.push(InputProblem::new(
+                "block.embedment",
+                "a pile cap's embedment is not modelled (the soil beside the cap is left out): remove it",
+            ));
+        }
         crate::error::dedup_problems(&mut problems);
         let Some(block) = block else {
             return Err(problems);
@@ -795,6 +801,7 @@ mod free_position_tests {
             centre: None,
             mass: None,
             density: None,
+            embedment: None,
         }
     }
 

@@ -12,7 +12,9 @@
 //! schema entry. Fields are read in their declared order, after any unknown key of the object;
 //! `null` is an absent optional field and a wrong value for any other.
 
-use super::block::{BlockCase, BlockSpec, LoadSpec, PointRef, PointSpec, SoilSpec, UnitSpec};
+use super::block::{
+    BlockCase, BlockSpec, EmbedmentSpec, LoadSpec, PointRef, PointSpec, SoilSpec, UnitSpec,
+};
 use super::general::{GeneralCase, GeneralLoad};
 use super::law::{HarmonicSpec, LawSpec, TableSpec, ValueUnit};
 use super::messages;
@@ -406,6 +408,7 @@ pub fn block(v: &Value, at: &str) -> Read<BlockSpec> {
         "centre",
         "mass",
         "density",
+        "embedment",
     ];
     let o = Obj::new(v, at, &fields, &[])?;
     Ok(BlockSpec {
@@ -416,6 +419,14 @@ pub fn block(v: &Value, at: &str) -> Read<BlockSpec> {
         centre: o.opt("centre", xyz)?,
         mass: o.opt("mass", number)?,
         density: o.opt("density", number)?,
+        embedment: o.opt("embedment", embedment)?,
+    })
+}
+
+fn embedment(v: &Value, at: &str) -> Read<EmbedmentSpec> {
+    let o = Obj::new(v, at, &["depth"], &[])?;
+    Ok(EmbedmentSpec {
+        depth: o.req("depth", number)?,
     })
 }
 
@@ -429,7 +440,6 @@ fn soil(v: &Value, at: &str) -> Read<SoilSpec> {
         "impedance",
         "reference_frequency_hz",
         "damping_ratio",
-        "embedment_depth",
     ];
     let o = Obj::new(v, at, &fields, &[])?;
     Ok(SoilSpec {
@@ -453,7 +463,6 @@ fn soil(v: &Value, at: &str) -> Read<SoilSpec> {
         )?,
         reference_frequency_hz: o.opt("reference_frequency_hz", number)?,
         damping_ratio: o.opt("damping_ratio", number)?,
-        embedment_depth: o.opt("embedment_depth", number)?,
     })
 }
 

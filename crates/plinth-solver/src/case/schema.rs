@@ -334,7 +334,7 @@ const BLOCK_MASS_HELP: &str = "The block's mass, given directly: it does not fol
 const SOIL_HELP: &str = "Elastic half-space under the base: springs and dashpots of the six modes, from the equivalent-radius formulas of seed Table A1.1 (Richart, Lysmer, Hall) or from Gazetas (1991), Pais & Kausel (1988) for the rectangle, or Veletsos & Verbic (1973) for the equivalent disks.";
 /// Help of `soil.reference_frequency_hz`.
 const SOIL_REFERENCE_HELP: &str = "Where a frequency-dependent model's springs and dashpots are taken for the modes (and for the steady state when constant). Default: the lowest load harmonic of at least 1 % of its load's largest.";
-/// `soil.embedment_depth`'s help.
+/// `block.embedment`'s help.
 const EMBEDMENT_HELP: &str = "How deep the base lies below the ground (0: on the surface). Pais & Kausel (1988) only: it stiffens every mode; the side walls' damping is left out, which is on the safe side.";
 /// Help of `points`.
 const POINTS_HELP: &str =
@@ -394,6 +394,8 @@ pub static FIELDS: &[FieldSchema] = &[
         ..bounded("block.mass", "Mass (given directly)", Q::Mass, &POSITIVE)
     },
     bounded("block.density", "Density ρ", Q::Density, &POSITIVE),
+    group_help("block.embedment", "Embedment", EMBEDMENT_HELP),
+    bounded("block.embedment.depth", "Embedment depth D", Q::Length, &NON_NEGATIVE),
     group_help("soil", "Soil", SOIL_HELP),
     bounded("soil.shear_modulus", "Shear modulus G", Q::Modulus, &POSITIVE),
     bounded("soil.poisson_ratio", "Poisson's ratio ν", Q::Ratio, &SOIL_POISSON),
@@ -402,10 +404,6 @@ pub static FIELDS: &[FieldSchema] = &[
     choice("soil.model", "Soil model", SOIL_MODELS),
     choice("soil.impedance", "Soil impedance", SOIL_IMPEDANCES),
     bounded("soil.damping_ratio", "Material damping ratio D", Q::Ratio, &NON_NEGATIVE),
-    FieldSchema {
-        help: Some(EMBEDMENT_HELP),
-        ..bounded("soil.embedment_depth", "Embedment depth", Q::Length, &NON_NEGATIVE)
-    },
     FieldSchema {
         help: Some(SOIL_REFERENCE_HELP),
         ..bounded("soil.reference_frequency_hz", "Reference frequency", Q::Hz, &POSITIVE)

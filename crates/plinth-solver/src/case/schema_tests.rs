@@ -58,7 +58,7 @@ fn every_optional_field() -> Value {
     v["soil"]["impedance"] = json!("constant");
     v["soil"]["reference_frequency_hz"] = json!(12.5);
     v["soil"]["damping_ratio"] = json!(0.05);
-    v["soil"]["embedment_depth"] = json!(0.5);
+    v["block"]["embedment"] = json!({"depth": 0.5});
     v
 }
 
@@ -330,7 +330,7 @@ fn bounds_are_those_validation_enforces() {
     cases.push(density);
     let mut embedded = preset("paper-block-1.5m");
     embedded["soil"]["model"] = json!("pais_kausel_1988");
-    embedded["soil"]["embedment_depth"] = json!(0.5);
+    embedded["block"]["embedment"] = json!({"depth": 0.5});
     cases.push(embedded);
     let mut piles = preset("paper-piles");
     piles["piles"]["layout"][0] = json!({"position": [0.65, 2.6425], "radius": 0.2,

@@ -145,7 +145,9 @@ impl Scene {
                 moving: 1,
             });
         }
-        let embedment = app.doc["soil"]["embedment_depth"].as_f64().unwrap_or(0.0);
+        let embedment = app.doc["block"]["embedment"]["depth"]
+            .as_f64()
+            .unwrap_or(0.0);
         let mut ground = Vec::with_capacity(5);
         for (sx, sy) in RING {
             let z = c[2] - h[2] + embedment;

@@ -344,7 +344,7 @@ fn the_ground_is_at_the_base_raised_by_its_embedment() {
     let surface = ground_z(&app);
     for (path, text) in [
         ("soil.model", "pais_kausel_1988"),
-        ("soil.embedment_depth", "0.5"),
+        ("block.embedment.depth", "0.5"),
     ] {
         let msg = Msg::Edit {
             path: path.into(),
