@@ -166,6 +166,7 @@ impl SoilModel {
             SoilModel::RichartLysmer => Impedance {
                 a0: [0.0; 6],
                 static_stiffness: seed.map(|c| c.stiffness),
+                embedment_factor: [1.0; 6],
                 dynamic_factor: [1.0; 6],
                 dashpot_factor: [1.0; 6],
                 stiffness: seed.map(|c| c.stiffness),

@@ -155,8 +155,10 @@ pub struct Impedance {
     /// Each mode's `a0 = ωB/V_s` (dimensionless, before clamping; one B for a rectangle, the
     /// mode's disk radius for [`crate::veletsos_verbic`]).
     pub a0: [f64; 6],
-    /// Static stiffness K̄ (N/m, N·m/rad).
+    /// Static stiffness K̄ (N/m, N·m/rad), the embedment factor included.
     pub static_stiffness: [f64; 6],
+    /// The embedment factor η in `static_stiffness` (1 for a surface base).
+    pub embedment_factor: [f64; 6],
     /// Dynamic stiffness coefficients k (dimensionless).
     pub dynamic_factor: [f64; 6],
     /// Dashpot coefficients c̃ (dimensionless).
@@ -177,6 +179,7 @@ pub fn impedance(soil: &Soil, size_x_m: f64, size_y_m: f64, omega_rad_s: f64) ->
     Impedance {
         a0: [a0; 6],
         static_stiffness: r.to_case(k0),
+        embedment_factor: [1.0; 6],
         dynamic_factor: r.to_case(co.k),
         dashpot_factor: r.to_case(co.c),
         stiffness: r.to_case(std::array::from_fn(|i| k0[i] * co.k[i])),

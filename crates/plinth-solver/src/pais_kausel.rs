@@ -109,6 +109,7 @@ pub fn impedance(
     Impedance {
         a0: [a0; 6],
         static_stiffness: rect.to_case(k0),
+        embedment_factor: rect.to_case(eta),
         dynamic_factor: rect.to_case(co.k),
         dashpot_factor: rect.to_case(cf),
         stiffness: rect.to_case(k),

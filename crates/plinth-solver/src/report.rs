@@ -238,6 +238,9 @@ pub struct SoilConstantsRow {
     /// `N/m` or `N·m/rad`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub static_stiffness_unit: Option<&'static str>,
+    /// The embedment factor η in `static_stiffness` (dimensionless), for an embedded base.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub embedment_factor: Option<f64>,
     /// The dynamic stiffness coefficient k at the reference frequency (dimensionless).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dynamic_factor: Option<f64>,
@@ -513,6 +516,7 @@ fn soil_constants(a: &BlockAssembly) -> Vec<SoilConstantsRow> {
             model: Some(*model),
             static_stiffness: Some(z.static_stiffness[i]),
             static_stiffness_unit: Some(row.stiffness_unit),
+            embedment_factor: (z.embedment_factor != [1.0; 6]).then_some(z.embedment_factor[i]),
             dynamic_factor: Some(z.dynamic_factor[i]),
             dashpot_factor: Some(z.dashpot_factor[i]),
             reference_frequency_hz: Some(*freq_hz),
@@ -529,6 +533,7 @@ fn soil_row(c: &ModeConstants) -> SoilConstantsRow {
         model: None,
         static_stiffness: None,
         static_stiffness_unit: None,
+        embedment_factor: None,
         dynamic_factor: None,
         dashpot_factor: None,
         reference_frequency_hz: None,

@@ -92,6 +92,7 @@ pub fn impedance(
     let mut z = Impedance {
         a0: [0.0; 6],
         static_stiffness: [0.0; 6],
+        embedment_factor: [1.0; 6],
         dynamic_factor: [0.0; 6],
         dashpot_factor: [0.0; 6],
         stiffness: [0.0; 6],

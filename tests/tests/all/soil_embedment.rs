@@ -156,3 +156,31 @@ fn the_case_refuses_an_embedment_it_cannot_model() {
         );
     }
 }
+
+#[test]
+fn the_report_gives_each_modes_embedment_factor() {
+    // `plinth report`'s soil_constants: η beside the embedded static stiffness, only for an
+    // embedded base; the same numbers as the factors themselves (the case's x is the source's y).
+    let report = |doc: &Value| {
+        let case = case_from_value(doc).unwrap();
+        let a = assemble_case(&case).unwrap();
+        let analysis = analyze_assembled(&a.assembled, &AnalysisOptions::full()).unwrap();
+        let r = plinth_solver::report::report(&case, &a, &analysis, 1e-3, None);
+        serde_json::to_value(r).unwrap()
+    };
+    let surface = report(&embedded("constant", 0.0));
+    let rows = surface["soil_constants"].as_array().unwrap();
+    assert!(rows.iter().all(|r| r.get("embedment_factor").is_none()));
+    let deep = report(&embedded("constant", 0.75));
+    let eta = pais_kausel::embedment_factors(5.985 / 2.0, 0.75);
+    let eta_case = [eta[1], eta[0], eta[2], eta[4], eta[3], eta[5]];
+    for (row, want) in deep["soil_constants"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(eta_case)
+    {
+        let got = row["embedment_factor"].as_f64().unwrap();
+        assert_close(&format!("{}", row["mode"]), got, want, Tol::rel(1e-15));
+    }
+}
