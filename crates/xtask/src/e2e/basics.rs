@@ -443,6 +443,14 @@ pub(super) fn measure_edit_timings(
 const done = arguments[arguments.length - 1];
 const status = document.getElementById('status');
 const med = xs => { const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; };
+// Each named part's median over the edits (`name:ms` pairs of data-draw-parts and -frame-parts).
+const partMedians = parts => {
+  const by = {};
+  for (const p of parts) for (const [k, v] of p.split(/[ |]+/).filter(x => x.includes(':')).map(x => x.split(':'))) (by[k] = by[k] || []).push(Number(v));
+  const m = {};
+  for (const k in by) m[k] = med(by[k]);
+  return m;
+};
 const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0)));
 // `count` edits of the element `id`, the i-th to `value(el, i)`, one per frame; per edit the
 // total (solve + draw), the solve and the draw parts. The element is looked up at each edit,
@@ -460,7 +468,7 @@ const edits = async (id, count, value) => {
     solve.push(Number(status.dataset.solveMs));
     parts.push(status.dataset.drawParts + ' | ' + status.dataset.frameParts);
   }
-  return {total, solve, parts};
+  return {total, solve, parts, medians: partMedians(parts)};
 };
 const slide = (el, i) => String(Number(el.min) + (i % 20 + 1) / 21 * (Number(el.max) - Number(el.min)));
 const poisson = (el, i) => String(0.28 + 0.002 * (i % 5));
@@ -485,7 +493,8 @@ const poisson = (el, i) => String(0.28 + 0.002 * (i % 5));
         first_plot_ms: Number(status.dataset.firstPlotMs),
         first_plot_parts: first, slider_draw_parts_sample: s.parts[20],
         last_draw_parts: o.parts[o.parts.length - 1], piles_slider_median_ms: med(ps.total),
-        piles_other_edit_median_ms: med(po.total)});
+        piles_other_edit_median_ms: med(po.total), slider_part_medians_ms: s.medians,
+        other_edit_part_medians_ms: o.medians, piles_slider_part_medians_ms: ps.medians});
 })();";
     let v = driver.exec_async(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
