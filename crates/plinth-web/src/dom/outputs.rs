@@ -29,16 +29,17 @@ type TableShape = Vec<(String, Vec<String>, Vec<usize>)>;
 /// What the outputs show now, so that a redraw skips what did not change.
 #[derive(Default)]
 pub(super) struct Shown {
-    /// The tables' titles, headers and row lengths, and the text of every cell.
-    tables: Option<(TableShape, Vec<String>)>,
+    /// The tables' titles, headers and row lengths, and every cell's text and element.
+    tables: Option<(TableShape, Vec<(String, Element)>)>,
     /// The sweep chart without its markers, drawn off screen, and how it maps values to pixels.
     sweep: Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
     /// What the load chart and the load previews were drawn from.
     loads: Option<LoadKey>,
     /// What the plan view was drawn from.
     plan: Option<PlanKey>,
-    /// The time chart without its cursor, drawn off screen (the cursor moves every frame).
-    pub(super) time: Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
+    /// How the time chart, drawn without its cursor (which moves every frame), maps values to
+    /// pixels.
+    pub(super) time: Option<PixelMap>,
     /// The 3-D view's scene and its controls.
     pub(super) scene: super::scene3d::Shown3d,
     /// The message list.
@@ -60,13 +61,15 @@ pub(super) struct Shown {
 
 impl Shown {
     /// The window was resized: every chart is drawn again at its figure's new width (the form
-    /// and its problems stay as they are).
+    /// and its problems stay as they are, and what is in view).
     pub(super) fn resized(&mut self) {
         let problems = std::mem::take(&mut self.problems);
+        let visible = self.scene.visible;
         *self = Shown {
             problems,
             ..Shown::default()
         };
+        self.scene.visible = visible;
     }
 
     /// The form was rebuilt: it holds the load preview canvases, new ones that must be drawn, and
@@ -87,28 +90,42 @@ fn draw_sweep(app: &App, shown: &mut Shown) {
     draw_layered("chart-sweep", spec, &mut shown.sweep, &mut shown.widths);
 }
 
-/// The time chart: its curves drawn once off screen, its cursor (the 3-D view's `t`) on top.
+/// The time chart: its curves drawn (once per result), its cursor (the 3-D view's `t`) on a
+/// transparent canvas over them (`chart-time-cursor`), so that a cursor move redraws one line
+/// (copying an off-screen image of the curves, as the sweep chart does, made the browser
+/// rasterise the fresh curves inside the edit: 4 ms of a G-slider move).
 fn draw_time(app: &App, shown: &mut Shown) {
-    draw_layered(
-        "chart-time",
-        views::time_chart(app),
-        &mut shown.time,
-        &mut shown.widths,
-    );
+    let mut spec = views::time_chart(app);
+    spec.markers.clear();
+    shown.time = draw_chart("chart-time", Some(&spec), &mut shown.widths);
+    draw_time_cursor(app, shown);
 }
 
-/// The time chart's cursor moved (a frame of the 3-D view, the scrubber): the cached curves
-/// copied and the cursor drawn on them.
-pub(super) fn draw_time_cursor(app: &App, shown: &mut Shown) {
-    if let Some((_, image, map)) = &shown.time {
-        overlay("chart-time", image, *map, vec![views::time_cursor(app)]);
+/// The time chart's cursor moved (a frame of the 3-D view, the scrubber): drawn alone on its
+/// canvas, as wide as the chart's.
+pub(super) fn draw_time_cursor(app: &App, shown: &Shown) {
+    let (Some(map), Some(chart), Some(c)) = (
+        shown.time,
+        canvas("chart-time"),
+        canvas("chart-time-cursor"),
+    ) else {
+        return;
+    };
+    if c.width() != chart.width() {
+        c.set_width(chart.width());
     }
+    overlay(&c, None, map, vec![views::time_cursor(app)]);
 }
 
 /// Where the time chart puts `px` (a pixel column) in time (s), if it is drawn.
 pub(super) fn time_at(shown: &Shown, px: f64) -> Option<f64> {
-    let [(t0, p0), (t1, p1)] = shown.time.as_ref()?.2.x;
+    let [(t0, p0), (t1, p1)] = shown.time?.x;
     Some(t0 + (px - f64::from(p0)) / f64::from(p1 - p0) * (t1 - t0))
+}
+
+/// The canvas `id`, if the page has it.
+fn canvas(id: &str) -> Option<HtmlCanvasElement> {
+    by_id(id).and_then(|c| c.dyn_into().ok())
 }
 
 /// A chart whose markers move more often than its curves: the curves drawn into an off-screen
@@ -119,7 +136,7 @@ fn draw_layered(
     cache: &mut Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
     widths: &mut Vec<(String, u32)>,
 ) {
-    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
+    let Some(canvas) = canvas(id) else {
         return;
     };
     let figure = by_id(&format!("{id}-figure"));
@@ -162,14 +179,16 @@ fn draw_layered(
     if let Some(f) = figure {
         let _ = f.remove_attribute("hidden");
     }
-    overlay(id, &image, map, markers);
+    overlay(&canvas, Some(&image), map, markers);
 }
 
-/// Copy `image` onto the canvas `id` and draw the marker lines on it.
-fn overlay(id: &str, image: &HtmlCanvasElement, map: PixelMap, markers: Vec<(f64, String)>) {
-    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
-        return;
-    };
+/// Copy `image` onto `canvas` (without one, clear it) and draw the marker lines on it.
+fn overlay(
+    canvas: &HtmlCanvasElement,
+    image: Option<&HtmlCanvasElement>,
+    map: PixelMap,
+    markers: Vec<(f64, String)>,
+) {
     let Some(ctx) = canvas
         .get_context("2d")
         .ok()
@@ -178,7 +197,17 @@ fn overlay(id: &str, image: &HtmlCanvasElement, map: PixelMap, markers: Vec<(f64
     else {
         return;
     };
-    let _ = ctx.draw_image_with_html_canvas_element(image, 0.0, 0.0);
+    match image {
+        Some(image) => {
+            let _ = ctx.draw_image_with_html_canvas_element(image, 0.0, 0.0);
+        }
+        None => ctx.clear_rect(
+            0.0,
+            0.0,
+            f64::from(canvas.width()),
+            f64::from(canvas.height()),
+        ),
+    }
     for (x, label) in markers {
         let px = map.x_px(x);
         let (top, bottom) = map.top_bottom();
@@ -205,16 +234,19 @@ fn overlay(id: &str, image: &HtmlCanvasElement, map: PixelMap, markers: Vec<(f64
     }
 }
 
-fn draw_chart(id: &str, spec: Option<&ChartSpec>, widths: &mut Vec<(String, u32)>) {
-    let Some(canvas) = by_id(id).and_then(|c| c.dyn_into::<HtmlCanvasElement>().ok()) else {
-        return;
-    };
+/// Draw `spec` on the canvas `id` (without one, hide its figure); how it maps values to pixels.
+fn draw_chart(
+    id: &str,
+    spec: Option<&ChartSpec>,
+    widths: &mut Vec<(String, u32)>,
+) -> Option<PixelMap> {
+    let canvas = canvas(id)?;
     let figure = by_id(&format!("{id}-figure"));
     let Some(spec) = spec else {
         if let Some(f) = figure {
             let _ = f.set_attribute("hidden", "");
         }
-        return;
+        return None;
     };
     if let Some(f) = &figure {
         if f.has_attribute("hidden") {
@@ -222,13 +254,12 @@ fn draw_chart(id: &str, spec: Option<&ChartSpec>, widths: &mut Vec<(String, u32)
         }
         fit_to_figure(&canvas, f, id, widths);
     }
-    let Some(mut backend) = Canvas::new(canvas) else {
-        return;
-    };
-    if let Err(e) = crate::chart::draw(&mut backend, spec) {
-        web_sys::console::warn_1(&JsValue::from_str(&e));
-    }
+    let mut backend = Canvas::new(canvas)?;
+    let map = crate::chart::draw(&mut backend, spec)
+        .map_err(|e| web_sys::console::warn_1(&JsValue::from_str(&e)))
+        .ok();
     let _ = backend.present();
+    map
 }
 
 /// Draw a chart at the width its figure shows it, never wider than its own (the skeleton's
@@ -269,11 +300,7 @@ fn fit_to_figure(
 /// The first thing the page draws: the time history of the response (the rest follows in the
 /// next task, `render`).
 pub(super) fn render_first_plot(app: &App, shown: &mut Shown) {
-    draw_chart(
-        "chart-time",
-        Some(&views::time_chart(app)),
-        &mut shown.widths,
-    );
+    draw_time(app, shown);
 }
 
 /// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
@@ -483,12 +510,13 @@ fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
 }
 
 /// Rebuild the tables when their titles or shapes changed; otherwise only change the text of the
-/// cells whose value changed (far less DOM work on every edit).
+/// cells whose value changed (far less DOM work on every edit), through the cells' elements kept
+/// from the rebuild.
 fn render_tables(
     doc: &Document,
     container: &Element,
     tables: &[Table],
-    shown: &mut Option<(TableShape, Vec<String>)>,
+    shown: &mut Option<(TableShape, Vec<(String, Element)>)>,
 ) {
     let shape: TableShape = tables
         .iter()
@@ -500,22 +528,16 @@ fn render_tables(
             )
         })
         .collect();
-    let same_shape = shown.as_ref().map(|(shape0, _)| shape0) == Some(&shape);
-    if !same_shape {
+    let rebuilt = shown.as_ref().map(|(shape0, _)| shape0) != Some(&shape);
+    let mut tds = None;
+    if rebuilt {
         container.set_text_content(None);
         for t in tables {
             let _ = container.append_child(&render_table(doc, t));
         }
-        let cells = tables
-            .iter()
-            .flat_map(|t| t.rows.iter().flatten().cloned())
-            .collect();
-        *shown = Some((shape, cells));
-        return;
+        tds = container.query_selector_all("td").ok();
+        *shown = Some((shape, Vec::new()));
     }
-    let Ok(tds) = container.query_selector_all("td") else {
-        return;
-    };
     let Some((_, shown)) = shown.as_mut() else {
         return;
     };
@@ -524,12 +546,12 @@ fn render_tables(
         .flat_map(|t| t.rows.iter().flatten())
         .enumerate()
     {
-        if shown.get(i) != Some(cell) {
-            if let Some(td) = tds.item(i as u32) {
+        if let Some(td) = tds.as_ref().and_then(|tds| tds.item(i as u32)) {
+            shown.push((cell.clone(), td.unchecked_into()));
+        } else if let Some((text, td)) = shown.get_mut(i) {
+            if text != cell {
                 td.set_text_content(Some(cell));
-            }
-            if let Some(slot) = shown.get_mut(i) {
-                slot.clone_from(cell);
+                text.clone_from(cell);
             }
         }
     }

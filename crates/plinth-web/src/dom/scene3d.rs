@@ -1,6 +1,7 @@
 //! The 3-D view on the page: its figure and controls, drawing a frame of `views::scene` on a
 //! 2-D canvas (lines only, no WebGL), and the animation: `requestAnimationFrame` while playing
-//! and in view, the time shared with the time chart's cursor, each frame timed.
+//! and in view, the time shared with the time chart's cursor, each frame timed. Out of view
+//! (an `IntersectionObserver` says when) nothing of it is drawn: it is drawn on coming into view.
 //!
 //! The view starts paused, for everyone: a page that moves by itself distracts from reading
 //! (and `prefers-reduced-motion` asks for exactly that); Play starts it.
@@ -13,7 +14,7 @@ use crate::views::scene::{self, Part, Scene};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{CanvasRenderingContext2d, Document, Element, HtmlCanvasElement, HtmlInputElement};
-use web_sys::{HtmlSelectElement, MouseEvent};
+use web_sys::{HtmlSelectElement, IntersectionObserver, MouseEvent};
 
 /// A rotation step of the arrow keys, and of a pixel's drag (rad).
 const KEY_STEP_RAD: f64 = std::f64::consts::PI / 36.0;
@@ -36,6 +37,10 @@ pub(super) struct Shown3d {
     moving: Option<(MovingKey, f64, Orbit)>,
     /// The mode and trace choices' options.
     options: String,
+    /// The canvas is at least partly in the window (its `IntersectionObserver`'s last word).
+    pub(super) visible: bool,
+    /// Something changed while out of view: drawn on coming into view.
+    stale: bool,
 }
 
 /// The animation's loop.
@@ -133,17 +138,26 @@ pub(super) fn build(doc: &Document, outputs: &Element) {
     let _ = outputs.append_child(&figure);
 }
 
-/// The results changed (or were drawn again): the scene rebuilt, its choices listed, a frame drawn.
+/// The results changed (or were drawn again): the scene rebuilt, its choices listed, a frame
+/// drawn; out of view, all of it on coming into view.
 pub(super) fn render(app: &App, shown: &mut Shown) {
     let s = &mut shown.scene;
-    s.scene = Scene::of(app);
-    s.moving = None;
+    if !s.visible {
+        s.stale = true;
+        return;
+    }
+    let scene = Scene::of(app);
     if let Some(f) = by_id("scene3d-figure") {
         set_attr(
             &f,
             "data-has-scene",
-            if s.scene.is_some() { "1" } else { "0" },
+            if scene.is_some() { "1" } else { "0" },
         );
+    }
+    // The exaggeration, the orbit and the caption follow the scene's motion.
+    if s.scene != scene {
+        s.scene = scene;
+        s.moving = None;
     }
     let modes = app.results.as_ref().and_then(|r| r.analysis.modes.as_ref());
     let mut options: Vec<(String, String)> =
@@ -167,22 +181,46 @@ pub(super) fn render(app: &App, shown: &mut Shown) {
     }
     if s.options != signature {
         s.options = signature;
+        // The caption names the mode's frequency.
+        s.moving = None;
         for (id, list) in [("motion-mode", &options), ("motion-trace", &traces)] {
-            if let Some(sel) = by_id(id) {
-                sel.set_text_content(None);
-                let sel: HtmlSelectElement = sel.unchecked_into();
-                for (value, label) in list {
-                    super::add_option(&super::document(), &sel, value, label);
+            let Some(sel) = by_id(id) else {
+                continue;
+            };
+            let sel: HtmlSelectElement = sel.unchecked_into();
+            // As many choices as before (a G move changes the frequencies only): their words
+            // changed in place, the choice made kept.
+            if sel.length() as usize == list.len() {
+                for (i, (value, label)) in list.iter().enumerate() {
+                    if let Some(o) = sel.item(i as u32) {
+                        set_attr(&o, "value", value);
+                        set_text(&o, Some(label));
+                    }
                 }
+                continue;
+            }
+            sel.set_text_content(None);
+            for (value, label) in list {
+                super::add_option(&super::document(), &sel, value, label);
             }
         }
     }
-    draw(app, shown);
+    frame(app, shown);
 }
 
-/// One frame: the 3-D view at the view's `t`, the time chart's cursor and the controls' values.
+/// The view's `t` moved or its controls changed: the time chart's cursor and a frame.
 pub(super) fn draw(app: &App, shown: &mut Shown) {
     outputs::draw_time_cursor(app, shown);
+    if shown.scene.visible {
+        frame(app, shown);
+    } else {
+        shown.scene.stale = true;
+    }
+}
+
+/// One frame: the 3-D view at the view's `t` and the controls' values.
+fn frame(app: &App, shown: &mut Shown) {
+    shown.scene.stale = false;
     let v = &app.view.motion;
     let period = motion::period_s(app).unwrap_or(0.0);
     if let Some(i) = by_id("motion-time").and_then(|i| i.dyn_into::<HtmlInputElement>().ok()) {
@@ -303,18 +341,22 @@ fn request(h: &Handle) {
     }
 }
 
-/// The canvas is at least partly inside the window.
-fn in_view() -> bool {
-    let (Some(c), Some(w)) = (by_id("scene3d"), web_sys::window()) else {
-        return false;
+/// The canvas came into view or left it: drawn if something changed meanwhile, and the loop
+/// started again while playing.
+fn seen(h: &Handle, visible: bool) {
+    let Ok(mut p) = h.0.try_borrow_mut() else {
+        return;
     };
-    let r = c.get_bounding_client_rect();
-    let height = w
-        .inner_height()
-        .ok()
-        .and_then(|h| h.as_f64())
-        .unwrap_or(0.0);
-    r.bottom() > 0.0 && r.top() < height && r.width() > 0.0
+    let super::Page { app, shown, .. } = &mut *p;
+    shown.scene.visible = visible;
+    if visible && shown.scene.stale {
+        render(app, shown);
+    }
+    let playing = app.view.motion.playing;
+    drop(p);
+    if visible && playing {
+        start(h);
+    }
 }
 
 /// The median of `v` (the middle of the values counted, without a sort: a frame's few hundred
@@ -346,7 +388,7 @@ fn tick(h: &Handle, now: f64) {
     let super::Page {
         app, shown, anim, ..
     } = &mut *p;
-    if !app.view.motion.playing || !in_view() {
+    if !app.view.motion.playing || !shown.scene.visible {
         anim.running = false;
         return;
     }
@@ -372,8 +414,25 @@ fn tick(h: &Handle, now: f64) {
 
 /// The view's listeners: one on the results (its controls, the canvas's keys and mouse, the
 /// modes table's rows, the time chart) and the canvas's wheel; one on the window (a drag's
-/// moves, a scroll back into view).
+/// moves); the observer of the canvas in view.
 pub(super) fn install(h: &Handle) {
+    let page = h.clone();
+    // Called with the observer's entries (an array, typed here as the other listeners' argument
+    // so that no new closure type is compiled in); the last is the newest.
+    let cb = Closure::wrap(Box::new(move |entries: web_sys::Event| {
+        let last = entries.unchecked_ref::<js_sys::Array>().at(-1);
+        let visible = js_sys::Reflect::get(&last, &JsValue::from_str("isIntersecting"));
+        seen(&page, visible.is_ok_and(|v| v.is_truthy()));
+    }) as Box<dyn FnMut(_)>);
+    match (
+        IntersectionObserver::new(cb.as_ref().unchecked_ref()),
+        by_id("scene3d"),
+    ) {
+        (Ok(o), Some(c)) => o.observe(&c),
+        // No observer: always drawn, as if in view.
+        _ => h.0.borrow_mut().shown.scene.visible = true,
+    }
+    cb.forget();
     let page = h.clone();
     h.0.borrow_mut().anim.frame = Some(Closure::new(move || tick(&page, now_ms())));
     let page = h.clone();
@@ -395,9 +454,7 @@ pub(super) fn install(h: &Handle) {
         Box::new(move |e: web_sys::Event| window_event(&page, &e)) as Box<dyn FnMut(_)>
     );
     if let Some(w) = web_sys::window() {
-        for event in ["mousemove", "scroll"] {
-            let _ = w.add_event_listener_with_callback(event, cb.as_ref().unchecked_ref());
-        }
+        let _ = w.add_event_listener_with_callback("mousemove", cb.as_ref().unchecked_ref());
     }
     cb.forget();
 }
@@ -515,16 +572,8 @@ fn mode_row(h: &Handle, t: &Element) {
     }
 }
 
-/// The window's events: a drag with the mouse turns the view; a scroll back into view while
-/// playing starts the loop again.
+/// The window's mouse moves: a drag with the mouse turns the view.
 fn window_event(h: &Handle, e: &web_sys::Event) {
-    if e.type_() == "scroll" {
-        let playing = h.0.try_borrow().is_ok_and(|p| p.app.view.motion.playing);
-        if playing && in_view() {
-            start(h);
-        }
-        return;
-    }
     let m = e.unchecked_ref::<MouseEvent>();
     let Some((x0, y0)) = h.0.try_borrow().ok().and_then(|p| p.anim.drag) else {
         return;

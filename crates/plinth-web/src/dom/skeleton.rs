@@ -175,6 +175,16 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
         let _ = canvas.set_attribute("aria-label", title);
         let _ = figure.append_child(&canvas);
         if id == "chart-time" {
+            // The cursor on a canvas of its own over the curves (`outputs::draw_time`).
+            let layers = el(doc, "div", "layers");
+            let _ = layers.append_child(&canvas);
+            if let Ok(cursor) = canvas.clone_node() {
+                let cursor: Element = cursor.unchecked_into();
+                cursor.set_id("chart-time-cursor");
+                let _ = cursor.set_attribute("aria-hidden", "true");
+                let _ = layers.append_child(&cursor);
+            }
+            let _ = figure.append_child(&layers);
             // Why the curves sit off zero (the static offset), from the results.
             let note = el(doc, "p", "chart-note");
             note.set_id("chart-time-note");

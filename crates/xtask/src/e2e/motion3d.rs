@@ -1,7 +1,8 @@
 //! Issue 16: the animated 3-D view in a real browser: play, pause, scrub (the time chart's
-//! cursor follows), a click on the time chart, a mode clicked in its table, rotation by keys,
-//! drag and presets; screenshots of its canvas differ over time and are not blank; a frame's
-//! draw time (the page's own timer, median over a played period) under 4 ms.
+//! cursor, on its own canvas over the chart, follows), a click on the time chart, a mode clicked
+//! in its table, rotation by keys, drag and presets; screenshots of its canvas differ over time
+//! and are not blank; a frame's draw time (the page's own timer, median over a played period)
+//! under 4 ms.
 
 use super::driver::{canvas, no_error_banner, open_fresh, value_of, Driver};
 use super::Scenario;
@@ -74,18 +75,19 @@ fn wait_for(what: &str, mut done: impl FnMut() -> Result<bool, String>) -> Resul
 
 fn open_view(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
+    // Out of view it is not drawn: scrolled into view (again while the results above it are
+    // laid out), it is drawn in the next frame.
     wait_for("the 3-D view has no scene", || {
         let v = driver.exec(
-            "const f = document.getElementById('scene3d-figure'); return f ? f.dataset.hasScene : null",
+            "const c = document.getElementById('scene3d'); c.scrollIntoView({block: 'center'});
+             return document.getElementById('scene3d-figure').dataset.hasScene",
             json!([]),
         )?;
         Ok(v == json!("1"))
     })?;
-    driver.exec(
-        "document.getElementById('scene3d').scrollIntoView({block: 'center'})",
-        json!([]),
-    )?;
-    Ok(())
+    wait_for("the 3-D view is not drawn once in view", || {
+        Ok(canvas(driver, "#scene3d")?.0 >= 2000)
+    })
 }
 
 fn play_pause_scrub_mode_rotate(driver: &Driver, url: &str) -> Result<(), String> {
@@ -99,7 +101,7 @@ fn play_pause_scrub_mode_rotate(driver: &Driver, url: &str) -> Result<(), String
     }
     // Play: the time moves, the picture and the time chart's cursor with it.
     let first = shot(driver)?;
-    let (_, chart0) = canvas(driver, "#chart-time")?;
+    let (_, chart0) = canvas(driver, "#chart-time-cursor")?;
     click(driver, "#motion-play")?;
     let t0 = time_value(driver)?;
     std::thread::sleep(Duration::from_millis(600));
@@ -111,7 +113,7 @@ fn play_pause_scrub_mode_rotate(driver: &Driver, url: &str) -> Result<(), String
     if second == first {
         return Err("two screenshots of the playing view 0.6 s apart are the same".into());
     }
-    if canvas(driver, "#chart-time")?.1 == chart0 {
+    if canvas(driver, "#chart-time-cursor")?.1 == chart0 {
         return Err("the time chart's cursor did not move while playing".into());
     }
     // Pause: nothing moves.
@@ -126,7 +128,7 @@ fn play_pause_scrub_mode_rotate(driver: &Driver, url: &str) -> Result<(), String
         return Err("the view after playing is the view at t = 0".into());
     }
     // Scrub to half the period: the cursor of the time chart and the 3-D view move there.
-    let chart1 = canvas(driver, "#chart-time")?.1;
+    let chart1 = canvas(driver, "#chart-time-cursor")?.1;
     let half = driver.exec(
         "const i = document.getElementById('motion-time'); const t = Number(i.max) / 2;
          i.value = t; i.dispatchEvent(new Event('input', {bubbles: true})); return t;",
@@ -136,7 +138,7 @@ fn play_pause_scrub_mode_rotate(driver: &Driver, url: &str) -> Result<(), String
     if (time_value(driver)? - half).abs() > 1e-9 * half.max(1.0) {
         return Err(format!("the scrubber did not keep t = {half} s"));
     }
-    if canvas(driver, "#chart-time")?.1 == chart1 {
+    if canvas(driver, "#chart-time-cursor")?.1 == chart1 {
         return Err("scrubbing did not move the time chart's cursor".into());
     }
     if canvas(driver, "#scene3d")?.1 == h2 {
