@@ -29,8 +29,8 @@ type TableShape = Vec<(String, Vec<String>, Vec<usize>)>;
 /// What the outputs show now, so that a redraw skips what did not change.
 #[derive(Default)]
 pub(super) struct Shown {
-    /// The tables' titles, headers and row lengths, and every cell's text and element.
-    tables: Option<(TableShape, Vec<(String, Element)>)>,
+    /// The tables' titles, headers and row lengths, and every cell's text and text node.
+    tables: Option<(TableShape, Vec<(String, web_sys::Node)>)>,
     /// The sweep chart without its markers, drawn off screen, and how it maps values to pixels.
     sweep: Option<(SweepKey, HtmlCanvasElement, PixelMap)>,
     /// What the load chart and the load previews were drawn from.
@@ -510,13 +510,13 @@ fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
 }
 
 /// Rebuild the tables when their titles or shapes changed; otherwise only change the text of the
-/// cells whose value changed (far less DOM work on every edit), through the cells' elements kept
-/// from the rebuild.
+/// cells whose value changed (far less DOM work on every edit): the data of their text nodes, kept
+/// from the rebuild (no new node, no query of the cells per edit).
 fn render_tables(
     doc: &Document,
     container: &Element,
     tables: &[Table],
-    shown: &mut Option<(TableShape, Vec<(String, Element)>)>,
+    shown: &mut Option<(TableShape, Vec<(String, web_sys::Node)>)>,
 ) {
     let shape: TableShape = tables
         .iter()
@@ -546,11 +546,12 @@ fn render_tables(
         .flat_map(|t| t.rows.iter().flatten())
         .enumerate()
     {
-        if let Some(td) = tds.as_ref().and_then(|tds| tds.item(i as u32)) {
-            shown.push((cell.clone(), td.unchecked_into()));
-        } else if let Some((text, td)) = shown.get_mut(i) {
+        let td = tds.as_ref().and_then(|tds| tds.item(i as u32));
+        if let Some(node) = td.and_then(|td| td.first_child()) {
+            shown.push((cell.clone(), node));
+        } else if let Some((text, node)) = shown.get_mut(i) {
             if text != cell {
-                td.set_text_content(Some(cell));
+                node.set_node_value(Some(cell));
                 text.clone_from(cell);
             }
         }
@@ -569,7 +570,10 @@ fn render_table(doc: &Document, t: &Table) -> Element {
     for row in &t.rows {
         let tr = el(doc, "tr", "");
         for c in row {
-            let _ = tr.append_child(&text(doc, "td", "", c));
+            // A text node even when empty: an edit changes its data (`render_tables`).
+            let td = el(doc, "td", "");
+            let _ = td.append_child(&doc.create_text_node(c));
+            let _ = tr.append_child(&td);
         }
         let _ = table.append_child(&tr);
     }
