@@ -300,6 +300,10 @@ pub struct PileConstantsRow {
     pub tip: PileTip,
     /// Vertical and torsional tip condition.
     pub axial_tip: AxialTip,
+    /// Of a raked pile: its batter from the vertical and the plan direction of its tip, degrees
+    /// (docs/theory.md §14); the head stiffness and damping below are then in the case axes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub batter_deg: Option<[f64; 2]>,
     /// Novak's constants (f9 < 0).
     #[serde(flatten)]
     pub constants: PileConstants,
@@ -372,6 +376,23 @@ pub struct PileGroupReport {
     pub damping_at_cg: [[f64; 6]; 6],
     /// `p q r theta_x theta_y theta_z`.
     pub dof_order: [&'static str; 6],
+    /// With interaction: each mode's group efficiency at the reference frequency, and the
+    /// factors of every pile pair (docs/theory.md §13).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub interaction: Option<InteractionReport>,
+}
+
+/// What `piles.interaction` gives a pile group's report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InteractionReport {
+    /// `static` or `dynamic`.
+    pub interaction: crate::interaction::Interaction,
+    /// The reference frequency of the efficiency and the factors (Hz): the first pile's `a0`.
+    pub reference_frequency_hz: f64,
+    /// Group over the sum of single piles, per mode, about the centroid of the heads.
+    pub efficiency: Option<crate::interaction::Efficiency>,
+    /// The factors of every pair.
+    pub interaction_factors: Vec<crate::interaction::PairFactors>,
 }
 
 /// Pile head forces, or why they could not be computed.
@@ -547,6 +568,10 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
                 modulus_ratio_ep_over_g: pile.youngs_modulus_pa / soil.shear_modulus_pa,
                 tip: pile.tip,
                 axial_tip: pile.axial_tip,
+                batter_deg: (!pile.batter.is_vertical()).then(|| {
+                    let b = &pile.batter;
+                    [b.angle_rad.to_degrees(), b.azimuth_rad.to_degrees()]
+                }),
                 constants: h.constants,
                 head_stiffness: HeadStiffness {
                     k_x_n_m: k[(0, 0)],
@@ -603,9 +628,21 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
             stiffness_at_cg: rows6(&g.stiffness_at_cg()),
             damping_at_cg: rows6(&g.damping_at_cg()),
             dof_order: ["p", "q", "r", "theta_x", "theta_y", "theta_z"],
+            interaction: interaction_report(g),
         }),
         pile_head_forces: Some(head_forces),
     }
+}
+
+fn interaction_report(g: &crate::piles::PileGroup) -> Option<InteractionReport> {
+    use crate::interaction as i;
+    let w = g.piles()[0].omega_rad_s(g.reference_a0(), g.soil());
+    (!g.interaction().is_none()).then(|| InteractionReport {
+        interaction: g.interaction(),
+        reference_frequency_hz: w / std::f64::consts::TAU,
+        efficiency: i::efficiency(g, w).ok(),
+        interaction_factors: i::pair_factors(g, w),
+    })
 }
 
 fn force_component(a: AmplitudeStats) -> ForceComponent {

@@ -92,6 +92,8 @@ pub struct Results {
     pub points: Vec<ResponsePoint>,
     /// The design checks of the current point.
     pub checks: Option<plinth_solver::checks::Checks>,
+    /// The pile group's efficiency against frequency (Hz), with interaction on (else empty).
+    pub efficiency: Vec<(f64, plinth_solver::interaction::Efficiency)>,
 }
 
 /// The built-in time integration run against the Fourier result (the seed's comparison).
