@@ -37,6 +37,8 @@ pub(super) struct Shown {
     loads: Option<LoadKey>,
     /// What the plan view was drawn from.
     plan: Option<PlanKey>,
+    /// The efficiency chart drawn (`Some(None)`: none to draw).
+    efficiency: Option<Option<ChartSpec>>,
     /// How the time chart, drawn without its cursor (which moves every frame), maps values to
     /// pixels.
     pub(super) time: Option<PixelMap>,
@@ -378,11 +380,13 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         }
         shown.plan = Some(plan_key);
     }
-    draw_chart(
-        "chart-efficiency",
-        views::efficiency_chart(app).as_ref(),
-        &mut shown.widths,
-    );
+    // Redrawn only when it changes: without interaction it is none, and with it a G move
+    // changes it (the factors depend on V_s) but most other edits do not.
+    let efficiency = views::efficiency_chart(app);
+    if shown.efficiency.as_ref() != Some(&efficiency) {
+        draw_chart("chart-efficiency", efficiency.as_ref(), &mut shown.widths);
+        shown.efficiency = Some(efficiency);
+    }
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
     if let Some(tables) = by_id("tables") {
