@@ -2,7 +2,7 @@
 //! matrices are edited, a reload and a share link keep the case, keyboard and narrow screens work.
 
 use super::driver::{
-    canvas, no_error_banner, open_fresh, wait_ready, Driver, KEY_ARROW_RIGHT, KEY_TAB,
+    canvas, no_error_banner, open_fresh, wait_for, wait_ready, Driver, KEY_ARROW_RIGHT, KEY_TAB,
 };
 use super::Scenario;
 use crate::run::root;
@@ -91,11 +91,15 @@ fn slider_moves_plots(driver: &Driver, url: &str) -> Result<(), String> {
         "const s = document.getElementById('g-slider'); s.value = String(Number(s.min) + 0.8 * (Number(s.max) - Number(s.min))); s.dispatchEvent(new Event('input', {bubbles: true}));",
         json!([]),
     )?;
-    let time_after = canvas(driver, "#chart-time")?;
-    let sweep_after = canvas(driver, "#chart-sweep")?;
-    if time_after.1 == time_before.1 || sweep_after.1 == sweep_before.1 {
-        return Err("moving the G slider did not redraw the time and sweep charts".into());
-    }
+    // A move is applied in the next animation frame, and the sweep's marker with it.
+    wait_for(
+        "moving the G slider did not redraw the time and sweep charts",
+        || {
+            let time_after = canvas(driver, "#chart-time")?;
+            let sweep_after = canvas(driver, "#chart-sweep")?;
+            Ok(time_after.1 != time_before.1 && sweep_after.1 != sweep_before.1)
+        },
+    )?;
     let field = driver.exec(
         "return document.getElementById('field-soil-shear_modulus').value",
         json!([]),

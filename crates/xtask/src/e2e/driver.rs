@@ -93,6 +93,21 @@ pub(crate) fn wait_ready(driver: &Driver) -> Result<(), String> {
     }
 }
 
+/// Wait until `done` holds, or fail with `what` after 10 s.
+pub(crate) fn wait_for(
+    what: &str,
+    mut done: impl FnMut() -> Result<bool, String>,
+) -> Result<(), String> {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while !done()? {
+        if Instant::now() > deadline {
+            return Err(format!("after 10 s, {what}"));
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    Ok(())
+}
+
 pub(crate) fn canvas(driver: &Driver, selector: &str) -> Result<(u64, u64), String> {
     let v = driver.exec(CANVAS_PROBE, json!([selector]))?;
     match (

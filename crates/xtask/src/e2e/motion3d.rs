@@ -4,10 +4,10 @@
 //! and are not blank; a frame's draw time (the page's own timer, median over a played period)
 //! under 4 ms.
 
-use super::driver::{canvas, no_error_banner, open_fresh, value_of, Driver};
+use super::driver::{canvas, no_error_banner, open_fresh, value_of, wait_for, Driver};
 use super::Scenario;
 use serde_json::{json, Value};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// The scenarios, in the order they run.
 pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
@@ -59,18 +59,6 @@ fn time_value(driver: &Driver) -> Result<f64, String> {
     let v = value_of(driver, "#motion-time")?;
     v.parse()
         .map_err(|_| format!("the time scrubber's value `{v}` is not a number"))
-}
-
-/// Wait until `done` holds, or fail with `what` after 10 s.
-fn wait_for(what: &str, mut done: impl FnMut() -> Result<bool, String>) -> Result<(), String> {
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while !done()? {
-        if Instant::now() > deadline {
-            return Err(format!("after 10 s, {what}"));
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    Ok(())
 }
 
 fn open_view(driver: &Driver, url: &str) -> Result<(), String> {
