@@ -468,6 +468,8 @@ const edits = async (id, count, value) => {
     el.dispatchEvent(new Event('input', {bubbles: true}));
     // A text field is solved when it is committed (or the typing pauses); a slider at once.
     if (el.type !== 'range') el.dispatchEvent(new Event('change', {bubbles: true}));
+    // A slider move is applied in the next animation frame: its timings are read after it.
+    await frame();
     total.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
     solve.push(Number(status.dataset.solveMs));
     parts.push(status.dataset.drawParts + ' | ' + status.dataset.frameParts);
