@@ -5,8 +5,10 @@
 //! * [`data`]: the files under `tests/data` (and the workspace's own files), by path.
 //! * [`csv`]: a small CSV reader for the reference tables, by column name.
 //! * [`cases`]: the presets as cases or as JSON to patch, patched JSON parsed back.
-//! * [`model`]: hand-built linear systems and loads for the solver-level tests.
+//! * [`model`]: hand-built linear systems, loads and piles for the solver-level tests.
+//! * [`balance`]: the rigid cap's equilibrium with its piles' head forces.
 
+pub mod balance;
 pub mod budget;
 pub mod cases;
 pub mod csv;

@@ -1,8 +1,7 @@
 //! The pile case (`kind: piles`) and the seed's preset `paper-piles`: report sections, validation,
 //! layouts, impedance modes, pile-head forces, and the steady state against the time integrator.
 
-use nalgebra::{DVector, Matrix6, Vector6};
-use num_complex::Complex64;
+use nalgebra::DVector;
 use plinth_solver::analysis::{analyze, analyze_assembled, AnalysisOptions};
 use plinth_solver::assemble::{assemble_case, Foundation};
 use plinth_solver::case::piles::PileCase;
@@ -12,6 +11,7 @@ use plinth_solver::novak;
 use plinth_solver::piles::ImpedanceMode;
 use plinth_solver::sweep::pile_model_at;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::balance::assert_cap_balance;
 use plinth_tests::cases::{self, pile_case};
 use plinth_tests::report::report_sections;
 use serde_json::Value;
@@ -225,47 +225,8 @@ fn pile_head_forces_balance_the_block_per_harmonic() {
     let p = preset();
     let assembled = p.assemble().unwrap();
     let a = analyze_assembled(&assembled, &AnalysisOptions::sweep()).unwrap();
+    assert_cap_balance("the seed's piles", &p, &a, usize::MAX);
     let forces = p.pile_head_forces(&a.steady_state).unwrap();
-    let group = p.pile_group().unwrap();
-    let m = Matrix6::from_fn(|i, j| assembled.system.mass[(i, j)]);
-    let spectrum = plinth_solver::fourier::load_spectrum(&assembled.loads, 6, None, 1e-9).unwrap();
-    // Static part.
-    let mut total = Vector6::zeros();
-    for ((_, f), h) in forces.iter().zip(group.heads()) {
-        total +=
-            h.transform.transpose() * Vector6::from_iterator(f.static_response.iter().copied());
-    }
-    let f0 = Vector6::from_iterator(spectrum.mean.iter().copied());
-    for i in 0..6 {
-        assert_close(
-            "static balance",
-            total[i],
-            f0[i],
-            Tol::abs(1e-9 * f0.amax()),
-        );
-    }
-    // Harmonics.
-    for (k, h) in a.steady_state.harmonics.iter().enumerate() {
-        let w = h.omega_rad_s;
-        let x = nalgebra::Vector6::from_iterator(h.response.iter().copied());
-        let mut sum = -(m.map(|v| Complex64::new(w * w * v, 0.0))) * x;
-        for ((_, f), head) in forces.iter().zip(group.heads()) {
-            let t = head.transform.map(|v| Complex64::new(v, 0.0));
-            sum += t.transpose()
-                * nalgebra::Vector6::from_iterator(f.harmonics[k].response.iter().copied());
-        }
-        let load = spectrum
-            .harmonics
-            .iter()
-            .find(|l| (l.omega_rad_s / w - 1.0).abs() < 1e-12)
-            .expect("the harmonic is in the load spectrum");
-        let scale = load.force.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        for i in 0..6 {
-            let tol = Tol::abs(1e-8 * scale);
-            assert_close("Re balance", sum[i].re, load.force[i].re, tol);
-            assert_close("Im balance", sum[i].im, load.force[i].im, tol);
-        }
-    }
     // Time history: the same signal as its harmonics summed directly.
     let th = forces[0].1.time_history(64);
     let t = th.t_s[5];

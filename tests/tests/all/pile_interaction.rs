@@ -13,6 +13,7 @@ use plinth_solver::novak::SoilProfile;
 use plinth_solver::piles::{ImpedanceMode, PileGroup, PileSoilProperties};
 use plinth_solver::rigid::point_transform;
 use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_tests::balance::assert_cap_balance;
 use plinth_tests::cases::{self, pile_case};
 use plinth_tests::model::{assert_matrix6, seed_pile};
 use serde_json::{json, Value};
@@ -325,58 +326,8 @@ fn head_forces_with_interaction_balance_the_cap() {
         ("dynamic", "constant"),
     ] {
         let p = pile_case(&preset_with(mode, imp));
-        let assembled = p.assemble().unwrap();
         let a = analyze(&Case::Piles(Box::new(p.clone())), &AnalysisOptions::sweep()).unwrap();
-        let forces = p.pile_head_forces(&a.steady_state).unwrap();
-        let g = p.pile_group().unwrap();
-        let m = Matrix6::from_fn(|i, j| Complex64::from(assembled.system.mass[(i, j)]));
-        let spectrum =
-            plinth_solver::fourier::load_spectrum(&assembled.loads, 6, None, 1e-9).unwrap();
-        let mut total = nalgebra::Vector6::zeros();
-        for ((_, f), h) in forces.iter().zip(g.heads()) {
-            total += h.transform.transpose()
-                * nalgebra::Vector6::from_iterator(f.static_response.iter().copied());
-        }
-        let f0 = nalgebra::Vector6::from_iterator(spectrum.mean.iter().copied());
-        for i in 0..6 {
-            assert_close(
-                "static balance",
-                total[i],
-                f0[i],
-                Tol::abs(1e-9 * f0.amax()),
-            );
-        }
-        for (k, h) in a.steady_state.harmonics.iter().enumerate().take(20) {
-            let w = h.omega_rad_s;
-            let x = nalgebra::Vector6::from_iterator(h.response.iter().copied());
-            let mut sum = -(m * Complex64::from(w * w)) * x;
-            for ((_, f), head) in forces.iter().zip(g.heads()) {
-                let t = head.transform.map(Complex64::from);
-                sum += t.transpose()
-                    * nalgebra::Vector6::from_iterator(f.harmonics[k].response.iter().copied());
-            }
-            let load = spectrum
-                .harmonics
-                .iter()
-                .find(|l| (l.omega_rad_s / w - 1.0).abs() < 1e-12)
-                .unwrap();
-            let scale = load.force.iter().map(|z| z.norm()).fold(0.0, f64::max);
-            for i in 0..6 {
-                let tol = Tol::abs(1e-8 * scale);
-                assert_close(
-                    &format!("{mode} Re balance"),
-                    sum[i].re,
-                    load.force[i].re,
-                    tol,
-                );
-                assert_close(
-                    &format!("{mode} Im balance"),
-                    sum[i].im,
-                    load.force[i].im,
-                    tol,
-                );
-            }
-        }
+        assert_cap_balance(mode, &p, &a, 20);
     }
 }
 
