@@ -403,11 +403,16 @@ fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
         let slider: HtmlInputElement = el(doc, "input", "slider").dyn_into().expect("input");
         slider.set_type("range");
         slider.set_id("g-slider");
-        sync_slider(app, &slider);
         let _ = slider.set_attribute("data-path", &field.path);
         let _ = slider.set_attribute("data-action", "slide");
         let _ = slider.set_attribute("aria-label", "Soil shear modulus G (slider)");
         let _ = row.append_child(&slider);
+        // Its scale in words for the eye; the slider itself tells a screen reader its value.
+        let ticks = el(doc, "div", "slider-ticks");
+        ticks.set_id("g-slider-ticks");
+        let _ = ticks.set_attribute("aria-hidden", "true");
+        sync_slider(app, &slider, Some(ticks.clone()));
+        let _ = row.append_child(&ticks);
     }
     if let Some(help) = field.help {
         let _ = row.append_child(&help_line(doc, &input, &field.path, help));
@@ -426,24 +431,16 @@ fn help_line(doc: &Document, owner: &Element, path: &str, help: &str) -> Element
     p
 }
 
-/// Put the G slider where the typed G is (issue 18, point 3: typing 25 MPa left the thumb near
-/// 49, and one arrow key then replaced 25 by 48.86). The slider spans the sweep's range in 400
-/// steps, widened to take a G typed outside it, with its grid laid through the current G so
-/// that an arrow key moves G by exactly one step from the value typed.
-fn sync_slider(app: &App, slider: &HtmlInputElement) {
-    let (lo, hi) = app.view.sweep_range_pa;
-    let step = (hi - lo) / 400.0;
-    let g = app
-        .shear_modulus_pa()
-        .filter(|g| g.is_finite())
-        .unwrap_or(lo);
-    let min = g - ((g - lo) / step).ceil().max(0.0) * step;
+/// Put the G slider where the typed G is, on its scale ([`crate::views::slider::g_slider`]), and
+/// its tick labels under it.
+fn sync_slider(app: &App, slider: &HtmlInputElement, ticks: Option<Element>) {
+    let s = crate::views::slider::g_slider(app);
     // Only what changed (`set_attr`): during a drag the value is the slider's own already.
     let (min, max, step, value) = (
-        min.to_string(),
-        hi.max(g).to_string(),
-        step.to_string(),
-        g.to_string(),
+        s.min.to_string(),
+        s.max.to_string(),
+        s.step.to_string(),
+        s.value.to_string(),
     );
     if slider.min() != min {
         slider.set_min(&min);
@@ -456,6 +453,23 @@ fn sync_slider(app: &App, slider: &HtmlInputElement) {
     }
     if slider.value() != value {
         slider.set_value(&value);
+    }
+    if let Some(ticks) = ticks {
+        let labels = crate::views::slider::g_slider_ticks(app);
+        let text: Vec<&str> = labels.iter().map(|(_, t)| t.as_str()).collect();
+        let text = text.join(" ");
+        // Rebuilt only when the labels change (a G move inside the range keeps them).
+        if ticks.get_attribute("data-labels").as_deref() != Some(text.as_str()) {
+            let _ = ticks.set_attribute("data-labels", &text);
+            ticks.set_text_content(None);
+            let doc = document();
+            for (at, label) in labels {
+                let span = el(&doc, "span", "");
+                span.set_text_content(Some(&label));
+                let _ = span.set_attribute("style", &format!("left: {:.2}%", at * 100.0));
+                let _ = ticks.append_child(&span);
+            }
+        }
     }
 }
 
@@ -695,7 +709,7 @@ pub(super) fn render_problems(app: &App, shown: &mut ProblemsShown) {
         set_text(&span, app.dof_problem.as_deref());
     }
     if let Some(slider) = by_id("g-slider").and_then(|e| e.dyn_into::<HtmlInputElement>().ok()) {
-        sync_slider(app, &slider);
+        sync_slider(app, &slider, by_id("g-slider-ticks"));
     }
     if let Some(p) = by_id("block-derived") {
         set_text(&p, crate::views::block_readout(app).as_deref());

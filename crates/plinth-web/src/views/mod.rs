@@ -6,6 +6,7 @@ mod export;
 mod motion;
 pub mod scene;
 pub mod sections;
+pub mod slider;
 #[cfg(test)]
 mod tests;
 

@@ -19,6 +19,7 @@ use plinth_solver::tolerance::{assert_close, Tol};
 
 mod charts;
 mod scene;
+mod slider;
 mod tables;
 
 /// A value printed with `digits` significant digits is within half a unit of its last digit:
