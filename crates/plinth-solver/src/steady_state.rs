@@ -216,6 +216,24 @@ pub fn steady_state_linear(
     )
 }
 
+/// The longest default window of a quasi-periodic response, in periods of its slowest component:
+/// a beat longer than that is described in part (the warning says so). An engineering choice of
+/// cost: the statistics over a window are direct sums over a grid that grows with it (BENCHMARKS.md,
+/// "Machines").
+pub const MAX_BEAT_WINDOW_PERIODS: f64 = 1000.0;
+
+/// The beat period `2π / Δω` (s) of the two closest distinct component fundamentals (sorted, each
+/// once), the slowest beat of the loads' components (docs/theory.md §Beat); `None` for fewer
+/// than two.
+pub fn beat_period_s(fundamentals: &[f64]) -> Option<f64> {
+    let gap = fundamentals
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|g| *g > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    (gap.is_finite()).then(|| TAU / gap)
+}
+
 /// The common period of a load spectrum (see [`CommonPeriod`]) and a warning when quasi-periodic.
 pub fn common_period(
     spectrum: &LoadSpectrum,
@@ -258,7 +276,11 @@ pub fn common_period(
             None,
         ),
         None => {
-            let window = options.window_s.unwrap_or(20.0 * longest_s);
+            let beat_period_s = beat_period_s(&fundamentals);
+            let window = options.window_s.unwrap_or_else(|| {
+                let beat = beat_period_s.map_or(0.0, |b| b + longest_s);
+                (20.0 * longest_s).max(beat.min(MAX_BEAT_WINDOW_PERIODS * longest_s))
+            });
             (
                 CommonPeriod {
                     period_s: window,
@@ -272,6 +294,7 @@ pub fn common_period(
                     common_period_too_long: commensurate.is_some(),
                     window_s: window,
                     window_given: options.window_s.is_some(),
+                    beat_period_s,
                 }),
             )
         }

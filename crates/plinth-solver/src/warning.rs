@@ -52,8 +52,11 @@ pub enum Warning {
         common_period_too_long: bool,
         /// The window (s).
         window_s: f64,
-        /// Whether the window was given (else 20 times the longest period).
+        /// Whether the window was given (else 20 times the longest period, or a beat and a
+        /// period when longer).
         window_given: bool,
+        /// The slowest beat of the components' fundamentals (s), when two differ.
+        beat_period_s: Option<f64>,
     },
     /// The static solve `K A0 = F0` is ill-conditioned.
     IllConditionedStatic {
@@ -205,6 +208,7 @@ impl fmt::Display for Warning {
                 common_period_too_long,
                 window_s,
                 window_given,
+                beat_period_s,
             } => {
                 if *common_period_too_long {
                     write!(
@@ -218,16 +222,25 @@ impl fmt::Display for Warning {
                         short(*commensurate_rel_tol)
                     )?;
                 }
-                write!(
-                    f,
-                    "; it is described over a window of {} s{}",
-                    short(*window_s),
-                    if *window_given {
-                        ""
-                    } else {
-                        " (20 times the longest component period; set a window to change it)"
-                    }
-                )
+                write!(f, "; it is described over a window of {} s", short(*window_s))?;
+                match beat_period_s {
+                    Some(b) if *window_s >= *b => write!(
+                        f,
+                        ", which holds a whole beat of the loads ({} s): the amplitudes are the beat envelope, the largest over the beat",
+                        short(*b)
+                    ),
+                    Some(b) => write!(
+                        f,
+                        ", shorter than the loads' beat ({} s): the amplitudes are the largest within the window, and the beat may reach higher",
+                        short(*b)
+                    ),
+                    None => Ok(()),
+                }?;
+                if *window_given {
+                    Ok(())
+                } else {
+                    write!(f, " (set a window to change it)")
+                }
             }
             Warning::IllConditionedStatic { rcond } => write!(
                 f,

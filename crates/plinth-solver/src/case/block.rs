@@ -53,6 +53,7 @@ use crate::piles::ImpedanceMode;
 use crate::range::{in_range, scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
+use super::machines::{check_machines, law_at_machine, MachineSpec};
 use serde::{Deserialize, Serialize};
 
 /// A block-on-soil case (seed Eqs. 1–5, Appendix 1); see the module doc for the JSON form.
@@ -82,6 +83,9 @@ pub struct BlockCase {
     /// Extra output points.
     #[serde(default)]
     pub points: Vec<PointSpec>,
+    /// The machines whose speed loads follow ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<MachineSpec>,
 }
 
 /// A machine unit.
@@ -199,6 +203,9 @@ pub struct LoadSpec {
     pub direction: LoadDirection,
     /// Its time law (N or N·m).
     pub law: LawSpec,
+    /// The machine whose speed its law follows ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub machine: Option<String>,
 }
 
 /// An extra output point.
@@ -314,6 +321,9 @@ fn block_inputs(c: &BlockParts<'_>) -> Inputs {
     for (i, p) in c.points.iter().enumerate() {
         inputs.push_all(&format!("points[{i}].position"), &p.position);
     }
+    for (i, m) in c.machines.iter().enumerate() {
+        inputs.push(format!("machines[{i}].speed_rpm"), m.speed_rpm);
+    }
     inputs
 }
 
@@ -339,6 +349,7 @@ pub(crate) struct BlockParts<'a> {
     pub neglect_products_of_inertia: bool,
     pub loads: &'a [LoadSpec],
     pub points: &'a [PointSpec],
+    pub machines: &'a [MachineSpec],
 }
 
 impl BlockCase {
@@ -352,6 +363,7 @@ impl BlockCase {
             neglect_products_of_inertia: self.neglect_products_of_inertia,
             loads: &self.loads,
             points: &self.points,
+            machines: &self.machines,
         })
     }
 }
@@ -480,8 +492,9 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                 .unwrap_or_default();
             format!("{d} at {label}")
         });
-        match l.law.to_time_law(&format!("{f}.law")) {
-            Ok(law) => {
+        match law_at_machine(&l.law, l.machine.as_deref(), c.machines, &f) {
+            Ok(None) => {}
+            Ok(Some(law)) => {
                 if let Some(point_m) = point {
                     loads.push(PlacedLoad {
                         name,
@@ -495,6 +508,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         }
     }
 
+    check_machines(c.machines, &mut problems);
     let mut points = Vec::with_capacity(c.points.len());
     for (i, p) in c.points.iter().enumerate() {
         let f = format!("points[{i}]");

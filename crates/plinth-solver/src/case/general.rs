@@ -43,6 +43,9 @@ pub struct GeneralCase {
     pub stiffness: Vec<Vec<f64>>,
     /// Load components.
     pub loads: Vec<GeneralLoad>,
+    /// The machines whose speed loads follow ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<super::machines::MachineSpec>,
 }
 
 /// One load component of a general case.
@@ -56,6 +59,9 @@ pub struct GeneralLoad {
     pub name: Option<String>,
     /// Time law (N for a translation, N·m for a rotation).
     pub law: LawSpec,
+    /// The machine whose speed its law follows ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub machine: Option<String>,
 }
 
 fn matrix(
@@ -160,8 +166,15 @@ impl GeneralCase {
                     ),
                 ));
             }
-            match load.law.to_time_law(&format!("loads[{i}].law")) {
-                Ok(law) => {
+            let law = super::machines::law_at_machine(
+                &load.law,
+                load.machine.as_deref(),
+                &self.machines,
+                &format!("loads[{i}]"),
+            );
+            match law {
+                Ok(None) => {}
+                Ok(Some(law)) => {
                     if let Some(d) = dof {
                         let mut pattern = DVector::zeros(n);
                         pattern[d] = 1.0;
@@ -175,6 +188,7 @@ impl GeneralCase {
                 Err(p) => problems.extend(p),
             }
         }
+        super::machines::check_machines(&self.machines, &mut problems);
         crate::limits::check_counts(
             self.loads.len(),
             loads.iter().map(|l| &l.law),
@@ -196,6 +210,9 @@ impl GeneralCase {
         }
         for (i, l) in self.loads.iter().enumerate() {
             l.law.inputs(&format!("loads[{i}].law"), &mut inputs);
+        }
+        for (i, m) in self.machines.iter().enumerate() {
+            inputs.push(format!("machines[{i}].speed_rpm"), m.speed_rpm);
         }
         // Entries finite one by one may still be too large or too small for the solves
         // (crate::range): each matrix's scale is checked here.

@@ -89,6 +89,19 @@ pub struct HarmonicSpec {
     /// Unit of `cos`, `sin` and `amplitude` (default SI).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unit: Option<ValueUnit>,
+    /// Frequency as a multiple of the load's machine's running speed (1 for 1×, 0.5, 2, …), > 0;
+    /// only for a load that names a machine, instead of `omega_rad_s`/`freq_hz`
+    /// ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub order: Option<f64>,
+    /// Unbalance m·e (kg·m), ≥ 0: the amplitude is `m·e·Ω²` at the machine's running speed Ω
+    /// (rad/s); only for a load that names a machine, instead of `amplitude` or `cos`/`sin`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unbalance_kg_m: Option<f64>,
+    /// The speed (rpm) at which `amplitude` or `cos`/`sin` are given, > 0: they scale with
+    /// `(speed / rated_speed_rpm)²`; only for a load that names a machine.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rated_speed_rpm: Option<f64>,
 }
 
 /// A table sampled uniformly over one period; see the module doc for the closing-row rule.
@@ -177,6 +190,9 @@ impl LawSpec {
                         ("sin", t.sin),
                         ("amplitude", t.amplitude),
                         ("phase_rad", t.phase_rad),
+                        ("order", t.order),
+                        ("unbalance_kg_m", t.unbalance_kg_m),
+                        ("rated_speed_rpm", t.rated_speed_rpm),
                     ] {
                         inputs.push_opt(format!("{f}.{k}"), v);
                     }
@@ -238,6 +254,19 @@ impl LawSpec {
 impl HarmonicSpec {
     fn to_term(&self, field: &str, problems: &mut Vec<InputProblem>) -> Option<HarmonicTerm> {
         let before = problems.len();
+        // Left by super::machines only for a load without a running machine.
+        for (key, v) in [
+            ("order", self.order),
+            ("unbalance_kg_m", self.unbalance_kg_m),
+            ("rated_speed_rpm", self.rated_speed_rpm),
+        ] {
+            if v.is_some() {
+                problems.push(InputProblem::new(
+                    format!("{field}.{key}"),
+                    "follows a machine's speed: the load must name its machine (`machine`)",
+                ));
+            }
+        }
         let scale = self.unit.unwrap_or(ValueUnit::Si).to_si();
         let omega = match (self.omega_rad_s, self.freq_hz) {
             (Some(w), None) => {

@@ -9,6 +9,7 @@ pub mod block_derived;
 pub mod entries;
 pub mod general;
 pub mod law;
+pub mod machines;
 pub mod messages;
 pub mod path;
 pub mod piles;

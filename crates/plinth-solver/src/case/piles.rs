@@ -82,6 +82,9 @@ pub struct PileCase {
     pub points: Vec<PointSpec>,
     /// The piles.
     pub piles: PilesSpec,
+    /// The machines whose speed loads follow ([`super::machines`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<super::machines::MachineSpec>,
 }
 
 /// Pile properties; in `properties` the defaults, in `layout[i]` overrides.
@@ -547,6 +550,7 @@ impl PileCase {
             neglect_products_of_inertia: self.neglect_products_of_inertia,
             loads: &self.loads,
             points: &self.points,
+            machines: &self.machines,
         }) {
             Ok(v) => Some(v),
             Err(p) => {
