@@ -37,6 +37,7 @@ pub mod report;
 pub mod rigid;
 pub mod signal;
 pub mod soil;
+pub mod speed;
 pub mod stability;
 pub mod steady_state;
 pub mod sweep;

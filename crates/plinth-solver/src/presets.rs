@@ -27,6 +27,11 @@ const PRESETS: &[(&str, &str, &str)] = &[
         "Seed paper: engine on a 1.5 m block on four piles",
         include_str!("../presets/paper-piles.json"),
     ),
+    (
+        "two-machines",
+        "Illustrative: a fan and a compressor at their own speeds on one block on soil",
+        include_str!("../presets/two-machines.json"),
+    ),
 ];
 
 /// Names of the built-in cases.
@@ -96,7 +101,10 @@ mod tests {
                     "{name}: `{word}` is not in its description"
                 );
             }
-            assert!(title.starts_with("Seed paper"), "{name}: {title}");
+            assert!(
+                title.starts_with("Seed paper") || title.starts_with("Illustrative"),
+                "{name}: {title}"
+            );
             titles.push(title);
         }
         titles.sort_unstable();

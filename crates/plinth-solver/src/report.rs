@@ -65,6 +65,10 @@ pub struct Report {
     /// Kind-specific sections.
     #[serde(flatten)]
     pub sections: Sections,
+    /// Each machine's Campbell diagram: its load orders and their crossings with the natural
+    /// frequencies (absent without machines).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub campbell: Vec<crate::speed::Campbell>,
 }
 
 /// One output point's amplitudes.
@@ -685,5 +689,13 @@ pub fn report(
         },
         verification: verification.map(VerificationReport::of),
         sections: sections(assembled, &a.steady_state),
+        campbell: crate::speed::campbell(
+            case,
+            &a.modes
+                .iter()
+                .flatten()
+                .map(|m| m.freq_hz)
+                .collect::<Vec<_>>(),
+        ),
     }
 }

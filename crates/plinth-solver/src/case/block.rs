@@ -45,6 +45,7 @@
 //! position `plinth report` shows under `mass_properties`.
 
 use super::law::{check_format_version, LawSpec};
+use super::machines::{check_machines, law_at_machine, MachineSpec};
 use crate::block::{BlockGeometry, BlockModel, LoadDirection, SoilInertiaAxes, SoilModel};
 use crate::error::InputProblem;
 use crate::load::TimeLaw;
@@ -53,7 +54,6 @@ use crate::piles::ImpedanceMode;
 use crate::range::{in_range, scale_in_range, Inputs, OutOfRange, Quantity};
 use crate::soil::Soil;
 use nalgebra::{Matrix3, Vector3};
-use super::machines::{check_machines, law_at_machine, MachineSpec};
 use serde::{Deserialize, Serialize};
 
 /// A block-on-soil case (seed Eqs. 1–5, Appendix 1); see the module doc for the JSON form.

@@ -146,7 +146,12 @@ fn rewrite(law: &LawSpec, rpm: f64, field: &str, problems: &mut Vec<InputProblem
 }
 
 /// One harmonic term in its plain form at `rpm`.
-fn term_at(h: &HarmonicSpec, rpm: f64, field: &str, problems: &mut Vec<InputProblem>) -> HarmonicSpec {
+fn term_at(
+    h: &HarmonicSpec,
+    rpm: f64,
+    field: &str,
+    problems: &mut Vec<InputProblem>,
+) -> HarmonicSpec {
     let mut out = h.clone();
     let omega = omega_of_rpm(rpm);
     if let Some(order) = h.order {
@@ -208,7 +213,10 @@ fn term_at(h: &HarmonicSpec, rpm: f64, field: &str, problems: &mut Vec<InputProb
 /// The orders (multiples of the running speed) of the harmonics a machine's loads carry: every
 /// harmonic term's `order`, and for a crank-angle table of period P degrees its first
 /// [`TABLE_ORDERS`] harmonics `k · 360 / P` (docs/theory.md §Campbell), sorted, each once.
-pub fn load_orders<'a>(machine: &str, loads: impl Iterator<Item = (Option<&'a str>, &'a LawSpec)>) -> Vec<f64> {
+pub fn load_orders<'a>(
+    machine: &str,
+    loads: impl Iterator<Item = (Option<&'a str>, &'a LawSpec)>,
+) -> Vec<f64> {
     let mut orders = Vec::new();
     for (m, law) in loads {
         if m != Some(machine) {

@@ -222,7 +222,7 @@ pub fn positional_object(doc: &Value) -> Option<InputProblem> {
 
 /// Whether the schema's `pattern` is an object: fields below it, no list items.
 fn is_object(pattern: &str) -> bool {
-    let fields = || schema::FIELDS.iter().map(|f| f.path);
+    let fields = || crate::case::schema_machines::fields().map(|f| f.path);
     let dotted = format!("{pattern}.");
     let listed = format!("{pattern}[]");
     fields().any(|p| p.starts_with(&dotted)) && !fields().any(|p| p.starts_with(&listed))
@@ -347,7 +347,7 @@ fn hold(path: &str, expected: &str) -> String {
 pub fn must_hold(path: &str) -> Option<String> {
     let f = schema::field(path)?;
     let listed = format!("{}[]", f.path);
-    let item = schema::FIELDS.iter().find(|e| e.path == listed);
+    let item = crate::case::schema_machines::fields().find(|e| e.path == listed);
     Some(match f.kind {
         Kind::Number(Quantity::Count) => format!("a whole number{}", bounds_words(f.bounds)),
         Kind::Number(q) => {
@@ -375,8 +375,7 @@ pub fn must_hold(path: &str) -> Option<String> {
             s
         }
         Kind::Group => match item.map(|i| ((), i.kind)) {
-            None if schema::FIELDS
-                .iter()
+            None if crate::case::schema_machines::fields()
                 .any(|e| e.path == format!("{listed}[]")) =>
             {
                 "a matrix: a list of rows, each a list of numbers".into()

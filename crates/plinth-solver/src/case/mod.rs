@@ -14,6 +14,7 @@ pub mod messages;
 pub mod path;
 pub mod piles;
 pub mod schema;
+pub mod schema_machines;
 
 use crate::error::InputProblem;
 use serde::{Deserialize, Serialize};

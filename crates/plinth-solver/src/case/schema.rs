@@ -13,6 +13,7 @@
 //! data (the page's wasm carries them as they are).
 
 use super::path;
+use super::schema_machines::fields;
 
 /// The physical dimension of a number, in SI.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -122,9 +123,9 @@ impl Bounds {
 }
 
 /// `v > 0`.
-const POSITIVE: Bounds = Bounds::new(Some((0.0, false)), None);
+pub(super) const POSITIVE: Bounds = Bounds::new(Some((0.0, false)), None);
 /// `v ≥ 0`.
-const NON_NEGATIVE: Bounds = Bounds::new(Some((0.0, true)), None);
+pub(super) const NON_NEGATIVE: Bounds = Bounds::new(Some((0.0, true)), None);
 /// `v ≥ 1` (a count of piles).
 const AT_LEAST_ONE: Bounds = Bounds::new(Some((1.0, true)), None);
 /// Soil Poisson's ratio: `0 ≤ ν < 0.5` (seed Table A1.1 needs 1 − ν > 0 and 7 − 8ν > 0).
@@ -190,7 +191,7 @@ impl FieldSchema {
 /// for a field the case format does not have (or a malformed path).
 pub fn field(path: &str) -> Option<&'static FieldSchema> {
     let pattern = path::pattern(path)?;
-    FIELDS.iter().find(|f| f.path == pattern)
+    fields().find(|f| f.path == pattern)
 }
 
 const fn entry(path: &'static str, label: &'static str, kind: Kind) -> FieldSchema {
@@ -203,7 +204,7 @@ const fn entry(path: &'static str, label: &'static str, kind: Kind) -> FieldSche
     }
 }
 
-const fn group(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn group(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Group)
 }
 
@@ -218,7 +219,7 @@ const fn num(path: &'static str, label: &'static str, quantity: Quantity) -> Fie
     entry(path, label, Kind::Number(quantity))
 }
 
-const fn bounded(
+pub(super) const fn bounded(
     path: &'static str,
     label: &'static str,
     quantity: Quantity,
@@ -230,11 +231,11 @@ const fn bounded(
     }
 }
 
-const fn text(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn text(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Text)
 }
 
-const fn flag(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn flag(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Bool)
 }
 
@@ -517,8 +518,7 @@ mod tests {
 
     /// The entry of a pattern.
     fn at(pattern: &str) -> &'static FieldSchema {
-        FIELDS
-            .iter()
+        fields()
             .find(|f| f.path == pattern)
             .unwrap_or_else(|| panic!("no schema entry `{pattern}`"))
     }
@@ -573,13 +573,12 @@ mod tests {
                 seen.insert(entry.path);
             }
         }
-        let missed: Vec<&str> = FIELDS
-            .iter()
+        let missed: Vec<&str> = fields()
             .map(|f| f.path)
             .filter(|p| !seen.contains(p))
             .collect();
         assert!(missed.is_empty(), "entries no case has: {missed:?}");
-        assert_eq!(seen.len(), FIELDS.len(), "each pattern once");
+        assert_eq!(seen.len(), fields().count(), "each pattern once");
     }
 
     /// Checks that the choices at `pattern` are exactly the JSON values of `all`, every variant of
@@ -722,7 +721,7 @@ mod tests {
         assert_eq!(kinds.len(), 3);
 
         // No enumeration escapes these checks.
-        for f in FIELDS.iter().filter(|f| matches!(f.kind, Kind::Choice(_))) {
+        for f in fields().filter(|f| matches!(f.kind, Kind::Choice(_))) {
             assert!(
                 checked.contains(&f.path),
                 "{}: check its choices here",
@@ -863,14 +862,14 @@ mod tests {
                 exercised.insert(field(&p).unwrap().path);
             }
         }
-        for f in FIELDS.iter().filter(|f| f.bounds.is_some()) {
+        for f in fields().filter(|f| f.bounds.is_some()) {
             assert!(
                 exercised.contains(f.path),
                 "{}: no case checks its bounds",
                 f.path
             );
         }
-        for f in FIELDS {
+        for f in fields() {
             assert!(
                 f.bounds.is_none() || f.quantity().is_some(),
                 "{}: bounds on a number only",
