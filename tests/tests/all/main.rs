@@ -7,6 +7,7 @@ mod block_case;
 mod block_physics;
 mod block_reference;
 mod fuzz;
+mod machines_speed;
 mod pile_case;
 mod pile_novak;
 mod pile_plane_strain;

@@ -1,0 +1,279 @@
+//! Machines and the response against speed: unbalance loads against the SDOF closed form, the speed sweep against solves at each speed, machines switched off, commensurate and incommensurate speeds (the beat envelope against a long time integration), and the Campbell crossings.
+
+use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
+use plinth_solver::case::{case_from_value, validate};
+use plinth_solver::integrate::{verify, IntegratorOptions};
+use plinth_solver::speed::{amplitudes_of, campbell, crossings, speed_sweep, speed_values};
+use plinth_solver::steady_state::PeriodKind;
+use plinth_solver::tolerance::{assert_close, Tol};
+use plinth_solver::warning::Warning;
+use serde_json::{json, Value};
+use std::f64::consts::TAU;
+
+/// SDOF of docs/theory.md §Machines' test: m = 250 kg, k = 4e6 N/m (ω_n = 126.5 rad/s, 1208 rpm).
+const M: f64 = 250.0;
+const K: f64 = 4.0e6;
+
+fn omega_n() -> f64 {
+    (K / M).sqrt()
+}
+
+/// A one-DOF general case with damping ratio `zeta`, a machine `fan` at `rpm` and an unbalance
+/// `me` (kg·m) on it.
+fn sdof_unbalance(zeta: f64, rpm: f64, me: f64) -> Value {
+    let c = 2.0 * zeta * (K * M).sqrt();
+    json!({"kind": "general", "version": 1, "name": "sdof unbalance",
+        "mass": [[M]], "damping": [[c]], "stiffness": [[K]],
+        "machines": [{"name": "fan", "speed_rpm": rpm}],
+        "loads": [{"dof": "x1", "machine": "fan",
+            "law": {"harmonics": [{"order": 1, "unbalance_kg_m": me}]}}]})
+}
+
+fn analyse(doc: &Value) -> Analysis {
+    let case = case_from_value(doc).expect("a case");
+    let valid = validate(&case).expect("valid");
+    let assembled = plinth_solver::assemble::assemble(&valid).expect("assembles");
+    analyze_assembled(&assembled.assembled, &AnalysisOptions::full()).expect("solves")
+}
+
+/// `|X| = (m·e/m) r² / √((1−r²)² + (2ζr)²)` for `m·e·Ω² cos Ωt` on `m x'' + c x' + k x`
+/// (docs/theory.md §Machines).
+fn unbalance_closed_form(me: f64, r: f64, zeta: f64) -> f64 {
+    me / M * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt()
+}
+
+fn rpm_of(omega: f64) -> f64 {
+    omega * 60.0 / TAU
+}
+
+#[test]
+fn unbalance_response_follows_the_sdof_closed_form_against_frequency_ratio() {
+    let me = 0.02;
+    for zeta in [0.02, 0.05, 0.2] {
+        for r in [0.1, 0.5, 0.9, 1.0, 1.1, 2.0, 5.0] {
+            let a = analyse(&sdof_unbalance(zeta, rpm_of(r * omega_n()), me));
+            let x = a.amplitudes.as_ref().unwrap()[0].max_abs;
+            // One 1×1 complex division and a Newton-refined maximum: round-off only.
+            assert_close(
+                &format!("zeta {zeta}, r {r}"),
+                x,
+                unbalance_closed_form(me, r, zeta),
+                Tol::rel(1e-10),
+            );
+        }
+    }
+}
+
+#[test]
+fn unbalance_amplitude_scales_with_speed_squared_at_a_fixed_frequency_ratio() {
+    // k·x/(m·e·Ω²) is the magnification D(r, ζ) whatever the speed: the force is m·e·Ω².
+    let (zeta, r, me): (f64, f64, f64) = (0.05, 0.8, 0.01);
+    let d = 1.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+    for scale in [0.25, 1.0, 4.0, 16.0] {
+        // k scaled by scale², c by scale: ω_n ∝ scale at the same ζ, so the speed r·ω_n is too.
+        let k = K * scale * scale;
+        let wn = (k / M).sqrt();
+        let mut doc = sdof_unbalance(zeta, rpm_of(r * wn), me);
+        doc["stiffness"] = json!([[k]]);
+        doc["damping"] = json!([[2.0 * zeta * (k * M).sqrt()]]);
+        let x = analyse(&doc).amplitudes.unwrap()[0].max_abs;
+        let omega = r * wn;
+        assert_close(
+            &format!("scale {scale}"),
+            k * x / (me * omega * omega),
+            d,
+            Tol::rel(1e-10),
+        );
+    }
+}
+
+#[test]
+fn the_unbalance_peak_is_at_omega_n_over_the_root_of_one_minus_two_zeta_squared() {
+    // d|X|/dr = 0 at r = 1/√(1 − 2ζ²) (docs/theory.md §Machines): the solve there exceeds the
+    // solves 0.1 % to either side.
+    for zeta in [0.05_f64, 0.1, 0.3] {
+        let peak = 1.0 / (1.0 - 2.0 * zeta * zeta).sqrt();
+        let at = |r: f64| {
+            analyse(&sdof_unbalance(zeta, rpm_of(r * omega_n()), 1.0)).amplitudes.unwrap()[0]
+                .max_abs
+        };
+        let (below, top, above) = (at(peak * 0.999), at(peak), at(peak * 1.001));
+        assert!(top > below && top > above, "zeta {zeta}: {below} {top} {above}");
+        assert_close(
+            &format!("zeta {zeta}: peak"),
+            top,
+            unbalance_closed_form(1.0, peak, zeta),
+            Tol::rel(1e-10),
+        );
+    }
+}
+
+#[test]
+fn a_speed_sweep_point_equals_the_solve_at_that_speed() {
+    let doc = plinth_tests::cases::preset_json("two-machines");
+    let speeds = [300.0, 1052.9793, 1480.0, 2000.0];
+    let points = speed_sweep(&doc, 0, &speeds).unwrap();
+    for p in points {
+        let mut at = doc.clone();
+        at["machines"][0]["speed_rpm"] = json!(p.speed_rpm);
+        let expected = amplitudes_of(&analyse(&at));
+        let got = p.outcome.expect("solved");
+        assert_eq!(got.len(), expected.len());
+        // The same case solved the same way: equal to round-off (the sweep's analysis skips the
+        // eigen-analysis, which does not touch the steady state).
+        for (g, e) in got.iter().zip(&expected) {
+            let what = format!("{} rpm, {:?} {}", p.speed_rpm, g.point, g.dof);
+            assert_close(&what, g.max_abs, e.max_abs, Tol::rel(1e-12));
+            assert_close(&what, g.half_peak_to_peak, e.half_peak_to_peak, Tol::rel(1e-12));
+            assert_close(&what, g.velocity_max_abs, e.velocity_max_abs, Tol::rel(1e-12));
+        }
+    }
+}
+
+#[test]
+fn the_speed_plan_is_uniform_plus_points_around_every_crossing() {
+    let v = speed_values(100.0, 1500.0, 200, &[10.0], &[1.0, 2.0]);
+    assert!(v.windows(2).all(|w| w[0] < w[1]));
+    assert!(v.len() >= 200);
+    assert_eq!(v[0], 100.0);
+    assert_eq!(*v.last().unwrap(), 1500.0);
+    // The crossings 600 rpm (1×) and 300 rpm (2×) are in the plan, with points 0.5 % apart.
+    for c in [300.0, 600.0] {
+        assert!(v.iter().any(|s| (s - c).abs() < 1e-9), "{c}");
+        assert!(v.iter().any(|s| (s - c * 1.005).abs() < 1e-9), "{c}");
+    }
+}
+
+#[test]
+fn campbell_crossings_are_where_order_times_speed_meets_a_natural_frequency() {
+    let doc = sdof_unbalance(0.05, 1000.0, 0.01);
+    let case = case_from_value(&doc).unwrap();
+    let fn_hz = omega_n() / TAU;
+    let diagrams = campbell(&case, &[fn_hz]);
+    assert_eq!(diagrams.len(), 1);
+    let d = &diagrams[0];
+    assert_eq!(d.orders, vec![1.0]);
+    assert_eq!((d.from_rpm, d.to_rpm), (100.0, 1500.0));
+    assert_eq!(d.crossings.len(), 1);
+    // 1 × speed/60 = f_n at 60 f_n = 1207.9 rpm.
+    assert_close("crossing", d.crossings[0].speed_rpm, 60.0 * fn_hz, Tol::rel(1e-15));
+    // An order of 0.5 meets it at twice that speed, outside the range; 2× at half, inside.
+    assert!(crossings(100.0, 1500.0, &[fn_hz], &[0.5]).is_empty());
+    assert_eq!(crossings(100.0, 1500.0, &[fn_hz], &[2.0]).len(), 1);
+}
+
+/// The two-machines preset with both machines' loads on the same DOF, at speeds `a` and `b`.
+fn two_speeds(a: f64, b: f64) -> Value {
+    json!({"kind": "general", "version": 1, "name": "two machines",
+        "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
+        "machines": [{"name": "a", "speed_rpm": a}, {"name": "b", "speed_rpm": b}],
+        "loads": [
+            {"dof": "x1", "machine": "a", "law": {"harmonics": [{"order": 1, "amplitude": 1000, "rated_speed_rpm": 1000}]}},
+            {"dof": "x1", "machine": "b", "law": {"harmonics": [{"order": 1, "amplitude": 600, "rated_speed_rpm": 1000}]}}
+        ]})
+}
+
+#[test]
+fn two_machines_at_commensurate_speeds_equal_the_common_period_solve() {
+    let a = analyse(&two_speeds(1000.0, 1500.0));
+    // The same loads at fixed frequencies: 1000/60 and 1500/60 Hz, 1000 N and 600·1.5² N.
+    let plain = json!({"kind": "general", "version": 1, "name": "fixed",
+        "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
+        "loads": [
+            {"dof": "x1", "law": {"harmonics": [{"freq_hz": 1000.0 / 60.0, "amplitude": 1000}]}},
+            {"dof": "x1", "law": {"harmonics": [{"freq_hz": 25.0, "amplitude": 1350}]}}
+        ]});
+    let b = analyse(&plain);
+    assert_eq!(a.steady_state.period.kind, PeriodKind::Periodic);
+    // Common period: 60/1000 and 60/1500 s have the common multiple 0.12 s.
+    assert_close("period", a.steady_state.period.period_s, 0.12, Tol::rel(1e-12));
+    let (x, y) = (&a.amplitudes.unwrap()[0], &b.amplitudes.unwrap()[0]);
+    assert_close("max |x|", x.max_abs, y.max_abs, Tol::rel(1e-12));
+    assert_close("rms", x.rms, y.rms, Tol::rel(1e-12));
+}
+
+#[test]
+fn a_machine_switched_off_equals_the_case_without_its_loads() {
+    let mut off = plinth_tests::cases::preset_json("two-machines");
+    off["machines"][1]["running"] = json!(false);
+    let mut without = plinth_tests::cases::preset_json("two-machines");
+    without["loads"].as_array_mut().unwrap().retain(|l| l["machine"] != "compressor");
+    let (a, b) = (analyse(&off), analyse(&without));
+    let (a, b) = (amplitudes_of(&a), amplitudes_of(&b));
+    assert_eq!(a, b);
+    // And it does change the response: the compressor's loads are gone.
+    let on = amplitudes_of(&analyse(&plinth_tests::cases::preset_json("two-machines")));
+    assert_ne!(on, a);
+}
+
+#[test]
+fn a_load_naming_an_unknown_machine_is_an_error_naming_its_field() {
+    let mut doc = sdof_unbalance(0.05, 1000.0, 0.01);
+    doc["loads"][0]["machine"] = json!("pump");
+    let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].field, "loads[0].machine");
+    assert_eq!(problems[0].message, "no machine is named \"pump\" (machines: fan)");
+    // An order without a machine names the order.
+    doc["loads"][0].as_object_mut().unwrap().remove("machine");
+    let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
+    assert!(problems.iter().any(|p| p.field == "loads[0].law.harmonics[0].order"), "{problems:?}");
+}
+
+#[test]
+fn a_crank_angle_table_follows_its_machine_speed() {
+    let table = |speed: Option<f64>| {
+        let mut t = json!({"period_deg": 90, "step_deg": 30, "values": [100, -50, 20]});
+        if let Some(s) = speed {
+            t["speed_rpm"] = json!(s);
+        }
+        json!({"table": t})
+    };
+    let mut by_machine = sdof_unbalance(0.05, 1200.0, 0.0);
+    by_machine["loads"][0]["law"] = table(None);
+    let mut given = sdof_unbalance(0.05, 1200.0, 0.0);
+    given["loads"][0] = json!({"dof": "x1", "law": table(Some(1200.0))});
+    let (a, b) = (analyse(&by_machine), analyse(&given));
+    assert_eq!(a.amplitudes, b.amplitudes);
+    // A table that names the speed too is told the machine sets it.
+    by_machine["loads"][0]["law"] = table(Some(1200.0));
+    let problems = validate(&case_from_value(&by_machine).unwrap()).unwrap_err();
+    assert_eq!(problems[0].field, "loads[0].law.table.speed_rpm");
+}
+
+#[test]
+fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() {
+    // 1000 and 1000·(1 + 0.01·√2) rpm: no ratio p/q with q ≤ 10 000 within 1e-9, a beat of
+    // 60/14.14 = 4.24 s, longer than 20 periods of the slower machine (1.2 s).
+    let b = 1000.0 * (1.0 + 0.01 * 2f64.sqrt());
+    let doc = two_speeds(1000.0, b);
+    let case = case_from_value(&doc).unwrap();
+    let assembled = plinth_solver::assemble::assemble(&validate(&case).unwrap()).unwrap();
+    let a = analyze_assembled(&assembled.assembled, &AnalysisOptions::full()).unwrap();
+    let ss = &a.steady_state;
+    assert_eq!(ss.period.kind, PeriodKind::QuasiPeriodic);
+    let beat = 60.0 / (b - 1000.0);
+    let Some(Warning::QuasiPeriodic { beat_period_s: Some(got), window_s, .. }) =
+        a.warnings.iter().find(|w| matches!(w, Warning::QuasiPeriodic { .. }))
+    else {
+        panic!("no quasi-periodic warning: {:?}", a.warnings)
+    };
+    assert_close("beat period", *got, beat, Tol::rel(1e-9));
+    assert!(*window_s >= beat, "window {window_s} s, beat {beat} s");
+    // Over a whole beat the largest |x| is the sum of the two harmonics' amplitudes, less the
+    // carrier's misalignment at the envelope's top (relative (Δω·π/2ω)²/8 ≈ 6e-5).
+    let sum: f64 = ss.harmonics.iter().map(|h| h.response[0].norm()).sum();
+    let envelope = a.amplitudes.as_ref().unwrap()[0].max_abs;
+    assert!(envelope <= sum * (1.0 + 1e-12));
+    assert_close("envelope against |X1| + |X2|", envelope, sum, Tol::rel(1e-4));
+    // A time integration from rest (to the transients' decay), then over the window at 60 000
+    // points: its largest |x| is the envelope, short by at most the sampling's 1 − cos(ωh/2)
+    // (h = window / 60 000, ω ≈ 106 rad/s: 1.4e-5) and the integration's error (its tolerance
+    // 1e-11; the difference is checked below).
+    let mut options = IntegratorOptions::standard();
+    options.compare_points = 60_000;
+    let v = verify(&a.system, &assembled.assembled.loads, ss, &options).expect("integrates");
+    assert!(v.max_rel_difference < 1e-6, "{}", v.max_rel_difference);
+    let integrated = v.integrated.values[0].iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    assert_close("integrated envelope", integrated, envelope, Tol::rel(5e-5));
+}
