@@ -715,6 +715,7 @@ mod tests {
             .into_iter()
             .map(|n| kind_of(&crate::case::parse_case(crate::presets::get(n).unwrap()).unwrap()))
             .collect();
+        tags.sort_by_key(Value::to_string);
         tags.dedup();
         assert_eq!(tags.len(), 3, "a preset of each kind: {tags:?}");
         assert!(tags.iter().all(|t| kinds.iter().any(|c| t == c.value)));
