@@ -2,11 +2,11 @@
 //!
 //! The speed sweep is [`crate::sweep::sweep`] over `machines[i].speed_rpm`: each speed is the
 //! case re-read at that speed, so a crank-angle table, the orders and the unbalance amplitudes
-//! (∝ speed², docs/theory.md §Machines) all follow, and frequency-dependent soil or piles are
+//! (∝ speed², docs/theory.md §11.1) all follow, and frequency-dependent soil or piles are
 //! evaluated at every harmonic of every speed as in any solve. Its plan ([`speed_values`]) is a
 //! uniform grid with points added near each speed where a load order meets a natural frequency.
 //!
-//! The Campbell diagram (docs/theory.md §Campbell) draws the natural frequencies against speed and
+//! The Campbell diagram (docs/theory.md §11.4) draws the natural frequencies against speed and
 //! each load order's line `f = order · speed / 60`; a crossing is where a line meets a natural
 //! frequency, at `speed = 60 · f_n / order`. The natural frequencies are the undamped modes at
 //! the current inputs: constant against speed (for frequency-dependent soil, taken at its
@@ -27,7 +27,7 @@ pub const DEFAULT_RANGE: (f64, f64) = (0.1, 1.5);
 pub const DEFAULT_SPEEDS: usize = 200;
 
 /// Points added on each side of a crossing speed, at relative steps of [`CROSSING_STEP`]: a
-/// resonance peak of damping ratio ζ is about 2ζ wide (docs/theory.md §Campbell), so steps of
+/// resonance peak of damping ratio ζ is about 2ζ wide (docs/theory.md §11.4), so steps of
 /// 0.5 % resolve ζ ≥ 2.5 % with several points.
 pub const CROSSING_POINTS: usize = 8;
 

@@ -223,7 +223,7 @@ pub fn steady_state_linear(
 pub const MAX_BEAT_WINDOW_PERIODS: f64 = 1000.0;
 
 /// The beat period `2π / Δω` (s) of the two closest distinct component fundamentals (sorted, each
-/// once), the slowest beat of the loads' components (docs/theory.md §Beat); `None` for fewer
+/// once), the slowest beat of the loads' components (docs/theory.md §11.3); `None` for fewer
 /// than two.
 pub fn beat_period_s(fundamentals: &[f64]) -> Option<f64> {
     let gap = fundamentals

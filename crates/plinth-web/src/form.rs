@@ -128,6 +128,7 @@ const TOP_LEVEL_ORDER: &[&str] = &[
     "soil",
     "piles",
     "neglect_products_of_inertia",
+    "machines",
     "loads",
     "points",
 ];

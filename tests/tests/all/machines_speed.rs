@@ -10,7 +10,7 @@ use plinth_solver::warning::Warning;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
 
-/// SDOF of docs/theory.md §Machines' test: m = 250 kg, k = 4e6 N/m (ω_n = 126.5 rad/s, 1208 rpm).
+/// The SDOF of the tests (docs/theory.md §11.2): m = 250 kg, k = 4e6 N/m (ω_n = 126.5 rad/s, 1208 rpm).
 const M: f64 = 250.0;
 const K: f64 = 4.0e6;
 
@@ -37,7 +37,7 @@ fn analyse(doc: &Value) -> Analysis {
 }
 
 /// `|X| = (m·e/m) r² / √((1−r²)² + (2ζr)²)` for `m·e·Ω² cos Ωt` on `m x'' + c x' + k x`
-/// (docs/theory.md §Machines).
+/// (docs/theory.md §11.2).
 fn unbalance_closed_form(me: f64, r: f64, zeta: f64) -> f64 {
     me / M * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt()
 }
@@ -89,16 +89,21 @@ fn unbalance_amplitude_scales_with_speed_squared_at_a_fixed_frequency_ratio() {
 
 #[test]
 fn the_unbalance_peak_is_at_omega_n_over_the_root_of_one_minus_two_zeta_squared() {
-    // d|X|/dr = 0 at r = 1/√(1 − 2ζ²) (docs/theory.md §Machines): the solve there exceeds the
+    // d|X|/dr = 0 at r = 1/√(1 − 2ζ²) (docs/theory.md §11.2): the solve there exceeds the
     // solves 0.1 % to either side.
     for zeta in [0.05_f64, 0.1, 0.3] {
         let peak = 1.0 / (1.0 - 2.0 * zeta * zeta).sqrt();
         let at = |r: f64| {
-            analyse(&sdof_unbalance(zeta, rpm_of(r * omega_n()), 1.0)).amplitudes.unwrap()[0]
+            analyse(&sdof_unbalance(zeta, rpm_of(r * omega_n()), 1.0))
+                .amplitudes
+                .unwrap()[0]
                 .max_abs
         };
         let (below, top, above) = (at(peak * 0.999), at(peak), at(peak * 1.001));
-        assert!(top > below && top > above, "zeta {zeta}: {below} {top} {above}");
+        assert!(
+            top > below && top > above,
+            "zeta {zeta}: {below} {top} {above}"
+        );
         assert_close(
             &format!("zeta {zeta}: peak"),
             top,
@@ -124,8 +129,18 @@ fn a_speed_sweep_point_equals_the_solve_at_that_speed() {
         for (g, e) in got.iter().zip(&expected) {
             let what = format!("{} rpm, {:?} {}", p.speed_rpm, g.point, g.dof);
             assert_close(&what, g.max_abs, e.max_abs, Tol::rel(1e-12));
-            assert_close(&what, g.half_peak_to_peak, e.half_peak_to_peak, Tol::rel(1e-12));
-            assert_close(&what, g.velocity_max_abs, e.velocity_max_abs, Tol::rel(1e-12));
+            assert_close(
+                &what,
+                g.half_peak_to_peak,
+                e.half_peak_to_peak,
+                Tol::rel(1e-12),
+            );
+            assert_close(
+                &what,
+                g.velocity_max_abs,
+                e.velocity_max_abs,
+                Tol::rel(1e-12),
+            );
         }
     }
 }
@@ -156,7 +171,12 @@ fn campbell_crossings_are_where_order_times_speed_meets_a_natural_frequency() {
     assert_eq!((d.from_rpm, d.to_rpm), (100.0, 1500.0));
     assert_eq!(d.crossings.len(), 1);
     // 1 × speed/60 = f_n at 60 f_n = 1207.9 rpm.
-    assert_close("crossing", d.crossings[0].speed_rpm, 60.0 * fn_hz, Tol::rel(1e-15));
+    assert_close(
+        "crossing",
+        d.crossings[0].speed_rpm,
+        60.0 * fn_hz,
+        Tol::rel(1e-15),
+    );
     // An order of 0.5 meets it at twice that speed, outside the range; 2× at half, inside.
     assert!(crossings(100.0, 1500.0, &[fn_hz], &[0.5]).is_empty());
     assert_eq!(crossings(100.0, 1500.0, &[fn_hz], &[2.0]).len(), 1);
@@ -165,12 +185,12 @@ fn campbell_crossings_are_where_order_times_speed_meets_a_natural_frequency() {
 /// The two-machines preset with both machines' loads on the same DOF, at speeds `a` and `b`.
 fn two_speeds(a: f64, b: f64) -> Value {
     json!({"kind": "general", "version": 1, "name": "two machines",
-        "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
-        "machines": [{"name": "a", "speed_rpm": a}, {"name": "b", "speed_rpm": b}],
-        "loads": [
-            {"dof": "x1", "machine": "a", "law": {"harmonics": [{"order": 1, "amplitude": 1000, "rated_speed_rpm": 1000}]}},
-            {"dof": "x1", "machine": "b", "law": {"harmonics": [{"order": 1, "amplitude": 600, "rated_speed_rpm": 1000}]}}
-        ]})
+    "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
+    "machines": [{"name": "a", "speed_rpm": a}, {"name": "b", "speed_rpm": b}],
+    "loads": [
+        {"dof": "x1", "machine": "a", "law": {"harmonics": [{"order": 1, "amplitude": 1000, "rated_speed_rpm": 1000}]}},
+        {"dof": "x1", "machine": "b", "law": {"harmonics": [{"order": 1, "amplitude": 600, "rated_speed_rpm": 1000}]}}
+    ]})
 }
 
 #[test]
@@ -178,15 +198,20 @@ fn two_machines_at_commensurate_speeds_equal_the_common_period_solve() {
     let a = analyse(&two_speeds(1000.0, 1500.0));
     // The same loads at fixed frequencies: 1000/60 and 1500/60 Hz, 1000 N and 600·1.5² N.
     let plain = json!({"kind": "general", "version": 1, "name": "fixed",
-        "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
-        "loads": [
-            {"dof": "x1", "law": {"harmonics": [{"freq_hz": 1000.0 / 60.0, "amplitude": 1000}]}},
-            {"dof": "x1", "law": {"harmonics": [{"freq_hz": 25.0, "amplitude": 1350}]}}
-        ]});
+    "mass": [[M]], "damping": [[2.0 * 0.05 * (K * M).sqrt()]], "stiffness": [[K]],
+    "loads": [
+        {"dof": "x1", "law": {"harmonics": [{"freq_hz": 1000.0 / 60.0, "amplitude": 1000}]}},
+        {"dof": "x1", "law": {"harmonics": [{"freq_hz": 25.0, "amplitude": 1350}]}}
+    ]});
     let b = analyse(&plain);
     assert_eq!(a.steady_state.period.kind, PeriodKind::Periodic);
     // Common period: 60/1000 and 60/1500 s have the common multiple 0.12 s.
-    assert_close("period", a.steady_state.period.period_s, 0.12, Tol::rel(1e-12));
+    assert_close(
+        "period",
+        a.steady_state.period.period_s,
+        0.12,
+        Tol::rel(1e-12),
+    );
     let (x, y) = (&a.amplitudes.unwrap()[0], &b.amplitudes.unwrap()[0]);
     assert_close("max |x|", x.max_abs, y.max_abs, Tol::rel(1e-12));
     assert_close("rms", x.rms, y.rms, Tol::rel(1e-12));
@@ -197,7 +222,10 @@ fn a_machine_switched_off_equals_the_case_without_its_loads() {
     let mut off = plinth_tests::cases::preset_json("two-machines");
     off["machines"][1]["running"] = json!(false);
     let mut without = plinth_tests::cases::preset_json("two-machines");
-    without["loads"].as_array_mut().unwrap().retain(|l| l["machine"] != "compressor");
+    without["loads"]
+        .as_array_mut()
+        .unwrap()
+        .retain(|l| l["machine"] != "compressor");
     let (a, b) = (analyse(&off), analyse(&without));
     let (a, b) = (amplitudes_of(&a), amplitudes_of(&b));
     assert_eq!(a, b);
@@ -213,11 +241,19 @@ fn a_load_naming_an_unknown_machine_is_an_error_naming_its_field() {
     let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
     assert_eq!(problems.len(), 1, "{problems:?}");
     assert_eq!(problems[0].field, "loads[0].machine");
-    assert_eq!(problems[0].message, "no machine is named \"pump\" (machines: fan)");
+    assert_eq!(
+        problems[0].message,
+        "no machine is named \"pump\" (machines: fan)"
+    );
     // An order without a machine names the order.
     doc["loads"][0].as_object_mut().unwrap().remove("machine");
     let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
-    assert!(problems.iter().any(|p| p.field == "loads[0].law.harmonics[0].order"), "{problems:?}");
+    assert!(
+        problems
+            .iter()
+            .any(|p| p.field == "loads[0].law.harmonics[0].order"),
+        "{problems:?}"
+    );
 }
 
 #[test]
@@ -253,8 +289,14 @@ fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() 
     let ss = &a.steady_state;
     assert_eq!(ss.period.kind, PeriodKind::QuasiPeriodic);
     let beat = 60.0 / (b - 1000.0);
-    let Some(Warning::QuasiPeriodic { beat_period_s: Some(got), window_s, .. }) =
-        a.warnings.iter().find(|w| matches!(w, Warning::QuasiPeriodic { .. }))
+    let Some(Warning::QuasiPeriodic {
+        beat_period_s: Some(got),
+        window_s,
+        ..
+    }) = a
+        .warnings
+        .iter()
+        .find(|w| matches!(w, Warning::QuasiPeriodic { .. }))
     else {
         panic!("no quasi-periodic warning: {:?}", a.warnings)
     };
@@ -265,7 +307,12 @@ fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() 
     let sum: f64 = ss.harmonics.iter().map(|h| h.response[0].norm()).sum();
     let envelope = a.amplitudes.as_ref().unwrap()[0].max_abs;
     assert!(envelope <= sum * (1.0 + 1e-12));
-    assert_close("envelope against |X1| + |X2|", envelope, sum, Tol::rel(1e-4));
+    assert_close(
+        "envelope against |X1| + |X2|",
+        envelope,
+        sum,
+        Tol::rel(1e-4),
+    );
     // A time integration from rest (to the transients' decay), then over the window at 60 000
     // points: its largest |x| is the envelope, short by at most the sampling's 1 − cos(ωh/2)
     // (h = window / 60 000, ω ≈ 106 rad/s: 1.4e-5) and the integration's error (its tolerance
@@ -274,6 +321,8 @@ fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() 
     options.compare_points = 60_000;
     let v = verify(&a.system, &assembled.assembled.loads, ss, &options).expect("integrates");
     assert!(v.max_rel_difference < 1e-6, "{}", v.max_rel_difference);
-    let integrated = v.integrated.values[0].iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let integrated = v.integrated.values[0]
+        .iter()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
     assert_close("integrated envelope", integrated, envelope, Tol::rel(5e-5));
 }

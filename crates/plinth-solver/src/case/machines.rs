@@ -2,7 +2,7 @@
 //!
 //! A case may list `machines: [{"name": "fan", "speed_rpm": 1480, "running": true}]`; a load
 //! that names one (`"machine": "fan"`) has its time law read at that machine's speed
-//! (docs/theory.md §Machines):
+//! (docs/theory.md §11.1):
 //! * a crank-angle table (`period_deg`) takes the machine's speed as its `speed_rpm`;
 //! * a harmonic term may give its frequency as an `order` of the running speed, `ω = order · Ω`
 //!   with `Ω = 2π · speed_rpm / 60`;
@@ -189,7 +189,7 @@ fn term_at(
                 format!("must be zero or positive (got {} kg·m)", short(me)),
             ));
         }
-        // Rotating unbalance: F = m·e·Ω² (docs/theory.md §Machines).
+        // Rotating unbalance: F = m·e·Ω² (docs/theory.md §11.1).
         out.unbalance_kg_m = None;
         out.amplitude = Some(me * omega * omega);
     }
@@ -212,7 +212,7 @@ fn term_at(
 
 /// The orders (multiples of the running speed) of the harmonics a machine's loads carry: every
 /// harmonic term's `order`, and for a crank-angle table of period P degrees its first
-/// [`TABLE_ORDERS`] harmonics `k · 360 / P` (docs/theory.md §Campbell), sorted, each once.
+/// [`TABLE_ORDERS`] harmonics `k · 360 / P` (docs/theory.md §11.4), sorted, each once.
 pub fn load_orders<'a>(
     machine: &str,
     loads: impl Iterator<Item = (Option<&'a str>, &'a LawSpec)>,
@@ -240,5 +240,5 @@ pub fn load_orders<'a>(
 
 /// How many harmonics of a crank-angle table the Campbell diagram draws: the first four, as the
 /// frequency-separation rule of thumb quoted for machine foundations checks the running speed
-/// and its first four harmonics (docs/theory.md §Campbell).
+/// and its first four harmonics (docs/theory.md §11.4).
 pub const TABLE_ORDERS: usize = 4;

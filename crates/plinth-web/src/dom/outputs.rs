@@ -209,6 +209,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     draw_sweep(app, shown);
     lap("sweep", &mut parts);
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
+    draw_chart("chart-campbell", views::campbell_chart(app).as_ref());
     lap("resonance", &mut parts);
     // The load and plan charts depend on a few parts of the case only: redraw them when those
     // changed (never on a G edit).

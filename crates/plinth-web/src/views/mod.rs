@@ -1,12 +1,14 @@
 //! What the page shows, computed from the state: chart specs and tables (pure, no web-sys).
 
 mod export;
+mod machines;
 mod motion;
 pub mod sections;
 #[cfg(test)]
 mod tests;
 
 pub use export::results_csv;
+pub use machines::campbell_chart;
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 
 use crate::chart::{ChartSpec, Series, Style};
@@ -404,7 +406,7 @@ pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
         .map(str::to_string)
         .unwrap_or(format!("load {}", index + 1));
     let spec_law: LawSpec = plinth_solver::case::from_value_naming_fields(law_value).ok()?;
-    let law = spec_law.to_time_law("law").ok()?;
+    let law = machines::load_law(&app.doc, load, &spec_law)?;
     // Shown in the chosen set (a force or a moment, from the load's direction); a general
     // system's loads are in the model's own units. A table's own unit is the form's.
     let quantity = match load.get("direction").and_then(Value::as_str) {
