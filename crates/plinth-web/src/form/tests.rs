@@ -151,6 +151,9 @@ fn every_enumeration_is_a_choice_and_only_names_are_free_text() {
         "loads[].name",
         "loads[].point",
         "loads[].dof",
+        "machines[].name",
+        "points[].name",
+        "loads[].machine",
     ];
     let mut enumerations = BTreeSet::new();
     for (name, doc) in picker_cases() {

@@ -18,6 +18,7 @@ use plinth_solver::steady_state::TimeHistory;
 use plinth_solver::tolerance::{assert_close, Tol};
 
 mod charts;
+mod machines;
 mod tables;
 
 /// A value printed with `digits` significant digits is within half a unit of its last digit:
