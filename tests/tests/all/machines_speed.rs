@@ -326,3 +326,22 @@ fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() 
         .fold(0.0_f64, |m, x| m.max(x.abs()));
     assert_close("integrated envelope", integrated, envelope, Tol::rel(5e-5));
 }
+
+#[test]
+fn a_speed_that_makes_a_load_overflow_names_the_field_given() {
+    // (1e200 rpm)² overflows: the unbalance is named, once, not the amplitude it was made into.
+    let doc = sdof_unbalance(0.05, 1e200, 0.01);
+    let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(
+        problems[0].field,
+        "loads[0].law.harmonics[0].unbalance_kg_m"
+    );
+    assert!(
+        problems[0]
+            .message
+            .starts_with("at the machine's 1e200 rpm this gives ∞"),
+        "{}",
+        problems[0].message
+    );
+}

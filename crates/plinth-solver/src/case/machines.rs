@@ -207,6 +207,34 @@ fn term_at(
             ));
         }
     }
+    // What the speed made of the inputs must be finite: else the field the user gave is named
+    // (a speed of 1e300 rpm squared), not the one the rewrite filled in.
+    let made = [
+        ("order", h.order.and(out.omega_rad_s)),
+        ("unbalance_kg_m", h.unbalance_kg_m.and(out.amplitude)),
+        (
+            "rated_speed_rpm",
+            h.rated_speed_rpm.and(out.amplitude.or(out.cos).or(out.sin)),
+        ),
+    ];
+    for (key, v) in made {
+        if let Some(v) = v.filter(|v| !v.is_finite()) {
+            problems.push(InputProblem::new(
+                format!("{field}.{key}"),
+                format!(
+                    "at the machine's {} rpm this gives {}, beyond the numbers the solver computes with",
+                    short(rpm),
+                    short(v)
+                ),
+            ));
+        }
+    }
+    // … once: the stand-in 1 keeps the plain law's check from naming it again.
+    let finite_or_one = |v: Option<f64>| v.map(|v| if v.is_finite() { v } else { 1.0 });
+    out.omega_rad_s = finite_or_one(out.omega_rad_s);
+    out.amplitude = finite_or_one(out.amplitude);
+    out.cos = finite_or_one(out.cos);
+    out.sin = finite_or_one(out.sin);
     out
 }
 

@@ -5,26 +5,23 @@ use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
 use crate::units::format_number;
 use plinth_solver::case::law::LawSpec;
-use plinth_solver::case::machines::{law_at_machine, MachineSpec};
+use plinth_solver::case::machines::law_at_machine;
 use plinth_solver::load::TimeLaw;
 use serde_json::Value;
 
-/// The case's machines as the document holds them (none when absent or unreadable).
-fn machines(doc: &Value) -> Vec<MachineSpec> {
-    doc.get("machines")
-        .and_then(|m| plinth_solver::case::from_value_naming_fields(m).ok())
-        .unwrap_or_default()
-}
-
 /// The time law of `load` (its JSON) at its machine's speed, as the solver reads it; a machine
-/// switched off still shows its law.
+/// switched off still shows its law. The machines are read from the case as the solver parses it
+/// (no reader of their own: each typed read of JSON is code in the page's wasm).
 pub fn load_law(doc: &Value, load: &Value, spec: &LawSpec) -> Option<TimeLaw> {
-    let machine = load.get("machine").and_then(Value::as_str);
-    let mut machines = machines(doc);
+    let Some(machine) = load.get("machine").and_then(Value::as_str) else {
+        return spec.to_time_law("law").ok();
+    };
+    let case = plinth_solver::case::case_from_value(doc).ok()?;
+    let mut machines = plinth_solver::speed::machines_of(&case).0.to_vec();
     for m in &mut machines {
         m.running = true;
     }
-    law_at_machine(spec, machine, &machines, "load").ok()?
+    law_at_machine(spec, Some(machine), &machines, "load").ok()?
 }
 
 /// The Campbell diagram of the case's machines at the current results' natural frequencies:

@@ -17,6 +17,7 @@ mod access;
 mod basics;
 mod driver;
 mod form_details;
+mod machines;
 mod readable;
 mod soil_models;
 mod student;
@@ -39,6 +40,7 @@ const SUBJECTS: &[&[(&str, Scenario)]] = &[
     worker::SCENARIOS,
     form_details::SCENARIOS,
     soil_models::SCENARIOS,
+    machines::SCENARIOS,
 ];
 
 /// One scenario: a driver and the page's URL; `Err` says what a user would have seen.

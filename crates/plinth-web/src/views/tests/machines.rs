@@ -8,11 +8,29 @@ use crate::units::DisplayUnits as _;
 fn the_campbell_chart_draws_every_order_and_crossing_of_the_modes() {
     let app = solved("two-machines");
     let spec = campbell_chart(&app).expect("a case with machines has one");
-    let modes: Vec<f64> = app.results.as_ref().unwrap().analysis.modes.iter().flatten().map(|m| m.freq_hz).collect();
+    let modes: Vec<f64> = app
+        .results
+        .as_ref()
+        .unwrap()
+        .analysis
+        .modes
+        .iter()
+        .flatten()
+        .map(|m| m.freq_hz)
+        .collect();
     // One flat line per mode, one line per machine order (fan 1×, compressor 1× and 2×).
-    let flat = spec.series.iter().filter(|s| s.style == Style::Dashed).count();
+    let flat = spec
+        .series
+        .iter()
+        .filter(|s| s.style == Style::Dashed)
+        .count();
     assert_eq!(flat, modes.len());
-    let lines: Vec<&str> = spec.series.iter().filter(|s| s.style == Style::Line).map(|s| s.label.as_str()).collect();
+    let lines: Vec<&str> = spec
+        .series
+        .iter()
+        .filter(|s| s.style == Style::Line)
+        .map(|s| s.label.as_str())
+        .collect();
     assert_eq!(lines, ["fan 1×", "compressor 1×", "compressor 2×"]);
     // The crossings: every (order, mode) with 60 f / order within 0.1× to 1.5× the running speed.
     let mut expected = Vec::new();
@@ -26,11 +44,17 @@ fn the_campbell_chart_draws_every_order_and_crossing_of_the_modes() {
             }
         }
     }
-    let dots = &spec.series.iter().find(|s| s.label == "crossings").unwrap().points;
+    let dots = &spec
+        .series
+        .iter()
+        .find(|s| s.label == "crossings")
+        .unwrap()
+        .points;
     assert_eq!(dots.len(), expected.len());
     for (s, f) in expected {
         assert!(
-            dots.iter().any(|d| Tol::rel(1e-12).accepts(d.0, s) && d.1 == f),
+            dots.iter()
+                .any(|d| Tol::rel(1e-12).accepts(d.0, s) && d.1 == f),
             "no crossing at {s} rpm"
         );
     }
