@@ -23,6 +23,8 @@ use serde_json::Value;
 pub enum SweepKey {
     /// Amplitudes against the soil's G, the case as it is (seed Figs. 4 and 6).
     ShearModulus,
+    /// Amplitudes against the first machine's speed, 0.1× to 1.5× its running speed (issue 15).
+    Speed,
 }
 
 /// A value per sweep of the page. A handful of keys: a list, not a map (a `BTreeMap`'s code for
@@ -88,7 +90,7 @@ impl SweepOrder {
 }
 
 /// Every sweep the page shows for the case `doc`, the soil's G swept over `range_pa`: the G
-/// sweep where the case has soil.
+/// sweep where the case has soil, the speed sweep where it has a machine (the first).
 pub fn sweep_orders(doc: &Value, range_pa: (f64, f64)) -> Vec<SweepOrder> {
     let mut orders = Vec::new();
     if path::get(doc, SHEAR_MODULUS_PATH).is_some_and(Value::is_number) {
@@ -97,6 +99,17 @@ pub fn sweep_orders(doc: &Value, range_pa: (f64, f64)) -> Vec<SweepOrder> {
             SHEAR_MODULUS_PATH,
             SweepPlan::page(range_pa),
         ));
+    }
+    let speed = plinth_solver::speed::machine_path(0);
+    if let Some(rpm) = path::get(doc, &speed)
+        .and_then(Value::as_f64)
+        .filter(|r| *r > 0.0)
+    {
+        let (a, b) = plinth_solver::speed::DEFAULT_RANGE;
+        let mut plan = SweepPlan::page((a * rpm, b * rpm));
+        // At least the speeds asked for; the peaks' refinement adds points near the resonances.
+        plan.uniform_points = plinth_solver::speed::DEFAULT_SPEEDS + 1;
+        orders.push(SweepOrder::new(SweepKey::Speed, &speed, plan));
     }
     orders
 }

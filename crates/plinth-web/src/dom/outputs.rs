@@ -53,6 +53,7 @@ impl Shown {
 /// The sweep curves do not depend on the current G: they are drawn once into an off-screen
 /// canvas, and a G change only copies that image and draws the current-G marker on it.
 fn draw_sweep(app: &App, shown: &mut Shown) {
+    draw_chart("chart-speed", views::speed_chart(app).as_ref());
     let Some(mut spec) = views::sweep_chart(app) else {
         draw_chart("chart-sweep", None);
         return;

@@ -154,6 +154,7 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
     for (id, title, height) in [
         ("chart-time", "Response vs time", 360),
         ("chart-sweep", "Amplitude vs soil G", 320),
+        ("chart-speed", "Amplitude vs machine speed", 320),
         ("chart-resonance", "Resonance picture", 260),
         ("chart-campbell", "Campbell diagram", 300),
         ("chart-load", "Load component and its Fourier series", 240),

@@ -95,3 +95,38 @@ pub fn campbell_chart(app: &App) -> Option<ChartSpec> {
     spec.stale = app.stale;
     Some(spec)
 }
+
+/// The steady-state amplitudes at the C.G. against the first machine's speed (the worker's
+/// speed sweep, 0.1× to 1.5× its running speed), its running speed and the speeds where it runs
+/// at a natural frequency (1 × speed / 60 = f_n) marked. `None` until the sweep answers.
+pub fn speed_chart(app: &App) -> Option<ChartSpec> {
+    let sweep = app.sweeps.get(crate::state::SweepKey::Speed)?;
+    let mut spec = super::amplitude_against(
+        app,
+        sweep,
+        "the first machine's speed",
+        "speed (rpm)".into(),
+        1.0,
+    )?;
+    let (lo, hi) = (sweep.values.first()?, sweep.values.last()?);
+    for (i, m) in app
+        .results
+        .iter()
+        .flat_map(|r| r.analysis.modes.iter().flatten())
+        .enumerate()
+    {
+        let s = 60.0 * m.freq_hz;
+        if s >= *lo && s <= *hi {
+            spec.markers.push((s, format!("f{} at 1×", i + 1)));
+        }
+    }
+    if let Some(rpm) = app
+        .doc
+        .pointer("/machines/0/speed_rpm")
+        .and_then(Value::as_f64)
+    {
+        spec.markers
+            .push((rpm, format!("running {} rpm", format_number(rpm))));
+    }
+    Some(spec)
+}

@@ -8,7 +8,7 @@ pub mod sections;
 mod tests;
 
 pub use export::results_csv;
-pub use machines::campbell_chart;
+pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 
 use crate::chart::{ChartSpec, Series, Style};
@@ -271,8 +271,27 @@ fn mark_zero_series(spec: &mut ChartSpec) {
 
 /// Amplitude against soil G (seed Figs. 4 and 6), current G marked.
 pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
-    let sweep = app.sweep()?;
     let (unit, factor) = Quantity::Modulus.unit(app.units);
+    let mut spec = amplitude_against(app, app.sweep()?, "soil G", format!("G ({unit})"), factor)?;
+    if let Some(g) = app.shear_modulus_pa() {
+        spec.markers.push((
+            g / factor,
+            format!("current G = {} {unit}", format_number(g / factor)),
+        ));
+    }
+    mark_zero_series(&mut spec);
+    Some(spec)
+}
+
+/// The chart of a sweep's DOF amplitudes (the chosen measure) against its field, `what` in the
+/// title, its values divided by `factor` on the x axis.
+fn amplitude_against(
+    app: &App,
+    sweep: &crate::state::Sweep,
+    what: &str,
+    x_label: String,
+    factor: f64,
+) -> Option<ChartSpec> {
     let measure = app.view.measure;
     let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
     let shown: Vec<String> = names
@@ -281,8 +300,8 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
         .cloned()
         .collect();
     let mut spec = ChartSpec::new(
-        format!("Steady-state amplitude vs soil G: {}", measure.label()),
-        format!("G ({unit})"),
+        format!("Steady-state amplitude vs {what}: {}", measure.label()),
+        x_label,
         axis_label(&shown),
     );
     for (i, name) in names.iter().enumerate() {
@@ -302,13 +321,6 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
             style: Style::Line,
         });
     }
-    if let Some(g) = app.shear_modulus_pa() {
-        spec.markers.push((
-            g / factor,
-            format!("current G = {} {unit}", format_number(g / factor)),
-        ));
-    }
-    mark_zero_series(&mut spec);
     spec.stale = app.stale;
     Some(spec)
 }

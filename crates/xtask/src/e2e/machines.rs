@@ -7,17 +7,17 @@ use std::time::{Duration, Instant};
 
 /// The scenarios, in the order they run.
 pub(super) const SCENARIOS: &[(&str, Scenario)] = &[(
-    "switching a machine off and changing a machine's speed redraw the response and the Campbell diagram",
+    "switching a machine off and changing a machine's speed redraw the response, the chart against speed and the Campbell diagram",
     switch_and_speed,
 )];
 
-/// The charts a machine changes: the response in time and the Campbell diagram.
-const MACHINE_CHARTS: [&str; 2] = ["#chart-time", "#chart-campbell"];
+/// The charts a machine changes: the response in time, against speed, and the Campbell diagram.
+const MACHINE_CHARTS: [&str; 3] = ["#chart-time", "#chart-speed", "#chart-campbell"];
 
 /// The charts once each differs from `before` (the later charts are drawn in a later task than
-/// the edit's), or as they are after 10 s.
+/// the edit's, the speed chart when the worker's sweep answers), or as they are after 60 s.
 fn charts_changed(driver: &Driver, before: &[(u64, u64)]) -> Result<Vec<(u64, u64)>, String> {
-    let deadline = Instant::now() + Duration::from_secs(10);
+    let deadline = Instant::now() + Duration::from_secs(60);
     loop {
         let now: Vec<(u64, u64)> = MACHINE_CHARTS
             .iter()
@@ -58,6 +58,17 @@ fn switch_and_speed(driver: &Driver, url: &str) -> Result<(), String> {
     while !campbell_shown(driver)? {
         if Instant::now() > deadline {
             return Err("the two-machines case shows no Campbell diagram".into());
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let shown = Instant::now() + Duration::from_secs(60);
+    while driver.exec(
+        "const f = document.getElementById('chart-speed-figure'); return f ? f.hidden : true",
+        json!([]),
+    )? != json!(false)
+    {
+        if Instant::now() > shown {
+            return Err("the two-machines case shows no chart against speed".into());
         }
         std::thread::sleep(Duration::from_millis(100));
     }
