@@ -14,6 +14,8 @@
 //! plinth amplitudes CASE.json [--verify] dof,mean,min,max,max_abs,half_peak_to_peak,rms
 //! plinth sweep CASE.json --param PATH --values V1,V2,...
 //!                                        value,dof,mean,min,max,max_abs,half_peak_to_peak,rms
+//! plinth sweep CASE.json --param machines[I].speed_rpm [--values V1,V2,...]
+//!                                        speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs
 //! plinth report CASE.json [--verify]     JSON report (stability, modes, warnings, amplitudes, ...)
 //! ```
 //!
@@ -28,6 +30,11 @@
 //! above 0 and at most 10⁶ s, `--resonance-band` above 0 and at most 1, `--values` at most 1 000
 //! values. `--param` is a dotted path (`soil.shear_modulus`, `units[0].mass`, `stiffness[0][1]`;
 //! a list index may also be written `units.0.mass`) naming a number of the case.
+//!
+//! The sweep over a machine's speed is the speed sweep: without `--values` its speeds are 200
+//! from 0.1× to 1.5× the running speed and more near every speed where one of the machine's load
+//! orders meets a natural frequency (`plinth_solver::speed::default_speeds`); each row is one
+//! place (`point` empty for the C.G., else an output point's name) and DOF.
 
 pub mod flags;
 mod sweep_command;
@@ -53,6 +60,7 @@ pub const USAGE: &str = "usage:
   plinth solve CASE.json [--points N] [--verify]
   plinth amplitudes CASE.json [--verify]
   plinth sweep CASE.json --param PATH --values V1,V2,...
+  plinth sweep CASE.json --param machines[I].speed_rpm [--values V1,V2,...]
   plinth report CASE.json [--verify]
 Solving commands also take --max-harmonics N, --window-s S, --resonance-band B.
 CASE.json may be - for standard input.";

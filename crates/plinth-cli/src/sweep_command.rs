@@ -1,27 +1,43 @@
 //! `plinth sweep`: the solver's one sweep over a path of the case, printed as CSV.
 
-use super::{amplitude_row, parse, problem_lines, Failure, Flags};
+use super::{amplitude_row, assembled, csv_field, parse, problem_lines, validated, Failure, Flags};
+use crate::flags::MAX_SWEEP_VALUES;
 use plinth_solver::analysis::AnalysisOptions;
+use plinth_solver::case::Case;
 use plinth_solver::number::{exact, short};
+use plinth_solver::speed::{amplitudes_of, default_speeds, machine_of_path};
 use plinth_solver::sweep::{sweep, PathError, PointFailure, SweepOptions};
 use serde_json::Value;
 use std::fmt::Write as _;
 
-/// Sweep the case `text` over `--param` at `--values`; warnings go to `stderr`, each once.
+/// Sweep the case `text` over `--param` at `--values`; warnings go to `stderr`, each once. A
+/// machine's speed (`machines[i].speed_rpm`) is the speed sweep: its values default to the
+/// solver's plan, and each row holds a place's half peak-to-peak, max |x| and max |velocity|.
 pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Result<String, Failure> {
     let param = flags
         .param
         .as_deref()
         .ok_or_else(|| Failure::Usage("`sweep` needs --param PATH".into()))?;
-    let values = flags
-        .values
-        .as_ref()
-        .ok_or_else(|| Failure::Usage("`sweep` needs --values V1,V2,...".into()))?;
     // Parse the unmodified case first, so its own problems are reported as such.
-    parse(text)?;
+    let case = parse(text)?;
+    let machine = machine_of_path(param);
+    let values = match (&flags.values, machine) {
+        (Some(v), _) => v.clone(),
+        (None, Some(i)) => default_speeds_of(&case, i, param)?,
+        (None, None) => return Err(Failure::Usage("`sweep` needs --values V1,V2,...".into())),
+    };
+    let values = &values;
     let base: Value = serde_json::from_str(text)
         .map_err(|e| Failure::Case(format!("error: cannot read the case: {e}")))?;
-    let mut analysis = AnalysisOptions::sweep_dofs_only();
+    let mut analysis = if machine.is_some() {
+        // The points' and the velocity's amplitudes are computed from the steady states.
+        AnalysisOptions {
+            amplitudes: false,
+            ..AnalysisOptions::sweep()
+        }
+    } else {
+        AnalysisOptions::sweep_dofs_only()
+    };
     flags.apply(&mut analysis);
     // Every point solved as its own case: each line is `plinth amplitudes` of the edited case.
     let options = SweepOptions {
@@ -32,7 +48,11 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
         PathError::Empty | PathError::Malformed(_) => Failure::Usage(format!("--param {e}")),
         other => Failure::Case(format!("error: {other}")),
     })?;
-    let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
+    let mut out = String::from(if machine.is_some() {
+        "speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs\n"
+    } else {
+        "value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n"
+    });
     let mut warned = std::collections::BTreeSet::new();
     for point in points {
         let x = point.value;
@@ -48,9 +68,41 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
                 let _ = writeln!(stderr, "warning ({param} = {}): {w}", short(x));
             }
         }
+        if machine.is_some() {
+            for a in amplitudes_of(&analysis) {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{}",
+                    exact(x),
+                    a.point.as_deref().map_or(String::new(), csv_field),
+                    csv_field(&a.dof),
+                    exact(a.half_peak_to_peak),
+                    exact(a.max_abs),
+                    exact(a.velocity_max_abs)
+                );
+            }
+        }
         for a in analysis.amplitudes.iter().flatten() {
             let _ = writeln!(out, "{},{}", exact(x), amplitude_row(a));
         }
     }
     Ok(out)
+}
+
+/// The solver's default speeds of machine `machine` (0.1× to 1.5× its running speed, denser near
+/// the Campbell crossings), of the case as it is.
+fn default_speeds_of(case: &Case, machine: usize, param: &str) -> Result<Vec<f64>, Failure> {
+    let assembled = assembled(&validated(case)?)?;
+    let speeds = default_speeds(case, &assembled.assembled.system, machine).ok_or_else(|| {
+        Failure::Case(format!(
+            "error: --param {param}: the case has no machine {machine} (machines are counted from 0)"
+        ))
+    })?;
+    if speeds.len() > MAX_SWEEP_VALUES {
+        return Err(Failure::Case(format!(
+            "error: the default speeds of {param} are {} values, more than the {MAX_SWEEP_VALUES} one sweep may take: give --values",
+            speeds.len()
+        )));
+    }
+    Ok(speeds)
 }

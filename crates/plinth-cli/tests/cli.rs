@@ -288,3 +288,87 @@ fn the_library_returns_what_the_binary_prints() {
         assert_eq!(Some(i32::from(lib.code)), o.status.code(), "{args:?}");
     }
 }
+
+/// The preset `two-machines` with its compressor switched off: the fan alone, so the response is
+/// one harmonic at the fan's speed (periodic, and cheap at every speed).
+fn fan_alone() -> String {
+    let o = plinth(&["preset", "two-machines"], None);
+    assert!(o.status.success());
+    let mut case: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    case["machines"][1]["running"] = serde_json::json!(false);
+    case.to_string()
+}
+
+#[test]
+fn a_speed_sweep_defaults_to_the_plan_and_gives_every_place_with_its_velocity() {
+    use plinth_solver::tolerance::{assert_close, Tol};
+    let case = fan_alone();
+    let o = plinth(
+        &["sweep", "-", "--param", "machines[0].speed_rpm"],
+        Some(&case),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let mut speeds: Vec<f64> = rows.iter().map(|r| r[0].parse().unwrap()).collect();
+    speeds.dedup();
+    // At least 200 speeds from 0.1× to 1.5× the fan's 1480 rpm; each with the C.G. first, then
+    // every output point (the block's own and the two bearings), six DOFs each.
+    assert!(speeds.len() > 200, "{}", speeds.len());
+    assert_close("from", speeds[0], 148.0, Tol::rel(1e-12));
+    assert_close("to", *speeds.last().unwrap(), 2220.0, Tol::rel(1e-12));
+    let per_speed = rows.iter().take_while(|r| r[0] == rows[0][0]).count();
+    assert_eq!(rows.len(), speeds.len() * per_speed);
+    let places: Vec<&str> = rows[..per_speed].iter().step_by(6).map(|r| r[1]).collect();
+    assert_eq!(places[0], "");
+    assert!(places.contains(&"fan bearing") && places.contains(&"compressor bearing"));
+    // Denser near the natural frequencies: every crossing `plinth report` lists is a speed.
+    let report = plinth(&["report", "-"], Some(&case));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&report)).unwrap();
+    let crossings = r["campbell"][0]["crossings"].as_array().unwrap();
+    assert!(!crossings.is_empty());
+    for c in crossings {
+        let s = c["speed_rpm"].as_f64().unwrap();
+        assert!(speeds.iter().any(|v| (v - s).abs() <= 1e-9 * s), "{s}");
+    }
+    // At the running speed the C.G. rows are `plinth amplitudes`' own; one harmonic at Ω, so
+    // max |v| = Ω · half peak-to-peak (and max |x| = half peak-to-peak: no mean load).
+    let at = plinth(
+        &[
+            "sweep",
+            "-",
+            "--param",
+            "machines.0.speed_rpm",
+            "--values",
+            "1480",
+        ],
+        Some(&case),
+    );
+    let a = plinth(&["amplitudes", "-"], Some(&case));
+    let omega = 1480.0 * std::f64::consts::TAU / 60.0;
+    // Relative, and round-off of the ~1e-6 m motion for the DOFs the loads leave still.
+    let tol = Tol {
+        rel: 1e-9,
+        abs: 1e-18,
+    };
+    for (row, amp) in stdout(&at).lines().skip(1).zip(stdout(&a).lines().skip(1)) {
+        let row: Vec<f64> = row.split(',').skip(3).map(|c| c.parse().unwrap()).collect();
+        let amp: Vec<f64> = amp.split(',').skip(4).map(|c| c.parse().unwrap()).collect();
+        assert_close("max |x|", row[1], amp[0], tol);
+        assert_close("half pp", row[0], amp[1], tol);
+        assert_close("max |x| = half pp", row[1], row[0], tol);
+        assert_close("max |v|", row[2], omega * row[0], tol);
+    }
+    // A machine the case does not have is named.
+    let o = plinth(
+        &["sweep", "-", "--param", "machines[5].speed_rpm"],
+        Some(&case),
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("no machine 5"), "{}", stderr(&o));
+}

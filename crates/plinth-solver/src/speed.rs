@@ -14,8 +14,11 @@
 
 use crate::analysis::{Analysis, AnalysisOptions};
 use crate::case::machines::{load_orders, MachineSpec};
+use crate::case::path::Step;
 use crate::case::Case;
+use crate::stability::{undamped_modes, Modes};
 use crate::sweep::{sweep, PathError, PointFailure, SweepOptions};
+use crate::system::LinearSystem;
 use serde::Serialize;
 use serde_json::Value;
 
@@ -37,6 +40,45 @@ pub const CROSSING_STEP: f64 = 0.005;
 /// The machine `index` of the case's JSON document and its path to sweep.
 pub fn machine_path(index: usize) -> String {
     format!("machines[{index}].speed_rpm")
+}
+
+/// The machine whose speed `path` names (`machines[i].speed_rpm`, in any spelling the one path
+/// parser reads, e.g. `machines.0.speed_rpm`), or `None` for any other path.
+pub fn machine_of_path(path: &str) -> Option<usize> {
+    match crate::case::path::parse(path)?.as_slice() {
+        [Step::Key(list), index, Step::Key(field)]
+            if list == "machines" && field == "speed_rpm" =>
+        {
+            match index {
+                Step::Index(i) => Some(*i),
+                // A list index written after a dot, as the path's lookup reads it.
+                Step::Key(k) => k.parse().ok(),
+            }
+        }
+        _ => None,
+    }
+}
+
+/// The default speeds (rpm) of the machine `machine` of `case`: [`speed_values`] over
+/// [`DEFAULT_RANGE`] of its running speed, [`DEFAULT_SPEEDS`] uniform and more near every
+/// crossing of its load orders with the undamped natural frequencies of `system` (none where
+/// the modes are not defined). `None` when the case has no such machine.
+pub fn default_speeds(case: &Case, system: &LinearSystem, machine: usize) -> Option<Vec<f64>> {
+    let (machines, loads) = machines_of(case);
+    let m = machines.get(machine)?;
+    let orders = load_orders(&m.name, loads.into_iter());
+    let natural: Vec<f64> = match undamped_modes(system) {
+        Modes::Found { modes, .. } => modes.iter().map(|m| m.freq_hz).collect(),
+        _ => Vec::new(),
+    };
+    let (a, b) = DEFAULT_RANGE;
+    Some(speed_values(
+        a * m.speed_rpm,
+        b * m.speed_rpm,
+        DEFAULT_SPEEDS,
+        &natural,
+        &orders,
+    ))
 }
 
 /// The machines of a case and its loads' `(machine, law)` pairs.
