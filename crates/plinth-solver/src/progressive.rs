@@ -62,6 +62,9 @@ pub struct SweepPlan {
     pub finest_fraction: f64,
     /// At most this many points added near the peaks, in all.
     pub max_peak_points: usize,
+    /// Also the amplitudes and the velocity at the C.G. and at every output point of each value
+    /// ([`SweptPoint::places`]; the speed sweep's, issue 15).
+    pub places: bool,
 }
 
 impl SweepPlan {
@@ -75,6 +78,7 @@ impl SweepPlan {
             peak_tolerance: 2e-3,
             finest_fraction: 1.0 / 256.0,
             max_peak_points: 120,
+            places: false,
         }
     }
 
@@ -101,6 +105,45 @@ pub struct SweptPoint {
     pub value: f64,
     /// Amplitude statistics of each DOF.
     pub amplitudes: Vec<AmplitudeStats>,
+    /// With [`SweepPlan::places`]: the C.G., then every output point in the case's order (else
+    /// empty).
+    pub places: Vec<PlaceAmplitudes>,
+}
+
+/// The amplitudes of one place at one value: per DOF (the C.G.'s, or a point's rows `p` …
+/// `theta_z`), in order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlaceAmplitudes {
+    /// Half the peak-to-peak displacement (m or rad).
+    pub half_peak_to_peak: Vec<f64>,
+    /// The largest |displacement| (m or rad), static part included.
+    pub max_abs: Vec<f64>,
+    /// The largest |velocity| (m/s or rad/s).
+    pub velocity_max_abs: Vec<f64>,
+}
+
+impl PlaceAmplitudes {
+    /// The place whose steady state is `ss`, its displacement statistics `known` when computed.
+    pub fn of(ss: &crate::steady_state::SteadyState, known: Option<&Vec<AmplitudeStats>>) -> Self {
+        let computed;
+        let d = match known {
+            Some(d) => d,
+            None => {
+                computed = ss.amplitudes();
+                &computed
+            }
+        };
+        Self {
+            half_peak_to_peak: d.iter().map(|a| a.half_peak_to_peak).collect(),
+            max_abs: d.iter().map(|a| a.max_abs).collect(),
+            velocity_max_abs: ss
+                .derivative(1)
+                .amplitudes()
+                .iter()
+                .map(|a| a.max_abs)
+                .collect(),
+        }
+    }
 }
 
 /// A sweep computed a few points at a time, stage after stage.
@@ -131,7 +174,7 @@ impl ProgressiveSweep {
         plan: SweepPlan,
     ) -> Result<Self, PathError> {
         // The path is checked now, not at the first point.
-        sweep(&doc, None, path, &[], &options())?;
+        sweep(&doc, None, path, &[], &options(plan.places))?;
         let n = plan.uniform_points.max(2);
         let mut queue: Vec<f64> = (0..n)
             .step_by(COARSE_STRIDE)
@@ -145,7 +188,7 @@ impl ProgressiveSweep {
             doc,
             assembled,
             path: path.to_string(),
-            options: options(),
+            options: options(plan.places),
             plan,
             stage: Stage::Coarse,
             queue,
@@ -169,10 +212,24 @@ impl ProgressiveSweep {
                 &self.options,
             ) {
                 for p in points {
-                    if let Ok(Some(amplitudes)) = p.outcome.map(|a| a.amplitudes) {
+                    let Ok(a) = p.outcome else { continue };
+                    let places = if self.plan.places {
+                        std::iter::once((&a.steady_state, a.amplitudes.as_ref()))
+                            .chain(
+                                a.points
+                                    .iter()
+                                    .map(|p| (&p.steady_state, p.amplitudes.as_ref())),
+                            )
+                            .map(|(ss, known)| PlaceAmplitudes::of(ss, known))
+                            .collect()
+                    } else {
+                        Vec::new()
+                    };
+                    if let Some(amplitudes) = a.amplitudes {
                         self.insert(SweptPoint {
                             value: p.value,
                             amplitudes,
+                            places,
                         });
                     }
                 }
@@ -266,9 +323,13 @@ impl ProgressiveSweep {
     }
 }
 
-fn options() -> SweepOptions {
+/// DOF amplitudes only, or with the output points' steady states too (`places`).
+fn options(places: bool) -> SweepOptions {
     SweepOptions {
-        analysis: AnalysisOptions::sweep_dofs_only(),
+        analysis: AnalysisOptions {
+            points: places,
+            ..AnalysisOptions::sweep_dofs_only()
+        },
         shortcuts: true,
     }
 }

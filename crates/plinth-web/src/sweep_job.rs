@@ -109,6 +109,8 @@ pub fn sweep_orders(doc: &Value, range_pa: (f64, f64)) -> Vec<SweepOrder> {
         let mut plan = SweepPlan::page((a * rpm, b * rpm));
         // At least the speeds asked for; the peaks' refinement adds points near the resonances.
         plan.uniform_points = plinth_solver::speed::DEFAULT_SPEEDS + 1;
+        // The C.G. and every output point, displacement and velocity (issue 15).
+        plan.places = true;
         orders.push(SweepOrder::new(SweepKey::Speed, &speed, plan));
     }
     orders
@@ -337,6 +339,7 @@ fn snapshot(sweep: &ProgressiveSweep) -> Sweep {
     Sweep {
         values: points.iter().map(|p| p.value).collect(),
         stats: points.iter().map(|p| p.amplitudes.clone()).collect(),
+        places: points.iter().map(|p| p.places.clone()).collect(),
     }
 }
 

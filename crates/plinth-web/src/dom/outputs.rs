@@ -53,7 +53,6 @@ impl Shown {
 /// The sweep curves do not depend on the current G: they are drawn once into an off-screen
 /// canvas, and a G change only copies that image and draws the current-G marker on it.
 fn draw_sweep(app: &App, shown: &mut Shown) {
-    draw_chart("chart-speed", views::speed_chart(app).as_ref());
     let Some(mut spec) = views::sweep_chart(app) else {
         draw_chart("chart-sweep", None);
         return;
@@ -208,6 +207,10 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
     lap("time", &mut parts);
     draw_sweep(app, shown);
+    // A G move asks for the speed sweep again: its charts are redrawn when it answers.
+    if !only_g {
+        draw_speed(app);
+    }
     lap("sweep", &mut parts);
     draw_chart("chart-resonance", Some(&views::resonance_chart(app)));
     draw_chart("chart-campbell", views::campbell_chart(app).as_ref());
@@ -447,6 +450,16 @@ fn render_table(doc: &Document, t: &Table) -> Element {
 /// Redraw the G sweep's chart alone (a reply of the sweep's engine).
 pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
+    draw_speed(app);
+}
+
+/// The charts against the first machine's speed: amplitude and velocity.
+fn draw_speed(app: &App) {
+    draw_chart("chart-speed", views::speed_chart(app, false).as_ref());
+    draw_chart(
+        "chart-speed-velocity",
+        views::speed_chart(app, true).as_ref(),
+    );
 }
 
 /// The sweep's note while it is recomputed ("updating", the stage shown so far), its progress bar

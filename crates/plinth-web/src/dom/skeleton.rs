@@ -155,6 +155,11 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
         ("chart-time", "Response vs time", 360),
         ("chart-sweep", "Amplitude vs soil G", 320),
         ("chart-speed", "Amplitude vs machine speed", 320),
+        (
+            "chart-speed-velocity",
+            "Peak velocity vs machine speed",
+            280,
+        ),
         ("chart-resonance", "Resonance picture", 260),
         ("chart-campbell", "Campbell diagram", 300),
         ("chart-load", "Load component and its Fourier series", 240),

@@ -105,8 +105,11 @@ pub struct CrossCheck {
 pub struct Sweep {
     /// The swept field's value at each point (SI: Pa for G).
     pub values: Vec<f64>,
-    /// `stats[i]` are the DOF amplitudes at `g_pa[i]`.
+    /// `stats[i]` are the DOF amplitudes at `values[i]`.
     pub stats: Vec<Vec<AmplitudeStats>>,
+    /// `places[i]`: the amplitudes and velocity at the C.G., then at every output point, at
+    /// `values[i]` (the speed sweep's; empty for the others).
+    pub places: Vec<Vec<plinth_solver::progressive::PlaceAmplitudes>>,
 }
 
 /// Time spent by the last update (ms), shown in the status line and read by benchmarks.

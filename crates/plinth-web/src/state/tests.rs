@@ -32,6 +32,7 @@ fn g_sweep(doc: &Value, assembled: &AssembledCase, range: (f64, f64), shortcuts:
             .into_iter()
             .map(|p| p.outcome.unwrap().amplitudes.unwrap())
             .collect(),
+        places: Vec::new(),
     }
 }
 

@@ -2,7 +2,7 @@
 //! against speed), and a load's time law read at its machine's speed.
 
 use crate::chart::{ChartSpec, Series, Style};
-use crate::state::App;
+use crate::state::{App, Measure};
 use crate::units::format_number;
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::case::machines::law_at_machine;
@@ -96,37 +96,92 @@ pub fn campbell_chart(app: &App) -> Option<ChartSpec> {
     Some(spec)
 }
 
-/// The steady-state amplitudes at the C.G. against the first machine's speed (the worker's
-/// speed sweep, 0.1× to 1.5× its running speed), its running speed and the speeds where it runs
-/// at a natural frequency (1 × speed / 60 = f_n) marked. `None` until the sweep answers.
-pub fn speed_chart(app: &App) -> Option<ChartSpec> {
+/// The response against the first machine's speed (the worker's speed sweep, 0.1× to 1.5× its
+/// running speed) at the place the time chart shows (the C.G. or a named point): each DOF's
+/// chosen amplitude measure, or with `velocity` its largest |velocity|. Marked: the running speed
+/// and every speed where one of its load orders runs at a natural frequency (the Campbell
+/// crossings). `None` until the sweep answers.
+pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
     let sweep = app.sweeps.get(crate::state::SweepKey::Speed)?;
-    let mut spec = super::amplitude_against(
-        app,
-        sweep,
-        "the first machine's speed",
-        "speed (rpm)".into(),
-        1.0,
-    )?;
-    let (lo, hi) = (sweep.values.first()?, sweep.values.last()?);
-    for (i, m) in app
-        .results
+    let results = app.results.as_ref()?;
+    let point = app
+        .view
+        .point
+        .as_ref()
+        .and_then(|name| results.points.iter().position(|p| &p.name == name));
+    let (place, at, names) = match point {
+        Some(k) => (
+            k + 1,
+            format!("at {}", results.points[k].name),
+            super::point_rows(results.points[k].map.nrows()),
+        ),
+        None => (
+            0,
+            "at the C.G.".into(),
+            sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect(),
+        ),
+    };
+    let measure = app.view.measure;
+    let shown = super::shown_names(app, &names);
+    let mut spec = if velocity {
+        let mut units: Vec<&str> = shown
+            .iter()
+            .map(|d| super::motion::rate_scale(d, 1).1)
+            .collect();
+        units.dedup();
+        ChartSpec::new(
+            format!("Peak velocity, max |v|, vs the first machine's speed {at}"),
+            "speed (rpm)",
+            format!("max |v| ({})", units.join(", ")),
+        )
+    } else {
+        ChartSpec::new(
+            format!(
+                "Steady-state amplitude vs the first machine's speed {at}: {}",
+                measure.label()
+            ),
+            "speed (rpm)",
+            super::axis_label(&shown),
+        )
+    };
+    let places = &sweep.places;
+    places.iter().all(|p| p.len() > place).then_some(())?;
+    super::sweep_curves(app, &mut spec, &sweep.values, 1.0, &names, |i, d| {
+        let a = &places[i][place];
+        let (v, scale) = if velocity {
+            (
+                a.velocity_max_abs[d],
+                super::motion::rate_scale(&names[d], 1).0,
+            )
+        } else {
+            let x = match measure {
+                Measure::MaxAbs => a.max_abs[d],
+                Measure::HalfPeakToPeak => a.half_peak_to_peak[d],
+            };
+            (x, super::response_scale(&names[d]).0)
+        };
+        v * scale
+    });
+    let natural: Vec<f64> = results
+        .analysis
+        .modes
         .iter()
-        .flat_map(|r| r.analysis.modes.iter().flatten())
-        .enumerate()
-    {
-        let s = 60.0 * m.freq_hz;
-        if s >= *lo && s <= *hi {
-            spec.markers.push((s, format!("f{} at 1×", i + 1)));
-        }
+        .flatten()
+        .map(|m| m.freq_hz)
+        .collect();
+    let case = plinth_solver::case::case_from_value(&app.doc).ok()?;
+    let first = plinth_solver::speed::campbell(&case, &natural)
+        .into_iter()
+        .next()?;
+    for c in &first.crossings {
+        spec.markers.push((
+            c.speed_rpm,
+            format!("f{} at {}×", c.mode, format_number(c.order)),
+        ));
     }
-    if let Some(rpm) = app
-        .doc
-        .pointer("/machines/0/speed_rpm")
-        .and_then(Value::as_f64)
-    {
-        spec.markers
-            .push((rpm, format!("running {} rpm", format_number(rpm))));
-    }
+    spec.markers.push((
+        first.running_speed_rpm,
+        format!("running {} rpm", format_number(first.running_speed_rpm)),
+    ));
     Some(spec)
 }

@@ -272,7 +272,17 @@ fn mark_zero_series(spec: &mut ChartSpec) {
 /// Amplitude against soil G (seed Figs. 4 and 6), current G marked.
 pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     let (unit, factor) = Quantity::Modulus.unit(app.units);
-    let mut spec = amplitude_against(app, app.sweep()?, "soil G", format!("G ({unit})"), factor)?;
+    let sweep = app.sweep()?;
+    let measure = app.view.measure;
+    let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
+    let mut spec = ChartSpec::new(
+        format!("Steady-state amplitude vs soil G: {}", measure.label()),
+        format!("G ({unit})"),
+        axis_label(&shown_names(app, &names)),
+    );
+    sweep_curves(app, &mut spec, &sweep.values, factor, &names, |i, d| {
+        measure.of(&sweep.stats[i][d]) * response_scale(&names[d]).0
+    });
     if let Some(g) = app.shear_modulus_pa() {
         spec.markers.push((
             g / factor,
@@ -283,46 +293,41 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     Some(spec)
 }
 
-/// The chart of a sweep's DOF amplitudes (the chosen measure) against its field, `what` in the
-/// title, its values divided by `factor` on the x axis.
-fn amplitude_against(
-    app: &App,
-    sweep: &crate::state::Sweep,
-    what: &str,
-    x_label: String,
-    factor: f64,
-) -> Option<ChartSpec> {
-    let measure = app.view.measure;
-    let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
-    let shown: Vec<String> = names
+/// The DOFs `names` not hidden from the charts.
+fn shown_names(app: &App, names: &[String]) -> Vec<String> {
+    names
         .iter()
         .filter(|d| !app.view.hidden.contains(*d))
         .cloned()
-        .collect();
-    let mut spec = ChartSpec::new(
-        format!("Steady-state amplitude vs {what}: {}", measure.label()),
-        x_label,
-        axis_label(&shown),
-    );
-    for (i, name) in names.iter().enumerate() {
+        .collect()
+}
+
+/// A sweep's curves into `spec`: for each DOF `names[d]` not hidden, `y(i, d)` (in the page's
+/// units) against `values[i] / factor`.
+fn sweep_curves(
+    app: &App,
+    spec: &mut ChartSpec,
+    values: &[f64],
+    factor: f64,
+    names: &[String],
+    y: impl Fn(usize, usize) -> f64,
+) {
+    for (d, name) in names.iter().enumerate() {
         if app.view.hidden.contains(name) {
             continue;
         }
-        let (scale, _) = response_scale(name);
         spec.series.push(Series {
             label: dof_label(name),
-            points: sweep
-                .values
+            points: values
                 .iter()
-                .zip(&sweep.stats)
-                .map(|(g, stats)| (g / factor, measure.of(&stats[i]) * scale))
+                .enumerate()
+                .map(|(i, v)| (v / factor, y(i, d)))
                 .collect(),
-            color: i,
+            color: d,
             style: Style::Line,
         });
     }
     spec.stale = app.stale;
-    Some(spec)
 }
 
 /// The quiet note under the sweep chart while its curves are recomputed (`None` once they are

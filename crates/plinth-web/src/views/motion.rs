@@ -25,7 +25,7 @@ pub(super) const AMPLITUDE_NOTE: &str =
 
 /// Scale and unit of the `order`-th time derivative shown on the page: velocity in mm/s
 /// (mrad/s), acceleration in m/s² (rad/s²); a general DOF's in its model units per s, per s².
-fn rate_scale(dof: &str, order: u32) -> (f64, &'static str) {
+pub(super) fn rate_scale(dof: &str, order: u32) -> (f64, &'static str) {
     match (response_scale(dof).1, order) {
         ("µm", 1) => (1e3, "mm/s"),
         ("µm", _) => (1.0, "m/s²"),

@@ -7,12 +7,18 @@ use std::time::{Duration, Instant};
 
 /// The scenarios, in the order they run.
 pub(super) const SCENARIOS: &[(&str, Scenario)] = &[(
-    "switching a machine off and changing a machine's speed redraw the response, the chart against speed and the Campbell diagram",
+    "switching a machine off and changing a machine's speed redraw the response, the charts against speed and the Campbell diagram",
     switch_and_speed,
 )];
 
-/// The charts a machine changes: the response in time, against speed, and the Campbell diagram.
-const MACHINE_CHARTS: [&str; 3] = ["#chart-time", "#chart-speed", "#chart-campbell"];
+/// The charts a machine changes: the response in time, against speed (amplitude and velocity),
+/// and the Campbell diagram.
+const MACHINE_CHARTS: [&str; 4] = [
+    "#chart-time",
+    "#chart-speed",
+    "#chart-speed-velocity",
+    "#chart-campbell",
+];
 
 /// The charts once each differs from `before` (the later charts are drawn in a later task than
 /// the edit's, the speed chart when the worker's sweep answers), or as they are after 60 s.

@@ -86,7 +86,7 @@ fn a_load_following_its_machine_is_drawn_at_the_machine_speed() {
 }
 
 #[test]
-fn the_speed_chart_is_the_solve_at_each_speed() {
+fn the_speed_charts_are_the_solve_at_each_speed_at_the_cg_and_at_a_point() {
     // The compressor switched off: the fan alone, periodic at every speed (the quasi-periodic
     // windows of both machines cost a debug build a minute).
     let mut app = App::new("two-machines");
@@ -98,43 +98,91 @@ fn the_speed_chart_is_the_solve_at_each_speed() {
         },
     );
     crate::state::complete_sweep(&mut app);
-    let spec = speed_chart(&app).expect("the speed sweep answered");
-    let sweep = app.sweeps.get(crate::state::SweepKey::Speed).unwrap();
+    let sweep = app
+        .sweeps
+        .get(crate::state::SweepKey::Speed)
+        .unwrap()
+        .clone();
     // At least 200 speeds from 0.1× to 1.5× the fan's 1480 rpm, more near the peaks.
     assert!(sweep.values.len() > 200, "{}", sweep.values.len());
     assert_close("from", sweep.values[0], 148.0, Tol::rel(1e-12));
     assert_close("to", *sweep.values.last().unwrap(), 2220.0, Tol::rel(1e-12));
-    let doc = app.doc.clone();
-    let measure = app.view.measure;
-    for j in [0, 37, 150, sweep.values.len() - 1] {
-        let s = sweep.values[j];
-        let mut at = doc.clone();
-        at["machines"][0]["speed_rpm"] = serde_json::json!(s);
-        let case = plinth_solver::case::case_from_value(&at).unwrap();
-        let assembled = case.assemble().unwrap();
-        let a = plinth_solver::analysis::analyze_assembled(
-            &assembled,
-            &plinth_solver::analysis::AnalysisOptions::full(),
-        )
-        .unwrap();
-        for (series, stats) in spec.series.iter().zip(a.amplitudes.as_ref().unwrap()) {
-            let (scale, _) = response_scale(&stats.dof);
-            let point = series
-                .points
-                .iter()
-                .find(|p| p.0 == s)
-                .expect("the speed is drawn");
-            // The same case solved the same way (the sweep skips the eigen-analysis only).
-            assert_close(
-                &format!("{s} rpm {}", stats.dof),
-                point.1,
-                measure.of(stats) * scale,
-                Tol::rel(1e-12),
-            );
+    let speeds = [0, 37, 150, sweep.values.len() - 1].map(|j| sweep.values[j]);
+    // Each checked speed solved on its own, as a whole analysis with the points.
+    let solves: Vec<plinth_solver::analysis::Analysis> = speeds
+        .iter()
+        .map(|s| {
+            let mut at = app.doc.clone();
+            at["machines"][0]["speed_rpm"] = serde_json::json!(s);
+            let case = plinth_solver::case::case_from_value(&at).unwrap();
+            plinth_solver::analysis::analyze_assembled(
+                &case.assemble().unwrap(),
+                &plinth_solver::analysis::AnalysisOptions::full(),
+            )
+            .unwrap()
+        })
+        .collect();
+    // Round-off of the ~1e-6 m motion where the loads leave a DOF still.
+    let tol = Tol {
+        rel: 1e-9,
+        abs: 1e-12,
+    };
+    for point in [None, Some("fan bearing")] {
+        update(&mut app, Msg::SelectPoint(point.map(String::from)));
+        let x = speed_chart(&app, false).expect("the speed sweep answered");
+        let v = speed_chart(&app, true).expect("and its velocity");
+        assert!(x.title.contains(point.unwrap_or("C.G.")), "{}", x.title);
+        for (s, a) in speeds.iter().zip(&solves) {
+            let stats = match point {
+                None => a.amplitudes.clone().unwrap(),
+                Some(name) => {
+                    let p = a.points.iter().find(|p| p.name == name).unwrap();
+                    p.amplitudes.clone().unwrap()
+                }
+            };
+            // One harmonic at Ω: max |v| = Ω · half peak-to-peak, in mm/s for µm.
+            let omega = s * std::f64::consts::TAU / 60.0;
+            for ((xs, vs), st) in x.series.iter().zip(&v.series).zip(&stats) {
+                let (scale, _) = response_scale(&st.dof);
+                let at = |series: &crate::chart::Series| {
+                    series.points.iter().find(|p| p.0 == *s).expect("drawn").1
+                };
+                let what = format!("{point:?} {s} rpm {}", st.dof);
+                assert_close(&what, at(xs), app.view.measure.of(st) * scale, tol);
+                assert_close(
+                    &what,
+                    at(vs),
+                    omega * st.half_peak_to_peak * scale / 1e3,
+                    tol,
+                );
+            }
         }
     }
-    assert!(spec
+    // Marked: the running speed, and 60 f_n / order for the fan's one order (1×) within range.
+    let x = speed_chart(&app, false).unwrap();
+    assert!(x
         .markers
         .iter()
         .any(|m| m.0 == 1480.0 && m.1 == "running 1480 rpm"));
+    for (i, m) in app
+        .results
+        .as_ref()
+        .unwrap()
+        .analysis
+        .modes
+        .iter()
+        .flatten()
+        .enumerate()
+    {
+        let s = 60.0 * m.freq_hz;
+        if (148.0..=2220.0).contains(&s) {
+            let label = format!("f{} at 1×", i + 1);
+            assert!(
+                x.markers
+                    .iter()
+                    .any(|k| k.1 == label && (k.0 - s).abs() < 1e-9 * s),
+                "{label}"
+            );
+        }
+    }
 }
