@@ -12,6 +12,7 @@ use crate::units::UnitSystem;
 use edits::{checked_import, clear_under, pile_grid};
 use plinth_solver::analysis::Analysis;
 use plinth_solver::case::entries::new_entry;
+use plinth_solver::compare::ModelRow;
 use plinth_solver::integrate::Verification;
 use plinth_solver::report::Sections;
 use plinth_solver::signal::AmplitudeStats;
@@ -22,6 +23,7 @@ use std::rc::Rc;
 
 mod edits;
 mod history;
+pub mod motion;
 mod solve;
 mod sweep;
 #[cfg(test)]
@@ -75,6 +77,8 @@ pub struct View {
     pub overlay_integration: bool,
     /// Soil G range of the sweep chart (Pa).
     pub sweep_range_pa: (f64, f64),
+    /// The 3-D view: its time (the time chart's cursor), animation, camera.
+    pub motion: motion::MotionView,
 }
 
 /// The last valid results.
@@ -154,6 +158,9 @@ pub struct App {
     pub dof_problem: Option<String>,
     /// The time-integration cross-check, when asked for (cleared by any edit of the model).
     pub cross_check: Option<CrossCheck>,
+    /// The soil-model comparison, when asked for ([`Msg::CompareSoilModels`]), with the case it
+    /// holds for but its `soil.model` ([`comparison_key`]): shown while the case is that one.
+    pub comparison: Option<(Value, Vec<ModelRow>)>,
     /// The case as it was loaded: the built-in case named `preset`, else the file or saved case
     /// as it came in. The case is *modified* while `doc` differs from it ([`App::modified`]).
     pub base: Rc<Value>,
@@ -284,8 +291,12 @@ pub enum Msg {
         /// The unit's index.
         index: usize,
     },
+    /// Analyse the block case under every soil model, side by side (on demand: four analyses).
+    CompareSoilModels,
     /// Resize a general system to this many DOFs (text as typed).
     SetDofCount(String),
+    /// A control of the 3-D view (its time is also the time chart's cursor).
+    Motion(motion::MotionMsg),
     /// Give the block's mass (or its centre) directly, or let it follow the dimensions (from a
     /// density; from the centre of the top face), keeping the block as it is now.
     SetBlockGiven {
@@ -320,6 +331,8 @@ pub struct Redraw {
     pub refresh_tables: Vec<String>,
     /// Fields whose value an edit of another field changed (a load naming a renamed unit).
     pub refresh_fields: Vec<String>,
+    /// The 3-D view and the time chart's cursor.
+    pub motion: bool,
 }
 
 impl Redraw {
@@ -393,6 +406,7 @@ impl App {
                 load_index: 0,
                 overlay_integration: false,
                 sweep_range_pa: default_sweep_range(preset),
+                motion: motion::MotionView::default(),
             },
             results: None,
             stale: false,
@@ -402,6 +416,7 @@ impl App {
             grid_problem: None,
             dof_problem: None,
             cross_check: None,
+            comparison: None,
             base: Rc::new(Value::Null),
             kept: None,
             history: History::default(),
@@ -452,6 +467,8 @@ impl App {
         self.view.point = None;
         self.view.load_index = 0;
         self.view.sweep_range_pa = default_sweep_range(preset);
+        self.view.motion.mode = None;
+        self.view.motion.trace = None;
         self.results = None;
         self.sweeps = PerSweep::default();
     }
@@ -495,6 +512,23 @@ pub fn update(app: &mut App, msg: Msg) -> Redraw {
     }
 }
 
+/// The case without its soil model: a comparison of the soil models holds while this is the same.
+pub fn comparison_key(doc: &Value) -> Value {
+    let mut key = doc.clone();
+    if let Some(soil) = key.get_mut("soil").and_then(Value::as_object_mut) {
+        soil.remove("model");
+    }
+    key
+}
+
+impl App {
+    /// The soil-model comparison of the current case, if one was computed for it.
+    pub fn comparison(&self) -> Option<&[ModelRow]> {
+        let (key, rows) = self.comparison.as_ref()?;
+        (*key == comparison_key(&self.doc)).then_some(rows.as_slice())
+    }
+}
+
 impl Msg {
     /// The message changes the case (or the kept edits): an undo step, or undo and redo
     /// themselves; view choices, results and the restored first case do not.
@@ -508,7 +542,9 @@ impl Msg {
                 | Msg::SelectLoad(_)
                 | Msg::SetOverlay(_)
                 | Msg::CrossChecked(_)
+                | Msg::CompareSoilModels
                 | Msg::Swept(_)
+                | Msg::Motion(_)
                 | Msg::Restore { .. }
         )
     }
@@ -522,6 +558,7 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
         sweep: false,
         refresh_tables: Vec::new(),
         refresh_fields: Vec::new(),
+        motion: false,
     };
     // Does the edit change the sweep curve (everything but the current G does)?
     let mut sweep_changes = true;
@@ -789,6 +826,12 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
             return redraw;
         }
         Msg::Swept(reply) => return sweep::receive(app, reply),
+        Msg::CompareSoilModels => {
+            app.comparison = plinth_solver::compare::soil_models(&app.doc)
+                .map(|rows| (comparison_key(&app.doc), rows));
+            return redraw;
+        }
+        Msg::Motion(m) => return motion::apply(app, m),
         Msg::CrossChecked(check) => {
             if app.view.overlay_integration {
                 app.cross_check = Some(check);
