@@ -13,16 +13,20 @@
 
 pub mod analysis;
 pub mod assemble;
+pub mod batter;
 pub mod bessel;
 pub mod block;
 pub mod case;
+pub mod checks;
 pub mod compare;
 mod complex_lu;
 pub mod error;
+pub mod fft;
 pub mod fourier;
 pub mod gazetas;
 mod harmonic_solves;
 pub mod integrate;
+pub mod interaction;
 pub mod limits;
 pub mod load;
 pub mod mass;

@@ -13,7 +13,7 @@
 
 use crate::complex_lu::{inverse_norm1, lu_factor, lu_solve, norm1};
 use crate::error::{InputProblem, SolveError};
-use crate::fourier::{common_fundamental, fft_inverse, load_spectrum, LoadSpectrum};
+use crate::fourier::{common_fundamental, load_spectrum, LoadSpectrum};
 use crate::harmonic_solves::{solve_harmonics, Filler};
 use crate::load::LoadComponent;
 use crate::range::{self, OutOfRange, Quantity};
@@ -223,7 +223,7 @@ pub fn steady_state_linear(
 pub const MAX_BEAT_WINDOW_PERIODS: f64 = 1000.0;
 
 /// The beat period `2π / Δω` (s) of the two closest distinct component fundamentals (sorted, each
-/// once), the slowest beat of the loads' components (docs/theory.md §12.3); `None` for fewer
+/// once), the slowest beat of the loads' components (docs/theory.md §15.3); `None` for fewer
 /// than two.
 pub fn beat_period_s(fundamentals: &[f64]) -> Option<f64> {
     let gap = fundamentals
@@ -537,7 +537,7 @@ impl SteadyState {
         if self.period.kind != PeriodKind::Periodic || n == 0 {
             return self.time_history_direct(n_points);
         }
-        let fft = fft_inverse(n);
+        let fft = crate::fft::inverse(n);
         let mut buf = vec![Complex64::new(0.0, 0.0); n];
         let mut values = Vec::with_capacity(self.n_dof());
         for d in 0..self.n_dof() {

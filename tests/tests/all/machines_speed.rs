@@ -10,7 +10,7 @@ use plinth_solver::warning::Warning;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
 
-/// The SDOF of the tests (docs/theory.md §12.2): m = 250 kg, k = 4e6 N/m (ω_n = 126.5 rad/s, 1208 rpm).
+/// The SDOF of the tests (docs/theory.md §15.2): m = 250 kg, k = 4e6 N/m (ω_n = 126.5 rad/s, 1208 rpm).
 const M: f64 = 250.0;
 const K: f64 = 4.0e6;
 
@@ -37,7 +37,7 @@ fn analyse(doc: &Value) -> Analysis {
 }
 
 /// `|X| = (m·e/m) r² / √((1−r²)² + (2ζr)²)` for `m·e·Ω² cos Ωt` on `m x'' + c x' + k x`
-/// (docs/theory.md §12.2).
+/// (docs/theory.md §15.2).
 fn unbalance_closed_form(me: f64, r: f64, zeta: f64) -> f64 {
     me / M * r * r / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt()
 }
@@ -89,7 +89,7 @@ fn unbalance_amplitude_scales_with_speed_squared_at_a_fixed_frequency_ratio() {
 
 #[test]
 fn the_unbalance_peak_is_at_omega_n_over_the_root_of_one_minus_two_zeta_squared() {
-    // d|X|/dr = 0 at r = 1/√(1 − 2ζ²) (docs/theory.md §12.2): the solve there exceeds the
+    // d|X|/dr = 0 at r = 1/√(1 − 2ζ²) (docs/theory.md §15.2): the solve there exceeds the
     // solves 0.1 % to either side.
     for zeta in [0.05_f64, 0.1, 0.3] {
         let peak = 1.0 / (1.0 - 2.0 * zeta * zeta).sqrt();

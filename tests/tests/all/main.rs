@@ -6,9 +6,12 @@
 mod block_case;
 mod block_physics;
 mod block_reference;
+mod design_checks;
 mod fuzz;
 mod machines_speed;
+mod pile_batter;
 mod pile_case;
+mod pile_interaction;
 mod pile_novak;
 mod pile_plane_strain;
 mod robust_format;

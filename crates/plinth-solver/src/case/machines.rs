@@ -2,7 +2,7 @@
 //!
 //! A case may list `machines: [{"name": "fan", "speed_rpm": 1480, "running": true}]`; a load
 //! that names one (`"machine": "fan"`) has its time law read at that machine's speed
-//! (docs/theory.md §12.1):
+//! (docs/theory.md §15.1):
 //! * a crank-angle table (`period_deg`) takes the machine's speed as its `speed_rpm`;
 //! * a harmonic term may give its frequency as an `order` of the running speed, `ω = order · Ω`
 //!   with `Ω = 2π · speed_rpm / 60`;
@@ -16,24 +16,19 @@
 use super::law::{HarmonicSpec, LawSpec};
 use crate::error::InputProblem;
 use crate::number::short;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::f64::consts::TAU;
 
 /// One machine of a case.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct MachineSpec {
     /// Unique name (e.g. `fan`), which loads name in their `machine`.
     pub name: String,
     /// Running speed (revolutions per minute), > 0.
     pub speed_rpm: f64,
-    /// Whether it runs (default true); the loads of a machine that does not contribute nothing.
-    #[serde(default = "running_default")]
+    /// Whether it runs (default true: [`super::read`]); the loads of a machine that does not
+    /// run contribute nothing.
     pub running: bool,
-}
-
-fn running_default() -> bool {
-    true
 }
 
 /// The running speed Ω (rad/s) of `speed_rpm` revolutions per minute: one revolution is 2π rad
@@ -189,7 +184,7 @@ fn term_at(
                 format!("must be zero or positive (got {} kg·m)", short(me)),
             ));
         }
-        // Rotating unbalance: F = m·e·Ω² (docs/theory.md §12.1).
+        // Rotating unbalance: F = m·e·Ω² (docs/theory.md §15.1).
         out.unbalance_kg_m = None;
         out.amplitude = Some(me * omega * omega);
     }
@@ -240,7 +235,7 @@ fn term_at(
 
 /// The orders (multiples of the running speed) of the harmonics a machine's loads carry: every
 /// harmonic term's `order`, and for a crank-angle table of period P degrees its first
-/// [`TABLE_ORDERS`] harmonics `k · 360 / P` (docs/theory.md §12.4), sorted, each once.
+/// [`TABLE_ORDERS`] harmonics `k · 360 / P` (docs/theory.md §15.4), sorted, each once.
 pub fn load_orders<'a>(
     machine: &str,
     loads: impl Iterator<Item = (Option<&'a str>, &'a LawSpec)>,
@@ -268,5 +263,5 @@ pub fn load_orders<'a>(
 
 /// How many harmonics of a crank-angle table the Campbell diagram draws: the first four, as the
 /// frequency-separation rule of thumb quoted for machine foundations checks the running speed
-/// and its first four harmonics (docs/theory.md §12.4).
+/// and its first four harmonics (docs/theory.md §15.4).
 pub const TABLE_ORDERS: usize = 4;

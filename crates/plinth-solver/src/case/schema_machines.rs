@@ -1,5 +1,5 @@
-//! The field schema of machines and of what follows a machine's speed ([`super::machines`]), and
-//! [`fields`], every entry of the schema: the base table [`super::schema::FIELDS`] and this one.
+//! The field schema of machines and of what follows a machine's speed ([`super::machines`]), found
+//! by [`super::schema::field`] through [`super::schema::fields`].
 
 use super::schema::{
     bounded, flag, group, text, FieldSchema, Quantity as Q, NON_NEGATIVE, POSITIVE,
@@ -24,8 +24,3 @@ pub static MACHINE_FIELDS: &[FieldSchema] = &[
     bounded("loads[].law.harmonics[].unbalance_kg_m", "Unbalance m·e (kg·m)", Q::Plain, &NON_NEGATIVE),
     bounded("loads[].law.harmonics[].rated_speed_rpm", "At speed", Q::SpeedRpm, &POSITIVE),
 ];
-
-/// Every entry of the case format's schema.
-pub fn fields() -> impl Iterator<Item = &'static FieldSchema> {
-    super::schema::FIELDS.iter().chain(MACHINE_FIELDS)
-}

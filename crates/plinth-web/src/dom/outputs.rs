@@ -43,6 +43,8 @@ pub(super) struct Shown {
     pub(super) scene: super::scene3d::Shown3d,
     /// The message list.
     messages: Vec<(bool, String)>,
+    /// The checks' summary.
+    checks: Vec<(bool, String)>,
     /// The view controls' options and state.
     controls: String,
     /// Each chart's width (px) from its figure's room, read once: reading the room after any
@@ -358,10 +360,16 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         }
         shown.plan = Some(plan_key);
     }
+    draw_chart(
+        "chart-efficiency",
+        views::efficiency_chart(app).as_ref(),
+        &mut shown.widths,
+    );
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
     if let Some(tables) = by_id("tables") {
         let mut all = Vec::new();
+        all.extend(views::checks::table(app));
         all.extend(views::cross_check_table(app));
         all.extend(amplitudes);
         all.extend(views::modes_table(app));
@@ -371,7 +379,13 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
     lap("tables", &mut parts);
     render_comparison(&doc, app, &mut shown.comparison);
-    render_messages(&doc, app, &mut shown.messages);
+    render_list(&doc, "messages", views::messages(app), &mut shown.messages);
+    render_list(
+        &doc,
+        "checks",
+        views::checks::summary(app),
+        &mut shown.checks,
+    );
     render_view_controls(&doc, app, &mut shown.controls);
     lap("controls", &mut parts);
     super::scene3d::render(app, shown);
@@ -382,13 +396,18 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
 }
 
-/// Stability, warnings and problems; the list is rebuilt only when its text changed.
-fn render_messages(doc: &Document, app: &App, shown: &mut Vec<(bool, String)>) {
-    let messages = views::messages(app);
+/// A list of lines (stability, warnings and problems; the checks' summary), rebuilt only when its
+/// text changed.
+fn render_list(
+    doc: &Document,
+    id: &str,
+    messages: Vec<(bool, String)>,
+    shown: &mut Vec<(bool, String)>,
+) {
     if *shown == messages {
         return;
     }
-    if let Some(list) = by_id("messages") {
+    if let Some(list) = by_id(id) {
         list.set_text_content(None);
         for (warn, message) in &messages {
             let _ = list.append_child(&text(doc, "li", if *warn { "warn" } else { "ok" }, message));

@@ -48,11 +48,32 @@ pub fn solve(app: &mut App, with_sweep: bool) {
     };
     match analyze_assembled(&assembled.assembled, &page_options()) {
         Ok(analysis) => {
+            // The design checks of the current point (a limit at an unknown point is a problem
+            // at its field).
+            let checks = match plinth_solver::checks::checks(&case, &assembled, &analysis) {
+                Ok(mut c) => {
+                    // Over a G range the checks cost 22 more analyses, beyond an edit's budget.
+                    if case.checks().is_ok_and(|s| s.shear_modulus_range.is_some()) {
+                        c.not_checked.push("the soil G range: `plinth report` checks it, the page the case's G only".into());
+                    }
+                    c
+                }
+                Err(err) => {
+                    record_error(app, err);
+                    mark_stale(app);
+                    return;
+                }
+            };
             super::sweep::request_sweeps(app, with_sweep);
             app.results = Some(Results {
                 sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
+                efficiency: plinth_solver::interaction::efficiency_curve(
+                    &assembled,
+                    &analysis.steady_state,
+                ),
                 analysis,
                 points: assembled.assembled.points,
+                checks: Some(checks),
             });
             app.stale = false;
         }
@@ -111,7 +132,7 @@ pub fn cross_check(app: &App) -> Result<Verification, String> {
         .assemble()
         .map_err(|p| SolveError::Invalid(p).to_string())?;
     if assembled.frequency_dependent.is_some() {
-        return Err("the supports are frequency dependent (Novak's impedances at every harmonic): a time integrator cannot represent them; switch the pile impedance to constant to compare".into());
+        return Err("the supports are frequency dependent (Novak's impedances, or the dynamic pile interaction, at every harmonic): a time integrator cannot represent them; set the pile impedance to constant and the interaction to none or static to compare".into());
     }
     let results = app
         .results

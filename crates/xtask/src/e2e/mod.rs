@@ -15,8 +15,10 @@
 
 mod access;
 mod basics;
+mod checks;
 mod driver;
 mod form_details;
+mod interaction;
 mod machines;
 mod motion3d;
 mod readable;
@@ -42,6 +44,8 @@ const SUBJECTS: &[&[(&str, Scenario)]] = &[
     form_details::SCENARIOS,
     soil_models::SCENARIOS,
     machines::SCENARIOS,
+    checks::SCENARIOS,
+    interaction::SCENARIOS,
     motion3d::SCENARIOS,
 ];
 
