@@ -17,6 +17,8 @@ pub fn new_entry(doc: &Value, list_path: &str) -> Option<Value> {
         "units" => r#"{"name": "unit 1", "mass": 1000.0, "position": [0.0, 0.0, 0.0]}"#,
         "points" => r#"{"name": "point 1", "position": [0.0, 0.0, 0.0]}"#,
         "piles.layout" => r#"{"position": [0.0, 0.0]}"#,
+        // No load names a new machine: it changes nothing until one does.
+        "machines" => r#"{"name": "machine 1", "speed_rpm": 1000.0, "running": true}"#,
         // A new limit far above any response (1 m, 1 m/s, 1 MN): no verdict changes until edited.
         "checks.displacement_limits" => r#"{"point": "combined C.G.", "limit": 1.0}"#,
         "checks.velocity_limits" => r#"{"point": "combined C.G.", "measure": "rms", "limit": 1.0}"#,
@@ -32,7 +34,7 @@ pub fn new_entry(doc: &Value, list_path: &str) -> Option<Value> {
     };
     let mut entry: Value = serde_json::from_str(json).ok()?;
     if let Some(first) = doc.get("dof_names").and_then(|names| names.get(0)) {
-        if general {
+        if general && list_path == "loads" {
             entry["dof"] = first.clone();
         }
     }
@@ -62,12 +64,17 @@ mod tests {
             ("paper-block-1.5m", "checks.displacement_limits"),
             ("paper-block-1.5m", "checks.velocity_limits"),
             ("paper-piles", "checks.pile_force_limits"),
+            ("paper-block-1.5m", "machines"),
+            ("paper-piles", "machines"),
         ];
         let general = crate::presets::names()
             .into_iter()
             .find(|n| preset(n)["kind"] == "general")
             .expect("a general preset");
-        for (name, list) in lists.into_iter().chain([(general, "loads")]) {
+        for (name, list) in lists
+            .into_iter()
+            .chain([(general, "loads"), (general, "machines")])
+        {
             let mut case = preset(name);
             if list == "units" {
                 // The loads name the units: give them coordinates instead.

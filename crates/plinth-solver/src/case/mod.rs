@@ -164,9 +164,13 @@ mod tests {
 
     /// The seed's block case with `patch` applied at the JSON pointer `at`; `None` removes it.
     fn block_with(at: &str, patch: Option<Value>) -> String {
+        preset_with("paper-block-1.5m", at, patch)
+    }
+
+    /// The preset `name` with `patch` applied at the JSON pointer `at`; `None` removes it.
+    fn preset_with(name: &str, at: &str, patch: Option<Value>) -> String {
         let mut case: Value =
-            serde_json::from_str(crate::presets::get("paper-block-1.5m").unwrap())
-                .expect("preset is JSON");
+            serde_json::from_str(crate::presets::get(name).unwrap()).expect("preset is JSON");
         let (parent, key) = at.rsplit_once('/').unwrap();
         let parent = case.pointer_mut(parent).unwrap();
         match (parent, patch) {
@@ -247,6 +251,95 @@ mod tests {
             assert_eq!(problem.field, field, "{what}: {problem}");
             assert_eq!(problem.message, message, "{what}");
         }
+    }
+
+    #[test]
+    fn every_kind_of_parse_error_in_machines_names_its_field_in_words() {
+        // (preset, JSON pointer, patch, expected field, the message): the fields of issue 15's
+        // machines and of the loads that follow them (case/machines.rs).
+        let table: [(&str, &str, Option<Value>, &str, &str); 13] = [
+            ("two-machines", "/machines/0/rpm", Some(json!(1480)), "machines[0].rpm",
+             "`rpm` is not a field of machines[0] (its fields are name, speed_rpm, running); check the spelling"),
+            ("two-machines", "/machines/1/speed_rpm", None, "machines[1].speed_rpm",
+             "is missing: it must hold a number in rpm above 0"),
+            ("two-machines", "/machines/0/name", None, "machines[0].name",
+             "is missing: it must hold text in double quotes"),
+            ("two-machines", "/machines/0/speed_rpm", Some(json!("fast")), "machines[0].speed_rpm",
+             "must be a number in rpm above 0, not the text \"fast\""),
+            ("two-machines", "/machines/1/running", Some(json!("yes")), "machines[1].running",
+             "must be true or false, not the text \"yes\""),
+            ("two-machines", "/machines", Some(json!({"fan": 1480})), "machines",
+             "must be a list of objects [{...}, ...] (Machines), not an object {...}"),
+            ("two-machines", "/loads/0/machine", Some(json!(5)), "loads[0].machine",
+             "must be text in double quotes, not 5"),
+            ("two-machines", "/loads/0/law/harmonics/0/order", Some(json!("1x")),
+             "loads[0].law.harmonics[0].order", "must be a number above 0, not the text \"1x\""),
+            ("two-machines", "/loads/1/law/harmonics/0/unbalance_kg_m", Some(json!([0.02])),
+             "loads[1].law.harmonics[0].unbalance_kg_m",
+             "must be a number of at least 0, not a list [...]"),
+            ("two-machines", "/loads/2/law/harmonics/1/rated_speed_rpm", Some(json!(true)),
+             "loads[2].law.harmonics[1].rated_speed_rpm",
+             "must be a number in rpm above 0, not true"),
+            ("two-machines", "/loads/2/law/harmonics/0/ordr", Some(json!(1)),
+             "loads[2].law.harmonics[0].ordr",
+             "`ordr` is not a field of loads[2].law.harmonics[0] (its fields are omega_rad_s, freq_hz, cos, sin, amplitude, phase_rad, unit, order, unbalance_kg_m, rated_speed_rpm); check the spelling"),
+            ("two-machines", "/machine", Some(json!([])), "machine",
+             "`machine` is not a field of the case (its fields are version, name, description, units, block, soil, neglect_products_of_inertia, loads, points, machines); check the spelling"),
+            ("paper-piles", "/machines", Some(json!([{"name": "fan"}])), "machines[0].speed_rpm",
+             "is missing: it must hold a number in rpm above 0"),
+        ];
+        for (preset, at, patch, field, message) in table {
+            let problem = parse_case(&preset_with(preset, at, patch)).expect_err(at);
+            assert_eq!(problem.field, field, "{preset} {at}: {problem}");
+            assert_eq!(problem.message, message, "{preset} {at}");
+        }
+        // A general case's machines are read as a block's.
+        let general = crate::presets::names()
+            .into_iter()
+            .find(|n| preset_with(n, "/x", None).contains("\"kind\":\"general\""))
+            .expect("a general preset");
+        let problem = parse_case(&preset_with(
+            general,
+            "/machines",
+            Some(json!([{"speed_rpm": 60}])),
+        ))
+        .unwrap_err();
+        assert_eq!(problem.field, "machines[0].name", "{problem}");
+    }
+
+    #[test]
+    fn a_machine_runs_unless_it_says_not_and_a_load_follows_no_machine_unless_it_names_one() {
+        let without = preset_with("two-machines", "/machines/0/running", None);
+        let Ok(Case::Block(c)) = parse_case(&without) else {
+            panic!("reads")
+        };
+        assert!(c.machines[0].running);
+        let off = preset_with("two-machines", "/machines/0/running", Some(json!(false)));
+        let Ok(Case::Block(c)) = parse_case(&off) else {
+            panic!("reads")
+        };
+        assert!(!c.machines[0].running && c.machines[1].running);
+        assert_eq!(c.loads[0].machine.as_deref(), Some("fan"));
+        for patch in [None, Some(Value::Null)] {
+            let Ok(Case::Block(c)) =
+                parse_case(&preset_with("two-machines", "/loads/0/machine", patch))
+            else {
+                panic!("reads")
+            };
+            assert_eq!(c.loads[0].machine, None);
+        }
+        // Without machines the key is left out when written, as it was read.
+        let Ok(case) = parse_case(crate::presets::get("paper-block-1.5m").unwrap()) else {
+            panic!("reads")
+        };
+        assert!(serde_json::to_value(&case)
+            .unwrap()
+            .get("machines")
+            .is_none());
+        // A case written out reads back the same, machines and all.
+        let case = parse_case(crate::presets::get("two-machines").unwrap()).unwrap();
+        let written = serde_json::to_string(&case).unwrap();
+        assert_eq!(parse_case(&written).unwrap(), case);
     }
 
     #[test]

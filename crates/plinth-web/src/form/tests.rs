@@ -309,11 +309,13 @@ fn blank(name: &str) -> Value {
 #[test]
 fn empty_lists_are_edited_like_lists_with_entries() {
     let one_point = json!([{"name": "bearing", "position": [1.0, 2.0, 3.0]}]);
+    let one_machine = json!([{"name": "fan", "speed_rpm": 1480.0, "running": true}]);
     let cases = [
         ("blank-block", "units", None),
         ("blank-block", "loads[0].law.harmonics", None),
         ("blank-block", "points", Some(one_point)),
         ("blank-piles", "piles.layout", None),
+        ("blank-general", "machines", Some(one_machine)),
     ];
     for (name, list, entries) in cases {
         let mut doc = blank(name);

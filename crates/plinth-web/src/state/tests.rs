@@ -737,6 +737,11 @@ fn add_on_an_empty_list_puts_in_the_new_entry_of_the_list() {
             json!({"freq_hz": 10.0, "amplitude": 0.0, "phase_rad": 0.0}),
         ),
         (
+            "blank-piles",
+            "machines",
+            json!({"name": "machine 1", "speed_rpm": 1000.0, "running": true}),
+        ),
+        (
             "blank-general",
             "loads",
             json!({"name": "load 1", "dof": "x1",
