@@ -101,9 +101,13 @@ proptest! {
             ..l.clone()
         }).collect();
         let b = steady_state_linear(&sys, &scaled, &SteadyStateOptions::standard()).unwrap();
+        // Round-off is relative to the terms summed, not to their sum, which may cancel (two
+        // harmonics of 0.04 summed to 8e-6 once): the bound is the sum of their magnitudes.
+        let terms = a.static_response.amax()
+            + a.harmonics.iter().map(|h| h.response.camax()).sum::<f64>();
         for t in [0.0, 0.013, 0.41] {
             let (xa, xb) = (a.displacement(t), b.displacement(t));
-            let scale = 1e-12 * (xa.amax() * lambda.abs()).max(1e-300);
+            let scale = 1e-12 * (terms.max(xa.amax()) * lambda.abs()).max(1e-300);
             for d in 0..sys.n_dof() {
                 assert_close("λ·x", xb[d], lambda * xa[d], Tol::abs(scale));
             }
