@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 /// The scenarios, in the order they run.
 pub(super) const SCENARIOS: &[(&str, Scenario)] = &[(
-    "switching a machine off and changing a machine's speed redraw the response, the charts against speed and the Campbell diagram",
+    "machines: switching one off and changing one's speed redraw the response, the charts against speed and the Campbell diagram",
     switch_and_speed,
 )];
 
@@ -121,4 +121,100 @@ fn switch_and_speed(driver: &Driver, url: &str) -> Result<(), String> {
         return Err("the page does not say `Running speed`".into());
     }
     Ok(())
+}
+
+/// The speed sweep's cost in the page (reported, not asserted; BENCHMARKS.md, "Machines"), on the
+/// preset `two-machines`, by the page's own timers: `data-sweep-ms` (the request sent to the
+/// complete answer drawn) of seven edits of the soil's Poisson's ratio (the G sweep and the speed
+/// sweep both asked for again) and of seven moves of the G slider, each waited for (the speed
+/// sweep alone: a G move keeps the G sweep); every answer's `data-sweep-draw-ms` (the main
+/// thread taking in an answer and drawing it), each edit's `data-solve-ms` + `data-draw-ms`; and
+/// the main thread's long tasks (> 50 ms) over all of it and during a 5 s drag of the G slider.
+pub(super) fn measure_speed_sweep_timings(
+    driver: &Driver,
+    url: &str,
+    out: &std::path::Path,
+) -> Result<String, String> {
+    open_fresh(driver, url)?;
+    choose(driver, "preset", "two-machines")?;
+    let script = format!(
+        "{edit}
+const status = document.getElementById('status');
+const med = xs => {{ const a = [...xs].sort((p, q) => p - q); return a[Math.floor(a.length / 2)]; }};
+const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0)));
+const sleep = ms => new Promise(r => setTimeout(r, ms));
+const complete = async (before) => {{
+  const end = performance.now() + 120000;
+  while (performance.now() < end) {{
+    const rev = status.dataset.sweepRevision;
+    if (rev !== before && status.dataset.pending !== '1' && status.dataset.sweepRunning === '0'
+        && (status.dataset.sweepCompleted || '').split(' ').includes(rev)) return true;
+    await sleep(2);
+  }}
+  return false;
+}};
+const draws = [];
+new MutationObserver(() => draws.push(Number(status.dataset.sweepDrawMs)))
+  .observe(status, {{attributes: true, attributeFilter: ['data-sweep-draw-ms']}});
+const long = [];
+new PerformanceObserver(list => list.getEntries().forEach(e => long.push(e.duration)))
+  .observe({{type: 'longtask'}});
+const slider = f => {{
+  const el = document.getElementById('g-slider');
+  el.value = String(Number(el.min) + f * (Number(el.max) - Number(el.min)));
+  el.dispatchEvent(new Event('input', {{bubbles: true}}));
+}};
+const runs = async (n, change) => {{
+  const sweep = [], edit_ms = [], d0 = draws.length, l0 = long.length;
+  for (let i = 0; i < n; i++) {{
+    await frame();
+    const before = status.dataset.sweepRevision;
+    change(i);
+    if (!await complete(before)) return {{error: 'a sweep did not complete in 120 s'}};
+    sweep.push(Number(status.dataset.sweepMs));
+    edit_ms.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  }}
+  const answers = draws.slice(d0);
+  return {{sweep_ms: sweep, sweep_median_ms: med(sweep), edit_ms, edit_median_ms: med(edit_ms),
+           answers: answers.length, answer_draw_median_ms: med(answers),
+           answer_draw_max_ms: Math.max(...answers), long_tasks: long.slice(l0)}};
+}};
+const drag = async (seconds) => {{
+  const l0 = long.length;
+  const end = performance.now() + 1000 * seconds;
+  let i = 0, costliest = 0;
+  while (performance.now() < end) {{
+    await new Promise(r => requestAnimationFrame(r));
+    slider(((i++ % 40) + 1) / 41);
+    if (i > 1) costliest = Math.max(costliest, Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
+  }}
+  await frame();
+  return {{moves: i, long_tasks: long.slice(l0), costliest_edit_ms: costliest}};
+}};
+(async () => {{
+  await complete(undefined);
+  const both = await runs(7, i => edit('field-soil-poisson_ratio', String(0.33 + 0.002 * (i % 5))));
+  const speed_only = await runs(7, i => slider((i + 1) / 9));
+  const during_drag = await drag(5);
+  window.plinthSpeedTimings = {{engine: status.dataset.sweepEngine, both_sweeps: both,
+                                speed_sweep_alone: speed_only, drag: during_drag}};
+}})();",
+        edit = super::worker::EDIT
+    );
+    // Run in the page, then polled: the whole takes longer than a script's 30 s time-out.
+    driver.exec(&script, json!([]))?;
+    let deadline = Instant::now() + Duration::from_secs(900);
+    let v = loop {
+        let v = driver.exec("return window.plinthSpeedTimings || null", json!([]))?;
+        if !v.is_null() {
+            break v;
+        }
+        if Instant::now() > deadline {
+            return Err("the speed sweep timings did not finish within 15 minutes".into());
+        }
+        std::thread::sleep(Duration::from_millis(500));
+    };
+    std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
+        .map_err(|e| e.to_string())?;
+    Ok(v.to_string())
 }

@@ -172,6 +172,11 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
         Ok(t) => println!("    sweep timings (reported, not asserted): {t}"),
         Err(e) => failures.push(format!("sweep timings: {e}")),
     }
+    let speed_timings = artifacts.join("speed_sweep_timings.json");
+    match machines::measure_speed_sweep_timings(&driver, &server.url, &speed_timings) {
+        Ok(t) => println!("    speed sweep timings (reported, not asserted): {t}"),
+        Err(e) => failures.push(format!("speed sweep timings: {e}")),
+    }
     // The screenshot shows the engine case as it opens.
     let _ = driver.exec("localStorage.clear()", json!([]));
     let _ = driver

@@ -102,7 +102,7 @@ fn choose_applied(driver: &Driver, id: &str, value: &str) -> Result<(), String> 
 }
 
 /// Set the field `id` to `value` and commit it, as typing and Enter do, inside the page.
-const EDIT: &str = "const edit = (id, value) => { const e = document.getElementById(id);
+pub(super) const EDIT: &str = "const edit = (id, value) => { const e = document.getElementById(id);
   e.value = value; e.dispatchEvent(new Event('input', {bubbles: true}));
   e.dispatchEvent(new Event('change', {bubbles: true})); };";
 
