@@ -26,6 +26,8 @@
 //!   the dimensions) or `mass` (kg, given directly; flagged when it differs from the dimensions
 //!   at 2400 kg/m³ by more than 10 %, [`super::block_derived`]). Its own inertia is that of a
 //!   prism.
+//!   `embedment` (optional): `{"depth": D}`, the base's depth below the ground (m), Pais &
+//!   Kausel's embedment factors (docs/theory.md §1.7).
 //! * `soil`: `shear_modulus` G (Pa), `poisson_ratio` ν (0 ≤ ν < 0.5), `density` ρ (kg/m³; the
 //!   mass density, i.e. a unit weight in kgf/m³ read as kg/m³), and `inertia_axes`:
 //!   `"combined_cg"` (default, the seed) or `"base"` (Richart) for the rocking and torsion mass
@@ -127,6 +129,16 @@ pub struct BlockSpec {
     /// Concrete density (kg/m³), > 0; not with `mass`. Default 2400 kg/m³.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub density: Option<f64>,
+    /// How deep its base lies below the ground surface; absent: on the surface.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub embedment: Option<EmbedmentSpec>,
+}
+
+/// A block's embedment (docs/theory.md §1.7): with the Pais & Kausel soil model only.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EmbedmentSpec {
+    /// The depth D of the base below the ground surface (m), 0 ≤ D ≤ the block's depth.
+    pub depth: f64,
 }
 
 /// Soil properties.
@@ -457,6 +469,26 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             format!("must be zero or positive (got {})", crate::number::short(d)),
         ));
     }
+    if let Some(d) = b.embedment.as_ref().map(|e| e.depth) {
+        let field = "block.embedment.depth";
+        if !(d.is_finite() && d >= 0.0) {
+            let message = format!(
+                "must be zero or positive (got {} m)",
+                crate::number::short(d)
+            );
+            problems.push(InputProblem::new(field, message));
+        } else if d > b.depth && b.depth > 0.0 {
+            let message = format!(
+                "must be at most the block's depth, {} m: the base cannot lie deeper than the block is tall (got {} m)",
+                crate::number::short(b.depth),
+                crate::number::short(d)
+            );
+            problems.push(InputProblem::new(field, message));
+        } else if d > 0.0 && s.model != SoilModel::PaisKausel1988 {
+            let message = "an embedded base is modelled with Pais & Kausel's factors only: choose the soil model Pais & Kausel (1988), or give 0";
+            problems.push(InputProblem::new(field, message));
+        }
+    }
 
     // Loads: points and laws.
     let mut loads = Vec::with_capacity(c.loads.len());
@@ -569,6 +601,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
             None => reference_omega_rad_s(&loads.iter().map(|l| &l.law).collect::<Vec<_>>()),
         },
         soil_damping_ratio: s.damping_ratio.unwrap_or(0.0),
+        soil_embedment_m: b.embedment.as_ref().map_or(0.0, |e| e.depth),
     };
     let inputs = block_inputs(&c);
     let Some(mass_properties) = MassProperties::of_parts(&model.parts()) else {
