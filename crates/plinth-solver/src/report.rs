@@ -68,6 +68,10 @@ pub struct Report {
     /// The design checks and the governing one, over the soil G range where the case gives one
     /// (`None` when a limit names no point of the case).
     pub checks: Option<crate::checks::Checks>,
+    /// Each machine's Campbell diagram: its load orders and their crossings with the natural
+    /// frequencies (absent without machines).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub campbell: Vec<crate::speed::Campbell>,
 }
 
 /// One output point's amplitudes.
@@ -740,5 +744,13 @@ pub fn report(
         verification: verification.map(VerificationReport::of),
         sections: sections(assembled, &a.steady_state),
         checks: crate::checks::checks_over_range(case, assembled, a).ok(),
+        campbell: crate::speed::campbell(
+            case,
+            &a.modes
+                .iter()
+                .flatten()
+                .map(|m| m.freq_hz)
+                .collect::<Vec<_>>(),
+        ),
     }
 }

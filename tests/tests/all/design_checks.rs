@@ -460,7 +460,7 @@ fn unknown_points_and_out_of_range_settings_are_problems_naming_their_fields() {
 
 #[test]
 fn the_report_gains_checks_and_keeps_every_other_key() {
-    // The keys `plinth report` wrote before the checks (issue 15 adds `checks` only).
+    // The keys `plinth report` writes besides the checks (the checks add `checks` only).
     let before = [
         "amplitudes",
         "dof_names",
@@ -487,6 +487,8 @@ fn the_report_gains_checks_and_keeps_every_other_key() {
         "pile_constants",
         "pile_group",
         "pile_head_forces",
+        // Each machine's Campbell diagram (issue 15's machines; cases with machines only).
+        "campbell",
     ];
     for name in plinth_solver::presets::names() {
         let case = plinth_tests::cases::preset(name);

@@ -8,6 +8,7 @@ mod block_physics;
 mod block_reference;
 mod design_checks;
 mod fuzz;
+mod machines_speed;
 mod pile_batter;
 mod pile_case;
 mod pile_interaction;

@@ -50,6 +50,7 @@
 //! position `plinth report` shows under `mass_properties`.
 
 use super::law::{check_format_version, LawSpec};
+use super::machines::{check_machines, law_at_machine, MachineSpec};
 use crate::block::{BlockGeometry, BlockModel, LoadDirection, SoilInertiaAxes, SoilModel};
 use crate::error::InputProblem;
 use crate::load::TimeLaw;
@@ -82,6 +83,9 @@ pub struct BlockCase {
     pub loads: Vec<LoadSpec>,
     /// Extra output points.
     pub points: Vec<PointSpec>,
+    /// The machines whose speed loads follow ([`super::machines`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<MachineSpec>,
     /// Design checks (absent: the defaults), as written: read by [`super::checks::read`]. Set by
     /// [`super::case_from_value`] from the case's JSON, not deserialized (a derived
     /// `Option<Value>` field costs the page 3 KB of code).
@@ -210,6 +214,9 @@ pub struct LoadSpec {
     pub direction: LoadDirection,
     /// Its time law (N or N·m).
     pub law: LawSpec,
+    /// The machine whose speed its law follows ([`super::machines`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub machine: Option<String>,
 }
 
 /// An extra output point.
@@ -325,6 +332,9 @@ fn block_inputs(c: &BlockParts<'_>) -> Inputs {
     for (i, p) in c.points.iter().enumerate() {
         inputs.push_all(&format!("points[{i}].position"), &p.position);
     }
+    for (i, m) in c.machines.iter().enumerate() {
+        inputs.push(format!("machines[{i}].speed_rpm"), m.speed_rpm);
+    }
     inputs
 }
 
@@ -350,6 +360,7 @@ pub(crate) struct BlockParts<'a> {
     pub neglect_products_of_inertia: bool,
     pub loads: &'a [LoadSpec],
     pub points: &'a [PointSpec],
+    pub machines: &'a [MachineSpec],
 }
 
 impl BlockCase {
@@ -363,6 +374,7 @@ impl BlockCase {
             neglect_products_of_inertia: self.neglect_products_of_inertia,
             loads: &self.loads,
             points: &self.points,
+            machines: &self.machines,
         })
     }
 }
@@ -517,8 +529,9 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                 .unwrap_or_default();
             format!("{d} at {label}")
         });
-        match l.law.to_time_law(&format!("{f}.law")) {
-            Ok(law) => {
+        match law_at_machine(&l.law, l.machine.as_deref(), c.machines, &f) {
+            Ok(None) => {}
+            Ok(Some(law)) => {
                 if let Some(point_m) = point {
                     loads.push(PlacedLoad {
                         name,
@@ -532,6 +545,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         }
     }
 
+    check_machines(c.machines, &mut problems);
     let mut points = Vec::with_capacity(c.points.len());
     for (i, p) in c.points.iter().enumerate() {
         let f = format!("points[{i}]");

@@ -342,11 +342,6 @@ pub fn read(v: Option<&Value>, piles: bool, soil: bool) -> Result<ChecksSpec, Ve
     }
 }
 
-/// Every schema entry: the case format's ([`super::schema::FIELDS`]) and this section's.
-pub fn all_fields() -> impl Iterator<Item = &'static FieldSchema> {
-    super::schema::FIELDS.iter().chain(FIELDS)
-}
-
 /// `0 < v < 1`.
 const FRACTION: Bounds = Bounds::new(Some((0.0, false)), Some((1.0, false)));
 /// `0 < v ≤ 1`.
@@ -404,7 +399,7 @@ const PILE_DIRECTIONS: [Choice; 2] = [
     c("lateral", "lateral √(Fx² + Fy²)"),
 ];
 
-/// The section's schema entries (found by [`super::schema::field`] through [`all_fields`]).
+/// The section's schema entries (found by [`super::schema::field`] through [`super::schema::fields`]).
 pub static FIELDS: &[FieldSchema] = &[
     f("checks", "Design checks", Some("Each with its source, pass or fail and margin (docs/theory.md §12); every field optional."), Kind::Group, None),
     f("checks.frequency_separation", "Required frequency separation", Some("above 0, below 1: the least |f − fₙ|/f of a mode fₙ from a load harmonic f (default 0.2)"), Kind::Number(Q::Ratio), Some(&FRACTION)),

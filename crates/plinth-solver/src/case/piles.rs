@@ -81,6 +81,9 @@ pub struct PileCase {
     pub points: Vec<PointSpec>,
     /// The piles.
     pub piles: PilesSpec,
+    /// The machines whose speed loads follow ([`super::machines`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub machines: Vec<super::machines::MachineSpec>,
     /// Design checks (absent: the defaults), as written: read by [`super::checks::read`]. Set by
     /// [`super::case_from_value`] from the case's JSON, not deserialized (a derived
     /// `Option<Value>` field costs the page 3 KB of code).
@@ -570,6 +573,7 @@ impl PileCase {
             neglect_products_of_inertia: self.neglect_products_of_inertia,
             loads: &self.loads,
             points: &self.points,
+            machines: &self.machines,
         }) {
             Ok(v) => Some(v),
             Err(p) => {

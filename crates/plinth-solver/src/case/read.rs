@@ -17,6 +17,7 @@ use super::block::{
 };
 use super::general::{GeneralCase, GeneralLoad};
 use super::law::{HarmonicSpec, LawSpec, TableSpec, ValueUnit};
+use super::machines::MachineSpec;
 use super::messages;
 use super::path::{child_index, child_key};
 use super::piles::{
@@ -313,8 +314,28 @@ const CASE_KEYS: &[&str] = &["kind", "checks"];
 
 /// A block case (`kind` and `checks` are read by the caller).
 pub fn block_case(v: &Value) -> Read<BlockCase> {
-    let o = Obj::new(v, "", &BLOCK_CASE_FIELDS, CASE_KEYS)?;
-    block_case_fields(&o)
+    let mut fields = BLOCK_CASE_FIELDS.to_vec();
+    fields.push("machines");
+    let o = Obj::new(v, "", &fields, CASE_KEYS)?;
+    let b = block_case_fields(&o)?;
+    Ok(BlockCase {
+        machines: machines(&o)?,
+        ..b
+    })
+}
+
+/// A case's `machines` (absent: none).
+fn machines(o: &Obj<'_>) -> Read<Vec<MachineSpec>> {
+    o.or("machines", |v, at| list(v, at, machine), Vec::new())
+}
+
+fn machine(v: &Value, at: &str) -> Read<MachineSpec> {
+    let o = Obj::new(v, at, &["name", "speed_rpm", "running"], &[])?;
+    Ok(MachineSpec {
+        name: o.req("name", text)?,
+        speed_rpm: o.req("speed_rpm", number)?,
+        running: o.or("running", boolean, true)?,
+    })
 }
 
 fn block_case_fields(o: &Obj<'_>) -> Read<BlockCase> {
@@ -328,6 +349,7 @@ fn block_case_fields(o: &Obj<'_>) -> Read<BlockCase> {
         neglect_products_of_inertia: o.or("neglect_products_of_inertia", boolean, false)?,
         loads: o.or("loads", |v, at| list(v, at, load), Vec::new())?,
         points: o.or("points", |v, at| list(v, at, point), Vec::new())?,
+        machines: Vec::new(),
         checks: None,
     })
 }
@@ -335,7 +357,7 @@ fn block_case_fields(o: &Obj<'_>) -> Read<BlockCase> {
 /// A pile case (`kind` and `checks` are read by the caller).
 pub fn pile_case(v: &Value) -> Read<PileCase> {
     let mut fields = BLOCK_CASE_FIELDS.to_vec();
-    fields.push("piles");
+    fields.extend(["piles", "machines"]);
     let o = Obj::new(v, "", &fields, CASE_KEYS)?;
     let b = block_case_fields(&o)?;
     Ok(PileCase {
@@ -349,6 +371,7 @@ pub fn pile_case(v: &Value) -> Read<PileCase> {
         loads: b.loads,
         points: b.points,
         piles: o.req("piles", piles)?,
+        machines: machines(&o)?,
         checks: None,
     })
 }
@@ -364,6 +387,7 @@ pub fn general_case(v: &Value) -> Read<GeneralCase> {
         "damping",
         "stiffness",
         "loads",
+        "machines",
     ];
     let o = Obj::new(v, "", &fields, CASE_KEYS)?;
     Ok(GeneralCase {
@@ -375,16 +399,18 @@ pub fn general_case(v: &Value) -> Read<GeneralCase> {
         damping: o.req("damping", matrix)?,
         stiffness: o.req("stiffness", matrix)?,
         loads: o.req("loads", |v, at| list(v, at, general_load))?,
+        machines: machines(&o)?,
         checks: None,
     })
 }
 
 fn general_load(v: &Value, at: &str) -> Read<GeneralLoad> {
-    let o = Obj::new(v, at, &["dof", "name", "law"], &[])?;
+    let o = Obj::new(v, at, &["dof", "name", "law", "machine"], &[])?;
     Ok(GeneralLoad {
         dof: o.req("dof", text)?,
         name: o.opt("name", text)?,
         law: o.req("law", law)?,
+        machine: o.opt("machine", text)?,
     })
 }
 
@@ -467,12 +493,18 @@ fn soil(v: &Value, at: &str) -> Read<SoilSpec> {
 }
 
 fn load(v: &Value, at: &str) -> Read<LoadSpec> {
-    let o = Obj::new(v, at, &["name", "point", "direction", "law"], &[])?;
+    let o = Obj::new(
+        v,
+        at,
+        &["name", "point", "direction", "law", "machine"],
+        &[],
+    )?;
     Ok(LoadSpec {
         name: o.opt("name", text)?,
         point: o.opt("point", point_ref)?,
         direction: o.req("direction", |v, at| choice(v, at, DIRECTIONS))?,
         law: o.req("law", law)?,
+        machine: o.opt("machine", text)?,
     })
 }
 
@@ -529,6 +561,9 @@ fn harmonic(v: &Value, at: &str) -> Read<HarmonicSpec> {
         "amplitude",
         "phase_rad",
         "unit",
+        "order",
+        "unbalance_kg_m",
+        "rated_speed_rpm",
     ];
     let o = Obj::new(v, at, &fields, &[])?;
     Ok(HarmonicSpec {
@@ -539,6 +574,9 @@ fn harmonic(v: &Value, at: &str) -> Read<HarmonicSpec> {
         amplitude: o.opt("amplitude", number)?,
         phase_rad: o.opt("phase_rad", number)?,
         unit: o.opt("unit", |v, at| choice(v, at, VALUE_UNITS))?,
+        order: o.opt("order", number)?,
+        unbalance_kg_m: o.opt("unbalance_kg_m", number)?,
+        rated_speed_rpm: o.opt("rated_speed_rpm", number)?,
     })
 }
 

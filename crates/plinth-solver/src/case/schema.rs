@@ -5,7 +5,7 @@
 //! `loads[].law.table.values[]`, `stiffness[][]`), and gives the field's [`Kind`] (a number of a
 //! physical [`Quantity`], text, a check box, one of fixed [`Choice`]s, or a group of fields), a
 //! label in words, help where there is some, and the [`Bounds`] validation puts on a number.
-//! [`field`] finds the entry of a concrete path (`units[2].mass`).
+//! [`field`] finds the entry of a concrete path (`units[2].mass`) among [`fields`].
 //!
 //! The three kinds' fields do not collide (a top-level `mass` is a general system's matrix, a
 //! unit's is `units[].mass`), so one table serves them all. Everything is SI: the unit labels and
@@ -122,9 +122,9 @@ impl Bounds {
 }
 
 /// `v > 0`.
-const POSITIVE: Bounds = Bounds::new(Some((0.0, false)), None);
+pub(super) const POSITIVE: Bounds = Bounds::new(Some((0.0, false)), None);
 /// `v ≥ 0`.
-const NON_NEGATIVE: Bounds = Bounds::new(Some((0.0, true)), None);
+pub(super) const NON_NEGATIVE: Bounds = Bounds::new(Some((0.0, true)), None);
 /// `v ≥ 1` (a count of piles).
 const AT_LEAST_ONE: Bounds = Bounds::new(Some((1.0, true)), None);
 /// Soil Poisson's ratio: `0 ≤ ν < 0.5` (seed Table A1.1 needs 1 − ν > 0 and 7 − 8ν > 0).
@@ -188,11 +188,20 @@ impl FieldSchema {
     }
 }
 
+/// Every entry of the schema: [`FIELDS`], the design checks' ([`super::checks::FIELDS`]) and the
+/// machines' ([`super::schema_machines::MACHINE_FIELDS`]).
+pub fn fields() -> impl Iterator<Item = &'static FieldSchema> {
+    FIELDS
+        .iter()
+        .chain(super::checks::FIELDS)
+        .chain(super::schema_machines::MACHINE_FIELDS)
+}
+
 /// The schema entry of a concrete path (`units[2].mass` → the entry `units[].mass`), or `None`
 /// for a field the case format does not have (or a malformed path).
 pub fn field(path: &str) -> Option<&'static FieldSchema> {
     let pattern = path::pattern(path)?;
-    super::checks::all_fields().find(|f| f.path == pattern)
+    fields().find(|f| f.path == pattern)
 }
 
 const fn entry(path: &'static str, label: &'static str, kind: Kind) -> FieldSchema {
@@ -205,7 +214,7 @@ const fn entry(path: &'static str, label: &'static str, kind: Kind) -> FieldSche
     }
 }
 
-const fn group(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn group(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Group)
 }
 
@@ -220,7 +229,7 @@ const fn num(path: &'static str, label: &'static str, quantity: Quantity) -> Fie
     entry(path, label, Kind::Number(quantity))
 }
 
-const fn bounded(
+pub(super) const fn bounded(
     path: &'static str,
     label: &'static str,
     quantity: Quantity,
@@ -232,11 +241,11 @@ const fn bounded(
     }
 }
 
-const fn text(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn text(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Text)
 }
 
-const fn flag(path: &'static str, label: &'static str) -> FieldSchema {
+pub(super) const fn flag(path: &'static str, label: &'static str) -> FieldSchema {
     entry(path, label, Kind::Bool)
 }
 

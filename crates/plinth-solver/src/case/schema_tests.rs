@@ -13,10 +13,15 @@ use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeSet;
 
+/// The entries the presets and the cases below reach: all but the design checks' (their own
+/// tests: `case/checks.rs`), the machines' with them (the preset `two-machines`).
+fn format_fields() -> impl Iterator<Item = &'static FieldSchema> {
+    fields().filter(|f| f.path != "checks" && !f.path.starts_with("checks."))
+}
+
 /// The entry of a pattern.
 fn at(pattern: &str) -> &'static FieldSchema {
-    FIELDS
-        .iter()
+    format_fields()
         .find(|f| f.path == pattern)
         .unwrap_or_else(|| panic!("no schema entry `{pattern}`"))
 }
@@ -75,13 +80,12 @@ fn every_field_of_every_preset_has_an_entry_and_every_entry_is_a_field() {
             seen.insert(entry.path);
         }
     }
-    let missed: Vec<&str> = FIELDS
-        .iter()
+    let missed: Vec<&str> = format_fields()
         .map(|f| f.path)
         .filter(|p| !seen.contains(p))
         .collect();
     assert!(missed.is_empty(), "entries no case has: {missed:?}");
-    assert_eq!(seen.len(), FIELDS.len(), "each pattern once");
+    assert_eq!(seen.len(), format_fields().count(), "each pattern once");
 }
 
 /// Checks that the choices at `pattern` are exactly the JSON values of `all`, every variant of
@@ -226,13 +230,14 @@ fn every_choice_list_is_exactly_its_enums_variants() {
         .into_iter()
         .map(|n| kind_of(&crate::case::parse_case(crate::presets::get(n).unwrap()).unwrap()))
         .collect();
+    tags.sort_by_key(Value::to_string);
     tags.dedup();
     assert_eq!(tags.len(), 3, "a preset of each kind: {tags:?}");
     assert!(tags.iter().all(|t| kinds.iter().any(|c| t == c.value)));
     assert_eq!(kinds.len(), 3);
 
     // No enumeration escapes these checks.
-    for f in FIELDS.iter().filter(|f| matches!(f.kind, Kind::Choice(_))) {
+    for f in format_fields().filter(|f| matches!(f.kind, Kind::Choice(_))) {
         assert!(
             checked.contains(&f.path),
             "{}: check its choices here",
@@ -383,14 +388,14 @@ fn bounds_are_those_validation_enforces() {
             exercised.insert(field(&p).unwrap().path);
         }
     }
-    for f in FIELDS.iter().filter(|f| f.bounds.is_some()) {
+    for f in format_fields().filter(|f| f.bounds.is_some()) {
         assert!(
             exercised.contains(f.path),
             "{}: no case checks its bounds",
             f.path
         );
     }
-    for f in FIELDS {
+    for f in format_fields() {
         assert!(
             f.bounds.is_none() || f.quantity().is_some(),
             "{}: bounds on a number only",

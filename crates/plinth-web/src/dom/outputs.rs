@@ -324,10 +324,19 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
     lap("time", &mut parts);
     draw_sweep(app, shown);
+    // A G move asks for the speed sweep again: its charts are redrawn when it answers.
+    if !only_g {
+        draw_speed(app, shown);
+    }
     lap("sweep", &mut parts);
     draw_chart(
         "chart-resonance",
         Some(&views::resonance_chart(app)),
+        &mut shown.widths,
+    );
+    draw_chart(
+        "chart-campbell",
+        views::campbell_chart(app).as_ref(),
         &mut shown.widths,
     );
     lap("resonance", &mut parts);
@@ -626,6 +635,18 @@ fn render_comparison(doc: &Document, app: &App, shown: &mut Option<views::Compar
 /// Redraw the G sweep's chart alone (a reply of the sweep's engine).
 pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
+    draw_speed(app, shown);
+}
+
+/// The charts against the first machine's speed: amplitude and velocity.
+fn draw_speed(app: &App, shown: &mut Shown) {
+    for (id, velocity) in [("chart-speed", false), ("chart-speed-velocity", true)] {
+        draw_chart(
+            id,
+            views::speed_chart(app, velocity).as_ref(),
+            &mut shown.widths,
+        );
+    }
 }
 
 /// The sweep's note while it is recomputed ("updating", the stage shown so far), its progress bar

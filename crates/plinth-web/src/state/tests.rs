@@ -32,6 +32,7 @@ fn g_sweep(doc: &Value, assembled: &AssembledCase, range: (f64, f64), shortcuts:
             .into_iter()
             .map(|p| p.outcome.unwrap().amplitudes.unwrap())
             .collect(),
+        places: Vec::new(),
     }
 }
 
@@ -734,6 +735,11 @@ fn add_on_an_empty_list_puts_in_the_new_entry_of_the_list() {
             "blank-block",
             "loads[0].law.harmonics",
             json!({"freq_hz": 10.0, "amplitude": 0.0, "phase_rad": 0.0}),
+        ),
+        (
+            "blank-piles",
+            "machines",
+            json!({"name": "machine 1", "speed_rpm": 1000.0, "running": true}),
         ),
         (
             "blank-general",

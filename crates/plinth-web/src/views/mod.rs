@@ -3,6 +3,7 @@
 pub mod checks;
 mod compare;
 mod export;
+mod machines;
 mod motion;
 pub mod scene;
 pub mod sections;
@@ -12,6 +13,7 @@ mod tests;
 
 pub use compare::{soil_comparison, Comparison};
 pub use export::results_csv;
+pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 
 use crate::chart::{ChartSpec, Series, Style};
@@ -281,37 +283,18 @@ fn mark_zero_series(spec: &mut ChartSpec) {
 
 /// Amplitude against soil G (seed Figs. 4 and 6), current G marked.
 pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
-    let sweep = app.sweep()?;
     let (unit, factor) = Quantity::Modulus.unit(app.units);
+    let sweep = app.sweep()?;
     let measure = app.view.measure;
     let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
-    let shown: Vec<String> = names
-        .iter()
-        .filter(|d| !app.view.hidden.contains(*d))
-        .cloned()
-        .collect();
     let mut spec = ChartSpec::new(
         format!("Steady-state amplitude vs soil G: {}", measure.label()),
         format!("G ({unit})"),
-        axis_label(&shown),
+        axis_label(&shown_names(app, &names)),
     );
-    for (i, name) in names.iter().enumerate() {
-        if app.view.hidden.contains(name) {
-            continue;
-        }
-        let (scale, _) = response_scale(name);
-        spec.series.push(Series {
-            label: dof_label(name),
-            points: sweep
-                .values
-                .iter()
-                .zip(&sweep.stats)
-                .map(|(g, stats)| (g / factor, measure.of(&stats[i]) * scale))
-                .collect(),
-            color: i,
-            style: Style::Line,
-        });
-    }
+    sweep_curves(app, &mut spec, &sweep.values, factor, &names, |i, d| {
+        measure.of(&sweep.stats[i][d]) * response_scale(&names[d]).0
+    });
     if let Some(g) = app.shear_modulus_pa() {
         spec.markers.push((
             g / factor,
@@ -319,8 +302,44 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
         ));
     }
     mark_zero_series(&mut spec);
-    spec.stale = app.stale;
     Some(spec)
+}
+
+/// The DOFs `names` not hidden from the charts.
+fn shown_names(app: &App, names: &[String]) -> Vec<String> {
+    names
+        .iter()
+        .filter(|d| !app.view.hidden.contains(*d))
+        .cloned()
+        .collect()
+}
+
+/// A sweep's curves into `spec`: for each DOF `names[d]` not hidden, `y(i, d)` (in the page's
+/// units) against `values[i] / factor`.
+fn sweep_curves(
+    app: &App,
+    spec: &mut ChartSpec,
+    values: &[f64],
+    factor: f64,
+    names: &[String],
+    y: impl Fn(usize, usize) -> f64,
+) {
+    for (d, name) in names.iter().enumerate() {
+        if app.view.hidden.contains(name) {
+            continue;
+        }
+        spec.series.push(Series {
+            label: dof_label(name),
+            points: values
+                .iter()
+                .enumerate()
+                .map(|(i, v)| (v / factor, y(i, d)))
+                .collect(),
+            color: d,
+            style: Style::Line,
+        });
+    }
+    spec.stale = app.stale;
 }
 
 /// The quiet note under the sweep chart while its curves are recomputed (`None` once they are
@@ -478,7 +497,7 @@ pub fn load_chart(app: &App, index: usize) -> Option<ChartSpec> {
         .map(str::to_string)
         .unwrap_or(format!("load {}", index + 1));
     let spec_law: LawSpec = plinth_solver::case::read::law(law_value, "law").ok()?;
-    let law = spec_law.to_time_law("law").ok()?;
+    let law = machines::load_law(&app.doc, load, &spec_law)?;
     // Shown in the chosen set (a force or a moment, from the load's direction); a general
     // system's loads are in the model's own units. A table's own unit is the form's.
     let quantity = match load.get("direction").and_then(Value::as_str) {
