@@ -116,21 +116,6 @@ impl Plan {
         }
     }
 
-    /// The length the plan transforms.
-    pub fn len(&self) -> usize {
-        self.len
-    }
-
-    /// Whether the plan is of length 0.
-    pub fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-
-    /// The plan's direction.
-    pub fn direction(&self) -> Direction {
-        self.direction
-    }
-
     /// Transform `buf` in place; `buf.len()` must be the plan's length (a shorter or longer
     /// buffer is transformed in chunks of it, trailing values left as they are).
     pub fn process(&self, buf: &mut [Complex64]) {
