@@ -42,6 +42,7 @@ pub mod progressive;
 pub mod range;
 pub mod report;
 pub mod rigid;
+pub mod seed_figures;
 pub mod signal;
 pub mod soil;
 pub mod speed;

@@ -17,6 +17,7 @@ mod pile_novak;
 mod pile_plane_strain;
 mod robust_format;
 mod robust_numerics;
+mod seed_figures;
 mod soil_embedment;
 mod soil_gazetas;
 mod soil_models;
