@@ -22,6 +22,7 @@ use crate::case::{case_from_value, path, validate};
 use crate::error::SolveError;
 use crate::integrate::{verify, IntegratorOptions, VerificationMethod};
 use crate::progressive::{ProgressiveSweep, Stage, SweepPlan, SweptPoint};
+use crate::signal::AmplitudeStats;
 use crate::steady_state::TimeHistory;
 use crate::sweep::SHEAR_MODULUS_PATH;
 use serde_json::Value;
@@ -157,27 +158,38 @@ pub fn integrator_options() -> IntegratorOptions {
     }
 }
 
-/// The extremes of one DOF read from samples of its history (m or rad).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SampledAmplitude {
-    /// `(max − min) / 2` of the samples.
-    pub half_peak_to_peak: f64,
-    /// The largest |x| of the samples.
-    pub max_abs: f64,
-}
-
-/// Each DOF's [`SampledAmplitude`] of `history`.
-pub fn sampled_amplitudes(history: &TimeHistory) -> Vec<SampledAmplitude> {
-    let each = history.values.iter();
-    each.map(|x| {
-        let (lo, hi) = x
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                (lo.min(v), hi.max(v))
-            });
-        SampledAmplitude {
-            half_peak_to_peak: (hi - lo) / 2.0,
-            max_abs: lo.abs().max(hi.abs()),
+/// Each DOF's amplitude statistics read from the samples of `history` (m or rad): the extremes
+/// and their times are those of the samples (not refined between them), the mean and the RMS
+/// the samples' (over a period of uniform samples, exact for a trigonometric polynomial of
+/// fewer harmonics than half the samples).
+pub fn sampled_amplitudes(history: &TimeHistory) -> Vec<AmplitudeStats> {
+    let each = history.dof_names.iter().zip(&history.values);
+    each.map(|(dof, x)| {
+        let (mut lo, mut hi) = (0, 0);
+        for (j, v) in x.iter().enumerate() {
+            if *v < x[lo] {
+                lo = j;
+            }
+            if *v > x[hi] {
+                hi = j;
+            }
+        }
+        let n = x.len().max(1) as f64;
+        let (min, max) = (
+            x.get(lo).copied().unwrap_or(0.0),
+            x.get(hi).copied().unwrap_or(0.0),
+        );
+        let at = |j: usize| history.t_s.get(j).copied().unwrap_or(0.0);
+        AmplitudeStats {
+            dof: dof.clone(),
+            mean: x.iter().sum::<f64>() / n,
+            min,
+            max,
+            max_abs: min.abs().max(max.abs()),
+            half_peak_to_peak: (max - min) / 2.0,
+            rms: (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
+            t_min_s: at(lo),
+            t_max_s: at(hi),
         }
     })
     .collect()
@@ -190,7 +202,7 @@ pub struct IntegratedPoint {
     pub g_pa: f64,
     /// Each DOF's amplitudes from the integrated history, or why it could not be integrated (in
     /// words).
-    pub amplitudes: Result<Vec<SampledAmplitude>, String>,
+    pub amplitudes: Result<Vec<AmplitudeStats>, String>,
 }
 
 /// One case of Figs. 4 or 6 against G.

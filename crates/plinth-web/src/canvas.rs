@@ -256,7 +256,7 @@ impl DrawingBackend for Canvas {
             FontTransform::Rotate270 => 1.5,
         } * std::f64::consts::PI;
         let failed =
-            |_| DrawingErrorKind::FontError(format!("cannot draw the text {text:?}").into());
+            |_| DrawingErrorKind::FontError(format!("cannot draw the text \"{text}\"").into());
         let (x, y) = (f64::from(pos.0), f64::from(pos.1));
         if turn == 0.0 {
             return self.context.fill_text(text, x, y).map_err(failed);
@@ -279,7 +279,7 @@ impl DrawingBackend for Canvas {
     ) -> Result<(u32, u32), Error> {
         self.use_font(css_font(style));
         let metrics = self.context.measure_text(text).map_err(|_| {
-            DrawingErrorKind::FontError(format!("cannot measure the text {text:?}").into())
+            DrawingErrorKind::FontError(format!("cannot measure the text \"{text}\"").into())
         })?;
         // The font's own box, not this text's ink: every label of a size gets the same height,
         // as a line of HTML text would.

@@ -7,6 +7,7 @@ pub mod chart;
 pub mod form;
 pub mod json_path;
 pub mod packed;
+pub mod paper;
 pub mod state;
 pub mod study;
 pub mod sweep_job;

@@ -2,18 +2,46 @@
 //!
 //! serde-wasm-bindgen compiles a reader for each type it reads: the sweeps' and the studies'
 //! results read as their own types (a dozen structs and enums) were the largest part of its
-//! 34 KB of code; two lists of the kinds it reads anyway cost almost nothing (BENCHMARKS.md,
-//! "Page size").
-
-use serde::{Deserialize, Serialize};
+//! 34 KB of code. Packed, every message is two lists, and the lists cross as JavaScript values
+//! of their own ([`Packed::to_js`]: a `Float64Array` and an array of strings), which needs no
+//! serde at all: serde-wasm-bindgen for the `Packed` alone still cost 3.3 KB gzipped, more than
+//! the page had left under its budget once the seed's figures were added (BENCHMARKS.md, "Page
+//! size").
 
 /// Numbers and texts, in the order their writer put them.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Packed {
     /// The numbers (a missing value as NaN, a count or a marker as a number).
     pub numbers: Vec<f64>,
     /// The texts.
     pub texts: Vec<String>,
+}
+
+#[cfg(target_arch = "wasm32")]
+impl Packed {
+    /// The lists as one JavaScript value for `postMessage` (structured clone): `[numbers as a
+    /// Float64Array, texts as an array of strings]`.
+    pub fn to_js(&self) -> wasm_bindgen::JsValue {
+        let texts = js_sys::Array::new();
+        for t in &self.texts {
+            texts.push(&wasm_bindgen::JsValue::from_str(t));
+        }
+        let numbers = js_sys::Float64Array::from(self.numbers.as_slice());
+        js_sys::Array::of2(&numbers, &texts).into()
+    }
+
+    /// The lists back from what [`Packed::to_js`] made; `None` for any other value.
+    pub fn from_js(value: &wasm_bindgen::JsValue) -> Option<Packed> {
+        use wasm_bindgen::JsCast;
+        let pair = value.dyn_ref::<js_sys::Array>()?;
+        let numbers = pair.get(0).dyn_into::<js_sys::Float64Array>().ok()?;
+        let texts = pair.get(1).dyn_into::<js_sys::Array>().ok()?;
+        let texts: Option<Vec<String>> = texts.iter().map(|t| t.as_string()).collect();
+        Some(Packed {
+            numbers: numbers.to_vec(),
+            texts: texts?,
+        })
+    }
 }
 
 /// A reader of a [`Packed`]'s lists, in order. Past the end of a list it reads NaN or an empty

@@ -8,22 +8,31 @@
 //! is [`Study`]: the numbers the page shows, not the solver's analyses.
 
 use crate::packed::{Packed, Reader};
+use crate::paper::Paper;
 use plinth_solver::analysis::Analysis;
 use plinth_solver::block::SoilModel;
 use plinth_solver::compare::soil_model_row;
 use plinth_solver::explore::{self, ExploreOptions, Row, Variant};
+use plinth_solver::seed_figures::SeedFiguresRun;
 use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::sweep::PointFailure;
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 /// Which study.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum StudyKey {
     /// The block case under every soil model (`plinth_solver::compare`).
     SoilModels,
     /// Each modelling choice switched on its own (`plinth_solver::explore`).
     Assumptions,
+    /// The seed's figures (`plinth_solver::seed_figures`): of the built-in cases, the same for
+    /// every revision.
+    Paper,
+}
+
+impl StudyKey {
+    /// Every study, in the order of their numbers when packed.
+    pub const ALL: [StudyKey; 3] = [StudyKey::SoilModels, StudyKey::Assumptions, StudyKey::Paper];
 }
 
 /// Each DOF's name, half peak-to-peak and max |x| (m or rad) at one place.
@@ -85,6 +94,8 @@ pub enum Study {
     SoilModels(Vec<ModelSummary>),
     /// The explorer, or why the case as set cannot be explored (in words).
     Assumptions(Result<Explored, String>),
+    /// The seed's figures computed so far.
+    Paper(Paper),
 }
 
 impl Study {
@@ -93,6 +104,7 @@ impl Study {
         match self {
             Study::SoilModels(_) => StudyKey::SoilModels,
             Study::Assumptions(_) => StudyKey::Assumptions,
+            Study::Paper(_) => StudyKey::Paper,
         }
     }
 }
@@ -134,6 +146,7 @@ impl Study {
                     }
                 }
             }
+            Study::Paper(p) => p.pack_into(&mut n, &mut t),
             Study::Assumptions(Err(why)) => {
                 n.push(-1.0);
                 t.push(why.clone());
@@ -237,6 +250,7 @@ impl Study {
                     Study::Assumptions(Ok(Explored { dofs, rows }))
                 }
             },
+            StudyKey::Paper => Study::Paper(Paper::unpack(u)),
         };
         // Every number and text read, none missing: lists of another shape are not this study.
         reader.finish(study)
@@ -289,6 +303,11 @@ pub enum StudyRun {
         rows: Vec<Row>,
         failed: Option<String>,
     },
+    /// The seed's figures, and how many of the groups answered this request has sent.
+    Paper {
+        run: Box<SeedFiguresRun>,
+        sent: usize,
+    },
 }
 
 impl StudyRun {
@@ -318,6 +337,37 @@ impl StudyRun {
                     failed,
                 }
             }
+            StudyKey::Paper => StudyRun::Paper {
+                run: Box::default(),
+                sent: 0,
+            },
+        }
+    }
+
+    /// The study this computes.
+    pub fn key(&self) -> StudyKey {
+        match self {
+            StudyRun::SoilModels { .. } => StudyKey::SoilModels,
+            StudyRun::Assumptions { .. } => StudyKey::Assumptions,
+            StudyRun::Paper { .. } => StudyKey::Paper,
+        }
+    }
+
+    /// The seed's figures hold for every case: a newer request takes over the computation of
+    /// an older one (`older`), which then sends again what it has at its next step.
+    pub fn carry_over(&mut self, older: StudyRun) {
+        if let (StudyRun::Paper { run, sent }, StudyRun::Paper { run: older, .. }) = (self, older) {
+            *run = older;
+            *sent = 0;
+        }
+    }
+
+    /// Parts done and parts in all.
+    pub fn progress(&self) -> (usize, usize) {
+        match self {
+            StudyRun::SoilModels { next, .. } => (*next, SoilModel::ALL.len()),
+            StudyRun::Assumptions { variants, rows, .. } => (rows.len(), variants.len() + 1),
+            StudyRun::Paper { run, .. } => run.progress(),
         }
     }
 
@@ -332,12 +382,24 @@ impl StudyRun {
                 as_set,
                 ..
             } => failed.is_some() || (as_set.is_some() && rows.len() == variants.len()),
+            StudyRun::Paper { run, sent } => run.done() && *sent == run.answered().len(),
         }
     }
 
-    /// One analysis; the study's answer once it is complete.
+    /// One analysis; the study's answer once it is complete (the seed's figures: each group as
+    /// it is complete, with those before it).
     pub fn step(&mut self) -> Option<Study> {
         match self {
+            StudyRun::Paper { run, sent } => {
+                if *sent == run.answered().len() {
+                    run.step();
+                }
+                let answered = run.answered();
+                (*sent < answered.len()).then(|| {
+                    *sent = answered.len();
+                    Study::Paper(Paper::of(answered))
+                })
+            }
             StudyRun::SoilModels { doc, next, rows } => {
                 if let Some(&model) = SoilModel::ALL.get(*next) {
                     *next += 1;

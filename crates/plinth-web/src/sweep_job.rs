@@ -1,12 +1,13 @@
 //! The page's sweeps as a job for the worker thread or for the main thread's idle time: the request the page sends, the replies it gets, and the run that turns one into the other.
 //!
 //! The same [`SweepRun`] runs on both (one crate, one code path): the worker steps it between
-//! its messages, the fallback between frames. Requests and replies cross between the threads as
-//! typed values (serde-wasm-bindgen); the case crosses as its JSON text, the case file itself.
+//! its messages, the fallback between frames. Requests and replies cross between the threads
+//! packed ([`SweepRequest::pack`], [`SweepReply::pack`]: a list of numbers and one of texts,
+//! `Packed::to_js`; read by serde-wasm-bindgen as typed values they cost the page 7.5 KB
+//! gzipped, BENCHMARKS.md); the case crosses as its JSON text, the case file itself.
 //! One request asks for every sweep the page shows, each named by a [`SweepKey`]; which sweeps
 //! a case has and how each is swept is [`sweep_orders`], read from the case itself on either
-//! thread (only the keys cross, not the orders: typed orders through serde-wasm-bindgen cost the
-//! page about 3 KB gzipped). They are computed stage by stage across all of them (every coarse
+//! thread (only the keys cross, not the orders: typed orders cost the page about 3 KB gzipped). They are computed stage by stage across all of them (every coarse
 //! grid first), so each chart gets its first curve early.
 
 use crate::packed::{Packed, Reader};
@@ -17,18 +18,35 @@ use plinth_solver::case::{case_from_value, path, validate};
 use plinth_solver::progressive::{PlaceAmplitudes, ProgressiveSweep, Stage, SweepPlan};
 use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::sweep::SHEAR_MODULUS_PATH;
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 /// Which of the page's sweeps an order asks for and an answer carries (each is drawn by its own
 /// chart or curve).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SweepKey {
     /// Amplitudes against the soil's G, the case as it is (seed Figs. 4 and 6).
     ShearModulus,
     /// Amplitudes against the first machine's speed, 0.1× to 1.5× its running speed (issue 15).
     Speed,
 }
+
+impl SweepKey {
+    /// Every key, in the order of their numbers when packed.
+    pub const ALL: [SweepKey; 2] = [SweepKey::ShearModulus, SweepKey::Speed];
+}
+
+/// The index of `item` in `all`, as a packed number (0 when absent, which no caller passes).
+fn index_of<T: PartialEq>(all: &[T], item: &T) -> f64 {
+    all.iter().position(|x| x == item).unwrap_or(0) as f64
+}
+
+/// The item of `all` at the packed number `n`.
+fn item_at<T: Copy>(all: &[T], n: f64) -> Option<T> {
+    (n >= 0.0).then(|| all.get(n as usize).copied()).flatten()
+}
+
+/// The stages in the order of their numbers when packed.
+const STAGES: [Stage; 4] = [Stage::Coarse, Stage::Uniform, Stage::Peaks, Stage::Done];
 
 /// A value per sweep of the page. A handful of keys: a list, not a map (a `BTreeMap`'s code for
 /// new key and value types costs the page about 4 KB gzipped).
@@ -121,7 +139,7 @@ pub fn sweep_orders(doc: &Value, range_pa: (f64, f64)) -> Vec<SweepOrder> {
 
 /// What the page asks for: the sweeps of one revision of the case, or nothing (older work is
 /// dropped either way).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SweepRequest {
     /// The page's count of sweep requests; a reply names the one it answers.
     pub revision: u64,
@@ -138,7 +156,7 @@ pub struct SweepRequest {
 }
 
 /// What comes back.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum SweepReply {
     /// Values solved so far, of values planned so far, over all the request's sweeps.
     Progress {
@@ -148,6 +166,8 @@ pub enum SweepReply {
         solved: usize,
         /// Values planned (grows while the peaks are refined).
         planned: usize,
+        /// Parts of the studies done, and in all (an analysis, a sweep, a time integration).
+        parts: (usize, usize),
     },
     /// One sweep so far: after its coarse grid, after its uniform grid, and complete.
     Answer {
@@ -193,6 +213,168 @@ impl SweepReply {
             | SweepReply::Studied { revision, .. }
             | SweepReply::Failed { revision, .. } => *revision,
         }
+    }
+}
+
+impl SweepRequest {
+    /// The request as it crosses to the worker ([`SweepRequest::unpack`] reads it back).
+    pub fn pack(&self) -> Packed {
+        let mut n = vec![self.revision as f64, self.range_pa.0, self.range_pa.1];
+        n.push(self.keys.len() as f64);
+        n.extend(self.keys.iter().map(|k| index_of(&SweepKey::ALL, k)));
+        n.push(self.studies.len() as f64);
+        n.extend(self.studies.iter().map(|k| index_of(&StudyKey::ALL, k)));
+        Packed {
+            numbers: n,
+            texts: self.case.iter().cloned().collect(),
+        }
+    }
+
+    /// The request back from what [`SweepRequest::pack`] wrote; `None` for lists of another
+    /// shape.
+    pub fn unpack(packed: Packed) -> Option<SweepRequest> {
+        let has_case = !packed.texts.is_empty();
+        let mut u = Reader::new(packed);
+        let revision = u.number() as u64;
+        let range_pa = (u.number(), u.number());
+        let keys = (0..u.count()?).map(|_| item_at(&SweepKey::ALL, u.number()));
+        let keys = keys.collect::<Option<Vec<_>>>()?;
+        let studies = (0..u.count()?).map(|_| item_at(&StudyKey::ALL, u.number()));
+        let studies = studies.collect::<Option<Vec<_>>>()?;
+        let case = has_case.then(|| u.text());
+        u.finish(SweepRequest {
+            revision,
+            case,
+            range_pa,
+            keys,
+            studies,
+        })
+    }
+}
+
+impl SweepReply {
+    /// The reply as it crosses to the page ([`SweepReply::unpack`] reads it back): a tag and
+    /// the reply's own numbers, then those of the sweep or the study it carries.
+    pub fn pack(&self) -> Packed {
+        let flag = |b: bool| f64::from(u8::from(b));
+        let (mut n, inner, texts) = match self {
+            SweepReply::Progress {
+                revision,
+                solved,
+                planned,
+                parts,
+            } => (
+                vec![
+                    0.0,
+                    *revision as f64,
+                    *solved as f64,
+                    *planned as f64,
+                    parts.0 as f64,
+                    parts.1 as f64,
+                ],
+                None,
+                Vec::new(),
+            ),
+            SweepReply::Answer {
+                revision,
+                key,
+                stage,
+                finished,
+                complete,
+                sweep,
+            } => (
+                vec![
+                    1.0,
+                    *revision as f64,
+                    index_of(&SweepKey::ALL, key),
+                    index_of(&STAGES, stage),
+                    flag(*finished),
+                    flag(*complete),
+                ],
+                Some(sweep),
+                Vec::new(),
+            ),
+            SweepReply::Studied {
+                revision,
+                key,
+                study,
+                complete,
+            } => (
+                vec![
+                    2.0,
+                    *revision as f64,
+                    index_of(&StudyKey::ALL, key),
+                    flag(*complete),
+                ],
+                Some(study),
+                Vec::new(),
+            ),
+            SweepReply::Failed { revision, message } => {
+                (vec![3.0, *revision as f64], None, vec![message.clone()])
+            }
+        };
+        let mut texts = texts;
+        if let Some(inner) = inner {
+            n.extend(&inner.numbers);
+            texts.extend(inner.texts.iter().cloned());
+        }
+        Packed { numbers: n, texts }
+    }
+
+    /// The reply back from what [`SweepReply::pack`] wrote; `None` for lists of another shape.
+    pub fn unpack(mut packed: Packed) -> Option<SweepReply> {
+        let head = |n: usize, p: &mut Packed| -> Option<Vec<f64>> {
+            (p.numbers.len() >= n).then(|| p.numbers.drain(..n).collect())
+        };
+        let tag = *packed.numbers.first()?;
+        let yes = |x: f64| x > 0.5;
+        Some(match tag as i64 {
+            0 => {
+                let h = head(6, &mut packed)?;
+                if !packed.numbers.is_empty() || !packed.texts.is_empty() {
+                    return None;
+                }
+                SweepReply::Progress {
+                    revision: h[1] as u64,
+                    solved: h[2] as usize,
+                    planned: h[3] as usize,
+                    parts: (h[4] as usize, h[5] as usize),
+                }
+            }
+            1 => {
+                let h = head(6, &mut packed)?;
+                SweepReply::Answer {
+                    revision: h[1] as u64,
+                    key: item_at(&SweepKey::ALL, h[2])?,
+                    stage: item_at(&STAGES, h[3])?,
+                    finished: yes(h[4]),
+                    complete: yes(h[5]),
+                    sweep: packed,
+                }
+            }
+            2 => {
+                let h = head(4, &mut packed)?;
+                SweepReply::Studied {
+                    revision: h[1] as u64,
+                    key: item_at(&StudyKey::ALL, h[2])?,
+                    complete: yes(h[3]),
+                    study: packed,
+                }
+            }
+            3 => {
+                let h = head(2, &mut packed)?;
+                let mut texts = packed.texts.into_iter();
+                let message = texts.next()?;
+                if !packed.numbers.is_empty() || texts.next().is_some() {
+                    return None;
+                }
+                SweepReply::Failed {
+                    revision: h[1] as u64,
+                    message,
+                }
+            }
+            _ => return None,
+        })
     }
 }
 
@@ -330,6 +512,20 @@ impl SweepRun {
             revision: self.revision,
             solved,
             planned,
+            parts: self.studies.iter().fold((0, 0), |(a, b), s| {
+                let (x, y) = s.progress();
+                (a + x, b + y)
+            }),
+        }
+    }
+
+    /// Take over from `older` (the request this one replaces) what does not depend on the case:
+    /// the seed's figures under way.
+    pub fn carry_over(&mut self, older: SweepRun) {
+        for old in older.studies {
+            if let Some(s) = self.studies.iter_mut().find(|s| s.key() == old.key()) {
+                s.carry_over(old);
+            }
         }
     }
 
@@ -394,8 +590,14 @@ impl Sweep {
     /// values, the values; per value the count of DOFs, each DOF's name and its eight statistics,
     /// then the count of places, each with its count of DOFs and their three amplitudes.
     pub fn pack(&self) -> Packed {
-        let mut n = vec![self.values.len() as f64];
-        let mut t = Vec::new();
+        let mut p = Packed::default();
+        self.pack_into(&mut p.numbers, &mut p.texts);
+        p
+    }
+
+    /// [`Sweep::pack`] onto the end of `n` and `t` (a sweep inside a larger result).
+    pub fn pack_into(&self, n: &mut Vec<f64>, t: &mut Vec<String>) {
+        n.push(self.values.len() as f64);
         n.extend(&self.values);
         for (i, _) in self.values.iter().enumerate() {
             let stats = self.stats.get(i).map(Vec::as_slice).unwrap_or_default();
@@ -427,16 +629,17 @@ impl Sweep {
                 }
             }
         }
-        Packed {
-            numbers: n,
-            texts: t,
-        }
     }
 
     /// The sweep back from what [`Sweep::pack`] wrote; `None` for lists of another shape.
     pub fn unpack(packed: Packed) -> Option<Sweep> {
         let mut reader = Reader::new(packed);
-        let u = &mut reader;
+        let sweep = Sweep::unpack_from(&mut reader);
+        reader.finish(sweep)
+    }
+
+    /// A sweep read from `u`, as [`Sweep::pack_into`] wrote it (`u` notes lists cut short).
+    pub fn unpack_from(u: &mut Reader) -> Sweep {
         let count = u.count().unwrap_or(0);
         let values: Vec<f64> = (0..count).map(|_| u.number()).collect();
         let mut stats = Vec::with_capacity(count);
@@ -480,292 +683,32 @@ impl Sweep {
         if !any_places {
             places.clear();
         }
-        reader.finish(Sweep {
+        Sweep {
             values,
             stats,
             places,
-        })
+        }
+    }
+
+    /// The sweep of the solved `points`.
+    pub fn of_points(points: &[plinth_solver::progressive::SweptPoint]) -> Sweep {
+        let mut places: Vec<_> = points.iter().map(|p| p.places.clone()).collect();
+        // A sweep without places has none at any value (as it comes back from its packing).
+        if places.iter().all(Vec::is_empty) {
+            places.clear();
+        }
+        Sweep {
+            values: points.iter().map(|p| p.value).collect(),
+            stats: points.iter().map(|p| p.amplitudes.clone()).collect(),
+            places,
+        }
     }
 }
 
 /// The points of `sweep` so far.
 fn snapshot(sweep: &ProgressiveSweep) -> Sweep {
-    let points = sweep.points();
-    Sweep {
-        values: points.iter().map(|p| p.value).collect(),
-        stats: points.iter().map(|p| p.amplitudes.clone()).collect(),
-        places: points.iter().map(|p| p.places.clone()).collect(),
-    }
+    Sweep::of_points(sweep.points())
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::state::App;
-
-    fn request(preset: &str, revision: u64) -> SweepRequest {
-        let app = App::new(preset);
-        SweepRequest {
-            revision,
-            case: Some(app.doc.to_string()),
-            range_pa: app.view.sweep_range_pa,
-            keys: vec![SweepKey::ShearModulus],
-            studies: Vec::new(),
-        }
-    }
-
-    /// The replies of a whole run: the coarse grid (26 values), then the uniform grid, last the
-    /// complete sweep, with progress between; every reply names its request.
-    #[test]
-    fn a_run_answers_coarse_then_uniform_then_complete() {
-        let replies = SweepRun::replies(&request("paper-piles", 7));
-        let answers: Vec<(Stage, bool, usize)> = replies
-            .iter()
-            .filter_map(|r| match r {
-                SweepReply::Answer {
-                    stage,
-                    complete,
-                    sweep,
-                    ..
-                } => Some((
-                    *stage,
-                    *complete,
-                    Sweep::unpack(sweep.clone()).unwrap().values.len(),
-                )),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(answers[0], (Stage::Coarse, false, 26));
-        assert_eq!(answers[1].0, Stage::Uniform);
-        assert_eq!(answers[1].2, 101);
-        assert!(answers.last().unwrap().1, "the last answer is complete");
-        assert_eq!(answers.iter().filter(|a| a.1).count(), 1);
-        assert!(replies.iter().all(|r| r.revision() == 7));
-    }
-
-    /// Studies come once every sweep has its uniform grid, before the peaks' refinement, each
-    /// answered once, complete; the last reply says the request is complete; a request of
-    /// studies alone runs them; their numbers are the solver's.
-    #[test]
-    fn studies_come_after_the_uniform_grids_and_are_the_solvers() {
-        use crate::study::{Study, StudyKey};
-        let mut req = request("paper-block-1.5m", 9);
-        req.studies = vec![StudyKey::SoilModels, StudyKey::Assumptions];
-        let replies = SweepRun::replies(&req);
-        let order: Vec<String> = replies
-            .iter()
-            .filter_map(|r| match r {
-                SweepReply::Answer { stage, .. } => Some(format!("{stage:?}")),
-                SweepReply::Studied { key, .. } => Some(format!("{key:?}")),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(
-            &order[..4],
-            ["Coarse", "Uniform", "SoilModels", "Assumptions"],
-            "{order:?}"
-        );
-        let complete = |r: &SweepReply| {
-            matches!(
-                r,
-                SweepReply::Answer { complete: true, .. }
-                    | SweepReply::Studied { complete: true, .. }
-            )
-        };
-        assert_eq!(replies.iter().filter(|r| complete(r)).count(), 1);
-        assert!(complete(replies.last().unwrap()));
-        req.keys.clear();
-        let alone = SweepRun::replies(&req);
-        let studies: Vec<Study> = alone
-            .iter()
-            .filter_map(|r| match r {
-                SweepReply::Studied { key, study, .. } => Study::unpack(*key, study.clone()),
-                _ => None,
-            })
-            .collect();
-        assert_eq!(studies.len(), 2);
-        let Study::SoilModels(rows) = &studies[0] else {
-            panic!("{:?}", studies[0]);
-        };
-        let doc: Value = serde_json::from_str(req.case.as_deref().unwrap()).unwrap();
-        let solver = plinth_solver::compare::soil_models(&doc).unwrap();
-        assert_eq!(rows.len(), solver.len());
-        for (row, s) in rows.iter().zip(&solver) {
-            let modes = s.outcome.as_ref().unwrap().modes.as_ref().unwrap();
-            let f: Vec<f64> = modes.iter().map(|m| m.freq_hz).collect();
-            assert_eq!(
-                (row.model, row.frequencies_hz.as_ref()),
-                (s.model, Some(&f))
-            );
-        }
-        let Study::Assumptions(Ok(explored)) = &studies[1] else {
-            panic!("{:?}", studies[1]);
-        };
-        let e = plinth_solver::explore::explore(
-            &doc,
-            &plinth_solver::explore::ExploreOptions::standard(),
-        )
-        .unwrap();
-        assert_eq!(explored.dofs, e.dofs);
-        for (row, s) in explored.rows.iter().zip(&e.rows) {
-            assert_eq!(row.switched, s.variant.switched);
-            let fx = row.effects.as_ref().unwrap();
-            let sx = s.outcome.as_ref().unwrap();
-            let p: Vec<Option<f64>> = sx.max_abs.iter().map(|c| c.percent).collect();
-            assert_eq!(fx.max_abs, p);
-        }
-    }
-
-    /// A sweep comes back as it was packed: the G sweep (no places) and the speed sweep (the
-    /// C.G. and every output point, with velocities); lists cut short or too long are refused.
-    #[test]
-    fn a_sweep_comes_back_as_it_was_packed() {
-        let app = App::new("two-machines");
-        let orders = sweep_orders(&app.doc, app.view.sweep_range_pa);
-        assert_eq!(orders.len(), 2, "the G sweep and the speed sweep");
-        for order in orders {
-            // A few speeds only: each speed of two machines is solved over its beat window.
-            let mut plan = order.plan;
-            plan.uniform_points = 4;
-            plan.max_peak_points = 0;
-            let small = SweepOrder { plan, ..order };
-            let replies =
-                SweepRun::replies_of(SweepRun::start_orders(1, &app.doc, std::iter::once(small)));
-            let Some(SweepReply::Answer { sweep, .. }) = replies.last() else {
-                panic!("{replies:?}");
-            };
-            let whole = Sweep::unpack(sweep.clone()).unwrap();
-            assert!(!whole.values.is_empty());
-            assert_eq!(whole.pack(), *sweep);
-            let mut short = sweep.clone();
-            short.numbers.pop();
-            assert_eq!(Sweep::unpack(short), None);
-            let mut long = sweep.clone();
-            long.texts.push("x".into());
-            assert_eq!(Sweep::unpack(long), None);
-        }
-        assert_eq!(
-            Sweep::unpack(
-                Sweep {
-                    values: vec![],
-                    stats: vec![],
-                    places: vec![]
-                }
-                .pack()
-            ),
-            Some(Sweep {
-                values: vec![],
-                stats: vec![],
-                places: vec![]
-            })
-        );
-    }
-
-    /// A request for nothing starts nothing; text that is not a case is refused in words.
-    #[test]
-    fn a_cancel_starts_nothing_and_garbage_is_refused() {
-        let mut cancel = request("paper-block-1.5m", 3);
-        cancel.case = None;
-        assert!(SweepRun::start(&cancel).unwrap().is_none());
-        let mut garbage = request("paper-block-1.5m", 4);
-        garbage.case = Some("{ not json".into());
-        match SweepRun::start(&garbage) {
-            Err(SweepReply::Failed {
-                revision: 4,
-                message,
-            }) => assert!(!message.is_empty()),
-            _ => panic!("garbage must be refused"),
-        }
-    }
-
-    /// `run_for` stops once its budget is spent (on a clock that advances 1 ms a reading, a
-    /// 10 ms budget is three batches, not the run), ends with the progress, and slices run to
-    /// the end give the same sweep as one run at once.
-    #[test]
-    fn slices_stop_at_their_budget_and_add_up_to_the_whole_run() {
-        let req = request("paper-block-1.5m", 1);
-        let whole = SweepRun::replies(&req);
-        let mut run = SweepRun::start(&req).unwrap().unwrap();
-        let mut t = 0.0;
-        let mut clock = || {
-            t += 1.0;
-            t
-        };
-        let first = run.run_for(10.0, &mut clock);
-        assert!(!run.done(), "a 10 ms slice is not the whole sweep");
-        assert!(matches!(first.last(), Some(SweepReply::Progress { .. })));
-        let mut sliced = first;
-        let mut slices = 1;
-        while !run.done() {
-            sliced.extend(run.run_for(10.0, &mut clock));
-            slices += 1;
-        }
-        assert!(slices >= 2, "{slices} slices");
-        let last_answer = |replies: &[SweepReply]| {
-            replies
-                .iter()
-                .rev()
-                .find_map(|r| match r {
-                    SweepReply::Answer { sweep, .. } => Sweep::unpack(sweep.clone()),
-                    _ => None,
-                })
-                .unwrap()
-        };
-        assert_eq!(last_answer(&sliced), last_answer(&whole));
-    }
-
-    /// Several sweeps in one request are computed stage by stage across all of them (every
-    /// coarse grid before any full grid), and only the last answer is complete; each sweep ends
-    /// as it would alone, its overrides applied to the case first.
-    #[test]
-    fn several_sweeps_go_stage_by_stage_and_each_ends_as_alone() {
-        let app = App::new("paper-block-1.5m");
-        let plain = sweep_orders(&app.doc, app.view.sweep_range_pa).remove(0);
-        let mut overridden = plain.clone();
-        overridden
-            .overrides
-            .push(("soil.poisson_ratio".into(), serde_json::json!(0.4)));
-        let run = |orders: Vec<SweepOrder>| {
-            SweepRun::replies_of(SweepRun::start_orders(5, &app.doc, orders.into_iter()))
-        };
-        let answers: Vec<(Stage, bool, Sweep)> = run(vec![plain.clone(), overridden.clone()])
-            .into_iter()
-            .filter_map(|r| match r {
-                SweepReply::Answer {
-                    stage,
-                    complete,
-                    sweep,
-                    ..
-                } => Some((stage, complete, Sweep::unpack(sweep).unwrap())),
-                _ => None,
-            })
-            .collect();
-        let stages: Vec<Stage> = answers.iter().map(|a| a.0).collect();
-        assert_eq!(
-            &stages[..4],
-            &[Stage::Coarse, Stage::Coarse, Stage::Uniform, Stage::Uniform]
-        );
-        assert_eq!(answers.iter().filter(|a| a.1).count(), 1);
-        assert!(answers.last().unwrap().1, "the last answer is complete");
-        let last = |order: &SweepOrder| match run(vec![order.clone()]).pop() {
-            Some(SweepReply::Answer { sweep, .. }) => Sweep::unpack(sweep).unwrap(),
-            other => panic!("{other:?}"),
-        };
-        let drawn: Vec<&Sweep> = answers.iter().map(|a| &a.2).collect();
-        assert!(drawn.contains(&&last(&plain)) && drawn.contains(&&last(&overridden)));
-        assert_ne!(
-            last(&plain),
-            last(&overridden),
-            "the override changes the sweep"
-        );
-        // An override of a field the case cannot have is refused in words.
-        let mut wrong = plain;
-        wrong
-            .overrides
-            .push(("soil.shear_modulus.x".into(), serde_json::json!(1)));
-        assert!(matches!(
-            SweepRun::start_orders(5, &app.doc, std::iter::once(wrong)),
-            Err(SweepReply::Failed { revision: 5, .. })
-        ));
-    }
-}
+mod tests;

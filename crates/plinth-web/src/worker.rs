@@ -7,6 +7,7 @@
 //! request is read within a slice and replaces the older one: the older is abandoned between two
 //! points, never finished.
 
+use crate::packed::Packed;
 use crate::sweep_job::{SweepReply, SweepRequest, SweepRun};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -60,15 +61,21 @@ impl SweepWorker {
     /// A request from the page: it replaces whatever was running.
     pub fn receive(&self, data: JsValue) {
         let mut inner = self.inner.borrow_mut();
-        inner.run = None;
-        match serde_wasm_bindgen::from_value::<SweepRequest>(data) {
-            Ok(request) => match SweepRun::start(&request) {
-                Ok(run) => inner.run = run,
+        let older = inner.run.take();
+        let request = Packed::from_js(&data).and_then(SweepRequest::unpack);
+        match request {
+            Some(request) => match SweepRun::start(&request) {
+                Ok(mut run) => {
+                    if let (Some(run), Some(older)) = (run.as_mut(), older) {
+                        run.carry_over(older);
+                    }
+                    inner.run = run;
+                }
                 Err(reply) => post(&reply),
             },
-            Err(e) => post(&SweepReply::Failed {
+            None => post(&SweepReply::Failed {
                 revision: 0,
-                message: format!("the page's request could not be read: {e}"),
+                message: "the page's request could not be read".into(),
             }),
         }
         if inner.run.is_some() {
@@ -86,9 +93,7 @@ fn now_ms() -> f64 {
 }
 
 fn post(reply: &SweepReply) {
-    if let Ok(value) = serde_wasm_bindgen::to_value(reply) {
-        let _ = scope().post_message(&value);
-    }
+    let _ = scope().post_message(&reply.pack().to_js());
 }
 
 fn schedule(inner: &mut Inner) {

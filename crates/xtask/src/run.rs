@@ -90,10 +90,12 @@ pub fn fuzz(args: &[String]) -> Result<(), String> {
 
 /// The page's wasm is compiled without the file, line and column of each panic: a panic still
 /// aborts with its message (the page's banner shows it), but the locations, about 7 KB of the
-/// page's gzipped wasm, are not stored (BENCHMARKS.md, "Page size"). `-Zlocation-detail` is
+/// page's gzipped wasm, are not stored (BENCHMARKS.md, "Page size"). Nor is any `Debug`
+/// formatting (`-Zfmt-debug=none`: `{:?}` writes nothing, 3.7 KB): the page and the solver show
+/// people words, never `{:?}`, which a tidy test checks (`tests/tests/all/tidy`). The flags are
 /// unstable, so the build allows unstable options (`RUSTC_BOOTSTRAP`); only the wasm target gets
-/// the flag, so build scripts and native builds are as ever.
-const WASM_RUSTFLAGS: &str = "-Zlocation-detail=none";
+/// them, so build scripts, native builds and the wasm tests are as ever.
+const WASM_RUSTFLAGS: &str = "-Zlocation-detail=none -Zfmt-debug=none";
 
 /// `trunk build --release` into `dist/`.
 pub fn trunk_build(tc: &Toolchain) -> Result<(), String> {

@@ -391,7 +391,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
         } else if c.units[..i].iter().any(|o| o.name == u.name) {
             problems.push(InputProblem::new(
                 format!("{f}.name"),
-                format!("the unit name {:?} is used twice", u.name),
+                format!("the unit name \"{}\" is used twice", u.name),
             ));
         }
         positive(u.mass, &format!("{f}.mass"), "kg", &mut problems);

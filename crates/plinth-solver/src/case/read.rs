@@ -48,7 +48,7 @@ fn found(v: &Value) -> String {
             crate::number::short(n.as_f64().unwrap_or(f64::NAN))
         ),
         Value::Number(n) => format!("integer `{n}`"),
-        Value::String(s) => format!("string {s:?}"),
+        Value::String(s) => format!("string \"{s}\""),
         Value::Array(_) => "sequence".into(),
         Value::Object(_) => "map".into(),
     }

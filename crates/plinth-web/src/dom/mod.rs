@@ -569,6 +569,9 @@ impl Handle {
             "explore-assumptions" => {
                 self.dispatch(Msg::ExploreAssumptions);
             }
+            "show-seed-figures" => {
+                self.dispatch(Msg::ShowSeedFigures);
+            }
             _ => {
                 if let Some(model) = target.get_attribute("data-soil-model") {
                     self.dispatch(Msg::SetChoice {
@@ -609,6 +612,13 @@ impl Handle {
                 directly: v == "given",
             },
             ("load", Some(v)) => Msg::SelectLoad(v.parse().unwrap_or(0)),
+            ("paper-figure", Some(v)) => {
+                let all = plinth_solver::seed_figures::Figure::ALL;
+                match all.into_iter().find(|f| f.number() == v) {
+                    Some(f) => Msg::ShowFigure(f),
+                    None => return,
+                }
+            }
             ("import", _) => {
                 let page = self.clone();
                 storage::read_file(&target, move |text| {

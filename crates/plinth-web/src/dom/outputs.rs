@@ -61,6 +61,7 @@ pub(super) struct Shown {
     comparison: Option<views::Comparison>,
     /// The assumption explorer shown.
     explorer: Option<views::Explorer>,
+    paper: Option<views::PaperView>,
 }
 
 impl Shown {
@@ -417,6 +418,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     lap("tables", &mut parts);
     render_comparison(&doc, app, &mut shown.comparison);
     render_explorer(&doc, app, shown);
+    render_paper(app, shown);
     render_list(&doc, "messages", views::messages(app), &mut shown.messages);
     render_list(
         &doc,
@@ -456,22 +458,37 @@ fn render_list(
 
 /// The view controls, rebuilt only when their options or state changed.
 fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
-    let signature = format!(
-        "{}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
+    // Everything the controls show, each part after a separator no name holds.
+    let mut signature = format!(
+        "{}\u{1f}{}\u{1f}{}",
         app.view.overlay_integration,
-        app.view.measure,
-        app.view.point,
-        app.view.hidden,
-        app.view.load_index,
-        app.results.as_ref().map(|r| (
-            r.points.iter().map(|p| p.name.clone()).collect::<Vec<_>>(),
-            r.analysis.steady_state.dof_names.clone()
-        )),
-        app.doc
-            .get("loads")
-            .and_then(|l| l.as_array())
-            .map(|l| l.iter().map(|x| x.get("name").cloned()).collect::<Vec<_>>()),
+        app.view.measure.label(),
+        app.view.load_index
     );
+    let mut part = |tag: &str, text: &str| {
+        signature.push('\u{1f}');
+        signature.push_str(tag);
+        signature.push_str(text);
+    };
+    part("at ", app.view.point.as_deref().unwrap_or(""));
+    for h in app.view.hidden.iter() {
+        part("hidden ", h);
+    }
+    if let Some(r) = &app.results {
+        for p in &r.points {
+            part("point ", &p.name);
+        }
+        for d in &r.analysis.steady_state.dof_names {
+            part("dof ", d);
+        }
+    }
+    let loads = app.doc.get("loads").and_then(|l| l.as_array());
+    for l in loads.into_iter().flatten() {
+        part(
+            "load ",
+            &l.get("name").map(|n| n.to_string()).unwrap_or_default(),
+        );
+    }
     if *shown == signature {
         return;
     }
@@ -674,6 +691,45 @@ fn render_explorer(doc: &Document, app: &App, shown: &mut Shown) {
     shown.explorer = e;
 }
 
+/// The Paper view: once opened, the figure's choice, its note, the progress while the figures
+/// are computed, and the figure once its group is.
+fn render_paper(app: &App, shown: &mut Shown) {
+    let p = views::paper_view(app);
+    if shown.paper == p {
+        return;
+    }
+    if let Some(wrap) = by_id("paper-figure-choice") {
+        if p.is_some() && wrap.has_attribute("hidden") {
+            let _ = wrap.remove_attribute("hidden");
+        }
+    }
+    if let (Some(select), Some(p)) = (by_id("paper-figure"), &p) {
+        if let Some(s) = select.dyn_ref::<web_sys::HtmlSelectElement>() {
+            if s.value() != p.figure.number() {
+                s.set_value(p.figure.number());
+            }
+        }
+    }
+    if let Some(note) = by_id("paper-note") {
+        set_text(&note, p.as_ref().map(|p| p.note.as_str()));
+    }
+    if let Some(bar) = by_id("paper-progress") {
+        match p.as_ref().and_then(|p| p.progress) {
+            Some((done, all)) => {
+                set_attr(&bar, "max", &all.to_string());
+                set_attr(&bar, "value", &done.to_string());
+                if bar.has_attribute("hidden") {
+                    let _ = bar.remove_attribute("hidden");
+                }
+            }
+            None => set_attr(&bar, "hidden", ""),
+        }
+    }
+    let chart = p.as_ref().and_then(|p| p.chart.as_ref());
+    draw_chart("chart-paper", chart, &mut shown.widths);
+    shown.paper = p;
+}
+
 /// Redraw the G sweep's chart alone (a reply of the sweep's engine).
 pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
@@ -681,6 +737,7 @@ pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     let doc = document();
     render_comparison(&doc, app, &mut shown.comparison);
     render_explorer(&doc, app, shown);
+    render_paper(app, shown);
 }
 
 /// The charts against the first machine's speed: amplitude and velocity.
@@ -705,12 +762,12 @@ pub(super) fn set_sweep_status(app: &App, long: bool) {
         set_attr(
             &figure,
             "aria-busy",
-            if job.running { "true" } else { "false" },
+            if job.sweeping() { "true" } else { "false" },
         );
     }
     if let Some(bar) = by_id("sweep-progress") {
         let (solved, planned) = job.progress;
-        if job.running && long && planned > 0 {
+        if job.sweeping() && long && planned > 0 {
             set_attr(&bar, "max", &planned.to_string());
             set_attr(&bar, "value", &solved.to_string());
             if bar.has_attribute("hidden") {

@@ -241,6 +241,7 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
     let _ = compare.append_child(&holder);
     let _ = outputs.append_child(&compare);
     explorer(doc, &outputs);
+    paper(doc, &outputs);
     let tables = el(doc, "div", "tables");
     tables.set_id("tables");
     let _ = outputs.append_child(&tables);
@@ -270,6 +271,46 @@ fn explorer(doc: &Document, outputs: &Element) {
         height,
         about,
     } = views::explain::EXPLORER;
+    let (figure, _) = chart_figure(doc, id, title, 760, height);
+    let _ = figure.set_attribute("hidden", "");
+    let caption = el(doc, "figcaption", "");
+    let _ = caption.append_child(&png_button(doc, id, title));
+    let _ = figure.append_child(&caption);
+    explain(doc, &figure, about);
+    let _ = section.append_child(&figure);
+    let _ = outputs.append_child(&section);
+}
+
+/// The seed's figures (a study on the worker once opened): its button, the figure's choice, its
+/// note, its progress and its chart (`outputs::render_paper`).
+fn paper(doc: &Document, outputs: &Element) {
+    let section = study(
+        doc,
+        "seed-figures",
+        "show-seed-figures",
+        "Show the seed paper's figures",
+    );
+    let (wrap, choice) = select(doc, "paper-figure", "Figure");
+    for f in plinth_solver::seed_figures::Figure::ALL {
+        add_option(doc, &choice, f.number(), views::figure_caption(f));
+    }
+    wrap.set_id("paper-figure-choice");
+    let _ = wrap.set_attribute("hidden", "");
+    let _ = section.append_child(&wrap);
+    let note = el(doc, "p", "chart-note");
+    note.set_id("paper-note");
+    let _ = section.append_child(&note);
+    let bar = el(doc, "progress", "");
+    bar.set_id("paper-progress");
+    let _ = bar.set_attribute("hidden", "");
+    let _ = bar.set_attribute("aria-label", "Computing the seed's figures");
+    let _ = section.append_child(&bar);
+    let views::explain::Figure {
+        id,
+        title,
+        height,
+        about,
+    } = views::explain::PAPER;
     let (figure, _) = chart_figure(doc, id, title, 760, height);
     let _ = figure.set_attribute("hidden", "");
     let caption = el(doc, "figcaption", "");

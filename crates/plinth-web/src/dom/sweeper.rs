@@ -9,6 +9,8 @@
 //! request: the sweep is late, never missing.
 
 use super::{by_id, now_ms, outputs, Handle};
+use crate::state::Msg;
+use crate::study::StudyKey;
 use crate::sweep_job::{SweepReply, SweepRequest, SweepRun};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::prelude::wasm_bindgen;
@@ -98,11 +100,19 @@ impl Handle {
             }
         };
         set_engine_attr(&engine);
-        self.0.borrow_mut().sweeper.engine = engine;
+        let mut page = self.0.borrow_mut();
+        if matches!(engine, Engine::Idle { .. }) {
+            // Through the update, not drawn now: the outputs are drawn after the first plot.
+            crate::state::update(&mut page.app, Msg::SweepsOnMainThread);
+        }
+        page.sweeper.engine = engine;
     }
 
     fn start_worker(&self) -> Result<Engine, String> {
-        let text = |e: JsValue| e.as_string().unwrap_or_else(|| format!("{e:?}"));
+        let text = |e: JsValue| {
+            e.as_string()
+                .unwrap_or_else(|| "an error without a message".into())
+        };
         let parts = js_sys::Array::of1(&JsValue::from_str(WORKER_SCRIPT));
         let options = web_sys::BlobPropertyBag::new();
         options.set_type("text/javascript");
@@ -145,9 +155,9 @@ impl Handle {
             self.fall_back(&format!("the worker could not start: {why}"));
             return;
         }
-        match serde_wasm_bindgen::from_value::<SweepReply>(data) {
-            Ok(reply) => self.receive_sweep(reply),
-            Err(e) => self.fall_back(&format!("a reply of the worker could not be read: {e}")),
+        match crate::packed::Packed::from_js(&data).and_then(SweepReply::unpack) {
+            Some(reply) => self.receive_sweep(reply),
+            None => self.fall_back("a reply of the worker could not be read"),
         }
     }
 
@@ -167,6 +177,7 @@ impl Handle {
                 scheduled: false,
             };
             set_engine_attr(&page.sweeper.engine);
+            crate::state::update(&mut page.app, Msg::SweepsOnMainThread);
             page.sweeper.last.clone()
         };
         if let Some(request) = last {
@@ -191,11 +202,18 @@ impl Handle {
             sweeper.last = Some(request.clone());
             match &mut sweeper.engine {
                 Engine::Worker { worker, .. } => {
-                    if let Ok(value) = serde_wasm_bindgen::to_value(&request) {
-                        let _ = worker.post_message(&value);
-                    }
+                    let _ = worker.post_message(&request.pack().to_js());
                 }
-                Engine::Idle { run, .. } => match SweepRun::start(&request) {
+                // The seed's figures take steps of a tenth of a second or more: never here.
+                Engine::Idle { run, .. } => match SweepRun::start(&SweepRequest {
+                    studies: request
+                        .studies
+                        .iter()
+                        .filter(|k| **k != StudyKey::Paper)
+                        .copied()
+                        .collect(),
+                    ..request
+                }) {
                     Ok(started) => *run = started.map(Box::new),
                     Err(reply) => {
                         *run = None;

@@ -79,6 +79,8 @@ pub struct View {
     pub sweep_range_pa: (f64, f64),
     /// The studies opened (computed on the worker for every revision of the case).
     pub studies: Vec<crate::study::StudyKey>,
+    /// The seed's figure that the Paper view shows.
+    pub paper_figure: plinth_solver::seed_figures::Figure,
     /// The 3-D view: its time (the time chart's cursor), animation, camera.
     pub motion: motion::MotionView,
 }
@@ -168,6 +170,10 @@ pub struct App {
     /// [`Msg::ExploreAssumptions`]): of the case as it is once `sweep_job.studied` says so, else
     /// of an earlier revision, shown as updating.
     pub studies: Vec<crate::study::Study>,
+    /// The sweeps and studies are computed on the main thread in idle time, in slices of a few
+    /// milliseconds (no worker thread could be started): the seed's figures, whose steps take
+    /// longer, are then not computed.
+    pub sweeps_on_main_thread: bool,
     /// The case as it was loaded: the built-in case named `preset`, else the file or saved case
     /// as it came in. The case is *modified* while `doc` differs from it ([`App::modified`]).
     pub base: Rc<Value>,
@@ -303,6 +309,12 @@ pub enum Msg {
     /// Switch each modelling choice of the case on its own and show what each moves (on
     /// demand: one analysis per choice; `plinth_solver::explore`).
     ExploreAssumptions,
+    /// Compute the seed's figures (on demand: about two dozen time integrations, on the worker).
+    ShowSeedFigures,
+    /// Show this one of the seed's figures.
+    ShowFigure(plinth_solver::seed_figures::Figure),
+    /// The sweeps are computed on the main thread, in idle time (no worker thread started).
+    SweepsOnMainThread,
     /// Resize a general system to this many DOFs (text as typed).
     SetDofCount(String),
     /// A control of the 3-D view (its time is also the time chart's cursor).
@@ -417,6 +429,7 @@ impl App {
                 overlay_integration: false,
                 sweep_range_pa: default_sweep_range(preset),
                 studies: Vec::new(),
+                paper_figure: plinth_solver::seed_figures::Figure::Fig3,
                 motion: motion::MotionView::default(),
             },
             results: None,
@@ -428,6 +441,7 @@ impl App {
             dof_problem: None,
             cross_check: None,
             studies: Vec::new(),
+            sweeps_on_main_thread: false,
             base: Rc::new(Value::Null),
             kept: None,
             history: History::default(),
@@ -531,7 +545,9 @@ impl App {
             return None;
         }
         let s = self.studies.iter().find(|s| s.key() == key)?;
-        Some((s, self.sweep_job.studied(key) && !self.stale))
+        // The seed's figures are of the built-in cases: current whatever the case is.
+        let of_case = key != crate::study::StudyKey::Paper;
+        Some((s, !of_case || (self.sweep_job.studied(key) && !self.stale)))
     }
 }
 
@@ -550,6 +566,9 @@ impl Msg {
                 | Msg::CrossChecked(_)
                 | Msg::CompareSoilModels
                 | Msg::ExploreAssumptions
+                | Msg::ShowSeedFigures
+                | Msg::ShowFigure(_)
+                | Msg::SweepsOnMainThread
                 | Msg::Swept(_)
                 | Msg::Motion(_)
                 | Msg::Restore { .. }
@@ -830,6 +849,18 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
         }
         Msg::ExploreAssumptions => {
             sweep::open_study(app, crate::study::StudyKey::Assumptions);
+            return redraw;
+        }
+        Msg::ShowSeedFigures => {
+            sweep::open_study(app, crate::study::StudyKey::Paper);
+            return redraw;
+        }
+        Msg::ShowFigure(figure) => {
+            app.view.paper_figure = figure;
+            return redraw;
+        }
+        Msg::SweepsOnMainThread => {
+            app.sweeps_on_main_thread = true;
             return redraw;
         }
         Msg::Motion(m) => return motion::apply(app, m),

@@ -7,7 +7,7 @@
 
 use super::{App, Redraw, Sweep};
 use crate::form::SHEAR_MODULUS_PATH;
-use crate::study::StudyKey;
+use crate::study::{Study, StudyKey};
 use crate::sweep_job::{PerSweep, SweepKey, SweepOrder, SweepReply, SweepRequest, SweepRun};
 use plinth_solver::progressive::Stage;
 use serde_json::Value;
@@ -32,6 +32,8 @@ pub struct SweepJob {
     pub stages: PerSweep<(Stage, bool)>,
     /// Values solved and planned by the current request.
     pub progress: (usize, usize),
+    /// Parts of the studies done and in all, in the current request.
+    pub parts: (usize, usize),
     /// The studies answered for the case as it is.
     pub studied: Vec<StudyKey>,
     /// Replies to older requests, dropped.
@@ -58,6 +60,7 @@ impl SweepJob {
         self.stages.retain(|key| keep.contains(&key));
         self.studied.clear();
         self.progress = (0, 0);
+        self.parts = (0, 0);
         self.current = true;
         self.outbox = Some(SweepRequest {
             revision: self.revision,
@@ -76,6 +79,12 @@ impl SweepJob {
     /// The last stage the sweep `key` answered for the case as it is.
     pub fn stage(&self, key: SweepKey) -> Option<Stage> {
         self.stages.get(key).map(|s| s.0)
+    }
+
+    /// The G sweep is being computed for the case as it is (the request may go on with the
+    /// studies after it is complete).
+    pub fn sweeping(&self) -> bool {
+        self.running && !self.finished(SweepKey::ShearModulus)
     }
 
     /// The sweep `key` is complete for the case as it is.
@@ -113,7 +122,7 @@ impl SweepJob {
 pub(super) fn request_sweeps(app: &mut App, changed: bool) {
     let orders = sweep_orders(app);
     // The studies open depend on every field, G too: asked for again at every edit.
-    let studies = app.view.studies.clone();
+    let studies = studies_to_ask(app);
     if changed || !app.sweep_job.current {
         app.sweeps.retain(|key| orders.iter().any(|o| o.key == key));
         if orders.is_empty() && studies.is_empty() {
@@ -157,9 +166,38 @@ pub(super) fn open_study(app: &mut App, key: StudyKey) {
         .partition(|o| app.sweep_job.finished(o.key));
     let keep: Vec<SweepKey> = keep.iter().map(|o| o.key).collect();
     let keys = again.iter().map(|o| o.key).collect();
-    let studies = app.view.studies.clone();
+    let studies = studies_to_ask(app);
     app.sweep_job
         .send(&app.doc, app.view.sweep_range_pa, keys, &keep, &studies);
+}
+
+/// The studies open that the worker is to compute: all but the seed's figures once they are
+/// complete (they are of the built-in cases, not of the case edited), or on the main thread.
+fn studies_to_ask(app: &App) -> Vec<StudyKey> {
+    let paper_done = app.sweeps_on_main_thread
+        || app
+            .studies
+            .iter()
+            .any(|s| matches!(s, Study::Paper(p) if p.complete()));
+    let mut studies = app.view.studies.clone();
+    studies.retain(|k| *k != StudyKey::Paper || !paper_done);
+    studies
+}
+
+/// The seed's figures from any request, current or not: they hold for every case. The figures
+/// the page has that the answer lacks are kept.
+fn receive_paper(app: &mut App, packed: crate::packed::Packed) {
+    let Some(Study::Paper(paper)) = Study::unpack(StudyKey::Paper, packed) else {
+        app.case_problems
+            .push("the seed's figures came back unreadable from the worker".into());
+        return;
+    };
+    let old = app.studies.iter().position(|s| s.key() == StudyKey::Paper);
+    let paper = match old.map(|i| app.studies.remove(i)) {
+        Some(Study::Paper(older)) => paper.merged(&older),
+        _ => paper,
+    };
+    app.studies.push(Study::Paper(paper));
 }
 
 /// After a move of G: the orders to send again and the sweeps kept as they are, or `None` when
@@ -182,15 +220,36 @@ fn after_g_move(
 pub(super) fn receive(app: &mut App, reply: SweepReply) -> Redraw {
     let mut redraw = Redraw::sweep_only();
     let job = &mut app.sweep_job;
-    if reply.revision() != job.revision || !job.running {
+    let current = reply.revision() == job.revision && job.running;
+    if let SweepReply::Studied {
+        key: StudyKey::Paper,
+        study,
+        complete,
+        ..
+    } = reply
+    {
+        if current {
+            job.studied.push(StudyKey::Paper);
+            job.running = !complete;
+        }
+        receive_paper(app, study);
+        return redraw;
+    }
+    if !current {
         job.discarded += 1;
         redraw.sweep = false;
         return redraw;
     }
     match reply {
         SweepReply::Progress {
-            solved, planned, ..
-        } => job.progress = (solved, planned),
+            solved,
+            planned,
+            parts,
+            ..
+        } => {
+            job.progress = (solved, planned);
+            job.parts = parts;
+        }
         SweepReply::Answer {
             key,
             stage,

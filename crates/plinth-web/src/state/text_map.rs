@@ -110,6 +110,11 @@ impl TextSet {
         self.0.binary_search_by(|k| k.as_str().cmp(name))
     }
 
+    /// Every name, in order.
+    pub fn iter(&self) -> impl Iterator<Item = &String> {
+        self.0.iter()
+    }
+
     /// Whether `name` is in the set.
     pub fn contains(&self, name: &str) -> bool {
         self.find(name).is_ok()

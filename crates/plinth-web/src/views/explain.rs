@@ -38,6 +38,9 @@ pub const FIGURES: &[Figure] = &[
 /// The assumption explorer's chart (built with the explorer, `dom/skeleton.rs`).
 pub const EXPLORER: Figure = figure("chart-explore", "Largest change each choice makes", 300, "For each row of the table above, the largest change that switching that one modelling choice makes to any amplitude at the combined C.G. (half peak-to-peak or max |x|) and to any natural frequency, in per cent of the case as set (theory §16). The rows are sorted by effect: the choices on the left matter most for this case.");
 
+/// The Paper view's chart (built with the view, `dom/skeleton.rs`).
+pub const PAPER: Figure = figure("chart-paper", "The seed's figure", 340, "The seed paper's own figures computed again from the built-in cases (theory §17). Fig. 3: the 3-DOF system of Eq. 14 against time, the Fourier steady state (lines) and the built-in time integration (dashed) over the common period. Figs. 4a–c and 6a–c: the amplitude of one DOF at the combined C.G. against the soil's G in 10⁶ kgf/m², as the seed draws them, for the engine on the 1.5 m and the 0.3 m block and on four piles, in the measure chosen above: half peak-to-peak (no static offset) or max |x| (with it). Lines: as the seed sets the cases (products of inertia neglected); dashed: the products kept; dots: the time integration, as the seed set its curves beside Runge–Kutta.");
+
 /// What each table of the results is, by the start of its title: "What is this?" under it.
 const TABLES: &[(&str, &str)] = &[
     ("Amplitudes over the period", "Each DOF's motion (or the point's) over one common period of the loads: the mean is the static offset X₀ = K⁻¹F₀; max |x| includes it, half peak-to-peak, (max − min)/2, does not; the RMS is over the period. Velocity and acceleration are the same Fourier series differentiated."),
@@ -93,13 +96,13 @@ mod tests {
     #[test]
     fn every_chart_says_what_it_is_once() {
         // Each figure has its own id and an explanation; those of amplitudes say which.
-        let all: Vec<&Figure> = FIGURES.iter().chain([&EXPLORER]).collect();
+        let all: Vec<&Figure> = FIGURES.iter().chain([&EXPLORER, &PAPER]).collect();
         for (i, f) in all.iter().enumerate() {
             assert!(f.id.starts_with("chart-") && !f.title.is_empty(), "{f:?}");
             assert!(f.about.len() > 80 && f.about.ends_with('.'), "{}", f.id);
             assert!(all[..i].iter().all(|g| g.id != f.id), "{} twice", f.id);
         }
-        for id in ["chart-time", "chart-sweep", "chart-explore"] {
+        for id in ["chart-time", "chart-sweep", "chart-explore", "chart-paper"] {
             let f = all.iter().find(|f| f.id == id).unwrap();
             assert!(
                 f.about.contains("half peak-to-peak") && f.about.contains("max |x|"),

@@ -7,6 +7,7 @@ mod explore;
 mod export;
 mod machines;
 mod motion;
+mod paper;
 pub mod scene;
 pub mod sections;
 pub mod slider;
@@ -18,6 +19,7 @@ pub use explore::{explorer, Explorer};
 pub use export::results_csv;
 pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
+pub use paper::{caption as figure_caption, paper_view, PaperView};
 
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
@@ -219,7 +221,16 @@ pub fn cross_check_table(app: &App) -> Option<Table> {
         Ok(v) => {
             rows.push(vec![
                 "method".into(),
-                format!("{:?} (adaptive Dormand–Prince 5(4))", v.method),
+                match v.method {
+                    plinth_solver::integrate::VerificationMethod::FromRest => {
+                        "from rest, once the transient has decayed"
+                    }
+                    plinth_solver::integrate::VerificationMethod::Shooting => {
+                        "shooting (the periodic initial state)"
+                    }
+                }
+                .to_string()
+                    + " (adaptive Dormand–Prince 5(4))",
             ]);
             rows.push(vec![
                 "largest difference / amplitude".into(),
@@ -349,7 +360,7 @@ fn sweep_curves(
 /// those of the case as it is): the curves drawn stay until the new ones replace them.
 pub fn sweep_note(app: &App) -> Option<String> {
     let job = &app.sweep_job;
-    if !job.running {
+    if !job.sweeping() {
         return None;
     }
     let (solved, planned) = job.progress;

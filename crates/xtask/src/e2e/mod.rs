@@ -22,6 +22,7 @@ mod form_details;
 mod interaction;
 mod machines;
 mod motion3d;
+mod paper;
 mod readable;
 mod soil_models;
 mod student;
@@ -45,6 +46,7 @@ const SUBJECTS: &[&[(&str, Scenario)]] = &[
     form_details::SCENARIOS,
     soil_models::SCENARIOS,
     explorer::SCENARIOS,
+    paper::SCENARIOS,
     machines::SCENARIOS,
     checks::SCENARIOS,
     interaction::SCENARIOS,

@@ -215,3 +215,34 @@ fn the_page_reads_paths_only_through_the_solvers_parser() {
         &findings,
     );
 }
+
+/// The page's wasm is built with `-Zfmt-debug=none` (`cargo xtask`'s `WASM_RUSTFLAGS`): a `{:?}`
+/// there writes nothing. So no code that reaches the page formats with `Debug` outside tests:
+/// what it shows is words, and what it compares (a signature of the view) is built by hand.
+#[test]
+fn the_page_and_the_solver_never_format_with_debug_outside_tests() {
+    let mut findings = Vec::new();
+    for dir in [WEB, "crates/plinth-solver"] {
+        for source in sources(dir) {
+            let file = source.rel.rsplit('/').next().unwrap_or_default();
+            let test_file = file == "tests.rs" || file.ends_with("_tests.rs");
+            // Only what is compiled into the page: the crates' `src/` (not examples or benches).
+            if in_tests_folder(&source.rel) || test_file || !source.rel.contains("/src/") {
+                continue;
+            }
+            let code = &source.code;
+            for i in 0..code.len() {
+                let debug = code[i..].starts_with(&[':', '?', '}'])
+                    || code[i..].starts_with(&[':', '#', '?', '}']);
+                if debug && !source.in_test(i) {
+                    findings.push(format!("{}: formats with `{{:?}}`", source.loc(i)));
+                }
+            }
+        }
+    }
+    check(
+        "plinth-web and plinth-solver format nothing with `{:?}` outside tests (the page's \
+         wasm is built with -Zfmt-debug=none, so it would show nothing)",
+        &findings,
+    );
+}
