@@ -15,7 +15,43 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         "every soil model redraws the soil charts; the comparison fills for all four and a model's button switches the case to it",
         compare_models,
     ),
+    (
+        "each soil model's G sweep completes on the worker, in both impedance modes (timed)",
+        time_models,
+    ),
 ];
+
+/// Each model's G sweep on the worker (101 values and the peaks), its page timer
+/// (`data-sweep-ms`, the request sent to the complete answer drawn), three edits each: the cost
+/// of each model in the page (BENCHMARKS.md, issue 14).
+fn time_models(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    let mut report = Vec::new();
+    for (model, _) in MODELS {
+        choose(driver, "field-soil-model", model)?;
+        for impedance in ["constant", "frequency_dependent"] {
+            choose(driver, "field-soil-impedance", impedance)?;
+            let mut times = Vec::new();
+            for poisson in ["0.31", "0.32", "0.3"] {
+                driver.retype("#field-soil-poisson_ratio", poisson)?;
+                // The edit is applied in the next frame; then its request is the current one.
+                std::thread::sleep(Duration::from_millis(100));
+                wait_sweep(driver)?;
+                let ms = driver.exec(
+                    "return document.getElementById('status').dataset.sweepMs",
+                    json!([]),
+                )?;
+                times.push(ms.as_str().unwrap_or("?").to_string());
+            }
+            report.push(format!("{model} {impedance}: {} ms", times.join(", ")));
+        }
+    }
+    println!(
+        "      G sweep complete on the worker: {}",
+        report.join("; ")
+    );
+    no_error_banner(driver)
+}
 
 /// The models in the page's order, with the names the comparison shows.
 const MODELS: [(&str, &str); 4] = [
