@@ -18,6 +18,7 @@
 //!                                        speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs
 //! plinth report CASE.json [--verify]     JSON report (stability, modes, warnings, amplitudes, ...)
 //! plinth explore CASE.json [--harmonics N]
+//! plinth paper FIGURE                     the seed's Fig. 3, 4a–c or 6a–c as CSV
 //!                                        assumption,as_set,switched,quantity,of,value_as_set,value_switched,change_percent
 //! ```
 //!
@@ -48,6 +49,7 @@
 
 mod explore_command;
 pub mod flags;
+mod paper_command;
 mod sweep_command;
 
 use flags::{parse_flags, Flags, DEFAULT_POINTS, SOLVER_FLAGS};
@@ -74,6 +76,7 @@ pub const USAGE: &str = "usage:
   plinth sweep CASE.json --param machines[I].speed_rpm [--values V1,V2,...]
   plinth report CASE.json [--verify]
   plinth explore CASE.json [--harmonics N]
+  plinth paper FIGURE (3, 4a, 4b, 4c, 6a, 6b, 6c)
 Solving commands also take --max-harmonics N, --window-s S, --resonance-band B.
 CASE.json may be - for standard input.";
 
@@ -288,6 +291,14 @@ fn command(args: &[String], stdin: &mut dyn Read, stderr: &mut String) -> Result
             if !json.ends_with('\n') {
                 out.push('\n');
             }
+        }
+        "paper" => {
+            let [number] = rest else {
+                return Err(Failure::Usage(
+                    "`paper` needs one figure: 3, 4a, 4b, 4c, 6a, 6b or 6c".into(),
+                ));
+            };
+            return paper_command::run_paper(number, stderr);
         }
         "explore" => {
             let path = rest

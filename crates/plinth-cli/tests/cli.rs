@@ -473,3 +473,50 @@ fn explore_prints_every_choice_switched_with_its_changes() {
         stderr(&o)
     );
 }
+
+#[test]
+fn paper_prints_the_seeds_figures_as_csv() {
+    // Fig. 3: the Fourier steady state and the shooting integration, a column per DOF, and the
+    // instability said on stderr.
+    let o = plinth(&["paper", "3"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("series,t_s,x1,x2,x3"));
+    let series: Vec<&str> = lines.map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(series.iter().filter(|s| **s == "fourier").count(), 512);
+    assert_eq!(
+        series.iter().filter(|s| **s == "time_integration").count(),
+        1024
+    );
+    assert!(stderr(&o).contains("unstable"), "{}", stderr(&o));
+    // Fig. 6b: θy on the piles, each series, G in Pa and in the seed's 10⁶ kgf/m².
+    let o = plinth(&["paper", "6b"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("case,series,g_pa,g_1e6_kgf_per_m2,half_peak_to_peak,max_abs")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for series in ["seed", "products_of_inertia_kept", "time_integration"] {
+        assert!(
+            rows.iter().any(|r| r[0] == "paper-piles" && r[1] == series),
+            "{series}"
+        );
+    }
+    for r in &rows {
+        let (pa, kgf): (f64, f64) = (r[2].parse().unwrap(), r[3].parse().unwrap());
+        assert!((pa / 9.80665e6 - kgf).abs() <= 1e-12 * kgf, "{r:?}");
+    }
+    assert!(stderr(&o).contains("agrees with the Fourier steady state"));
+    // Not a figure: a usage error naming the figures there are.
+    let o = plinth(&["paper", "5"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("3, 4a, 4b, 4c, 6a, 6b, 6c"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -387,6 +387,8 @@ pub struct SeedFiguresRun {
     answered: Vec<(Group, Result<GroupFigures, String>)>,
     /// Parts complete ([`Self::progress`]).
     completed: usize,
+    /// The groups to compute end before this index of [`Group::ALL`].
+    end: usize,
 }
 
 impl Default for SeedFiguresRun {
@@ -404,12 +406,23 @@ impl SeedFiguresRun {
             done: Vec::new(),
             answered: Vec::new(),
             completed: 0,
+            end: Group::ALL.len(),
+        }
+    }
+
+    /// Only `group` to compute (the command line's `plinth paper`).
+    pub fn only(group: Group) -> Self {
+        let at = Group::ALL.iter().position(|g| *g == group).unwrap_or(0);
+        Self {
+            group: at,
+            end: at + 1,
+            ..Self::new()
         }
     }
 
     /// Every group is answered.
     pub fn done(&self) -> bool {
-        self.group >= Group::ALL.len()
+        self.group >= self.end
     }
 
     /// The groups answered so far.
@@ -428,7 +441,7 @@ impl SeedFiguresRun {
     /// One step (a sweep stage or one time integration); `true` when it completed a group
     /// (then [`Self::answered`] has one more).
     pub fn step(&mut self) -> bool {
-        let Some(&group) = Group::ALL.get(self.group) else {
+        let Some(&group) = Group::ALL.get(self.group).filter(|_| !self.done()) else {
             return false;
         };
         if group == Group::ThreeDof {
