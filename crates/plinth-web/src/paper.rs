@@ -6,6 +6,7 @@
 
 use crate::packed::Reader;
 use crate::state::Sweep;
+pub use plinth_solver::seed_figures::TimeFigure;
 use plinth_solver::seed_figures::{CaseCurves, Group, GroupFigures};
 use plinth_solver::steady_state::TimeHistory;
 
@@ -26,23 +27,10 @@ pub struct CaseFigure {
     pub max_rel_difference: f64,
 }
 
-/// Fig. 3.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TimeFigure {
-    /// The Fourier steady state over the common period.
-    pub steady: TimeHistory,
-    /// The time integration over the same period, or why there is none (in words).
-    pub integrated: Result<TimeHistory, String>,
-    /// The integration started on the periodic solution (shooting), not from rest.
-    pub shooting: bool,
-    /// The largest growth rate of free vibrations (1/s), if known.
-    pub growth_rate_per_s: Option<f64>,
-}
-
 /// One group's figures.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Figures {
-    /// Fig. 3.
+    /// Fig. 3, as the solver computes it.
     Time(TimeFigure),
     /// Figs. 4 or 6: each case.
     AgainstG(Vec<CaseFigure>),
@@ -78,12 +66,7 @@ impl Paper {
     /// The page's figures of the solver's groups answered so far.
     pub fn of(answered: &[(Group, Result<GroupFigures, String>)]) -> Paper {
         let figures = |f: &GroupFigures| match f {
-            GroupFigures::Time(t) => Figures::Time(TimeFigure {
-                steady: t.steady.clone(),
-                integrated: t.integrated.clone(),
-                shooting: t.shooting,
-                growth_rate_per_s: t.growth_rate_per_s,
-            }),
+            GroupFigures::Time(t) => Figures::Time(t.clone()),
             GroupFigures::AgainstG(cases) => {
                 Figures::AgainstG(cases.iter().map(case_figure).collect())
             }

@@ -366,7 +366,15 @@ impl StudyRun {
     pub fn progress(&self) -> (usize, usize) {
         match self {
             StudyRun::SoilModels { next, .. } => (*next, SoilModel::ALL.len()),
-            StudyRun::Assumptions { variants, rows, .. } => (rows.len(), variants.len() + 1),
+            StudyRun::Assumptions {
+                variants,
+                rows,
+                as_set,
+                ..
+            } => (
+                rows.len() + usize::from(as_set.is_some()),
+                variants.len() + 1,
+            ),
             StudyRun::Paper { run, .. } => run.progress(),
         }
     }

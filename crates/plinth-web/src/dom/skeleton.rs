@@ -265,20 +265,19 @@ fn explorer(doc: &Document, outputs: &Element) {
     let holder = el(doc, "div", "");
     holder.set_id("explore-table");
     let _ = section.append_child(&holder);
-    let views::explain::Figure {
-        id,
-        title,
-        height,
-        about,
-    } = views::explain::EXPLORER;
-    let (figure, _) = chart_figure(doc, id, title, 760, height);
+    study_chart(doc, &section, views::explain::EXPLORER);
+    let _ = outputs.append_child(&section);
+}
+
+/// A study's chart `f` in its section: hidden until drawn, its PNG button and "What is this?".
+fn study_chart(doc: &Document, section: &Element, f: views::explain::Figure) {
+    let (figure, _) = chart_figure(doc, f.id, f.title, 760, f.height);
     let _ = figure.set_attribute("hidden", "");
     let caption = el(doc, "figcaption", "");
-    let _ = caption.append_child(&png_button(doc, id, title));
+    let _ = caption.append_child(&png_button(doc, f.id, f.title));
     let _ = figure.append_child(&caption);
-    explain(doc, &figure, about);
+    explain(doc, &figure, f.about);
     let _ = section.append_child(&figure);
-    let _ = outputs.append_child(&section);
 }
 
 /// The seed's figures (a study on the worker once opened): its button, the figure's choice, its
@@ -305,19 +304,7 @@ fn paper(doc: &Document, outputs: &Element) {
     let _ = bar.set_attribute("hidden", "");
     let _ = bar.set_attribute("aria-label", "Computing the seed's figures");
     let _ = section.append_child(&bar);
-    let views::explain::Figure {
-        id,
-        title,
-        height,
-        about,
-    } = views::explain::PAPER;
-    let (figure, _) = chart_figure(doc, id, title, 760, height);
-    let _ = figure.set_attribute("hidden", "");
-    let caption = el(doc, "figcaption", "");
-    let _ = caption.append_child(&png_button(doc, id, title));
-    let _ = figure.append_child(&caption);
-    explain(doc, &figure, about);
-    let _ = section.append_child(&figure);
+    study_chart(doc, &section, views::explain::PAPER);
     let _ = outputs.append_child(&section);
 }
 
