@@ -184,14 +184,12 @@ pub(super) fn build(doc: &Document, body: &HtmlElement) {
         if id == "chart-sweep" {
             // While the sweep is recomputed (`outputs::set_sweep_status`): a quiet note, and the
             // progress of a long one.
-            let note = el(doc, "p", "chart-note sweep-note");
-            note.set_id("sweep-note");
-            let _ = figure.append_child(&note);
-            let progress = el(doc, "progress", "");
-            progress.set_id("sweep-progress");
-            let _ = progress.set_attribute("aria-label", "Progress of the G sweep");
-            let _ = progress.set_attribute("hidden", "");
-            let _ = figure.append_child(&progress);
+            note_and_progress(
+                doc,
+                &figure,
+                ("chart-note sweep-note", "sweep-note"),
+                ("sweep-progress", "Progress of the G sweep"),
+            );
         }
         let caption = el(doc, "figcaption", "");
         if id == "chart-load" {
@@ -269,6 +267,24 @@ fn explorer(doc: &Document, outputs: &Element) {
     let _ = outputs.append_child(&section);
 }
 
+/// A note (`class`, `id`) and a hidden progress bar (`id`, its label) under `parent`: what a long
+/// computation shows while it runs (`outputs::set_sweep_status`, `outputs::render_paper`).
+fn note_and_progress(
+    doc: &Document,
+    parent: &Element,
+    (class, note_id): (&str, &str),
+    (bar_id, label): (&str, &str),
+) {
+    let note = el(doc, "p", class);
+    note.set_id(note_id);
+    let _ = parent.append_child(&note);
+    let bar = el(doc, "progress", "");
+    bar.set_id(bar_id);
+    let _ = bar.set_attribute("aria-label", label);
+    let _ = bar.set_attribute("hidden", "");
+    let _ = parent.append_child(&bar);
+}
+
 /// A study's chart `f` in its section: hidden until drawn, its PNG button and "What is this?".
 fn study_chart(doc: &Document, section: &Element, f: views::explain::Figure) {
     let (figure, _) = chart_figure(doc, f.id, f.title, 760, f.height);
@@ -296,14 +312,12 @@ fn paper(doc: &Document, outputs: &Element) {
     wrap.set_id("paper-figure-choice");
     let _ = wrap.set_attribute("hidden", "");
     let _ = section.append_child(&wrap);
-    let note = el(doc, "p", "chart-note");
-    note.set_id("paper-note");
-    let _ = section.append_child(&note);
-    let bar = el(doc, "progress", "");
-    bar.set_id("paper-progress");
-    let _ = bar.set_attribute("hidden", "");
-    let _ = bar.set_attribute("aria-label", "Computing the seed's figures");
-    let _ = section.append_child(&bar);
+    note_and_progress(
+        doc,
+        &section,
+        ("chart-note", "paper-note"),
+        ("paper-progress", "Computing the seed's figures"),
+    );
     study_chart(doc, &section, views::explain::PAPER);
     let _ = outputs.append_child(&section);
 }
