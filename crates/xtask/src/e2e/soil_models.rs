@@ -31,9 +31,17 @@ fn time_models(driver: &Driver, url: &str) -> Result<(), String> {
         choose(driver, "field-soil-model", model)?;
         for impedance in ["constant", "frequency_dependent"] {
             choose(driver, "field-soil-impedance", impedance)?;
+            // A choice may rebuild the form: its sweep complete first, then each edit made in
+            // one script (no element held across a rebuild).
+            wait_sweep(driver)?;
             let mut times = Vec::new();
             for poisson in ["0.31", "0.32", "0.3"] {
-                driver.retype("#field-soil-poisson_ratio", poisson)?;
+                driver.exec(
+                    "const f = document.getElementById('field-soil-poisson_ratio'); f.value = arguments[0];
+                     f.dispatchEvent(new Event('input', {bubbles: true}));
+                     f.dispatchEvent(new Event('change', {bubbles: true}));",
+                    json!([poisson]),
+                )?;
                 // The edit is applied in the next frame; then its request is the current one.
                 std::thread::sleep(Duration::from_millis(100));
                 wait_sweep(driver)?;
