@@ -369,6 +369,14 @@ pub fn assemble_case(case: &Case) -> Result<AssembledCase, Vec<InputProblem>> {
     assemble(&validate(case)?)
 }
 
+/// The case the JSON document `doc` holds, read ([`crate::case::case_from_value`]), validated
+/// and assembled: the one chain every caller that starts from a document uses (the sweeps'
+/// plain points, the explorer, the seed's figures, the page's worker), each mapping the problems
+/// its own way.
+pub fn assembled_from_value(doc: &serde_json::Value) -> Result<AssembledCase, Vec<InputProblem>> {
+    assemble(&crate::case::valid_from_value(doc)?)
+}
+
 impl Case {
     /// Validate and assemble: the problem the solver works on, or every problem with the input.
     pub fn assemble(&self) -> Result<Assembled, Vec<InputProblem>> {

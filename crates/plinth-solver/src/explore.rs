@@ -21,7 +21,7 @@
 
 use crate::analysis::{Analysis, AnalysisOptions};
 use crate::assemble::assemble;
-use crate::case::{case_from_value, path, schema, validate, ValidCase};
+use crate::case::{path, schema, valid_from_value, ValidCase};
 use crate::error::SolveError;
 use crate::order::sort_by_f64_key;
 use crate::rigid::RIGID_DOF_NAMES;
@@ -200,8 +200,7 @@ fn analysis_options(table_harmonics: Option<usize>) -> AnalysisOptions {
 
 /// The document's case, parsed and validated.
 fn read(doc: &Value) -> Result<ValidCase, PointFailure> {
-    let case = case_from_value(doc).map_err(|p| PointFailure::Invalid(vec![p]))?;
-    validate(&case).map_err(PointFailure::Invalid)
+    valid_from_value(doc).map_err(PointFailure::Invalid)
 }
 
 /// `doc` analysed with the explorer's options.

@@ -17,8 +17,8 @@
 //! the three groups of figures as soon as it is complete.
 
 use crate::analysis::{Analysis, AnalysisOptions};
-use crate::assemble::{assemble, AssembledCase};
-use crate::case::{case_from_value, path, validate};
+use crate::assemble::AssembledCase;
+use crate::case::path;
 use crate::error::SolveError;
 use crate::integrate::{verify, IntegratorOptions, VerificationMethod};
 use crate::progressive::{ProgressiveSweep, Stage, SweepPlan, SweptPoint};
@@ -256,9 +256,7 @@ fn preset_doc(preset: &str) -> Result<Value, String> {
 
 /// The case of `doc` validated and assembled.
 fn assembled(doc: &Value) -> Result<AssembledCase, String> {
-    let case = case_from_value(doc).map_err(failed)?;
-    let valid = validate(&case).map_err(|p| failed(&p[0]))?;
-    assemble(&valid).map_err(|p| failed(&p[0]))
+    crate::assemble::assembled_from_value(doc).map_err(|p| failed(&p[0]))
 }
 
 /// The time integration of the case `doc` against its own Fourier steady state.

@@ -18,9 +18,8 @@
 //! (G ≤ 0, piles whose constants fail) goes the plain way, which names the problem.
 
 use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
-use crate::assemble::{assemble, AssembledCase, Foundation, PileModel, PiledBlock};
+use crate::assemble::{assembled_from_value, AssembledCase, Foundation, PileModel, PiledBlock};
 use crate::case::path::{self, SyntaxError};
-use crate::case::{case_from_value, validate};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::load_spectrum;
 use crate::piles::{PileGroup, PileSoilProperties};
@@ -276,9 +275,7 @@ fn plain_point(
 ) -> Result<Analysis, PointFailure> {
     let mut doc = doc.clone();
     path::set(&mut doc, path, value);
-    let case = case_from_value(&doc).map_err(|p| PointFailure::Invalid(vec![p]))?;
-    let valid = validate(&case).map_err(PointFailure::Invalid)?;
-    let assembled = assemble(&valid).map_err(PointFailure::Invalid)?;
+    let assembled = assembled_from_value(&doc).map_err(PointFailure::Invalid)?;
     analyze_assembled(&assembled.assembled, options).map_err(|e| match e {
         SolveError::Invalid(p) => PointFailure::Invalid(p),
         other => PointFailure::Solve(other),

@@ -13,8 +13,8 @@
 use crate::packed::{Packed, Reader};
 use crate::state::Sweep;
 use crate::study::{StudyKey, StudyRun};
-use plinth_solver::assemble::assemble;
-use plinth_solver::case::{case_from_value, path, validate};
+use plinth_solver::assemble::assembled_from_value;
+use plinth_solver::case::path;
 use plinth_solver::progressive::{PlaceAmplitudes, ProgressiveSweep, Stage, SweepPlan};
 use plinth_solver::signal::AmplitudeStats;
 use plinth_solver::sweep::SHEAR_MODULUS_PATH;
@@ -432,10 +432,7 @@ impl SweepRun {
                 }
             }
             // A case that is not valid as a whole may still be at some values (the plain way).
-            let assembled = case_from_value(&doc)
-                .ok()
-                .and_then(|case| validate(&case).ok())
-                .and_then(|valid| assemble(&valid).ok());
+            let assembled = assembled_from_value(&doc).ok();
             let sweep = ProgressiveSweep::new(doc, assembled, &order.path, order.plan)
                 .map_err(|e| failed(e.to_string()))?;
             sweeps.push((order.key, sweep));

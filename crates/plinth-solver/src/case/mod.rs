@@ -138,6 +138,12 @@ pub enum ValidCase {
     Piles(piles::ValidPiles),
 }
 
+/// The case the JSON document `doc` holds, read ([`case_from_value`]) and validated
+/// ([`validate`]): the first problem of the format, or every problem of the rules.
+pub fn valid_from_value(doc: &serde_json::Value) -> Result<ValidCase, Vec<InputProblem>> {
+    validate(&case_from_value(doc).map_err(|p| vec![p])?)
+}
+
 /// Check every field of `case` and build its model in SI, or list every problem at once, each
 /// naming its field. A page edit or a CLI command validates its case once, here.
 pub fn validate(case: &Case) -> Result<ValidCase, Vec<InputProblem>> {

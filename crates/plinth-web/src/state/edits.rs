@@ -5,7 +5,7 @@
 use super::{App, BlockInput};
 use plinth_solver::case::block::BlockSpec;
 use plinth_solver::case::piles::GridSpec;
-use plinth_solver::case::{case_from_value, messages, validate};
+use plinth_solver::case::{messages, valid_from_value};
 use serde_json::Value;
 
 /// Largest DOF count the page's matrix editor offers (3 matrices of n × n fields).
@@ -314,10 +314,8 @@ pub(super) fn checked_import(text: &str) -> Result<Value, String> {
             "the imported file is not a readable JSON case ({problem}); the current case is kept"
         )
     })?;
-    let problems = match case_from_value(&doc).map(|case| validate(&case)) {
-        Ok(Ok(_)) => return Ok(doc),
-        Ok(Err(problems)) => problems,
-        Err(problem) => vec![problem],
+    let Err(problems) = valid_from_value(&doc) else {
+        return Ok(doc);
     };
     let mut said = String::from("the imported file was not loaded, the current case is kept: ");
     for (i, problem) in problems.iter().enumerate().take(5) {
