@@ -77,7 +77,7 @@ pub enum PathError {
     NotANumber {
         /// The path.
         path: String,
-        /// What the case holds there, as JSON.
+        /// What the case holds there, in words (`string "x"`, `map`).
         found: String,
     },
 }
@@ -310,7 +310,8 @@ fn number_at(doc: &Value, path: &str) -> Result<f64, PathError> {
     } else {
         Err(PathError::NotANumber {
             path: path.to_string(),
-            found: found.to_string(),
+            // In words, as the case reader says what it found (`string "x"`, `map`).
+            found: crate::case::read::found(found),
         })
     }
 }

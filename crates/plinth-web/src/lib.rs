@@ -6,6 +6,7 @@
 pub mod chart;
 pub mod form;
 pub mod json_path;
+pub mod json_text;
 pub mod packed;
 pub mod paper;
 pub mod state;

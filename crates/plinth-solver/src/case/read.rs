@@ -38,7 +38,7 @@ fn problem(at: &str, kind: &str) -> InputProblem {
 }
 
 /// What `v` is, as serde names an unexpected value (`string "x"`, `integer `5``, `map`, …).
-fn found(v: &Value) -> String {
+pub(crate) fn found(v: &Value) -> String {
     match v {
         Value::Null => "unit value".into(),
         Value::Bool(b) => format!("boolean `{b}`"),

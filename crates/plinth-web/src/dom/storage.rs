@@ -59,7 +59,7 @@ pub(super) fn autosave(app: &App) {
     if let Some(storage) = web_sys::window().and_then(|w| w.local_storage().ok().flatten()) {
         let _ = storage.set_item(STORAGE_KEY, &app.case_json());
         // No kept edits: an empty text, which reads as none.
-        let kept = app.kept.as_ref().map(|k| k.doc.to_string());
+        let kept = app.kept.as_ref().map(|k| crate::json_text::compact(&k.doc));
         let _ = storage.set_item(KEPT_KEY, kept.as_deref().unwrap_or(""));
     }
 }
@@ -81,7 +81,7 @@ pub(super) fn drop_link() {
 }
 
 pub(super) fn share_link(app: &App) {
-    let compact = app.doc.to_string();
+    let compact = crate::json_text::compact(&app.doc);
     let encoded: String = js_sys::encode_uri_component(&compact).into();
     if let Some(w) = web_sys::window() {
         let _ = w.location().set_hash(&format!("case={encoded}"));

@@ -392,7 +392,7 @@ mod tests {
         }));
         for doc in docs {
             let want = serde_json::to_string_pretty(&doc).unwrap();
-            assert_eq!(super::pretty(&doc.to_string()), want);
+            assert_eq!(super::pretty(&crate::json_text::compact(&doc)), want);
         }
     }
 }

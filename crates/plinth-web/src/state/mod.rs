@@ -459,7 +459,7 @@ impl App {
 
     /// The case JSON as it is now (pretty), for export, autosave and share links.
     pub fn case_json(&self) -> String {
-        edits::pretty(&self.doc.to_string())
+        edits::pretty(&crate::json_text::compact(&self.doc))
     }
 
     /// The text a field shows: as typed when there is a draft, else its value formatted.

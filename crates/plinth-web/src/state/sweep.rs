@@ -64,7 +64,7 @@ impl SweepJob {
         self.current = true;
         self.outbox = Some(SweepRequest {
             revision: self.revision,
-            case: Some(doc.to_string()),
+            case: Some(crate::json_text::compact(doc)),
             range_pa,
             keys,
             studies: studies.to_vec(),
