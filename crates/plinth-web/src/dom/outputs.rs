@@ -486,7 +486,9 @@ fn render_view_controls(doc: &Document, app: &App, shown: &mut String) {
     for l in loads.into_iter().flatten() {
         part(
             "load ",
-            &l.get("name").map(crate::json_text::compact).unwrap_or_default(),
+            &l.get("name")
+                .map(crate::json_text::compact)
+                .unwrap_or_default(),
         );
     }
     if *shown == signature {
