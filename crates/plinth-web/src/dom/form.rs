@@ -4,10 +4,11 @@
 //! resizer; and the problems shown next to the fields.
 
 use super::{add_option, by_id, document, el, input_value, set_text, text};
-use crate::form::{Field, FieldKind, Node, SHEAR_MODULUS_PATH};
+use crate::form::{Field, FieldKind, Node};
 use crate::json_path::dom_id;
 use crate::state::{self, App, Msg};
 use crate::units::{Quantity, UnitSystem};
+use crate::views::slider::{scale, slider_id, slider_quantity};
 use wasm_bindgen::JsCast;
 use web_sys::{Document, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 
@@ -141,6 +142,21 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             make_grid(&table, title);
             let _ = wrap.append_child(&table);
             let _ = fs.append_child(&wrap);
+            // Each machine's speed on a slider too, under the table (its arrow keys are the
+            // slider's, not the grid's), labelled as its cell.
+            for (key, label, kind) in columns {
+                for i in (0..*n_rows).filter(|_| path == "machines" && key == "speed_rpm") {
+                    let row = el(doc, "div", "field");
+                    let cell = format!("{label}, row {}", i + 1);
+                    let unit = kind.unit(app.units);
+                    let slider_path = format!("{path}[{i}].{key}");
+                    let l = text(doc, "label", "", &with_unit(&cell, unit));
+                    let _ = l.set_attribute("for", &slider_id(&slider_path));
+                    let _ = row.append_child(&l);
+                    append_slider(doc, app, &row, &slider_path, &cell);
+                    let _ = fs.append_child(&row);
+                }
+            }
             let _ = fs.append_child(&row_button(doc, path, "add", 0, "+ Add row", "Add a row"));
             let _ = fs.append_child(&problem_span(doc, path));
             fs
@@ -399,26 +415,33 @@ fn render_field(doc: &Document, app: &App, field: &Field) -> Element {
     let _ = row.append_child(&label);
     let input = input_for(doc, app, field);
     let _ = row.append_child(&input);
-    if field.path == SHEAR_MODULUS_PATH {
-        let slider: HtmlInputElement = el(doc, "input", "slider").dyn_into().expect("input");
-        slider.set_type("range");
-        slider.set_id("g-slider");
-        let _ = slider.set_attribute("data-path", &field.path);
-        let _ = slider.set_attribute("data-action", "slide");
-        let _ = slider.set_attribute("aria-label", "Soil shear modulus G (slider)");
-        let _ = row.append_child(&slider);
-        // Its scale in words for the eye; the slider itself tells a screen reader its value.
-        let ticks = el(doc, "div", "slider-ticks");
-        ticks.set_id("g-slider-ticks");
-        let _ = ticks.set_attribute("aria-hidden", "true");
-        sync_slider(app, &slider, Some(ticks.clone()));
-        let _ = row.append_child(&ticks);
+    if slider_quantity(&field.path).is_some() {
+        append_slider(doc, app, &row, &field.path, &field.label);
     }
     if let Some(help) = field.help {
         let _ = row.append_child(&help_line(doc, &input, &field.path, help));
     }
     let _ = row.append_child(&problem_span(doc, &field.path));
     row
+}
+
+/// The slider of the field at `path` (G, a machine's speed; [`slider_quantity`]) and its tick
+/// labels, appended to `row`; `label` names the field it moves.
+fn append_slider(doc: &Document, app: &App, row: &Element, path: &str, label: &str) {
+    let slider: HtmlInputElement = el(doc, "input", "slider").dyn_into().expect("input");
+    slider.set_type("range");
+    let id = slider_id(path);
+    slider.set_id(&id);
+    let _ = slider.set_attribute("data-path", path);
+    let _ = slider.set_attribute("data-action", "slide");
+    let _ = slider.set_attribute("aria-label", &format!("{label} (slider)"));
+    let _ = row.append_child(&slider);
+    // Its scale in words for the eye; the slider itself tells a screen reader its value. Right
+    // after the slider (`render_problems` finds it there).
+    let ticks = el(doc, "div", "slider-ticks");
+    let _ = ticks.set_attribute("aria-hidden", "true");
+    sync_slider(app, path, &slider, Some(ticks.clone()));
+    let _ = row.append_child(&ticks);
 }
 
 /// The schema's help of the field or group at `path`: a line under its label that `owner` (its
@@ -431,10 +454,12 @@ fn help_line(doc: &Document, owner: &Element, path: &str, help: &str) -> Element
     p
 }
 
-/// Put the G slider where the typed G is, on its scale ([`crate::views::slider::g_slider`]), and
-/// its tick labels under it.
-fn sync_slider(app: &App, slider: &HtmlInputElement, ticks: Option<Element>) {
-    let s = crate::views::slider::g_slider(app);
+/// Put the slider of the field at `path` where the typed value is, on its scale
+/// ([`crate::views::slider::scale`]), and its tick labels under it.
+fn sync_slider(app: &App, path: &str, slider: &HtmlInputElement, ticks: Option<Element>) {
+    let Some(s) = scale(app, path) else {
+        return;
+    };
     // Only what changed (`set_attr`): during a drag the value is the slider's own already.
     let (min, max, step, value) = (
         s.min.to_string(),
@@ -455,7 +480,7 @@ fn sync_slider(app: &App, slider: &HtmlInputElement, ticks: Option<Element>) {
         slider.set_value(&value);
     }
     if let Some(ticks) = ticks {
-        let labels = crate::views::slider::g_slider_ticks(app);
+        let labels = crate::views::slider::ticks(app, path);
         let text: Vec<&str> = labels.iter().map(|(_, t)| t.as_str()).collect();
         let text = text.join(" ");
         // Rebuilt only when the labels change (a G move inside the range keeps them).
@@ -708,8 +733,19 @@ pub(super) fn render_problems(app: &App, shown: &mut ProblemsShown) {
     if let Some(span) = by_id("dof-problem") {
         set_text(&span, app.dof_problem.as_deref());
     }
-    if let Some(slider) = by_id("g-slider").and_then(|e| e.dyn_into::<HtmlInputElement>().ok()) {
-        sync_slider(app, &slider, by_id("g-slider-ticks"));
+    // Every slider the form has (G, each machine's speed), its tick labels right after it.
+    if let Ok(sliders) = document().query_selector_all("input.slider") {
+        for i in 0..sliders.length() {
+            let Some(slider) = sliders
+                .item(i)
+                .and_then(|n| n.dyn_into::<HtmlInputElement>().ok())
+            else {
+                continue;
+            };
+            if let Some(path) = slider.get_attribute("data-path") {
+                sync_slider(app, &path, &slider, slider.next_element_sibling());
+            }
+        }
     }
     if let Some(p) = by_id("block-derived") {
         set_text(&p, crate::views::block_readout(app).as_deref());

@@ -28,6 +28,7 @@ mod sweeper;
 use crate::json_path::dom_id;
 use crate::state::{self, App, BlockInput, CrossCheck, Measure, Msg};
 use crate::units::{DisplayUnits as _, Quantity, UnitSystem};
+use crate::views::slider::slider_quantity;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::closure::Closure;
@@ -709,7 +710,8 @@ impl Handle {
                         if let Some(field) = by_id(&dom_id(&path))
                             .and_then(|f| f.dyn_into::<HtmlInputElement>().ok())
                         {
-                            field.set_value(&Quantity::Modulus.format(si, app.units));
+                            let quantity = slider_quantity(&path).unwrap_or(Quantity::Modulus);
+                            field.set_value(&quantity.format(si, app.units));
                         }
                     });
                     Msg::Slide { path, si }

@@ -77,6 +77,10 @@ pub struct View {
     pub overlay_integration: bool,
     /// Soil G range of the sweep chart (Pa).
     pub sweep_range_pa: (f64, f64),
+    /// The value a slider drag started from (its field's path, the value in SI): a machine
+    /// speed's slider keeps its range laid around it while the drag moves the speed
+    /// (`views::slider::scale`). Cleared by a typed edit and when the form is rebuilt.
+    pub slider_from: Option<(String, f64)>,
     /// The studies opened (computed on the worker for every revision of the case).
     pub studies: Vec<crate::study::StudyKey>,
     /// The seed's figure that the Paper view shows.
@@ -428,6 +432,7 @@ impl App {
                 load_index: 0,
                 overlay_integration: false,
                 sweep_range_pa: default_sweep_range(preset),
+                slider_from: None,
                 studies: Vec::new(),
                 paper_figure: plinth_solver::seed_figures::Figure::Fig3,
                 motion: motion::MotionView::default(),
@@ -492,6 +497,7 @@ impl App {
         self.view.point = None;
         self.view.load_index = 0;
         self.view.sweep_range_pa = default_sweep_range(preset);
+        self.view.slider_from = None;
         self.view.motion.mode = None;
         self.view.motion.trace = None;
         self.results = None;
@@ -529,12 +535,17 @@ fn default_sweep_range(preset: &str) -> (f64, f64) {
 
 /// Apply one message; say what to redraw. An edit of the case is recorded for undo.
 pub fn update(app: &mut App, msg: Msg) -> Redraw {
-    match msg {
+    let redraw = match msg {
         Msg::Undo => history::step(app, true),
         Msg::Redo => history::step(app, false),
         msg if msg.edits_case() => history::recorded(app, msg),
         msg => apply(app, msg),
+    };
+    if redraw.form {
+        // A rebuilt form lays each speed slider around the speed as it is.
+        app.view.slider_from = None;
     }
+    redraw
 }
 
 impl App {
@@ -650,6 +661,7 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
                 Ok(value) => {
                     app.drafts.remove(&path);
                     app.field_problems.remove(&path);
+                    app.view.slider_from = None;
                     let old = json_path::get(&app.doc, &path).cloned();
                     json_path::set(&mut app.doc, &path, value);
                     // The loads that named a renamed unit follow, and their fields show it (the
@@ -670,6 +682,15 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
         Msg::Slide { path, si } => {
             app.drafts.remove(&path);
             app.field_problems.remove(&path);
+            if app
+                .view
+                .slider_from
+                .as_ref()
+                .is_none_or(|(p, _)| *p != path)
+            {
+                let from = json_path::get(&app.doc, &path).and_then(Value::as_f64);
+                app.view.slider_from = from.map(|v| (path.clone(), v));
+            }
             json_path::set(&mut app.doc, &path, Value::from(si));
             sweep_changes = path != form::SHEAR_MODULUS_PATH;
         }

@@ -6,10 +6,16 @@ use serde_json::json;
 use std::time::{Duration, Instant};
 
 /// The scenarios, in the order they run.
-pub(super) const SCENARIOS: &[(&str, Scenario)] = &[(
-    "machines: switching one off and changing one's speed redraw the response, the charts against speed and the Campbell diagram",
-    switch_and_speed,
-)];
+pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
+    (
+        "machines: switching one off and changing one's speed redraw the response, the charts against speed and the Campbell diagram",
+        switch_and_speed,
+    ),
+    (
+        "machines: each machine's speed has a slider with tick labels in rpm; moving it sets the speed and redraws",
+        speed_slider,
+    ),
+];
 
 /// The charts a machine changes: the response in time, against speed (amplitude and velocity),
 /// and the Campbell diagram.
@@ -121,6 +127,98 @@ fn switch_and_speed(driver: &Driver, url: &str) -> Result<(), String> {
         return Err("the page does not say `Running speed`".into());
     }
     Ok(())
+}
+
+/// The two machines' speed sliders under the machines table: each named for its cell, its five
+/// tick labels spanning 0.1x to 1.5x its speed (the speed sweep's range) with "rpm" on the last;
+/// moving the fan's slider to three quarters of its range puts that speed in its number field and
+/// redraws the charts.
+fn speed_slider(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    choose(driver, "preset", "two-machines")?;
+    let deadline = Instant::now() + Duration::from_secs(10);
+    let sliders = loop {
+        let found = driver.exec(
+            "return ['field-machines-0-speed_rpm-slider', 'field-machines-1-speed_rpm-slider'].map(id => {
+               const s = document.getElementById(id);
+               if (!s) return null;
+               const t = s.nextElementSibling;
+               const l = document.querySelector(`label[for='${id}']`);
+               return {type: s.type, min: Number(s.min), max: Number(s.max), value: Number(s.value),
+                       aria: s.getAttribute('aria-label'), label: l ? l.innerText : null,
+                       ticks: t && t.classList.contains('slider-ticks')
+                         ? [...t.children].map(c => c.textContent) : null};
+             })",
+            json!([]),
+        )?;
+        if found
+            .as_array()
+            .is_some_and(|a| a.iter().all(|s| !s.is_null()))
+        {
+            break found;
+        }
+        if Instant::now() > deadline {
+            return Err(format!(
+                "the machines' speed sliders are not both there: {found}"
+            ));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    for (slider, rpm) in sliders.as_array().unwrap().iter().zip([1480.0, 990.0]) {
+        let num = |k: &str| slider[k].as_f64().unwrap_or(f64::NAN);
+        let ticks: Vec<&str> = slider["ticks"]
+            .as_array()
+            .map(|t| t.iter().filter_map(|x| x.as_str()).collect())
+            .unwrap_or_default();
+        // The ends on the grid through the speed (up to one step of 1.4x/400 below 0.1x).
+        let step = 1.4 * rpm / 400.0;
+        let ends = num("min") <= 0.1 * rpm
+            && 0.1 * rpm < num("min") + step
+            && (num("max") - 1.5 * rpm).abs() < 1e-9 * rpm
+            && num("value") == rpm;
+        let first: f64 = ticks
+            .first()
+            .and_then(|t| t.parse().ok())
+            .unwrap_or(f64::NAN);
+        let last_ok = ticks.last().is_some_and(|t| t.ends_with(" rpm"));
+        if slider["type"] != "range"
+            || !ends
+            || ticks.len() != 5
+            || (first - 0.1 * rpm).abs() > 0.01 * rpm
+            || !last_ok
+            || !slider["aria"]
+                .as_str()
+                .is_some_and(|a| a.ends_with("(slider)"))
+            || !slider["label"].as_str().is_some_and(|l| l.contains("rpm"))
+        {
+            return Err(format!(
+                "the speed slider of the machine at {rpm} rpm: {slider}"
+            ));
+        }
+    }
+    let before: Vec<(u64, u64)> = MACHINE_CHARTS
+        .iter()
+        .map(|c| canvas(driver, c))
+        .collect::<Result<_, _>>()?;
+    let set = driver.exec(
+        "const s = document.getElementById('field-machines-0-speed_rpm-slider');
+         s.value = String(Number(s.min) + 0.75 * (Number(s.max) - Number(s.min)));
+         s.dispatchEvent(new Event('input', {bubbles: true}));
+         return Number(s.value);",
+        json!([]),
+    )?;
+    let set = set.as_f64().unwrap_or(f64::NAN);
+    charts_changed(driver, &before)?;
+    let typed: f64 = value_of(driver, "#field-machines-0-speed_rpm")?
+        .parse()
+        .unwrap_or(f64::NAN);
+    // The number field shows the speed to 6 significant digits.
+    if !((typed - set).abs() <= 1e-5 * set) || (set - 1480.0).abs() < 1.0 {
+        return Err(format!(
+            "the fan's number field reads {typed} rpm after its slider moved to {set} rpm"
+        ));
+    }
+    no_error_banner(driver)
 }
 
 /// The speed sweep's cost in the page (reported, not asserted; BENCHMARKS.md, "Machines"), on the
