@@ -101,7 +101,7 @@ impl Scene {
     ///
     /// A machine unit is drawn as a cube of its mass at the block's density about its C.G. (the
     /// case gives a unit no size; a cube of the same material as the block makes the units'
-    /// sizes compare as their masses do; the density is the block's mass over its volume). A pile is a line from its head down its length; the
+    /// sizes compare as their masses do; the density is the block's mass over its volume). A pile is a line from its head down its length, along its batter when raked; the
     /// ground is the block's plan widened by half each way, at the block's base raised by its
     /// embedment (`docs/theory.md §11.3`).
     pub fn of(app: &App) -> Option<Scene> {
@@ -137,8 +137,18 @@ impl Scene {
             }
         }
         for pile in results.sections.pile_constants.iter().flatten() {
-            let [x, y, z] = pile.head_m;
-            let points = vec![[x, y, z], [x, y, z - pile.length_m]];
+            let head = pile.head_m;
+            // Down its own axis: a raked pile's tip lies along its batter (the solver's axis,
+            // from tip to head, docs/theory.md §14).
+            let axis = pile.batter_deg.map_or([0.0, 0.0, 1.0], |[angle, azimuth]| {
+                let batter = plinth_solver::batter::Batter {
+                    angle_rad: angle.to_radians(),
+                    azimuth_rad: azimuth.to_radians(),
+                };
+                batter.axis().into()
+            });
+            let tip = std::array::from_fn(|i| head[i] - pile.length_m * axis[i]);
+            let points = vec![head, tip];
             lines.push(Line {
                 part: Part::Pile,
                 points,

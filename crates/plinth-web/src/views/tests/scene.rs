@@ -362,3 +362,68 @@ fn the_ground_is_at_the_base_raised_by_its_embedment() {
         assert_close("ground z", *a - *b, 0.5, Tol::abs(1e-12));
     }
 }
+
+/// A raked pile is drawn down its own axis: with every pile of the seed's group battered 15°
+/// towards the plan direction 30°, each pile line runs from its head to the head plus
+/// L (sin 15° cos 30°, sin 15° sin 30°, −cos 15°), written out here by hand; a vertical pile
+/// runs straight down its length.
+#[test]
+fn a_raked_pile_is_drawn_along_its_batter() {
+    let mut app = solved("paper-piles");
+    let vertical: Vec<_> = Scene::of(&app)
+        .unwrap()
+        .lines
+        .into_iter()
+        .filter(|l| l.part == Part::Pile)
+        .collect();
+    let lengths: Vec<f64> = results(&app)
+        .sections
+        .pile_constants
+        .iter()
+        .flatten()
+        .map(|p| p.length_m)
+        .collect();
+    assert!(!vertical.is_empty() && vertical.len() == lengths.len());
+    for (line, l) in vertical.iter().zip(&lengths) {
+        let [h, t] = [line.points[0], line.points[1]];
+        close3(
+            "vertical pile",
+            [t[0] - h[0], t[1] - h[1], t[2] - h[2]],
+            [0.0, 0.0, -l],
+            1e-15,
+        );
+    }
+    for (path, text) in [
+        ("piles.properties.batter", "15"),
+        ("piles.properties.batter_azimuth", "30"),
+    ] {
+        update(
+            &mut app,
+            Msg::Edit {
+                path: path.into(),
+                text: text.into(),
+            },
+        );
+    }
+    assert!(!app.stale, "{:?}", app.case_problems);
+    let (b, a) = (15f64.to_radians(), 30f64.to_radians());
+    let raked: Vec<_> = Scene::of(&app)
+        .unwrap()
+        .lines
+        .into_iter()
+        .filter(|l| l.part == Part::Pile)
+        .collect();
+    assert_eq!(raked.len(), lengths.len());
+    for ((line, l), before) in raked.iter().zip(&lengths).zip(&vertical) {
+        let [h, t] = [line.points[0], line.points[1]];
+        assert_eq!(h, before.points[0], "the head stays where it is");
+        let want = [l * b.sin() * a.cos(), l * b.sin() * a.sin(), -l * b.cos()];
+        // A few roundings of sines and cosines of the same angles, in another order.
+        close3(
+            "raked pile",
+            [t[0] - h[0], t[1] - h[1], t[2] - h[2]],
+            want,
+            1e-14,
+        );
+    }
+}
