@@ -213,7 +213,8 @@ fn speed_slider(driver: &Driver, url: &str) -> Result<(), String> {
         .parse()
         .unwrap_or(f64::NAN);
     // The number field shows the speed to 6 significant digits.
-    if !((typed - set).abs() <= 1e-5 * set) || (set - 1480.0).abs() < 1.0 {
+    let follows = (typed - set).abs() <= 1e-5 * set;
+    if !follows || (set - 1480.0).abs() < 1.0 {
         return Err(format!(
             "the fan's number field reads {typed} rpm after its slider moved to {set} rpm"
         ));
