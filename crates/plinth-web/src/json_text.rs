@@ -94,7 +94,6 @@ fn string(s: &str, out: &mut String) {
 #[cfg(test)]
 mod tests {
     use super::compact;
-    use proptest::prelude::*;
     use serde_json::{json, Value};
 
     #[test]
@@ -123,39 +122,47 @@ mod tests {
         assert_eq!(back, values, "{text}");
     }
 
-    /// Any JSON value: nested arrays and objects of numbers (integers and floats of every
-    /// magnitude), strings of any characters, booleans and null.
-    fn any_value() -> impl Strategy<Value = Value> {
-        let leaf = prop_oneof![
-            Just(Value::Null),
-            any::<bool>().prop_map(Value::Bool),
-            any::<i64>().prop_map(Value::from),
-            any::<u64>().prop_map(Value::from),
-            any::<f64>()
-                .prop_filter("finite", |x| x.is_finite())
-                .prop_map(Value::from),
-            ".*".prop_map(Value::String),
-        ];
-        leaf.prop_recursive(4, 64, 8, |inner| {
-            prop_oneof![
-                prop::collection::vec(inner.clone(), 0..8).prop_map(Value::Array),
-                prop::collection::btree_map(".*", inner, 0..8)
-                    .prop_map(|m| Value::Object(m.into_iter().collect())),
-            ]
-        })
-    }
+    /// Property tests, native only (proptest's entropy needs a JS feature on wasm32).
+    #[cfg(not(target_arch = "wasm32"))]
+    mod property {
+        use super::compact;
+        use proptest::prelude::*;
+        use serde_json::Value;
 
-    proptest! {
-        /// Read back as serde_json reads back its own text of the value. Not always the value
-        /// itself: serde_json's reader (without its `float_roundtrip` feature, which the
-        /// workspace does not enable) may round a float's shortest digits to a neighbour, one
-        /// unit in the last place away (1e-16 relative), whoever wrote them.
-        #[test]
-        fn any_value_reads_back_as_serde_jsons_own_text_does(value in any_value()) {
-            let text = compact(&value);
-            let back: Value = serde_json::from_str(&text).unwrap();
-            let own: Value = serde_json::from_str(&serde_json::to_string(&value).unwrap()).unwrap();
-            prop_assert_eq!(back, own);
+        /// Any JSON value: nested arrays and objects of numbers (integers and floats of every
+        /// magnitude), strings of any characters, booleans and null.
+        fn any_value() -> impl Strategy<Value = Value> {
+            let leaf = prop_oneof![
+                Just(Value::Null),
+                any::<bool>().prop_map(Value::Bool),
+                any::<i64>().prop_map(Value::from),
+                any::<u64>().prop_map(Value::from),
+                any::<f64>()
+                    .prop_filter("finite", |x| x.is_finite())
+                    .prop_map(Value::from),
+                ".*".prop_map(Value::String),
+            ];
+            leaf.prop_recursive(4, 64, 8, |inner| {
+                prop_oneof![
+                    prop::collection::vec(inner.clone(), 0..8).prop_map(Value::Array),
+                    prop::collection::btree_map(".*", inner, 0..8)
+                        .prop_map(|m| Value::Object(m.into_iter().collect())),
+                ]
+            })
+        }
+
+        proptest! {
+            /// Read back as serde_json reads back its own text of the value. Not always the value
+            /// itself: serde_json's reader (without its `float_roundtrip` feature, which the
+            /// workspace does not enable) may round a float's shortest digits to a neighbour, one
+            /// unit in the last place away (1e-16 relative), whoever wrote them.
+            #[test]
+            fn any_value_reads_back_as_serde_jsons_own_text_does(value in any_value()) {
+                let text = compact(&value);
+                let back: Value = serde_json::from_str(&text).unwrap();
+                let own: Value = serde_json::from_str(&serde_json::to_string(&value).unwrap()).unwrap();
+                prop_assert_eq!(back, own);
+            }
         }
     }
 }

@@ -148,8 +148,11 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
             }
         }
     }
-    // `PLINTH_E2E_ONLY=timings` runs the benchmarks alone (BENCHMARKS.md's runs).
-    let timings_only = only.as_deref() == Some("timings");
+    // `PLINTH_E2E_ONLY=timings` runs the benchmarks alone (BENCHMARKS.md's runs);
+    // `PLINTH_E2E_ONLY=edit-timings` the edits' and the G sweeps' alone, without the speed
+    // sweep's five minutes (for the five runs issue 13's budgets are medians of).
+    let edit_timings_only = only.as_deref() == Some("edit-timings");
+    let timings_only = only.as_deref() == Some("timings") || edit_timings_only;
     if only.is_some() && !timings_only {
         driver.quit();
         return finish(failures);
@@ -177,9 +180,11 @@ pub fn run_all(tc: &Toolchain) -> Result<(), String> {
         Err(e) => failures.push(format!("sweep timings: {e}")),
     }
     let speed_timings = artifacts.join("speed_sweep_timings.json");
-    match machines::measure_speed_sweep_timings(&driver, &server.url, &speed_timings) {
-        Ok(t) => println!("    speed sweep timings (reported, not asserted): {t}"),
-        Err(e) => failures.push(format!("speed sweep timings: {e}")),
+    if !edit_timings_only {
+        match machines::measure_speed_sweep_timings(&driver, &server.url, &speed_timings) {
+            Ok(t) => println!("    speed sweep timings (reported, not asserted): {t}"),
+            Err(e) => failures.push(format!("speed sweep timings: {e}")),
+        }
     }
     // The screenshot shows the engine case as it opens.
     let _ = driver.exec("localStorage.clear()", json!([]));
