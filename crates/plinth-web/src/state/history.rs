@@ -178,5 +178,30 @@ pub fn edits_label(app: &App) -> Option<String> {
     Some(String::from("Your edits to ") + case_title(&kept.preset))
 }
 
+impl super::Msg {
+    /// The message changes the case (or the kept edits): an undo step, or undo and redo
+    /// themselves; view choices, results and the restored first case do not.
+    pub fn edits_case(&self) -> bool {
+        !matches!(
+            self,
+            Msg::SetUnits(_)
+                | Msg::SetMeasure(_)
+                | Msg::ToggleSeries(_)
+                | Msg::SelectPoint(_)
+                | Msg::SelectLoad(_)
+                | Msg::SetOverlay(_)
+                | Msg::CrossChecked(_)
+                | Msg::CompareSoilModels
+                | Msg::ExploreAssumptions
+                | Msg::ShowSeedFigures
+                | Msg::ShowFigure(_)
+                | Msg::SweepsOnMainThread
+                | Msg::Swept(_)
+                | Msg::Motion(_)
+                | Msg::Restore { .. }
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests;

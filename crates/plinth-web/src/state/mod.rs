@@ -562,31 +562,6 @@ impl App {
     }
 }
 
-impl Msg {
-    /// The message changes the case (or the kept edits): an undo step, or undo and redo
-    /// themselves; view choices, results and the restored first case do not.
-    pub fn edits_case(&self) -> bool {
-        !matches!(
-            self,
-            Msg::SetUnits(_)
-                | Msg::SetMeasure(_)
-                | Msg::ToggleSeries(_)
-                | Msg::SelectPoint(_)
-                | Msg::SelectLoad(_)
-                | Msg::SetOverlay(_)
-                | Msg::CrossChecked(_)
-                | Msg::CompareSoilModels
-                | Msg::ExploreAssumptions
-                | Msg::ShowSeedFigures
-                | Msg::ShowFigure(_)
-                | Msg::SweepsOnMainThread
-                | Msg::Swept(_)
-                | Msg::Motion(_)
-                | Msg::Restore { .. }
-        )
-    }
-}
-
 fn apply(app: &mut App, msg: Msg) -> Redraw {
     let mut redraw = Redraw {
         form: false,

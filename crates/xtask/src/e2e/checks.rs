@@ -91,7 +91,7 @@ fn print_view(driver: &Driver, url: &str) -> Result<(), String> {
 }
 
 /// The checks' summary once it differs from `before` (the edit's solve), or an error after 10 s.
-fn summary_after(driver: &Driver, before: &str) -> Result<String, String> {
+pub(super) fn summary_after(driver: &Driver, before: &str) -> Result<String, String> {
     let deadline = Instant::now() + Duration::from_secs(10);
     loop {
         let now = text_of(driver, "#checks")?;

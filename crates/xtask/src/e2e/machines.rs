@@ -12,7 +12,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         switch_and_speed,
     ),
     (
-        "machines: each machine's speed has a slider with tick labels in rpm; moving it sets the speed and redraws",
+        "machines: each machine's speed has a slider with tick labels in rpm; moving it sets the speed, redraws and changes the checks",
         speed_slider,
     ),
 ];
@@ -131,8 +131,8 @@ fn switch_and_speed(driver: &Driver, url: &str) -> Result<(), String> {
 
 /// The two machines' speed sliders under the machines table: each named for its cell, its five
 /// tick labels spanning 0.1x to 1.5x its speed (the speed sweep's range) with "rpm" on the last;
-/// moving the fan's slider to three quarters of its range puts that speed in its number field and
-/// redraws the charts.
+/// moving the fan's slider to three quarters of its range puts that speed in its number field,
+/// redraws the charts and changes the design checks' summary.
 fn speed_slider(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
     choose(driver, "preset", "two-machines")?;
@@ -200,6 +200,7 @@ fn speed_slider(driver: &Driver, url: &str) -> Result<(), String> {
         .iter()
         .map(|c| canvas(driver, c))
         .collect::<Result<_, _>>()?;
+    let checks = super::checks::summary_after(driver, "")?;
     let set = driver.exec(
         "const s = document.getElementById('field-machines-0-speed_rpm-slider');
          s.value = String(Number(s.min) + 0.75 * (Number(s.max) - Number(s.min)));
@@ -209,6 +210,8 @@ fn speed_slider(driver: &Driver, url: &str) -> Result<(), String> {
     )?;
     let set = set.as_f64().unwrap_or(f64::NAN);
     charts_changed(driver, &before)?;
+    // The design checks follow the speed too (its harmonics against the natural frequencies).
+    super::checks::summary_after(driver, &checks)?;
     let typed: f64 = value_of(driver, "#field-machines-0-speed_rpm")?
         .parse()
         .unwrap_or(f64::NAN);
