@@ -171,7 +171,7 @@ pub(super) fn block_given(doc: &Value, what: BlockInput, directly: bool) -> Resu
                 b.insert(key.into(), v);
             }
             None => {
-                b.remove(key);
+                remove_key(b, key);
             }
         };
         put("mass", switched.mass.map(Value::from));
@@ -330,6 +330,22 @@ pub(super) fn checked_import(text: &str) -> Result<Value, String> {
     Err(said)
 }
 
+/// `map` without `key`, and the value it held: the map rebuilt from its other entries rather
+/// than `Map::remove`, whose B-tree rebalancing (merging and stealing between nodes) would be
+/// the only removal from a JSON object in the page's WebAssembly (about 3.7 KB of code, 1.3 KB
+/// gzipped; BENCHMARKS.md, "Page size"). Objects here hold a handful of keys.
+pub(super) fn remove_key(map: &mut serde_json::Map<String, Value>, key: &str) -> Option<Value> {
+    let mut removed = None;
+    for (k, v) in std::mem::take(map) {
+        if k == key {
+            removed = Some(v);
+        } else {
+            map.insert(k, v);
+        }
+    }
+    removed
+}
+
 /// Compact JSON laid out as serde_json's pretty printer does (two spaces a level, one value a
 /// line, `"key": value`), by hand: the pretty serializer would be a second copy of the
 /// serializer in the page's wasm (about 2 KB).
@@ -378,6 +394,28 @@ pub(super) fn pretty(compact: &str) -> String {
 
 #[cfg(test)]
 mod tests {
+    /// Removing a key by rebuilding the map is `Map::remove`: the same map left and the same
+    /// value returned, for a key first, in the middle, last, absent, and in an empty map.
+    #[test]
+    fn remove_key_is_maps_remove() {
+        let doc = serde_json::json!({"a": 1, "inertia": [[1.0]], "mass": 2.5, "z": {"k": null}});
+        let serde_json::Value::Object(full) = doc else {
+            unreachable!()
+        };
+        for key in ["a", "inertia", "mass", "z", "absent"] {
+            let (mut mine, mut theirs) = (full.clone(), full.clone());
+            assert_eq!(
+                super::remove_key(&mut mine, key),
+                theirs.remove(key),
+                "{key}"
+            );
+            assert_eq!(mine, theirs, "{key}");
+        }
+        let mut empty = serde_json::Map::new();
+        assert_eq!(super::remove_key(&mut empty, "a"), None);
+        assert!(empty.is_empty());
+    }
+
     /// The hand-made layout is serde_json's pretty one, for every built-in case and for text
     /// holding the characters the layout acts on.
     #[test]

@@ -790,7 +790,7 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
             else {
                 return redraw;
             };
-            if unit.remove("inertia").is_none() {
+            if edits::remove_key(&mut unit, "inertia").is_none() {
                 unit.insert(
                     "inertia".into(),
                     serde_json::json!([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),

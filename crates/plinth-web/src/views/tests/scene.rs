@@ -363,6 +363,12 @@ fn the_ground_is_at_the_base_raised_by_its_embedment() {
     }
 }
 
+/// The scene's pile lines, in the order of the piles.
+fn pile_lines(app: &App) -> Vec<crate::views::scene::Line> {
+    let lines = Scene::of(app).expect("a scene").lines;
+    lines.into_iter().filter(|l| l.part == Part::Pile).collect()
+}
+
 /// A raked pile is drawn down its own axis: with every pile of the seed's group battered 15°
 /// towards the plan direction 30°, each pile line runs from its head to the head plus
 /// L (sin 15° cos 30°, sin 15° sin 30°, −cos 15°), written out here by hand; a vertical pile
@@ -370,12 +376,7 @@ fn the_ground_is_at_the_base_raised_by_its_embedment() {
 #[test]
 fn a_raked_pile_is_drawn_along_its_batter() {
     let mut app = solved("paper-piles");
-    let vertical: Vec<_> = Scene::of(&app)
-        .unwrap()
-        .lines
-        .into_iter()
-        .filter(|l| l.part == Part::Pile)
-        .collect();
+    let vertical = pile_lines(&app);
     let lengths: Vec<f64> = results(&app)
         .sections
         .pile_constants
@@ -407,12 +408,7 @@ fn a_raked_pile_is_drawn_along_its_batter() {
     }
     assert!(!app.stale, "{:?}", app.case_problems);
     let (b, a) = (15f64.to_radians(), 30f64.to_radians());
-    let raked: Vec<_> = Scene::of(&app)
-        .unwrap()
-        .lines
-        .into_iter()
-        .filter(|l| l.part == Part::Pile)
-        .collect();
+    let raked = pile_lines(&app);
     assert_eq!(raked.len(), lengths.len());
     for ((line, l), before) in raked.iter().zip(&lengths).zip(&vertical) {
         let [h, t] = [line.points[0], line.points[1]];
