@@ -106,8 +106,8 @@ impl<'a> Chart<'a> {
             (self.width / 2, MARGIN),
         )?;
         self.axes(b)?;
-        // Legend entries: (text, colour, swatch line width).
-        let mut legend: Vec<(&str, Rgb, u32)> = Vec::new();
+        // Legend entries: (text, colour, how the swatch is drawn; a marker's as a thin line).
+        let mut legend: Vec<(&str, Rgb, Option<Style>)> = Vec::new();
         for (x, label) in &self.spec.markers {
             // Solid thin lines: a dashed line costs one canvas stroke per dash.
             let px = self.to_px((*x, 0.0)).0;
@@ -115,7 +115,7 @@ impl<'a> Chart<'a> {
                 let px = px.round() as i32;
                 b.draw_line((px, self.top), (px, self.bottom), &Pen::line(MARKER, 1))?;
             }
-            legend.push((label.as_str(), MARKER, 1));
+            legend.push((label.as_str(), MARKER, None));
         }
         for s in &self.spec.series {
             let color = PALETTE[s.color % PALETTE.len()];
@@ -155,7 +155,7 @@ impl<'a> Chart<'a> {
                     }
                 }
             }
-            legend.push((s.label.as_str(), color, 2));
+            legend.push((s.label.as_str(), color, Some(s.style)));
         }
         if !self.spec.series.is_empty() {
             self.legend(b, &legend)?;
@@ -288,11 +288,12 @@ impl<'a> Chart<'a> {
         flush(&mut run, b)
     }
 
-    /// The legend box in the upper right of the plotting area: a swatch and a text per entry.
+    /// The legend box in the upper right of the plotting area: a swatch and a text per entry,
+    /// the swatch drawn as its curve is (a line, two dashes, three dots; a marker thin).
     fn legend<DB: DrawingBackend>(
         &self,
         b: &mut DB,
-        entries: &[(&str, Rgb, u32)],
+        entries: &[(&str, Rgb, Option<Style>)],
     ) -> DrawResult<DB::ErrorType> {
         /// Pixels: padding inside the box, the swatch's length and the gap before its text.
         const PAD: i32 = 6;
@@ -313,13 +314,26 @@ impl<'a> Chart<'a> {
         b.draw_rect((x, y), (x + w, y + h), &backdrop, true)?;
         b.draw_rect((x, y), (x + w, y + h), &Pen::line(LEGEND_BORDER, 1), false)?;
         let mut top = y + PAD;
-        for ((text, color, width), (_, line_h)) in entries.iter().zip(&sizes) {
+        for ((text, color, style), (_, line_h)) in entries.iter().zip(&sizes) {
             let mid = top + line_h / 2;
-            b.draw_line(
-                (x + PAD, mid),
-                (x + PAD + SWATCH, mid),
-                &Pen::line(*color, *width),
-            )?;
+            let x0 = x + PAD;
+            match style {
+                Some(Style::Dashed) => {
+                    for from in [0, 10] {
+                        let pen = Pen::line(*color, 2);
+                        b.draw_line((x0 + from, mid), (x0 + from + 6, mid), &pen)?;
+                    }
+                }
+                Some(Style::Dots) => {
+                    for at in [2, 8, 14] {
+                        b.draw_circle((x0 + at, mid), 2, &Pen::fill(*color), true)?;
+                    }
+                }
+                _ => {
+                    let width = if style.is_some() { 2 } else { 1 };
+                    b.draw_line((x0, mid), (x0 + SWATCH, mid), &Pen::line(*color, width))?;
+                }
+            }
             b.draw_text(text, &font, (x + PAD + SWATCH + GAP, mid))?;
             top += line_h;
         }
@@ -411,6 +425,40 @@ mod tests {
             svg.contains("fill=\"none\" stroke=\"#C8C8C8\""),
             "legend border"
         );
+    }
+
+    /// Each swatch is drawn as its curve: a dashed series' as two dashes, a dotted one's as three
+    /// dots (its own dots all outside the plot here, so every circle drawn is the swatch's).
+    #[test]
+    fn the_legend_draws_each_swatch_in_its_curves_style() {
+        let mut spec = sine_spec();
+        spec.markers.clear();
+        spec.series.push(Series {
+            label: "sampled".into(),
+            points: vec![(1e9, 1e9)],
+            color: 2,
+            style: Style::Dots,
+        });
+        spec.fixed_bounds = Some(((0.0, 1.0), (-1.0, 1.0)));
+        let plain = to_svg(&spec, 640, 360).unwrap();
+        assert_eq!(
+            plain.matches("<circle").count(),
+            3,
+            "three dots for the dotted swatch"
+        );
+        let lines = |svg: &str| svg.matches("<line").count();
+        spec.series[1].style = Style::Dashed;
+        let dashed = to_svg(&spec, 640, 360).unwrap();
+        // The solid line's swatch is one line, the dashed one's two (their curve, outside the
+        // plot, draws nothing).
+        spec.series[1].style = Style::Line;
+        let solid = to_svg(&spec, 640, 360).unwrap();
+        assert_eq!(
+            lines(&dashed),
+            lines(&solid) + 1,
+            "two dashes for the dashed swatch"
+        );
+        assert_eq!(solid.matches("<circle").count(), 0);
     }
 
     #[test]
