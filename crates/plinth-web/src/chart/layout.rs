@@ -288,8 +288,34 @@ impl<'a> Chart<'a> {
         flush(&mut run, b)
     }
 
-    /// The legend box in the upper right of the plotting area: a swatch and a text per entry,
-    /// the swatch drawn as its curve is (a line, two dashes, three dots; a marker thin).
+    /// The top-left pixel of a `w` × `h` legend box: the corner ([`Chart::legend`]) whose box
+    /// holds the fewest points of the curves, the first such in that order.
+    fn legend_corner(&self, w: i32, h: i32) -> (i32, i32) {
+        let (left, right) = (self.left + 4, self.right - w - 4);
+        let (top, bottom) = (self.top + 4, self.bottom - h - 4);
+        let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+        let covered = |&(x, y): &(i32, i32)| {
+            let (xs, ys) = (
+                f64::from(x)..=f64::from(x + w),
+                f64::from(y)..=f64::from(y + h),
+            );
+            let points = self.spec.series.iter().flat_map(|s| &s.points);
+            points
+                .map(|&p| self.to_px(p))
+                .filter(|(px, py)| xs.contains(px) && ys.contains(py))
+                .count()
+        };
+        // `min_by_key` keeps the first of equal counts.
+        corners
+            .into_iter()
+            .min_by_key(covered)
+            .unwrap_or(corners[0])
+    }
+
+    /// The legend box in the corner of the plotting area that covers the fewest of the curves'
+    /// points (the upper right first, then upper left, lower right, lower left): a swatch and a
+    /// text per entry, the swatch drawn as its curve is (a line, two dashes, three dots; a
+    /// marker thin).
     fn legend<DB: DrawingBackend>(
         &self,
         b: &mut DB,
@@ -308,7 +334,7 @@ impl<'a> Chart<'a> {
         let text_w = sizes.iter().map(|s| s.0).max().unwrap_or(0);
         let w = PAD + SWATCH + GAP + text_w + PAD;
         let h = PAD + sizes.iter().map(|s| s.1).sum::<i32>() + PAD;
-        let (x, y) = (self.right - w - 4, self.top + 4);
+        let (x, y) = self.legend_corner(w, h);
         let mut backdrop = Pen::fill(WHITE);
         backdrop.color.alpha = 0.85;
         b.draw_rect((x, y), (x + w, y + h), &backdrop, true)?;
@@ -459,6 +485,39 @@ mod tests {
             "two dashes for the dashed swatch"
         );
         assert_eq!(solid.matches("<circle").count(), 0);
+    }
+
+    /// The legend moves out of the way: with a curve running along the top of the plot it sits
+    /// in a lower corner, with one along the bottom in the upper right, as before.
+    #[test]
+    fn the_legend_sits_in_the_corner_the_curves_leave_free() {
+        let legend_y = |y: f64| {
+            let mut spec = ChartSpec::new("c", "x", "y");
+            spec.series.push(Series {
+                label: "curve".into(),
+                points: (0..=100).map(|i| (f64::from(i) / 100.0, y)).collect(),
+                color: 0,
+                style: Style::Line,
+            });
+            spec.fixed_bounds = Some(((0.0, 1.0), (0.0, 1.0)));
+            let svg = to_svg(&spec, 640, 360).unwrap();
+            // The legend's backdrop: the only translucent white rectangle.
+            let at = svg
+                .find("opacity=\"0.85\" fill=\"#FFFFFF\"")
+                .expect("the legend");
+            let rect = &svg[svg[..at].rfind("<rect").unwrap()..at];
+            let y_attr = rect.split("y=\"").nth(1).unwrap();
+            y_attr[..y_attr.find('"').unwrap()].parse::<f64>().unwrap()
+        };
+        let (high, low) = (legend_y(0.98), legend_y(0.02));
+        assert!(
+            high > 180.0,
+            "a curve along the top: the legend at y = {high}, not below it"
+        );
+        assert!(
+            low < 100.0,
+            "a curve along the bottom: the legend at y = {low}, not on top"
+        );
     }
 
     #[test]
