@@ -144,13 +144,13 @@ fn render_node(doc: &Document, app: &App, node: &Node, depth: usize) -> Element 
             let _ = fs.append_child(&wrap);
             // Each machine's speed on a slider too, under the table (its arrow keys are the
             // slider's, not the grid's), labelled as its cell.
-            for (key, label, kind) in columns {
-                for i in (0..*n_rows).filter(|_| path == "machines" && key == "speed_rpm") {
+            let speed = columns.iter().find(|(key, _, _)| key == "speed_rpm");
+            if let Some((key, label, kind)) = speed.filter(|_| path == "machines") {
+                for i in 0..*n_rows {
                     let row = el(doc, "div", "field");
                     let cell = format!("{label}, row {}", i + 1);
-                    let unit = kind.unit(app.units);
                     let slider_path = format!("{path}[{i}].{key}");
-                    let l = text(doc, "label", "", &with_unit(&cell, unit));
+                    let l = text(doc, "label", "", &with_unit(&cell, kind.unit(app.units)));
                     let _ = l.set_attribute("for", &slider_id(&slider_path));
                     let _ = row.append_child(&l);
                     append_slider(doc, app, &row, &slider_path, &cell);
