@@ -332,8 +332,8 @@ pub(super) fn checked_import(text: &str) -> Result<Value, String> {
 
 /// `map` without `key`, and the value it held: the map rebuilt from its other entries rather
 /// than `Map::remove`, whose B-tree rebalancing (merging and stealing between nodes) would be
-/// the only removal from a JSON object in the page's WebAssembly (about 3.7 KB of code, 1.3 KB
-/// gzipped; BENCHMARKS.md, "Page size"). Objects here hold a handful of keys.
+/// the only removal from a JSON object in the page's WebAssembly (about 4.5 KB of code, 1.7 KB
+/// gzipped, measured; BENCHMARKS.md, "Page size"). Objects here hold a handful of keys.
 pub(super) fn remove_key(map: &mut serde_json::Map<String, Value>, key: &str) -> Option<Value> {
     let mut removed = None;
     for (k, v) in std::mem::take(map) {
