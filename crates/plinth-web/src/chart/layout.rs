@@ -294,14 +294,20 @@ impl<'a> Chart<'a> {
         let (left, right) = (self.left + 4, self.right - w - 4);
         let (top, bottom) = (self.top + 4, self.bottom - h - 4);
         let corners = [(right, top), (left, top), (right, bottom), (left, bottom)];
+        // Every point in pixels once, then counted against each corner's box.
+        let px: Vec<(f64, f64)> = self
+            .spec
+            .series
+            .iter()
+            .flat_map(|s| &s.points)
+            .map(|&p| self.to_px(p))
+            .collect();
         let covered = |&(x, y): &(i32, i32)| {
             let (xs, ys) = (
                 f64::from(x)..=f64::from(x + w),
                 f64::from(y)..=f64::from(y + h),
             );
-            let points = self.spec.series.iter().flat_map(|s| &s.points);
-            points
-                .map(|&p| self.to_px(p))
+            px.iter()
                 .filter(|(px, py)| xs.contains(px) && ys.contains(py))
                 .count()
         };
