@@ -174,7 +174,7 @@ fn mount() {
     }));
     let doc = document();
     let body = doc.body().expect("a body");
-    skeleton::build(&doc, &body);
+    skeleton::build(&body);
     let t_solve = now_ms();
     let app = storage::initial_app();
     let solved = now_ms();

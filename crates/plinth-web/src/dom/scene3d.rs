@@ -7,13 +7,13 @@
 //! (and `prefers-reduced-motion` asks for exactly that); Play starts it.
 
 use super::outputs::{self, Shown};
-use super::{by_id, el, now_ms, set_attr, set_text, text, Handle};
+use super::{by_id, now_ms, set_attr, set_text, Handle};
 use crate::state::motion::{self, MotionMsg, Preset};
 use crate::state::{self, App, Msg};
 use crate::views::scene::{self, Part, Scene};
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::{JsCast, JsValue};
-use web_sys::{CanvasRenderingContext2d, Document, Element, HtmlCanvasElement, HtmlInputElement};
+use web_sys::{CanvasRenderingContext2d, Element, HtmlCanvasElement, HtmlInputElement};
 use web_sys::{HtmlSelectElement, IntersectionObserver, MouseEvent};
 
 /// A rotation step of the arrow keys, and of a pixel's drag (rad).
@@ -56,87 +56,6 @@ pub(super) struct Anim {
     drag: Option<(i32, i32)>,
     /// The frame callback, made once (`install`) and handed to every `requestAnimationFrame`.
     frame: Option<Closure<dyn FnMut()>>,
-}
-
-/// The canvas's attributes, `name=value` separated by `;`.
-const CANVAS: &str = "tabindex=0;role=img;data-natural-width=760;aria-label=3-D view of the block, machine units, piles and ground: drag or use the arrow keys to turn it, + and − to zoom, 0 to reset";
-
-/// The controls under the canvas: tag, id, its text (a button's) or label (the others'), and
-/// attributes as in [`CANVAS`].
-const CONTROLS: [(&str, &str, &str, &str); 14] = [
-    ("button", "motion-play", "Play", ""),
-    (
-        "input",
-        "motion-time",
-        "Time t",
-        "type=range;min=0;max=1;step=any",
-    ),
-    ("output", "motion-time-text", "", ""),
-    (
-        "input",
-        "motion-slowdown",
-        "Slowdown ×",
-        "type=number;min=1;placeholder=auto",
-    ),
-    (
-        "input",
-        "motion-exaggeration",
-        "Exaggeration ×",
-        "type=number;min=0;placeholder=auto",
-    ),
-    ("select", "motion-mode", "Animate", ""),
-    ("select", "motion-trace", "Trace the orbit of", ""),
-    ("button", "motion-view-plan", "Plan", ""),
-    ("button", "motion-view-front", "Elevation from −y (x–z)", ""),
-    ("button", "motion-view-side", "Elevation from +x (y–z)", ""),
-    ("button", "motion-view-iso", "Isometric", ""),
-    ("button", "motion-zoom-in", "+", "aria-label=Zoom in"),
-    ("button", "motion-zoom-out", "−", "aria-label=Zoom out"),
-    ("button", "motion-reset", "Reset view", ""),
-];
-
-fn set_attrs(e: &Element, attrs: &str) {
-    for (k, v) in attrs.split(';').filter_map(|a| a.split_once('=')) {
-        let _ = e.set_attribute(k, v);
-    }
-}
-
-/// The figure: the canvas, its controls and its caption, after the time chart.
-pub(super) fn build(doc: &Document, outputs: &Element) {
-    let figure = el(doc, "figure", "chart scene3d");
-    figure.set_id("scene3d-figure");
-    let canvas: HtmlCanvasElement = el(doc, "canvas", "").dyn_into().expect("canvas");
-    canvas.set_id("scene3d");
-    canvas.set_width(760);
-    canvas.set_height(420);
-    set_attrs(&canvas, CANVAS);
-    let _ = figure.append_child(&canvas);
-    let bar = el(doc, "div", "scene3d-controls");
-    for (tag, id, words, attrs) in CONTROLS {
-        let button = tag == "button";
-        let e = text(
-            doc,
-            tag,
-            if button { "small" } else { "" },
-            if button { words } else { "" },
-        );
-        e.set_id(id);
-        set_attrs(&e, attrs);
-        if button {
-            let _ = e.set_attribute("type", "button");
-            let _ = bar.append_child(&e);
-        } else {
-            let wrap = text(doc, "label", "inline", words);
-            let _ = wrap.append_child(&e);
-            let _ = bar.append_child(&wrap);
-        }
-    }
-    let _ = figure.append_child(&bar);
-    let caption = el(doc, "figcaption", "");
-    caption.set_id("scene3d-caption");
-    let _ = figure.append_child(&caption);
-    super::skeleton::explain(doc, &figure, crate::views::explain::SCENE);
-    let _ = outputs.append_child(&figure);
 }
 
 /// The results changed (or were drawn again): the scene rebuilt, its choices listed, a frame

@@ -5,6 +5,7 @@ mod compare;
 pub mod explain;
 mod explore;
 mod export;
+pub mod frame;
 mod machines;
 mod motion;
 mod paper;
