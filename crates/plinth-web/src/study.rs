@@ -9,13 +9,17 @@
 
 use crate::packed::{Packed, Reader};
 use crate::paper::Paper;
+use crate::state::Sweep;
+use crate::sweep_job::{SweepKey, SweepOrder};
 use plinth_solver::analysis::Analysis;
 use plinth_solver::block::SoilModel;
+use plinth_solver::case::path;
 use plinth_solver::compare::soil_model_row;
 use plinth_solver::explore::{self, ExploreOptions, Row, Variant};
+use plinth_solver::progressive::{ProgressiveSweep, Stage, SweepPlan};
 use plinth_solver::seed_figures::SeedFiguresRun;
 use plinth_solver::signal::AmplitudeStats;
-use plinth_solver::sweep::PointFailure;
+use plinth_solver::sweep::{PointFailure, SHEAR_MODULUS_PATH};
 use serde_json::Value;
 
 /// Which study.
@@ -48,6 +52,9 @@ pub struct ModelSummary {
     /// Every output point (the combined C.G. first): its name, and each DOF's name, half
     /// peak-to-peak and max |x| (m or rad).
     pub points: Vec<(String, DofAmplitudes)>,
+    /// Its G sweep over the page's range, once computed (none for the case's own model, whose
+    /// sweep is the page's G sweep, and for a model the case cannot be solved with).
+    pub sweep: Option<Sweep>,
 }
 
 /// One choice of the explorer, switched.
@@ -123,29 +130,7 @@ impl Study {
         let mut t: Vec<String> = Vec::new();
         let maybe = |x: &Option<f64>| x.unwrap_or(f64::NAN);
         match self {
-            Study::SoilModels(rows) => {
-                n.push(rows.len() as f64);
-                for r in rows {
-                    let model = SoilModel::ALL.iter().position(|m| *m == r.model);
-                    n.push(model.unwrap_or(0) as f64);
-                    match &r.frequencies_hz {
-                        Some(f) => {
-                            n.push(f.len() as f64);
-                            n.extend(f);
-                        }
-                        None => n.push(-1.0),
-                    }
-                    n.push(r.points.len() as f64);
-                    for (name, dofs) in &r.points {
-                        t.push(name.clone());
-                        n.push(dofs.len() as f64);
-                        for (dof, half, max) in dofs {
-                            t.push(dof.clone());
-                            n.extend([*half, *max]);
-                        }
-                    }
-                }
-            }
+            Study::SoilModels(rows) => return pack_models(rows),
             Study::Paper(p) => p.pack_into(&mut n, &mut t),
             Study::Assumptions(Err(why)) => {
                 n.push(-1.0);
@@ -204,10 +189,12 @@ impl Study {
                             .collect();
                         points.push((name, dofs));
                     }
+                    let sweep = (u.number() > 0.5).then(|| Sweep::unpack_from(u));
                     rows.push(ModelSummary {
                         model: model.unwrap_or_default(),
                         frequencies_hz,
                         points,
+                        sweep,
                     });
                 }
                 Study::SoilModels(rows)
@@ -256,6 +243,42 @@ impl Study {
         reader.finish(study)
     }
 }
+/// The soil models' answer as it crosses to the page ([`Study::unpack`] reads it back), packed
+/// from the run's own rows (no copy of them).
+fn pack_models(rows: &[ModelSummary]) -> Packed {
+    let mut n: Vec<f64> = Vec::new();
+    let mut t: Vec<String> = Vec::new();
+    n.push(rows.len() as f64);
+    for r in rows {
+        let model = SoilModel::ALL.iter().position(|m| *m == r.model);
+        n.push(model.unwrap_or(0) as f64);
+        match &r.frequencies_hz {
+            Some(f) => {
+                n.push(f.len() as f64);
+                n.extend(f);
+            }
+            None => n.push(-1.0),
+        }
+        n.push(r.points.len() as f64);
+        for (name, dofs) in &r.points {
+            t.push(name.clone());
+            n.push(dofs.len() as f64);
+            for (dof, half, max) in dofs {
+                t.push(dof.clone());
+                n.extend([*half, *max]);
+            }
+        }
+        n.push(f64::from(u8::from(r.sweep.is_some())));
+        if let Some(sweep) = &r.sweep {
+            sweep.pack_into(&mut n, &mut t);
+        }
+    }
+    Packed {
+        numbers: n,
+        texts: t,
+    }
+}
+
 /// Why an analysis has no result, in words.
 pub fn failure(f: &PointFailure) -> String {
     match f {
@@ -265,6 +288,23 @@ pub fn failure(f: &PointFailure) -> String {
         },
         PointFailure::Solve(e) => format!("cannot be solved: {e}"),
     }
+}
+
+/// Values of a soil model's G sweep solved in one step of the study (about 1–2 ms on the
+/// worker, BENCHMARKS.md: a newer edit waits no longer than that).
+const SWEEP_STEP_POINTS: usize = 8;
+
+/// The row whose G sweep comes next: a model other than the case `doc`'s, which the case can be
+/// solved with, not swept yet.
+fn next_sweep(doc: &Value, rows: &[ModelSummary]) -> Option<usize> {
+    let own = case_model(doc);
+    rows.iter()
+        .position(|r| r.sweep.is_none() && r.frequencies_hz.is_some() && r.model.key() != own)
+}
+
+/// The case's soil model, by its case-file name (Richart–Lysmer when not set).
+pub fn case_model(doc: &Value) -> &str {
+    doc["soil"]["model"].as_str().unwrap_or("richart_lysmer")
 }
 
 /// The page's row of a solver's explorer row.
@@ -289,11 +329,15 @@ fn explored_row(row: &Row) -> ExploredRow {
 
 /// A study being computed, one analysis per step.
 pub enum StudyRun {
-    /// The soil models, the next one to analyse.
+    /// The soil models: the next one to analyse, then each other model's G sweep over
+    /// `range_pa` (the sweep under way; those taken over from an older request, `carried`).
     SoilModels {
         doc: Value,
         next: usize,
         rows: Vec<ModelSummary>,
+        range_pa: (f64, f64),
+        sweeping: Option<(SoilModel, Box<ProgressiveSweep>)>,
+        carried: Vec<ModelSummary>,
     },
     /// The explorer: the case as set first, then each choice.
     Assumptions {
@@ -311,8 +355,8 @@ pub enum StudyRun {
 }
 
 impl StudyRun {
-    /// Start `key` on the case `doc` (valid when sent).
-    pub fn start(key: StudyKey, doc: &Value) -> StudyRun {
+    /// Start `key` on the case `doc` (valid when sent), the soil's G swept over `range_pa`.
+    pub fn start(key: StudyKey, doc: &Value, range_pa: (f64, f64)) -> StudyRun {
         match key {
             StudyKey::SoilModels => StudyRun::SoilModels {
                 doc: doc.clone(),
@@ -323,6 +367,9 @@ impl StudyRun {
                     SoilModel::ALL.len()
                 },
                 rows: Vec::new(),
+                range_pa,
+                sweeping: None,
+                carried: Vec::new(),
             },
             StudyKey::Assumptions => {
                 let (variants, failed) = match explore::variants(doc, &ExploreOptions::standard()) {
@@ -353,19 +400,61 @@ impl StudyRun {
         }
     }
 
-    /// The seed's figures hold for every case: a newer request takes over the computation of
-    /// an older one (`older`), which then sends again what it has at its next step.
+    /// What a newer request takes over from an older one (`older`): the seed's figures, which
+    /// hold for every case (sent again at the next step); the soil models' G sweeps, when the
+    /// two cases differ at most in the soil's G, which a sweep over G sets at every value
+    /// (taken over before the first analysis, so they are sent with the rows).
     pub fn carry_over(&mut self, older: StudyRun) {
-        if let (StudyRun::Paper { run, sent }, StudyRun::Paper { run: older, .. }) = (self, older) {
-            *run = older;
-            *sent = 0;
+        match (self, older) {
+            (StudyRun::Paper { run, sent }, StudyRun::Paper { run: older, .. }) => {
+                *run = older;
+                *sent = 0;
+            }
+            (
+                StudyRun::SoilModels {
+                    doc,
+                    next: 0,
+                    range_pa,
+                    sweeping,
+                    carried,
+                    ..
+                },
+                StudyRun::SoilModels {
+                    doc: mut old_doc,
+                    rows: old_rows,
+                    range_pa: old_range,
+                    sweeping: old_sweeping,
+                    carried: old_carried,
+                    ..
+                },
+            ) => {
+                // The older case at the newer G: the same case, or not.
+                if let Some(g) = path::get(doc, SHEAR_MODULUS_PATH) {
+                    path::set(&mut old_doc, SHEAR_MODULUS_PATH, g.clone());
+                }
+                if *range_pa == old_range && old_doc == *doc {
+                    *carried = old_rows;
+                    carried.extend(old_carried);
+                    *sweeping = old_sweeping;
+                }
+            }
+            _ => {}
         }
+    }
+
+    /// Its table is sent and it is sweeping (the soil models' G sweeps): other studies go first.
+    pub fn sweeping(&self) -> bool {
+        matches!(self, StudyRun::SoilModels { next, .. } if *next >= SoilModel::ALL.len())
     }
 
     /// Parts done and parts in all.
     pub fn progress(&self) -> (usize, usize) {
         match self {
-            StudyRun::SoilModels { next, .. } => (*next, SoilModel::ALL.len()),
+            StudyRun::SoilModels { next, rows, .. } => {
+                let all = SoilModel::ALL.len();
+                let swept = rows.iter().filter(|r| r.sweep.is_some()).count();
+                (*next + swept, 2 * all - 1)
+            }
             StudyRun::Assumptions {
                 variants,
                 rows,
@@ -382,7 +471,17 @@ impl StudyRun {
     /// Nothing is left to compute.
     pub fn done(&self) -> bool {
         match self {
-            StudyRun::SoilModels { next, .. } => *next >= SoilModel::ALL.len(),
+            StudyRun::SoilModels {
+                doc,
+                next,
+                rows,
+                sweeping,
+                ..
+            } => {
+                *next >= SoilModel::ALL.len()
+                    && sweeping.is_none()
+                    && next_sweep(doc, rows).is_none()
+            }
             StudyRun::Assumptions {
                 variants,
                 rows,
@@ -394,10 +493,11 @@ impl StudyRun {
         }
     }
 
-    /// One analysis; the study's answer once it is complete (the seed's figures: each group as
-    /// it is complete, with those before it).
-    pub fn step(&mut self) -> Option<Study> {
-        match self {
+    /// One analysis (or a few values of a sweep); the study's answer, packed, once it is
+    /// complete (the seed's figures: each group as it is complete, with those before it; the
+    /// soil models: the table's rows, then again as each other model's G sweep completes).
+    pub fn step(&mut self) -> Option<Packed> {
+        let study = match self {
             StudyRun::Paper { run, sent } => {
                 if *sent == run.answered().len() {
                     run.step();
@@ -408,7 +508,15 @@ impl StudyRun {
                     Study::Paper(Paper::of(answered))
                 })
             }
-            StudyRun::SoilModels { doc, next, rows } => {
+            StudyRun::SoilModels {
+                doc,
+                next,
+                rows,
+                range_pa,
+                sweeping,
+                carried,
+            } => {
+                let all = SoilModel::ALL.len();
                 if let Some(&model) = SoilModel::ALL.get(*next) {
                     *next += 1;
                     if let Some(row) = soil_model_row(doc, model) {
@@ -426,10 +534,43 @@ impl StudyRun {
                                     .collect()
                                 })
                                 .unwrap_or_default(),
+                            // A sweep taken over from an older request (`carry_over`).
+                            sweep: carried
+                                .iter_mut()
+                                .find(|r| r.model == model)
+                                .and_then(|r| r.sweep.take()),
                         });
                     }
+                    return (*next >= all).then(|| pack_models(rows));
                 }
-                (*next >= SoilModel::ALL.len()).then(|| Study::SoilModels(std::mem::take(rows)))
+                // Then each other model's G sweep, a few values a step (the case's own is the
+                // page's G sweep).
+                if sweeping.is_none() {
+                    let model = rows[next_sweep(doc, rows)?].model;
+                    let plan = SweepPlan::page(*range_pa);
+                    let mut order =
+                        SweepOrder::new(SweepKey::ShearModulus, SHEAR_MODULUS_PATH, plan);
+                    order
+                        .overrides
+                        .push(("soil.model".into(), model.key().into()));
+                    match order.start(doc) {
+                        Ok(s) => *sweeping = Some((model, Box::new(s))),
+                        // Not to be swept (cannot happen for a valid block): an empty sweep.
+                        Err(_) => {
+                            let row = rows.iter_mut().find(|r| r.model == model)?;
+                            row.sweep = Some(Sweep::of_points(&[]));
+                        }
+                    }
+                }
+                let (model, sweep) = sweeping.as_mut()?;
+                sweep.step(SWEEP_STEP_POINTS);
+                if sweep.stage() != Stage::Done {
+                    return None;
+                }
+                let row = rows.iter_mut().find(|r| r.model == *model)?;
+                row.sweep = Some(Sweep::of_points(sweep.points()));
+                *sweeping = None;
+                return Some(pack_models(rows));
             }
             StudyRun::Assumptions {
                 doc,
@@ -463,7 +604,7 @@ impl StudyRun {
                 else {
                     return None;
                 };
-                Some(Study::Assumptions(match failed.take() {
+                let study = Study::Assumptions(match failed.take() {
                     Some(why) => Err(why),
                     None => {
                         explore::sort_rows(rows);
@@ -477,9 +618,11 @@ impl StudyRun {
                             rows: rows.iter().map(explored_row).collect(),
                         })
                     }
-                }))
+                });
+                Some(study)
             }
-        }
+        };
+        study.map(|s| s.pack())
     }
 }
 
@@ -487,13 +630,122 @@ impl StudyRun {
 mod tests {
     use super::*;
 
+    /// The soil's G swept by the studies here (Pa): the seed's Figs. 4a–c span, about.
+    const RANGE: (f64, f64) = (5e6, 1e8);
+
     fn run(key: StudyKey, doc: &Value) -> Study {
-        let mut r = StudyRun::start(key, doc);
+        let mut r = StudyRun::start(key, doc, RANGE);
         loop {
             if let Some(s) = r.step() {
-                return s;
+                return Study::unpack(key, s).unwrap();
             }
         }
+    }
+
+    /// Every answer of `run` until it is done.
+    fn answers(run: &mut StudyRun) -> Vec<Study> {
+        let mut out = Vec::new();
+        while !run.done() {
+            out.extend(run.step().map(|p| Study::unpack(run.key(), p).unwrap()));
+        }
+        out
+    }
+
+    fn engine_block() -> Value {
+        serde_json::from_str(plinth_solver::presets::get("paper-block-1.5m").unwrap()).unwrap()
+    }
+
+    #[test]
+    fn each_other_soil_models_g_sweep_is_the_case_solved_under_it_at_each_g() {
+        // The seed's engine block (Richart–Lysmer): the table's rows first, then one answer per
+        // other model as its G sweep completes; each swept value against the case itself with
+        // that model and that G, analysed as the page analyses its current point.
+        let doc = engine_block();
+        let mut r = StudyRun::start(StudyKey::SoilModels, &doc, RANGE);
+        let all = answers(&mut r);
+        assert_eq!(all.len(), 4, "the rows, then a sweep each for three models");
+        let Some(Study::SoilModels(first)) = all.first() else {
+            panic!("{all:?}")
+        };
+        assert!(first.iter().all(|r| r.sweep.is_none()), "rows first");
+        let Some(last @ Study::SoilModels(rows)) = all.last() else {
+            panic!()
+        };
+        assert_eq!(rows.len(), 4);
+        assert_eq!(
+            Study::unpack(last.key(), last.pack()).as_ref(),
+            Some(last),
+            "packed"
+        );
+        for row in rows {
+            let Some(sweep) = &row.sweep else {
+                assert_eq!(
+                    row.model,
+                    SoilModel::RichartLysmer,
+                    "the case's own: the page's"
+                );
+                continue;
+            };
+            assert!(sweep.values.len() >= 101, "{:?}", row.model);
+            assert_eq!(sweep.values.first(), Some(&RANGE.0));
+            assert_eq!(sweep.values.last(), Some(&RANGE.1));
+            assert!(sweep.values.windows(2).all(|w| w[0] < w[1]), "sorted");
+            for i in [0, sweep.values.len() / 3, sweep.values.len() - 1] {
+                let mut case = doc.clone();
+                case["soil"]["model"] = row.model.key().into();
+                case["soil"]["shear_modulus"] = sweep.values[i].into();
+                let assembled = plinth_solver::assemble::assembled_from_value(&case).unwrap();
+                let options = crate::state::page_options();
+                let a = plinth_solver::analysis::analyze_assembled(&assembled.assembled, &options)
+                    .unwrap();
+                let direct = a.amplitudes.unwrap();
+                for (s, d) in sweep.stats[i].iter().zip(&direct) {
+                    assert_eq!(s.dof, d.dof);
+                    // The same steady state; the extrema refined the same way (1e-9 of the
+                    // largest: round-off of the two assemblies' orders).
+                    let scale = direct.iter().map(|d| d.max_abs).fold(0.0, f64::max);
+                    for (x, y) in [
+                        (s.half_peak_to_peak, d.half_peak_to_peak),
+                        (s.max_abs, d.max_abs),
+                    ] {
+                        assert!(
+                            (x - y).abs() <= 1e-9 * scale,
+                            "{:?} {}: {x} {y}",
+                            row.model,
+                            s.dof
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_newer_request_keeps_the_models_sweeps_when_only_g_changed() {
+        let doc = engine_block();
+        let mut older = StudyRun::start(StudyKey::SoilModels, &doc, RANGE);
+        let Some(Study::SoilModels(swept)) = answers(&mut older).pop() else {
+            panic!()
+        };
+        // G moved (the slider): the rows are analysed again, the sweeps come with them.
+        let mut moved = doc.clone();
+        moved["soil"]["shear_modulus"] = 3.1e7.into();
+        let mut newer = StudyRun::start(StudyKey::SoilModels, &moved, RANGE);
+        newer.carry_over(older);
+        let all = answers(&mut newer);
+        let [Study::SoilModels(rows)] = all.as_slice() else {
+            panic!("one answer: {all:?}")
+        };
+        for (a, b) in rows.iter().zip(&swept) {
+            assert_eq!(a.sweep, b.sweep, "{:?}", a.model);
+        }
+        assert_ne!(rows[1].points, swept[1].points, "the rows at the new G");
+        // Anything else changed: swept again.
+        let mut taller = doc.clone();
+        taller["block"]["size_x"] = 2.5.into();
+        let mut again = StudyRun::start(StudyKey::SoilModels, &taller, RANGE);
+        again.carry_over(newer);
+        assert_eq!(answers(&mut again).len(), 4);
     }
 
     #[test]

@@ -110,6 +110,21 @@ impl SweepOrder {
     }
 }
 
+impl SweepOrder {
+    /// The sweep of the case `doc` this order asks for, ready to step; or why not, in words.
+    pub fn start(self, doc: &Value) -> Result<ProgressiveSweep, String> {
+        let mut doc = doc.clone();
+        for (field, value) in self.overrides {
+            if !path::set(&mut doc, &field, value) {
+                return Err(format!("the case has no field {field} to set"));
+            }
+        }
+        // A case that is not valid as a whole may still be at some values (the plain way).
+        let assembled = assembled_from_value(&doc).ok();
+        ProgressiveSweep::new(doc, assembled, &self.path, self.plan).map_err(|e| e.to_string())
+    }
+}
+
 /// Every sweep the page shows for the case `doc`, the soil's G swept over `range_pa`: the G
 /// sweep where the case has soil, the speed sweep where it has a machine (the first).
 pub fn sweep_orders(doc: &Value, range_pa: (f64, f64)) -> Vec<SweepOrder> {
@@ -411,7 +426,8 @@ impl SweepRun {
             studies: Vec::new(),
         });
         for &key in &request.studies {
-            run.studies.push(StudyRun::start(key, &doc));
+            run.studies
+                .push(StudyRun::start(key, &doc, request.range_pa));
         }
         Ok(Some(run))
     }
@@ -422,20 +438,13 @@ impl SweepRun {
         doc: &Value,
         orders: impl Iterator<Item = SweepOrder>,
     ) -> Result<Option<SweepRun>, SweepReply> {
-        let failed = |message: String| SweepReply::Failed { revision, message };
         let mut sweeps = Vec::new();
         for order in orders {
-            let mut doc = doc.clone();
-            for (field, value) in order.overrides {
-                if !path::set(&mut doc, &field, value) {
-                    return Err(failed(format!("the case has no field {field} to set")));
-                }
-            }
-            // A case that is not valid as a whole may still be at some values (the plain way).
-            let assembled = assembled_from_value(&doc).ok();
-            let sweep = ProgressiveSweep::new(doc, assembled, &order.path, order.plan)
-                .map_err(|e| failed(e.to_string()))?;
-            sweeps.push((order.key, sweep));
+            let key = order.key;
+            let sweep = order
+                .start(doc)
+                .map_err(|message| SweepReply::Failed { revision, message })?;
+            sweeps.push((key, sweep));
         }
         if sweeps.is_empty() {
             return Ok(None);
@@ -466,17 +475,15 @@ impl SweepRun {
     pub fn step(&mut self, points: usize) -> SweepReply {
         let least = (0..self.sweeps.len()).min_by_key(|&i| self.sweeps[i].1.stage());
         let refining = least.is_none_or(|i| self.sweeps[i].1.stage() >= Stage::Peaks);
-        if let Some(study) = self
-            .studies
-            .iter_mut()
-            .find(|s| !s.done())
-            .filter(|_| refining)
-        {
+        // The studies' tables first, then the soil models' long G sweeps.
+        let next = (self.studies.iter().position(|s| !s.done() && !s.sweeping()))
+            .or_else(|| self.studies.iter().position(|s| !s.done()));
+        if let Some(study) = next.filter(|_| refining).map(|i| &mut self.studies[i]) {
             return match study.step() {
-                Some(study) => SweepReply::Studied {
+                Some(packed) => SweepReply::Studied {
                     revision: self.revision,
                     key: study.key(),
-                    study: study.pack(),
+                    study: packed,
                     complete: self.done(),
                 },
                 None => self.progress(),
@@ -516,8 +523,9 @@ impl SweepRun {
         }
     }
 
-    /// Take over from `older` (the request this one replaces) what does not depend on the case:
-    /// the seed's figures under way.
+    /// Take over from `older` (the request this one replaces, under way or done) what does not
+    /// depend on the edit: the seed's figures; the other soil models' G sweeps when the case
+    /// changed only in its G (`StudyRun::carry_over`).
     pub fn carry_over(&mut self, older: SweepRun) {
         for old in older.studies {
             if let Some(s) = self.studies.iter_mut().find(|s| s.key() == old.key()) {

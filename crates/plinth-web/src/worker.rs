@@ -112,9 +112,9 @@ fn slice(inner: &Rc<RefCell<Inner>>) {
     for reply in run.run_for(SLICE_MS, &mut now_ms) {
         post(&reply);
     }
-    if run.done() {
-        inner.run = None;
-    } else {
+    // A run done is kept (not scheduled again): the next request takes over what does not
+    // depend on the edit (`SweepRun::carry_over`).
+    if !run.done() {
         schedule(&mut inner);
     }
 }

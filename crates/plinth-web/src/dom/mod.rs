@@ -604,6 +604,7 @@ impl Handle {
                 Measure::HalfPeakToPeak
             }),
             ("point", Some(v)) => Msg::SelectPoint((!v.is_empty()).then_some(v)),
+            ("compare-dof", Some(v)) => Msg::CompareDof((!v.is_empty()).then_some(v)),
             ("block-mass-given", Some(v)) => Msg::SetBlockGiven {
                 what: BlockInput::Mass,
                 directly: v == "given",

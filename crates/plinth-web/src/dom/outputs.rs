@@ -416,7 +416,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
         render_tables(&doc, &tables, &all, &mut shown.tables);
     }
     lap("tables", &mut parts);
-    render_comparison(&doc, app, &mut shown.comparison);
+    render_comparison(&doc, app, &mut shown.comparison, &mut shown.widths);
     render_explorer(&doc, app, shown);
     render_paper(app, shown);
     render_list(&doc, "messages", views::messages(app), &mut shown.messages);
@@ -631,13 +631,26 @@ fn render_table(doc: &Document, t: &Table) -> Element {
 /// The soil-model comparison (block cases only): its tables once computed for this case, and for
 /// each model but the case's a button making it the case's model (`data-soil-model`, an
 /// undoable edit).
-fn render_comparison(doc: &Document, app: &App, shown: &mut Option<views::Comparison>) {
+fn render_comparison(
+    doc: &Document,
+    app: &App,
+    shown: &mut Option<views::Comparison>,
+    widths: &mut Vec<(String, u32)>,
+) {
     if let Some(section) = by_id("soil-comparison") {
         let block = app.doc.get("kind").and_then(|k| k.as_str()) == Some("block");
         let _ = section.toggle_attribute_with_force("hidden", !block);
     }
     let c = views::soil_comparison(app);
     if *shown == c {
+        return;
+    }
+    // The chart alone when only it changed (the current G's marker, the DOF chosen: its select,
+    // in the chart's caption, changes only by the user).
+    let chart = c.as_ref().and_then(|c| c.chart.as_ref());
+    draw_chart("chart-compare", chart, widths);
+    if same_tables(shown.as_ref(), c.as_ref()) {
+        *shown = c;
         return;
     }
     let Some(holder) = by_id("soil-comparison-tables") else {
@@ -661,6 +674,17 @@ fn render_comparison(doc: &Document, app: &App, shown: &mut Option<views::Compar
         let _ = holder.append_child(&render_table(doc, &c.points));
     }
     *shown = c;
+}
+
+/// The comparisons `a` and `b` have the same tables (and the same updating state).
+fn same_tables(a: Option<&views::Comparison>, b: Option<&views::Comparison>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => {
+            (&a.table, &a.models, &a.points, a.updating)
+                == (&b.table, &b.models, &b.points, b.updating)
+        }
+        (a, b) => a.is_none() && b.is_none(),
+    }
 }
 
 /// The assumption explorer: its note, table and chart once made for this case, nothing (the
@@ -737,7 +761,7 @@ pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
     draw_speed(app, shown);
     let doc = document();
-    render_comparison(&doc, app, &mut shown.comparison);
+    render_comparison(&doc, app, &mut shown.comparison, &mut shown.widths);
     render_explorer(&doc, app, shown);
     render_paper(app, shown);
 }

@@ -214,7 +214,14 @@ impl Handle {
                         .collect(),
                     ..request
                 }) {
-                    Ok(started) => *run = started.map(Box::new),
+                    Ok(started) => {
+                        let mut started = started.map(Box::new);
+                        // As the worker: what does not depend on the edit is kept.
+                        if let (Some(new), Some(old)) = (started.as_mut(), run.take()) {
+                            new.carry_over(*old);
+                        }
+                        *run = started;
+                    }
                     Err(reply) => {
                         *run = None;
                         idle_reply = Some(reply);
@@ -236,7 +243,7 @@ impl Handle {
             let Engine::Idle { run, scheduled } = &mut page.sweeper.engine else {
                 return;
             };
-            if run.is_none() || *scheduled {
+            if run.as_ref().is_none_or(|r| r.done()) || *scheduled {
                 return;
             }
             *scheduled = true;
@@ -270,11 +277,8 @@ impl Handle {
             let Some(job) = run.as_mut() else {
                 return;
             };
-            let replies = job.run_for(budget_ms, &mut now_ms);
-            if job.done() {
-                *run = None;
-            }
-            replies
+            // A run done is kept: the next request takes over what does not depend on the edit.
+            job.run_for(budget_ms, &mut now_ms)
         };
         for reply in replies {
             self.receive_sweep(reply);

@@ -195,6 +195,7 @@ impl super::Msg {
                 | Msg::ExploreAssumptions
                 | Msg::ShowSeedFigures
                 | Msg::ShowFigure(_)
+                | Msg::CompareDof(_)
                 | Msg::SweepsOnMainThread
                 | Msg::Swept(_)
                 | Msg::Motion(_)

@@ -32,7 +32,7 @@ mod text_map;
 pub use crate::sweep_job::{PerSweep, SweepKey};
 pub use edits::{resize_general, MAX_GENERAL_DOFS};
 pub use history::{edits_label, CaseState, History, EDITS_CHOICE, HISTORY_STEPS};
-pub use solve::{cross_check, solve};
+pub use solve::{cross_check, page_options, solve};
 pub use sweep::{complete_sweep, sweep_orders, SweepJob};
 
 /// Which amplitude the charts and tables show (always labelled).
@@ -85,6 +85,8 @@ pub struct View {
     pub studies: Vec<crate::study::StudyKey>,
     /// The seed's figure that the Paper view shows.
     pub paper_figure: plinth_solver::seed_figures::Figure,
+    /// The DOF of the soil-model comparison's chart (`None`: the translation that moves most).
+    pub compare_dof: Option<String>,
     /// The 3-D view: its time (the time chart's cursor), animation, camera.
     pub motion: motion::MotionView,
 }
@@ -317,6 +319,8 @@ pub enum Msg {
     ShowSeedFigures,
     /// Show this one of the seed's figures.
     ShowFigure(plinth_solver::seed_figures::Figure),
+    /// Show this DOF on the soil-model comparison's chart (`None`: the one that moves most).
+    CompareDof(Option<String>),
     /// The sweeps are computed on the main thread, in idle time (no worker thread started).
     SweepsOnMainThread,
     /// Resize a general system to this many DOFs (text as typed).
@@ -435,6 +439,7 @@ impl App {
                 slider_from: None,
                 studies: Vec::new(),
                 paper_figure: plinth_solver::seed_figures::Figure::Fig3,
+                compare_dof: None,
                 motion: motion::MotionView::default(),
             },
             results: None,
@@ -853,6 +858,10 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
         }
         Msg::ShowFigure(figure) => {
             app.view.paper_figure = figure;
+            return redraw;
+        }
+        Msg::CompareDof(dof) => {
+            app.view.compare_dof = dof;
             return redraw;
         }
         Msg::SweepsOnMainThread => {

@@ -10,7 +10,7 @@ use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
 
 /// What the page computes for the current case: everything but the output points, whose
 /// response is mapped from the DOFs only for the point on show.
-fn page_options() -> AnalysisOptions {
+pub fn page_options() -> AnalysisOptions {
     let mut options = AnalysisOptions::full();
     options.points = false;
     options.time_history_points = Some(crate::views::TIME_POINTS);

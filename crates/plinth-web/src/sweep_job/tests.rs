@@ -43,8 +43,9 @@ fn a_run_answers_coarse_then_uniform_then_complete() {
     assert!(replies.iter().all(|r| r.revision() == 7));
 }
 
-/// Studies come once every sweep has its uniform grid, before the peaks' refinement, each
-/// answered once, complete; the last reply says the request is complete; a request of
+/// Studies come once every sweep has its uniform grid, before the peaks' refinement: each
+/// study's table first (the soil models' rows, the explorer), then the soil models' G sweeps,
+/// an answer as each completes; the last reply says the request is complete; a request of
 /// studies alone runs them; their numbers are the solver's.
 #[test]
 fn studies_come_after_the_uniform_grids_and_are_the_solvers() {
@@ -61,8 +62,16 @@ fn studies_come_after_the_uniform_grids_and_are_the_solvers() {
         })
         .collect();
     assert_eq!(
-        &order[..4],
-        ["Coarse", "Uniform", "SoilModels", "Assumptions"],
+        &order[..7],
+        [
+            "Coarse",
+            "Uniform",
+            "SoilModels",
+            "Assumptions",
+            "SoilModels",
+            "SoilModels",
+            "SoilModels"
+        ],
         "{order:?}"
     );
     let complete = |r: &SweepReply| {
@@ -82,7 +91,11 @@ fn studies_come_after_the_uniform_grids_and_are_the_solvers() {
             _ => None,
         })
         .collect();
-    assert_eq!(studies.len(), 2);
+    assert_eq!(
+        studies.len(),
+        5,
+        "the rows, the explorer, three models' sweeps"
+    );
     let Study::SoilModels(rows) = &studies[0] else {
         panic!("{:?}", studies[0]);
     };

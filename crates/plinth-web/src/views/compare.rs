@@ -1,9 +1,12 @@
-//! The soil-model comparison laid out for people: a row per model (its natural frequencies), a row per named point and model (its motion).
+//! The soil-model comparison laid out for people: a row per model (its natural frequencies), a row per named point and model (its motion), and one DOF's amplitude against the soil's G under every model.
 
-use super::{dof_symbol, response_scale, Table};
+use super::{dof_label, dof_symbol, response_scale, Table};
+use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
-use crate::study::{Study, StudyKey};
-use crate::units::format_number;
+use crate::study::{case_model, Study, StudyKey};
+use crate::units::{format_number, DisplayUnits as _, Quantity};
+use plinth_solver::block::SoilModel;
+use plinth_solver::rigid::RIGID_DOF_NAMES;
 
 /// The comparison: the models' table, each row's model, and the named points' table.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,6 +20,8 @@ pub struct Comparison {
     pub points: Table,
     /// The numbers are of an earlier revision of the case, being computed again.
     pub updating: bool,
+    /// One DOF's amplitude against G under every model swept so far (`None` before any).
+    pub chart: Option<ChartSpec>,
 }
 
 /// The comparison of the current case, once asked for and answered (a block case only).
@@ -27,9 +32,7 @@ pub fn soil_comparison(app: &App) -> Option<Comparison> {
     if app.doc["kind"] != "block" {
         return None;
     }
-    let selected = app.doc["soil"]["model"]
-        .as_str()
-        .unwrap_or("richart_lysmer");
+    let selected = case_model(&app.doc);
     let first = rows.iter().find(|r| r.frequencies_hz.is_some())?;
     let mut table = Table {
         title: "Soil models compared".into(),
@@ -82,5 +85,83 @@ pub fn soil_comparison(app: &App) -> Option<Comparison> {
         models,
         points,
         updating: !current,
+        chart: sweeps_chart(app, rows, selected),
     })
+}
+
+/// The DOF the comparison's chart shows: the one chosen, else the translation at the combined
+/// C.G. with the largest half peak-to-peak amplitude at the current inputs (`p` without results).
+pub fn compared_dof(app: &App) -> &str {
+    if let Some(d) = &app.view.compare_dof {
+        return d;
+    }
+    let stats = app
+        .results
+        .as_ref()
+        .and_then(|r| r.analysis.amplitudes.as_ref());
+    let translations = stats
+        .into_iter()
+        .flatten()
+        .filter(|s| RIGID_DOF_NAMES[..3].contains(&s.dof.as_str()));
+    let most = translations.max_by(|a, b| a.half_peak_to_peak.total_cmp(&b.half_peak_to_peak));
+    let name = most.map_or("p", |s| s.dof.as_str());
+    RIGID_DOF_NAMES
+        .iter()
+        .find(|d| **d == name)
+        .copied()
+        .unwrap_or("p")
+}
+
+/// One DOF's amplitude at the combined C.G. against the soil's G under every soil model: the
+/// case's own model solid (the page's G sweep), each other model dashed (its sweep in the study
+/// `rows`), in the measure chosen, the current G marked; `None` until some other model's sweep
+/// has come.
+fn sweeps_chart(
+    app: &App,
+    rows: &[crate::study::ModelSummary],
+    selected: &str,
+) -> Option<ChartSpec> {
+    rows.iter().find(|r| r.sweep.is_some())?;
+    let dof = compared_dof(app);
+    let (unit, factor) = Quantity::Modulus.unit(app.units);
+    let measure = app.view.measure;
+    let mut spec = ChartSpec::new(
+        format!("{}, each soil model: {}", dof_label(dof), measure.label()),
+        format!("G ({unit})"),
+        format!("amplitude ({})", response_scale(dof).1),
+    );
+    for (color, model) in SoilModel::ALL.iter().enumerate() {
+        let own = model.key() == selected;
+        let sweep = if own {
+            app.sweep()
+        } else {
+            rows.iter()
+                .find(|r| r.model == *model)
+                .and_then(|r| r.sweep.as_ref())
+        };
+        let Some(sweep) = sweep else {
+            continue;
+        };
+        let points = sweep
+            .values
+            .iter()
+            .zip(&sweep.stats)
+            .filter_map(|(v, stats)| {
+                let s = stats.iter().find(|s| s.dof == dof)?;
+                Some((v / factor, measure.of(s) * response_scale(dof).0))
+            });
+        let mut label = model.title().to_string();
+        if own {
+            label += " (this case)";
+        }
+        spec.series.push(Series {
+            label,
+            points: points.collect(),
+            color,
+            style: if own { Style::Line } else { Style::Dashed },
+        });
+    }
+    super::mark_current_g(app, &mut spec);
+    spec.stale = app.stale;
+    Some(spec)
 }

@@ -35,6 +35,9 @@ pub const FIGURES: &[Figure] = &[
     figure("chart-efficiency", "Pile group efficiency", 300, "The pile group's stiffness and damping in each mode with pile–soil–pile interaction, divided by the sum of the single piles', against frequency (theory §13.4), the load harmonics marked. 1 is no interaction; the vertical factors move the vertical and rocking modes, sliding and torsion have no sourced factor and stay 1."),
 ];
 
+/// The soil-model comparison's chart (built with the comparison, `views/frame.rs`).
+pub const COMPARE: Figure = figure("chart-compare", "Amplitude vs soil G, each soil model", 300, "The amplitude of the DOF chosen above, at the combined C.G., against the soil's shear modulus G under each soil model, everything else as set, in the measure chosen for the charts: half peak-to-peak (no static offset) or max |x| (with it). The case's own model is the solid line (the G sweep chart's); each other model is dashed, the case solved with that model at each G (theory §1.5–1.7) on the worker thread. How far apart the curves lie is how much the choice of soil model matters for this block; the marker is the current G.");
+
 /// The assumption explorer's chart (built with the explorer, `dom/skeleton.rs`).
 pub const EXPLORER: Figure = figure("chart-explore", "Largest change each choice makes", 300, "For each row of the table above, the largest change that switching that one modelling choice makes to any amplitude at the combined C.G. (half peak-to-peak or max |x|) and to any natural frequency, in per cent of the case as set (theory §16). The rows are sorted by effect: the choices on the left matter most for this case.");
 

@@ -192,12 +192,22 @@ impl Html {
         self.button("", button, &[], words);
     }
 
-    /// A study's chart `f`: hidden until drawn, its PNG button and "What is this?".
+    /// A study's chart `f`: hidden until drawn, its PNG button and "What is this?" (the
+    /// soil models' with the choice of the DOF it shows).
     fn study_chart(&mut self, f: Figure) {
         let figure_id = format!("{}-figure", f.id);
         self.open("figure", "chart", &figure_id, &[("hidden", "")]);
         self.canvas(f.id, "760", &f.height.to_string(), f.title, &[]);
         self.open("figcaption", "", "", &[]);
+        if f.id == explain::COMPARE.id {
+            self.select_open("", &[], "compare-dof", "Motion compared");
+            self.option("", "the translation that moves most");
+            for dof in plinth_solver::rigid::RIGID_DOF_NAMES {
+                self.option(dof, &super::dof_label(dof));
+            }
+            self.close("select");
+            self.close("label");
+        }
         self.png_button(f.id, f.title);
         self.close("figcaption");
         self.explain(f.about);
@@ -395,6 +405,8 @@ impl Html {
     fn studies(&mut self) {
         self.study_open("soil-comparison", "compare-soil", "Compare soil models");
         self.leaf("div", "", "soil-comparison-tables", &[], "");
+        // Its chart: one DOF against G under every model, the DOF chosen in its caption.
+        self.study_chart(explain::COMPARE);
         self.close("div");
 
         self.study_open(

@@ -15,7 +15,7 @@ pub mod slider;
 #[cfg(test)]
 mod tests;
 
-pub use compare::{soil_comparison, Comparison};
+pub use compare::{compared_dof, soil_comparison, Comparison};
 pub use explore::{explorer, Explorer};
 pub use export::results_csv;
 pub use machines::{campbell_chart, speed_chart};
@@ -310,14 +310,20 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     sweep_curves(app, &mut spec, &sweep.values, factor, &names, |i, d| {
         measure.of(&sweep.stats[i][d]) * response_scale(&names[d]).0
     });
+    mark_current_g(app, &mut spec);
+    mark_zero_series(&mut spec);
+    Some(spec)
+}
+
+/// The current soil G as a marker of a chart against G (in the page's units).
+fn mark_current_g(app: &App, spec: &mut ChartSpec) {
+    let (unit, factor) = Quantity::Modulus.unit(app.units);
     if let Some(g) = app.shear_modulus_pa() {
         spec.markers.push((
             g / factor,
             format!("current G = {} {unit}", format_number(g / factor)),
         ));
     }
-    mark_zero_series(&mut spec);
-    Some(spec)
 }
 
 /// The DOFs `names` not hidden from the charts.

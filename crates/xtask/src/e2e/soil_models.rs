@@ -12,7 +12,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         switch_model,
     ),
     (
-        "every soil model redraws the soil charts; the comparison fills for all four and a model's button switches the case to it",
+        "every soil model redraws the soil charts; the comparison fills for all four, draws every model's G sweep of the DOF chosen, and a model's button switches the case to it",
         compare_models,
     ),
     (
@@ -133,6 +133,7 @@ fn compare_models(driver: &Driver, url: &str) -> Result<(), String> {
     })?;
     // On demand: the four models side by side, the case's marked, six frequencies each.
     click(driver, "#compare-soil")?;
+    let clicked = Instant::now();
     let filled = |rows: &[Vec<String>]| {
         rows.len() == 5
             && MODELS.iter().zip(&rows[1..]).all(|((_, title), r)| {
@@ -176,8 +177,20 @@ fn compare_models(driver: &Driver, url: &str) -> Result<(), String> {
             "the named points' table does not compare the models: {points:?}"
         ));
     }
+    // Every model's G sweep of one DOF, the other models' from the worker after the table; the
+    // DOF chosen in its caption redraws it.
+    let swept = compare_chart_when(driver, "not drawn", |_| true)?;
+    println!(
+        "    soil-model comparison: its G sweep chart first drawn {:.2} s after the click (wall clock)",
+        clicked.elapsed().as_secs_f64()
+    );
+    choose(driver, "compare-dof", "theta_y")?;
+    let rotation = compare_chart_when(driver, "not redrawn for θy", |c| c.1 != swept.1)?;
     // One click on Pais & Kausel's row makes it the case's model; undo brings the seed's back.
     click(driver, "button[data-soil-model='pais_kausel_1988']")?;
+    compare_chart_when(driver, "not redrawn for Pais & Kausel's case", |c| {
+        c.1 != rotation.1
+    })?;
     comparison_when(
         driver,
         "Pais & Kausel not marked after its button",
@@ -192,6 +205,30 @@ fn compare_models(driver: &Driver, url: &str) -> Result<(), String> {
         rows.len() == 5 && rows[1][0].contains("(this case)")
     })?;
     no_error_banner(driver)
+}
+
+/// The comparison's chart (ink, hash) once it is shown with ink and `done` holds of it, or an
+/// error after 30 s.
+fn compare_chart_when(
+    driver: &Driver,
+    what: &str,
+    done: impl Fn((u64, u64)) -> bool,
+) -> Result<(u64, u64), String> {
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let shown = driver.exec(
+            "const f = document.getElementById('chart-compare-figure'); return !!f && !f.hidden;",
+            json!([]),
+        )?;
+        let now = canvas(driver, "#chart-compare")?;
+        if shown == json!(true) && now.0 > 1000 && done(now) {
+            return Ok(now);
+        }
+        if Instant::now() > deadline {
+            return Err(format!("the soil models' G sweep chart: {what} ({now:?})"));
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
 }
 
 /// The charts the soil changes: the response in time, the G sweep, the resonance picture.

@@ -473,3 +473,87 @@ fn efficiency_chart_shows_the_group_over_the_sum_of_single_piles() {
     assert!(!stems.points.is_empty() && stems.points.iter().all(|p| p.1 == 1.0));
     assert!(stems.points.last().unwrap().0 <= stiffness.last().unwrap().0);
 }
+
+/// The soil-model comparison's chart: one DOF against G under every model, the case's own model
+/// solid (the page's G sweep itself), the others dashed, each point the case solved with that
+/// model at that G (analysed here as the page analyses its current point), in the chosen
+/// measure and units; the DOF by default the translation that moves most, or the one chosen.
+#[test]
+fn the_soil_model_comparison_chart_is_each_models_g_sweep_of_one_dof() {
+    use plinth_solver::block::SoilModel;
+    let mut app = App::new("paper-block-1.5m");
+    crate::state::complete_sweep(&mut app);
+    update(&mut app, Msg::CompareSoilModels);
+    crate::state::complete_sweep(&mut app);
+    let c = soil_comparison(&app).expect("computed");
+    let spec = c.chart.expect("every model swept");
+    // The translation with the largest half peak-to-peak amplitude at the current inputs.
+    let stats = app
+        .results
+        .as_ref()
+        .unwrap()
+        .analysis
+        .amplitudes
+        .clone()
+        .unwrap();
+    let most = stats[..3]
+        .iter()
+        .max_by(|a, b| a.half_peak_to_peak.total_cmp(&b.half_peak_to_peak))
+        .unwrap();
+    let dof = most.dof.clone();
+    assert_eq!(compared_dof(&app), dof);
+    assert!(spec.title.starts_with(&dof_label(&dof)), "{}", spec.title);
+    assert_eq!(spec.x_label, "G (MPa)");
+    assert_eq!(spec.series.len(), 4);
+    for (s, model) in spec.series.iter().zip(SoilModel::ALL) {
+        assert!(s.label.starts_with(model.title()), "{}", s.label);
+        let own = model == SoilModel::RichartLysmer;
+        assert_eq!(s.style, if own { Style::Line } else { Style::Dashed });
+        assert_eq!(s.label.ends_with("(this case)"), own);
+        assert!(s.points.len() >= 101, "{}", s.label);
+        if own {
+            let sweep = app.sweep().unwrap();
+            let d = sweep.stats[0].iter().position(|s| s.dof == dof).unwrap();
+            for (p, (g, st)) in s.points.iter().zip(sweep.values.iter().zip(&sweep.stats)) {
+                assert_eq!(*p, (g / 1e6, st[d].half_peak_to_peak * 1e6));
+            }
+            continue;
+        }
+        for &(g_mpa, micrometres) in [s.points[0], s.points[60], *s.points.last().unwrap()].iter() {
+            let mut case = app.doc.clone();
+            case["soil"]["model"] = model.key().into();
+            case["soil"]["shear_modulus"] = (g_mpa * 1e6).into();
+            let assembled = plinth_solver::assemble::assembled_from_value(&case).unwrap();
+            let options = crate::state::page_options();
+            let a =
+                plinth_solver::analysis::analyze_assembled(&assembled.assembled, &options).unwrap();
+            let direct = a.amplitudes.unwrap();
+            let x = direct.iter().find(|s| s.dof == dof).unwrap();
+            // The same chain (validate, assemble, analyse) at that G: to round-off.
+            assert_close(
+                &format!("{} half p-p at {g_mpa} MPa (µm)", model.title()),
+                micrometres,
+                x.half_peak_to_peak * 1e6,
+                Tol::rel(1e-9),
+            );
+        }
+    }
+    let g = app.shear_modulus_pa().unwrap();
+    assert_eq!(spec.markers.len(), 1);
+    assert_close("marker (MPa)", spec.markers[0].0, g / 1e6, Tol::rel(1e-12));
+    // Another DOF and the other measure: rotations in µrad, max |x|.
+    update(&mut app, Msg::CompareDof(Some("theta_y".into())));
+    update(&mut app, Msg::SetMeasure(Measure::MaxAbs));
+    let spec = soil_comparison(&app).unwrap().chart.unwrap();
+    assert!(spec.title.starts_with(&dof_label("theta_y")));
+    assert!(spec.title.ends_with(Measure::MaxAbs.label()));
+    assert_eq!(spec.y_label, "amplitude (µrad)");
+    let sweep = app.sweep().unwrap();
+    let d = sweep.stats[0]
+        .iter()
+        .position(|s| s.dof == "theta_y")
+        .unwrap();
+    assert_eq!(spec.series[0].points[5].1, sweep.stats[5][d].max_abs * 1e6);
+    update(&mut app, Msg::CompareDof(None));
+    assert_eq!(compared_dof(&app), dof);
+}
