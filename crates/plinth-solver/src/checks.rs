@@ -47,6 +47,17 @@ pub enum Criterion {
 }
 
 impl Criterion {
+    /// Every criterion, in the order of their rows.
+    pub const ALL: [Criterion; 7] = [
+        Criterion::FrequencySeparation,
+        Criterion::Displacement,
+        Criterion::VelocityPeak,
+        Criterion::VelocityRms,
+        Criterion::SeverityZone,
+        Criterion::PileAxialForce,
+        Criterion::PileLateralForce,
+    ];
+
     /// In words, for people.
     pub fn label(self) -> &'static str {
         match self {
@@ -156,34 +167,50 @@ fn finite(margin: f64) -> f64 {
     margin.clamp(-f64::MAX, f64::MAX)
 }
 
+impl CheckRow {
+    /// The row of `criterion` at `subject`: `value` against `limit` (SI), its unit, margin, pass
+    /// and source following from the criterion (a separation bounded from below, every other
+    /// value from above); no zone, at the case's own G.
+    pub fn of(criterion: Criterion, subject: String, value: f64, limit: f64) -> CheckRow {
+        let force = matches!(
+            criterion,
+            Criterion::PileAxialForce | Criterion::PileLateralForce
+        );
+        let separation = criterion == Criterion::FrequencySeparation;
+        let margin = finite(if separation {
+            (value - limit) / limit
+        } else {
+            (limit - value) / limit
+        });
+        CheckRow {
+            criterion,
+            subject,
+            value,
+            limit,
+            unit: match criterion {
+                _ if separation => "",
+                Criterion::Displacement => "m",
+                _ if force => "N",
+                _ => "m/s",
+            },
+            margin,
+            pass: margin >= 0.0,
+            zone: None,
+            source: match criterion {
+                _ if separation => SEPARATION_SOURCE,
+                Criterion::SeverityZone => SEVERITY_SOURCE,
+                _ if force => PILE_SOURCE,
+                _ => USER_SOURCE,
+            },
+            shear_modulus: None,
+            slot: 0,
+        }
+    }
+}
+
 /// A row bounding `value` from above by `limit`.
 fn upper(criterion: Criterion, subject: String, value: f64, limit: f64) -> CheckRow {
-    let margin = finite((limit - value) / limit);
-    let force = matches!(
-        criterion,
-        Criterion::PileAxialForce | Criterion::PileLateralForce
-    );
-    CheckRow {
-        criterion,
-        subject,
-        value,
-        limit,
-        unit: match criterion {
-            Criterion::Displacement => "m",
-            _ if force => "N",
-            _ => "m/s",
-        },
-        margin,
-        pass: margin >= 0.0,
-        zone: None,
-        source: match criterion {
-            Criterion::SeverityZone => SEVERITY_SOURCE,
-            _ if force => PILE_SOURCE,
-            _ => USER_SOURCE,
-        },
-        shear_modulus: None,
-        slot: 0,
-    }
+    CheckRow::of(criterion, subject, value, limit)
 }
 
 /// The checks of `case` (its `checks` section), assembled as `assembled` and analysed as `a`.
@@ -327,6 +354,18 @@ pub fn checks_over_range(
     assembled: &AssembledCase,
     a: &Analysis,
 ) -> Result<Checks, SolveError> {
+    let doc = serde_json::to_value(case).unwrap_or_default();
+    checks_over_range_of(&doc, case, assembled, a)
+}
+
+/// [`checks_over_range`] of the case `case` read from the document `doc` (the page has it:
+/// writing the case out again would link every spec type's serializer).
+pub fn checks_over_range_of(
+    doc: &serde_json::Value,
+    case: &Case,
+    assembled: &AssembledCase,
+    a: &Analysis,
+) -> Result<Checks, SolveError> {
     let mut out = checks(case, assembled, a)?;
     let spec = case.checks().map_err(SolveError::Invalid)?;
     let mut at = case.clone();
@@ -348,9 +387,8 @@ pub fn checks_over_range(
     let values: Vec<f64> = (0..RANGE_SAMPLES)
         .map(|i| g0 * (from + (to - from) * i as f64 / (RANGE_SAMPLES - 1) as f64))
         .collect();
-    let doc = serde_json::to_value(case).unwrap_or_default();
     let path = crate::sweep::SHEAR_MODULUS_PATH;
-    let points = crate::sweep::sweep(&doc, Some(assembled), path, &values, &options)
+    let points = crate::sweep::sweep(doc, Some(assembled), path, &values, &options)
         .map_err(|e| SolveError::Invalid(vec![InputProblem::new(path, e.to_string())]))?;
     for point in points {
         let g = point.value;
@@ -377,10 +415,15 @@ pub fn checks_over_range(
         };
         for mut row in sample.criteria {
             row.shear_modulus = Some(g);
+            // The rows stay in the order of their slots (`checks` makes them so): a row new at
+            // this G goes where its slot puts it.
             match out.criteria.iter_mut().find(|r| r.slot == row.slot) {
                 Some(r) if row.margin < r.margin => *r = row,
                 Some(_) => {}
-                None => out.criteria.push(row),
+                None => {
+                    let at = out.criteria.partition_point(|r| r.slot < row.slot);
+                    out.criteria.insert(at, row);
+                }
             }
         }
         for why in sample.not_checked {
@@ -389,7 +432,6 @@ pub fn checks_over_range(
             }
         }
     }
-    out.criteria.sort_by_key(|r| r.slot);
     govern(&mut out);
     Ok(out)
 }
@@ -470,24 +512,15 @@ fn separation(spec: &ChecksSpec, a: &Analysis, rows: &mut Vec<CheckRow>, not: &m
             }
         }
         if let Some((f, sep)) = closest {
-            let margin = finite((sep - required) / required);
+            let subject = format!(
+                "mode {} ({} Hz) against the load harmonic at {} Hz",
+                i + 1,
+                short(mode.freq_hz),
+                short(f)
+            );
             rows.push(CheckRow {
-                criterion: Criterion::FrequencySeparation,
-                subject: format!(
-                    "mode {} ({} Hz) against the load harmonic at {} Hz",
-                    i + 1,
-                    short(mode.freq_hz),
-                    short(f)
-                ),
-                value: sep,
-                limit: required,
-                unit: "",
-                margin,
-                pass: margin >= 0.0,
-                zone: None,
-                source: SEPARATION_SOURCE,
-                shear_modulus: None,
                 slot: i,
+                ..CheckRow::of(Criterion::FrequencySeparation, subject, sep, required)
             });
         }
     }

@@ -401,11 +401,26 @@ fn node(path: &str, key: &str, value: &Value, doc: &Value) -> Node {
     match value {
         Value::Object(map) => {
             let (title, help) = title_and_help(path, key);
-            let children = map
+            let mut children: Vec<Node> = map
                 .iter()
                 .filter(|(k, _)| !HIDDEN_KEYS.contains(&k.as_str()))
                 .map(|(k, v)| node(&format!("{path}.{k}"), k, v, doc))
                 .collect();
+            // The optional numbers of this group the case leaves out: empty fields to fill in.
+            for field in schema::optional_numbers(doc) {
+                let absent = field
+                    .strip_prefix(path)
+                    .and_then(|k| k.strip_prefix('.'))
+                    .filter(|k| !map.contains_key(*k));
+                if absent.is_some() {
+                    children.push(Node::Field(Field {
+                        kind: kind_of(doc, field),
+                        path: field.to_string(),
+                        label: label_of(field, ""),
+                        help: schema::field(field).and_then(|f| f.help),
+                    }));
+                }
+            }
             Node::Group {
                 path: path.to_string(),
                 title,

@@ -7,6 +7,10 @@
 //! one analysis per step, so a newer edit abandons it between two analyses. What crosses back
 //! is [`Study`]: the numbers the page shows, not the solver's analyses.
 
+mod soil_range;
+
+pub use soil_range::has_range;
+
 use crate::packed::{Packed, Reader};
 use crate::paper::Paper;
 use crate::state::Sweep;
@@ -32,11 +36,19 @@ pub enum StudyKey {
     /// The seed's figures (`plinth_solver::seed_figures`): of the built-in cases, the same for
     /// every revision.
     Paper,
+    /// The design checks at their worst across the case's soil G range
+    /// (`plinth_solver::checks::checks_over_range`): asked for whenever the case gives one.
+    SoilRange,
 }
 
 impl StudyKey {
     /// Every study, in the order of their numbers when packed.
-    pub const ALL: [StudyKey; 3] = [StudyKey::SoilModels, StudyKey::Assumptions, StudyKey::Paper];
+    pub const ALL: [StudyKey; 4] = [
+        StudyKey::SoilModels,
+        StudyKey::Assumptions,
+        StudyKey::Paper,
+        StudyKey::SoilRange,
+    ];
 }
 
 /// Each DOF's name, half peak-to-peak and max |x| (m or rad) at one place.
@@ -103,6 +115,8 @@ pub enum Study {
     Assumptions(Result<Explored, String>),
     /// The seed's figures computed so far.
     Paper(Paper),
+    /// The checks at their worst over the G range, or why they cannot be made (in words).
+    SoilRange(Result<plinth_solver::checks::Checks, String>),
 }
 
 impl Study {
@@ -112,6 +126,7 @@ impl Study {
             Study::SoilModels(_) => StudyKey::SoilModels,
             Study::Assumptions(_) => StudyKey::Assumptions,
             Study::Paper(_) => StudyKey::Paper,
+            Study::SoilRange(_) => StudyKey::SoilRange,
         }
     }
 }
@@ -132,6 +147,7 @@ impl Study {
         match self {
             Study::SoilModels(rows) => return pack_models(rows),
             Study::Paper(p) => p.pack_into(&mut n, &mut t),
+            Study::SoilRange(c) => soil_range::pack_into(c, &mut n, &mut t),
             Study::Assumptions(Err(why)) => {
                 n.push(-1.0);
                 t.push(why.clone());
@@ -238,6 +254,7 @@ impl Study {
                 }
             },
             StudyKey::Paper => Study::Paper(Paper::unpack(u)),
+            StudyKey::SoilRange => Study::SoilRange(soil_range::unpack_from(u)),
         };
         // Every number and text read, none missing: lists of another shape are not this study.
         reader.finish(study)
@@ -352,6 +369,8 @@ pub enum StudyRun {
         run: Box<SeedFiguresRun>,
         sent: usize,
     },
+    /// The checks over the G range (one step: the solver's 22 analyses), once done.
+    SoilRange { doc: Value, done: bool },
 }
 
 impl StudyRun {
@@ -388,6 +407,10 @@ impl StudyRun {
                 run: Box::default(),
                 sent: 0,
             },
+            StudyKey::SoilRange => StudyRun::SoilRange {
+                doc: doc.clone(),
+                done: false,
+            },
         }
     }
 
@@ -397,6 +420,7 @@ impl StudyRun {
             StudyRun::SoilModels { .. } => StudyKey::SoilModels,
             StudyRun::Assumptions { .. } => StudyKey::Assumptions,
             StudyRun::Paper { .. } => StudyKey::Paper,
+            StudyRun::SoilRange { .. } => StudyKey::SoilRange,
         }
     }
 
@@ -465,6 +489,7 @@ impl StudyRun {
                 variants.len() + 1,
             ),
             StudyRun::Paper { run, .. } => run.progress(),
+            StudyRun::SoilRange { done, .. } => (usize::from(*done), 1),
         }
     }
 
@@ -490,6 +515,7 @@ impl StudyRun {
                 ..
             } => failed.is_some() || (as_set.is_some() && rows.len() == variants.len()),
             StudyRun::Paper { run, sent } => run.done() && *sent == run.answered().len(),
+            StudyRun::SoilRange { done, .. } => *done,
         }
     }
 
@@ -498,6 +524,10 @@ impl StudyRun {
     /// soil models: the table's rows, then again as each other model's G sweep completes).
     pub fn step(&mut self) -> Option<Packed> {
         let study = match self {
+            StudyRun::SoilRange { doc, done } => {
+                *done = true;
+                Some(Study::SoilRange(soil_range::range_checks(doc)))
+            }
             StudyRun::Paper { run, sent } => {
                 if *sent == run.answered().len() {
                     run.step();

@@ -405,16 +405,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
-    if let Some(tables) = by_id("tables") {
-        let mut all = Vec::new();
-        all.extend(views::checks::table(app));
-        all.extend(views::cross_check_table(app));
-        all.extend(amplitudes);
-        all.extend(views::modes_table(app));
-        all.extend(views::extra_tables(app));
-        all.extend(views::matrix_tables(app));
-        render_tables(&doc, &tables, &all, &mut shown.tables);
-    }
+    render_result_tables(&doc, app, amplitudes, shown);
     lap("tables", &mut parts);
     render_comparison(&doc, app, &mut shown.comparison, &mut shown.widths);
     render_explorer(&doc, app, shown);
@@ -438,6 +429,25 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
 
 /// A list of lines (stability, warnings and problems; the checks' summary), rebuilt only when its
 /// text changed.
+/// The result tables, each cell's text written only where it changed (`render_tables`).
+fn render_result_tables(
+    doc: &Document,
+    app: &App,
+    amplitudes: Option<views::Table>,
+    shown: &mut Shown,
+) {
+    if let Some(tables) = by_id("tables") {
+        let mut all = Vec::new();
+        all.extend(views::checks::table(app));
+        all.extend(views::cross_check_table(app));
+        all.extend(amplitudes);
+        all.extend(views::modes_table(app));
+        all.extend(views::extra_tables(app));
+        all.extend(views::matrix_tables(app));
+        render_tables(doc, &tables, &all, &mut shown.tables);
+    }
+}
+
 fn render_list(
     doc: &Document,
     id: &str,
@@ -761,6 +771,12 @@ pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
     draw_speed(app, shown);
     let doc = document();
+    // The checks across the soil G range come from the worker: their summary and table.
+    let summary = views::checks::summary(app);
+    if summary != shown.checks {
+        render_list(&doc, "checks", summary, &mut shown.checks);
+        render_result_tables(&doc, app, views::amplitude_view(app).unzip().0, shown);
+    }
     render_comparison(&doc, app, &mut shown.comparison, &mut shown.widths);
     render_explorer(&doc, app, shown);
     render_paper(app, shown);

@@ -425,3 +425,96 @@ fn the_schemas_help_is_on_its_field_or_group() {
         assert!(all.iter().any(|p| p == shown), "{shown}: its help is shown");
     }
 }
+
+/// Every field's path under `node`.
+fn field_paths(node: &Node, out: &mut Vec<String>) {
+    match node {
+        Node::Field(f) => out.push(f.path.clone()),
+        Node::Group { children, .. } => children.iter().for_each(|c| field_paths(c, out)),
+        _ => {}
+    }
+}
+
+/// The numbers a case may leave out are offered where their group is (empty, their label and
+/// help the schema's); typed, the case has them; cleared, it has them no more (the soil G range
+/// reachable from the page, issue 15).
+#[test]
+fn optional_numbers_left_out_are_empty_fields_typed_in_and_cleared_out() {
+    use crate::state::{update, App, Msg};
+    let mut app = App::new("blank-block");
+    let mut paths = Vec::new();
+    field_paths(&build(&app.doc), &mut paths);
+    for p in plinth_solver::case::schema::OPTIONAL_NUMBERS {
+        assert!(json_path::get(&app.doc, p).is_none(), "{p} left out");
+        assert!(paths.iter().any(|x| x == p), "{p} offered");
+        assert_eq!(
+            format_value(
+                json_path::get(&app.doc, p),
+                kind_of(&app.doc, p),
+                UnitSystem::Si
+            ),
+            ""
+        );
+    }
+    for (p, text) in [
+        ("checks.shear_modulus_from", "0.5"),
+        ("checks.shear_modulus_to", "1.5"),
+    ] {
+        update(
+            &mut app,
+            Msg::Edit {
+                path: p.into(),
+                text: text.into(),
+            },
+        );
+    }
+    assert_eq!(app.doc["checks"]["shear_modulus_to"], json!(1.5));
+    assert!(!app.stale, "{:?}", app.field_problems);
+    let mut paths = Vec::new();
+    field_paths(&build(&app.doc), &mut paths);
+    assert_eq!(
+        paths
+            .iter()
+            .filter(|x| *x == "checks.shear_modulus_to")
+            .count(),
+        1,
+        "once"
+    );
+    // One end cleared: the case says both or neither, at the field.
+    update(
+        &mut app,
+        Msg::Edit {
+            path: "checks.shear_modulus_to".into(),
+            text: " ".into(),
+        },
+    );
+    assert!(app.doc["checks"].get("shear_modulus_to").is_none());
+    assert!(app.stale);
+    update(
+        &mut app,
+        Msg::Edit {
+            path: "checks.shear_modulus_from".into(),
+            text: "".into(),
+        },
+    );
+    assert!(app.doc["checks"].get("shear_modulus_from").is_none());
+    assert!(!app.stale, "{:?}", app.field_problems);
+    // A required number cleared is still a problem at its field, the case keeping its value.
+    update(
+        &mut app,
+        Msg::Edit {
+            path: "soil.shear_modulus".into(),
+            text: "".into(),
+        },
+    );
+    assert!(app.field_problems.contains_key("soil.shear_modulus"));
+    assert!(app.doc["soil"]["shear_modulus"].is_number());
+    // A general system has no soil G to range over: not offered.
+    let general = App::new("blank-general");
+    let mut paths = Vec::new();
+    field_paths(&build(&general.doc), &mut paths);
+    assert!(
+        !paths.iter().any(|p| p.starts_with("checks.shear_modulus")),
+        "{paths:?}"
+    );
+}

@@ -330,6 +330,24 @@ pub(super) fn checked_import(text: &str) -> Result<Value, String> {
     Err(said)
 }
 
+/// A number the case may leave out (`plinth_solver::case::schema::OPTIONAL_NUMBERS`).
+pub(super) fn optional(path: &str) -> bool {
+    plinth_solver::case::schema::OPTIONAL_NUMBERS.contains(&path)
+}
+
+/// The field at `path` (a key of an object) taken out of the case.
+pub(super) fn remove_field(doc: &mut Value, path: &str) {
+    use crate::json_path::{get, set, split_last, Step};
+    let Some((group, Step::Key(key))) = split_last(path) else {
+        return;
+    };
+    if let Some(Value::Object(map)) = get(doc, &group) {
+        let mut map = map.clone();
+        remove_key(&mut map, &key);
+        set(doc, &group, Value::Object(map));
+    }
+}
+
 /// `map` without `key`, and the value it held: the map rebuilt from its other entries rather
 /// than `Map::remove`, whose B-tree rebalancing (merging and stealing between nodes) would be
 /// the only removal from a JSON object in the page's WebAssembly (about 4.5 KB of code, 1.7 KB

@@ -557,7 +557,8 @@ impl App {
     /// The last answer of the study `key`, if it is open, and whether it is of the case as it
     /// is (else it is being computed again).
     pub fn study(&self, key: crate::study::StudyKey) -> Option<(&crate::study::Study, bool)> {
-        if !self.view.studies.contains(&key) {
+        let range = key == crate::study::StudyKey::SoilRange && crate::study::has_range(&self.doc);
+        if !self.view.studies.contains(&key) && !range {
             return None;
         }
         let s = self.studies.iter().find(|s| s.key() == key)?;
@@ -633,6 +634,13 @@ fn apply(app: &mut App, msg: Msg) -> Redraw {
                 .filter(|k| *k.base != k.doc && k.doc != app.doc)
                 .map(Rc::new);
             redraw.form = true;
+        }
+        Msg::Edit { path, text } if text.trim().is_empty() && edits::optional(&path) => {
+            // An optional number cleared: the case without it.
+            app.drafts.remove(&path);
+            app.field_problems.remove(&path);
+            edits::remove_field(&mut app.doc, &path);
+            sweep_changes = true;
         }
         Msg::Edit { path, text } => {
             let kind = form::kind_of(&app.doc, &path);

@@ -50,14 +50,10 @@ pub fn solve(app: &mut App, with_sweep: bool) {
         Ok(analysis) => {
             // The design checks of the current point (a limit at an unknown point is a problem
             // at its field).
+            // Over a G range the checks cost 22 more analyses, beyond an edit's budget: the
+            // worker makes them (`study::soil_range`), these are the current G's meanwhile.
             let checks = match plinth_solver::checks::checks(&case, &assembled, &analysis) {
-                Ok(mut c) => {
-                    // Over a G range the checks cost 22 more analyses, beyond an edit's budget.
-                    if case.checks().is_ok_and(|s| s.shear_modulus_range.is_some()) {
-                        c.not_checked.push("the soil G range: `plinth report` checks it, the page the case's G only".into());
-                    }
-                    c
-                }
+                Ok(c) => c,
                 Err(err) => {
                     record_error(app, err);
                     mark_stale(app);

@@ -172,7 +172,8 @@ pub(super) fn open_study(app: &mut App, key: StudyKey) {
 }
 
 /// The studies open that the worker is to compute: all but the seed's figures once they are
-/// complete (they are of the built-in cases, not of the case edited), or on the main thread.
+/// complete (they are of the built-in cases, not of the case edited), or on the main thread;
+/// and the checks over the case's soil G range when it gives one.
 fn studies_to_ask(app: &App) -> Vec<StudyKey> {
     let paper_done = app.sweeps_on_main_thread
         || app
@@ -181,6 +182,10 @@ fn studies_to_ask(app: &App) -> Vec<StudyKey> {
             .any(|s| matches!(s, Study::Paper(p) if p.complete()));
     let mut studies = app.view.studies.clone();
     studies.retain(|k| *k != StudyKey::Paper || !paper_done);
+    // The checks across the case's G range, whenever it gives one.
+    if crate::study::has_range(&app.doc) {
+        studies.push(StudyKey::SoilRange);
+    }
     studies
 }
 

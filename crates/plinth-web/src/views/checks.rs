@@ -2,8 +2,57 @@
 
 use super::Table;
 use crate::state::App;
-use plinth_solver::checks::{CheckRow, Criterion};
+use crate::study::{Study, StudyKey};
+use crate::units::{format_number, DisplayUnits as _, Quantity};
+use plinth_solver::checks::{CheckRow, Checks, Criterion, RANGE_SAMPLES};
 use plinth_solver::number::significant;
+
+/// The checks shown, and what is said of the soil G range: across the range once the worker has
+/// checked it for the case as it is (each row at its worst, at the G named), else the current
+/// G's (with the range being checked, or why it could not be).
+fn shown_checks(app: &App) -> Option<(&Checks, Option<String>)> {
+    let current = app.results.as_ref()?.checks.as_ref()?;
+    if !crate::study::has_range(&app.doc) {
+        return Some((current, None));
+    }
+    let (range, fresh) = match app.study(StudyKey::SoilRange) {
+        Some((Study::SoilRange(range), fresh)) => (Some(range), fresh),
+        _ => (None, false),
+    };
+    let (unit, factor) = Quantity::Modulus.unit(app.units);
+    let span = |[a, b]: [f64; 2]| {
+        format!(
+            "{} to {} {unit}",
+            format_number(a / factor),
+            format_number(b / factor)
+        )
+    };
+    Some(match (range, fresh) {
+        (Some(Ok(c)), true) => {
+            let at = c.shear_modulus_range.map(span).unwrap_or_default();
+            let words = format!("Checked across the soil G range {at} ({RANGE_SAMPLES} values of G and the case's own), each check at its worst.");
+            (c, Some(words))
+        }
+        (Some(Err(why)), true) => (
+            current,
+            Some(format!("The soil G range could not be checked: {why}.")),
+        ),
+        _ => (
+            current,
+            Some(
+                "Checking across the soil G range; these checks are at the current G until then."
+                    .into(),
+            ),
+        ),
+    })
+}
+
+/// Where a row is at its worst over the range: `G = … MPa`, in the page's units.
+fn worst_at(app: &App, row: &CheckRow) -> Option<String> {
+    let (unit, factor) = Quantity::Modulus.unit(app.units);
+    row.shear_modulus
+        .map(|g| format!("G = {} {unit}", format_number(g / factor)))
+}
 
 /// A value in the unit people read it in: displacement µm, velocity mm/s, force kN, a
 /// separation in %.
@@ -57,7 +106,7 @@ pub fn sentence(row: &CheckRow) -> String {
 /// The summary lines, `(failing, text)`: how many pass, the governing check, what was not
 /// checked. Empty without results.
 pub fn summary(app: &App) -> Vec<(bool, String)> {
-    let Some(checks) = app.results.as_ref().and_then(|r| r.checks.as_ref()) else {
+    let Some((checks, range)) = shown_checks(app) else {
         return Vec::new();
     };
     let n = checks.criteria.len();
@@ -71,8 +120,13 @@ pub fn summary(app: &App) -> Vec<(bool, String)> {
         },
     )];
     if let Some(g) = checks.governing_row() {
-        out.push((!g.pass, format!("Governing: {}.", sentence(g))));
+        let mut words = format!("Governing: {}", sentence(g));
+        if let Some(at) = worst_at(app, g) {
+            words = words + ", at " + &at;
+        }
+        out.push((!g.pass, words + "."));
     }
+    out.extend(range.map(|r| (false, r)));
     for why in &checks.not_checked {
         out.push((false, format!("Not checked: {why}.")));
     }
@@ -81,17 +135,30 @@ pub fn summary(app: &App) -> Vec<(bool, String)> {
 
 /// Every check: criterion, where, value, limit, margin, result, source.
 pub fn table(app: &App) -> Option<Table> {
-    let checks = app.results.as_ref()?.checks.as_ref()?;
+    let (checks, _) = shown_checks(app)?;
+    let mut header = [
+        "criterion",
+        "where",
+        "value",
+        "limit",
+        "margin",
+        "result",
+        "source",
+    ]
+    .map(String::from)
+    .to_vec();
+    let ranged = checks.shear_modulus_range.is_some();
+    if ranged {
+        header.push("worst at".into());
+    }
     Some(Table {
         title: "Design checks (margin: distance to the limit as a share of the limit, positive on the safe side; docs/theory.md §12)".into(),
-        header: ["criterion", "where", "value", "limit", "margin", "result", "source"]
-            .map(String::from)
-            .to_vec(),
+        header,
         rows: checks
             .criteria
             .iter()
             .map(|r| {
-                vec![
+                let mut row = vec![
                     r.criterion.label().to_string(),
                     r.subject.clone(),
                     shown(r, r.value),
@@ -99,7 +166,11 @@ pub fn table(app: &App) -> Option<Table> {
                     margin(r),
                     verdict(r),
                     r.source.to_string(),
-                ]
+                ];
+                if ranged {
+                    row.push(worst_at(app, r).unwrap_or_default());
+                }
+                row
             })
             .collect(),
     })
@@ -182,18 +253,70 @@ mod tests {
     }
 
     #[test]
-    fn a_soil_range_is_said_to_be_checked_by_the_report_not_the_page() {
-        let mut app = App::new("blank-block");
-        app.doc["checks"]["shear_modulus_from"] = json!(0.5);
-        app.doc["checks"]["shear_modulus_to"] = json!(1.5);
+    fn a_soil_range_is_checked_on_the_worker_each_row_at_its_worst_and_where() {
+        // The seed's engine block, a displacement limit at the engine, 0.5× to 1.5× of its G:
+        // until the worker answers, the current G's checks and a line saying the range is being
+        // checked; then the solver's `checks_over_range` (tests/all/design_checks: each row
+        // against the rows at every G), each row's worst G in the page's units, and the range
+        // in the summary.
+        let mut app = App::new("paper-block-1.5m");
+        app.doc["checks"] = json!({
+            "displacement_limits": [{"point": "engine", "limit": 5e-5}],
+            "shear_modulus_from": 0.5,
+            "shear_modulus_to": 1.5
+        });
         solve(&mut app, false);
         assert!(!app.stale, "{:?}", app.field_problems);
         let lines = summary(&app);
         assert!(
             lines
                 .iter()
-                .any(|(_, l)| l.starts_with("Not checked: the soil G range")),
+                .any(|(_, l)| l.starts_with("Checking across the soil G range")),
             "{lines:?}"
         );
+        assert_eq!(table(&app).unwrap().header.len(), 7, "no range column yet");
+        crate::state::complete_sweep(&mut app);
+        let g = app.shear_modulus_pa().unwrap();
+        let lines = summary(&app);
+        let range = format!(
+            "Checked across the soil G range {} to {} MPa",
+            format_number(0.5 * g / 1e6),
+            format_number(1.5 * g / 1e6)
+        );
+        assert!(
+            lines.iter().any(|(_, l)| l.starts_with(&range)),
+            "{lines:?}"
+        );
+        let case = plinth_solver::case::case_from_value(&app.doc).unwrap();
+        let assembled =
+            plinth_solver::assemble::assemble(&plinth_solver::case::validate(&case).unwrap())
+                .unwrap();
+        let a = &app.results.as_ref().unwrap().analysis;
+        let solver = plinth_solver::checks::checks_over_range(&case, &assembled, a).unwrap();
+        let t = table(&app).unwrap();
+        assert_eq!(t.header.last().map(String::as_str), Some("worst at"));
+        assert_eq!(t.rows.len(), solver.criteria.len());
+        for (row, s) in t.rows.iter().zip(&solver.criteria) {
+            assert_eq!(row[1], s.subject);
+            assert_eq!(row[2], shown(s, s.value));
+            assert_eq!(row[4], margin(s));
+            let at = s.shear_modulus.unwrap() / 1e6;
+            assert_eq!(row[7], format!("G = {} MPa", format_number(at)));
+        }
+        let governing = solver.governing_row().unwrap();
+        assert!(
+            lines
+                .iter()
+                .any(|(_, l)| l.starts_with("Governing:") && l.contains(&sentence(governing))),
+            "{lines:?}"
+        );
+        // No range: the current G's checks alone, nothing said of a range.
+        app.doc["checks"] = json!({"displacement_limits": [{"point": "engine", "limit": 5e-5}]});
+        solve(&mut app, false);
+        crate::state::complete_sweep(&mut app);
+        assert!(summary(&app)
+            .iter()
+            .all(|(_, l)| !l.contains("soil G range")));
+        assert_eq!(table(&app).unwrap().header.len(), 7);
     }
 }

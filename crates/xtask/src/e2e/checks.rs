@@ -12,6 +12,10 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         edit_a_limit,
     ),
     (
+        "checks: a soil G range typed in the form is checked on the worker, each check at its worst and the G where it is",
+        soil_range,
+    ),
+    (
         "print view: no controls, the inputs with units, the checks, tables and drawn charts, a PDF of several pages",
         print_view,
     ),
@@ -105,6 +109,62 @@ pub(super) fn summary_after(driver: &Driver, before: &str) -> Result<String, Str
         }
         std::thread::sleep(Duration::from_millis(50));
     }
+}
+
+/// The checks' summary once it holds `words`, or an error after 20 s.
+fn summary_with(driver: &Driver, words: &str) -> Result<String, String> {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    loop {
+        let now = text_of(driver, "#checks")?;
+        if now.contains(words) {
+            return Ok(now);
+        }
+        if Instant::now() > deadline {
+            return Err(format!("the checks' summary never said '{words}': '{now}'"));
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    choose(driver, "preset", "blank-block")?;
+    summary_after(driver, "")?;
+    driver.retype("#field-checks-shear_modulus_from", "0.5")?;
+    driver.retype("#field-checks-shear_modulus_to", "1.5")?;
+    // The blank block's G is 50 MPa: the range 25 to 75 MPa, checked at 22 values.
+    let summary = summary_with(driver, "Checked across the soil G range")?;
+    if !summary.contains("25 to 75 MPa") || !summary.contains(", at G = ") {
+        return Err(format!("over the range the checks read '{summary}'"));
+    }
+    let table = driver.exec(
+        "return [...document.querySelectorAll('#tables table')].map(t => t.textContent).find(t => t.includes('Design checks (')) || ''",
+        json!([]),
+    )?;
+    let table = table.as_str().unwrap_or("");
+    if !table.contains("worst at") || !table.contains("G = ") {
+        return Err(format!("over the range the checks' table reads '{table}'"));
+    }
+    // The range removed: the case's own G again, nothing said of a range.
+    // As a user erases a field: select its text (Ctrl+A), then Backspace.
+    for css in [
+        "#field-checks-shear_modulus_to",
+        "#field-checks-shear_modulus_from",
+    ] {
+        let e = driver.find(css)?;
+        driver.send_keys(&e, "\u{E009}a\u{E000}\u{E003}")?;
+    }
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while text_of(driver, "#checks")?.contains("soil G range") {
+        if Instant::now() > deadline {
+            return Err(format!(
+                "the range removed, the checks still speak of it: '{}'",
+                text_of(driver, "#checks")?
+            ));
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    no_error_banner(driver)
 }
 
 fn edit_a_limit(driver: &Driver, url: &str) -> Result<(), String> {
