@@ -345,6 +345,14 @@ fn govern(c: &mut Checks) {
 /// 20 between them, evenly spaced (docs/theory.md §12.6).
 pub const RANGE_SAMPLES: usize = 22;
 
+/// The values of G a range of factors `(from, to)` on the case's `g0` is sampled at:
+/// [`RANGE_SAMPLES`] evenly spaced, the ends included (docs/theory.md §12.6).
+pub fn range_values(g0: f64, (from, to): (f64, f64)) -> Vec<f64> {
+    (0..RANGE_SAMPLES)
+        .map(|i| g0 * (from + (to - from) * i as f64 / (RANGE_SAMPLES - 1) as f64))
+        .collect()
+}
+
 /// The checks of `case` at its own soil G (assembled as `assembled`, analysed as `a`) and, when
 /// its checks section gives a G range, at [`RANGE_SAMPLES`] values across it too: each row at its
 /// worst (smallest margin) of them all, naming the G where that is (docs/theory.md §12.6). A
@@ -384,9 +392,7 @@ pub fn checks_over_range_of(
         analysis,
         shortcuts: true,
     };
-    let values: Vec<f64> = (0..RANGE_SAMPLES)
-        .map(|i| g0 * (from + (to - from) * i as f64 / (RANGE_SAMPLES - 1) as f64))
-        .collect();
+    let values = range_values(g0, (from, to));
     let path = crate::sweep::SHEAR_MODULUS_PATH;
     let points = crate::sweep::sweep(doc, Some(assembled), path, &values, &options)
         .map_err(|e| SolveError::Invalid(vec![InputProblem::new(path, e.to_string())]))?;

@@ -20,6 +20,7 @@ pub mod case;
 pub mod checks;
 pub mod compare;
 mod complex_lu;
+pub mod envelope;
 pub mod error;
 pub mod explore;
 pub mod fft;

@@ -9,7 +9,7 @@
 
 mod soil_range;
 
-pub use soil_range::has_range;
+pub use soil_range::{has_range, RangeStudy};
 
 use crate::packed::{Packed, Reader};
 use crate::paper::Paper;
@@ -115,8 +115,8 @@ pub enum Study {
     Assumptions(Result<Explored, String>),
     /// The seed's figures computed so far.
     Paper(Paper),
-    /// The checks at their worst over the G range, or why they cannot be made (in words).
-    SoilRange(Result<plinth_solver::checks::Checks, String>),
+    /// The checks at their worst over the G range, and the band of the motion.
+    SoilRange(soil_range::RangeStudy),
 }
 
 impl Study {
@@ -147,7 +147,9 @@ impl Study {
         match self {
             Study::SoilModels(rows) => return pack_models(rows),
             Study::Paper(p) => p.pack_into(&mut n, &mut t),
-            Study::SoilRange(c) => soil_range::pack_into(c, &mut n, &mut t),
+            Study::SoilRange(r) => {
+                soil_range::pack_into(&r.checks, r.envelope.as_ref(), &mut n, &mut t)
+            }
             Study::Assumptions(Err(why)) => {
                 n.push(-1.0);
                 t.push(why.clone());
@@ -369,8 +371,8 @@ pub enum StudyRun {
         run: Box<SeedFiguresRun>,
         sent: usize,
     },
-    /// The checks over the G range (one step: the solver's 22 analyses), once done.
-    SoilRange { doc: Value, done: bool },
+    /// The checks over the G range, then the band of the motion.
+    SoilRange(Box<soil_range::RangeRun>),
 }
 
 impl StudyRun {
@@ -407,10 +409,7 @@ impl StudyRun {
                 run: Box::default(),
                 sent: 0,
             },
-            StudyKey::SoilRange => StudyRun::SoilRange {
-                doc: doc.clone(),
-                done: false,
-            },
+            StudyKey::SoilRange => StudyRun::SoilRange(Box::new(soil_range::RangeRun::new(doc))),
         }
     }
 
@@ -420,7 +419,7 @@ impl StudyRun {
             StudyRun::SoilModels { .. } => StudyKey::SoilModels,
             StudyRun::Assumptions { .. } => StudyKey::Assumptions,
             StudyRun::Paper { .. } => StudyKey::Paper,
-            StudyRun::SoilRange { .. } => StudyKey::SoilRange,
+            StudyRun::SoilRange(_) => StudyKey::SoilRange,
         }
     }
 
@@ -489,7 +488,7 @@ impl StudyRun {
                 variants.len() + 1,
             ),
             StudyRun::Paper { run, .. } => run.progress(),
-            StudyRun::SoilRange { done, .. } => (usize::from(*done), 1),
+            StudyRun::SoilRange(r) => r.progress(),
         }
     }
 
@@ -515,7 +514,7 @@ impl StudyRun {
                 ..
             } => failed.is_some() || (as_set.is_some() && rows.len() == variants.len()),
             StudyRun::Paper { run, sent } => run.done() && *sent == run.answered().len(),
-            StudyRun::SoilRange { done, .. } => *done,
+            StudyRun::SoilRange(r) => r.done(),
         }
     }
 
@@ -524,10 +523,7 @@ impl StudyRun {
     /// soil models: the table's rows, then again as each other model's G sweep completes).
     pub fn step(&mut self) -> Option<Packed> {
         let study = match self {
-            StudyRun::SoilRange { doc, done } => {
-                *done = true;
-                Some(Study::SoilRange(soil_range::range_checks(doc)))
-            }
+            StudyRun::SoilRange(r) => return r.step(),
             StudyRun::Paper { run, sent } => {
                 if *sent == run.answered().len() {
                     run.step();

@@ -27,6 +27,13 @@ impl Pen {
     pub(super) fn fill(color: Rgb) -> Self {
         Pen::line(color, 1)
     }
+
+    /// A fill that lets what is under it show through (`alpha` of the colour).
+    pub(super) fn translucent(color: Rgb, alpha: f64) -> Self {
+        let mut pen = Pen::line(color, 1);
+        pen.color.alpha = alpha;
+        pen
+    }
 }
 
 impl BackendStyle for Pen {

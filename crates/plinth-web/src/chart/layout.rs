@@ -16,6 +16,21 @@ const GRID: Rgb = Rgb(225, 225, 225);
 const MARKER: Rgb = Rgb(110, 110, 110);
 /// The legend's border.
 const LEGEND_BORDER: Rgb = Rgb(200, 200, 200);
+/// How much of a band's colour covers what is under it: light enough that the grid and the
+/// curves over it read through; a grey band (black, spans and ranges rather than one curve's
+/// envelope) lighter still, so that where several overlap the shade deepens by steps.
+const BAND_ALPHA: f64 = 0.18;
+const GREY_BAND_ALPHA: f64 = 0.07;
+
+/// The fill of a band of `color`.
+fn band_pen(color: Rgb) -> Pen {
+    let alpha = if color == BLACK {
+        GREY_BAND_ALPHA
+    } else {
+        BAND_ALPHA
+    };
+    Pen::translucent(color, alpha)
+}
 
 /// Pixels: outer margin, the band for the x tick labels and description, the band for the y ones.
 const MARGIN: i32 = 8;
@@ -154,8 +169,18 @@ impl<'a> Chart<'a> {
                         self.polyline(b, &[(x, 0.0), (x, y)], Pen::line(color, 10), None)?;
                     }
                 }
+                // Inside the plotting area: its bounds hold every point of every series.
+                Style::Band => {
+                    let outline = s.points.iter().map(|&p| {
+                        let (x, y) = self.to_px(p);
+                        (x.round() as i32, y.round() as i32)
+                    });
+                    b.fill_polygon(outline.collect::<Vec<_>>(), &band_pen(color))?;
+                }
             }
-            legend.push((s.label.as_str(), color, Some(s.style)));
+            if !s.label.is_empty() {
+                legend.push((s.label.as_str(), color, Some(s.style)));
+            }
         }
         if !self.spec.series.is_empty() {
             self.legend(b, &legend)?;
@@ -361,6 +386,10 @@ impl<'a> Chart<'a> {
                         b.draw_circle((x0 + at, mid), 2, &Pen::fill(*color), true)?;
                     }
                 }
+                Some(Style::Band) => {
+                    let pen = band_pen(*color);
+                    b.draw_rect((x0, mid - 5), (x0 + SWATCH, mid + 5), &pen, true)?;
+                }
                 _ => {
                     let width = if style.is_some() { 2 } else { 1 };
                     b.draw_line((x0, mid), (x0 + SWATCH, mid), &Pen::line(*color, width))?;
@@ -415,6 +444,37 @@ mod tests {
             assert!(whole.contains(label), "tick {label}");
         }
         assert!(!whole.contains("\n0.8\n") && !whole.contains("\n1.2\n"));
+    }
+
+    #[test]
+    fn a_band_is_a_translucent_fill_under_the_curves_named_only_when_labelled() {
+        // An envelope band in the curve's colour at 0.18, a grey span at 0.07; a band without a
+        // label is not in the legend, a labelled one has a filled swatch.
+        let mut spec = sine_spec();
+        let outline = vec![(0.0, 0.5), (1.0, 0.5), (1.0, -0.5), (0.0, -0.5)];
+        spec.series.insert(
+            0,
+            Series {
+                label: String::new(),
+                points: outline.clone(),
+                color: 0,
+                style: Style::Band,
+            },
+        );
+        let svg = to_svg(&spec, 640, 360).unwrap();
+        assert_eq!(svg.matches("<polygon").count(), 1, "{svg}");
+        assert!(svg.contains("opacity=\"0.18\" fill=\"#0072B2\""), "{svg}");
+        let legend_fills = |svg: &str| svg.matches("<rect").count();
+        let unlabelled = legend_fills(&svg);
+        spec.series[0].label = "range".into();
+        spec.series[0].color = 6;
+        let svg = to_svg(&spec, 640, 360).unwrap();
+        assert!(svg.contains("opacity=\"0.07\" fill=\"#000000\""), "{svg}");
+        assert!(
+            svg.contains(">\nrange\n<") || svg.contains(">range<"),
+            "named in the legend"
+        );
+        assert_eq!(legend_fills(&svg), unlabelled + 1, "its swatch");
     }
 
     #[test]

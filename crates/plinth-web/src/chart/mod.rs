@@ -50,6 +50,9 @@ pub enum Style {
     Stems,
     /// Vertical bars from zero, 10 px wide (a value per category).
     Bars,
+    /// A translucent fill inside a closed outline (an envelope: the upper curve forward, then
+    /// the lower one back), under the curves; not in the legend when its label is empty.
+    Band,
 }
 
 /// One curve.
@@ -207,7 +210,10 @@ pub fn readout(spec: &ChartSpec, x: f64) -> Option<String> {
     let mut out = format!("{}: {}", spec.x_label, crate::units::format_number(x));
     let mut any = false;
     for s in &spec.series {
-        if matches!(s.style, Style::Dots | Style::Bars | Style::Stems) {
+        if matches!(
+            s.style,
+            Style::Dots | Style::Bars | Style::Stems | Style::Band
+        ) {
             continue;
         }
         let Some(i) = s.points.windows(2).position(|w| {

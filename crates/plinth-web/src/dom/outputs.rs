@@ -59,6 +59,9 @@ pub(super) struct Shown {
     pub(super) problems: super::form::ProblemsShown,
     /// The soil-model comparison shown.
     comparison: Option<views::Comparison>,
+    /// The request whose band over the soil G range the time chart and the resonance picture
+    /// were last drawn for, and whether they had it.
+    band: Option<(u64, bool)>,
     /// The assumption explorer shown.
     explorer: Option<views::Explorer>,
     paper: Option<views::PaperView>,
@@ -771,6 +774,19 @@ pub(super) fn render_sweep(app: &App, shown: &mut Shown) {
     draw_sweep(app, shown);
     draw_speed(app, shown);
     let doc = document();
+    // The band over the soil G range comes from the worker: the charts it shades.
+    // (Only when a band comes or goes: a reply of a case without one redraws nothing more.)
+    let band = Some((app.sweep_job.revision, views::range_envelope(app).is_some()));
+    let had = shown.band.is_some_and(|b| b.1);
+    if shown.band != band && (had || band.is_some_and(|b| b.1)) {
+        shown.band = band;
+        draw_time(app, shown);
+        draw_chart(
+            "chart-resonance",
+            Some(&views::resonance_chart(app)),
+            &mut shown.widths,
+        );
+    }
     // The checks across the soil G range come from the worker: their summary and table.
     let summary = views::checks::summary(app);
     if summary != shown.checks {

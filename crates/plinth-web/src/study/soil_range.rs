@@ -1,13 +1,78 @@
-//! The design checks across the case's soil G range (issue 15's soil uncertainty) as a study for the worker: each check at its worst over the range, computed by the solver, packed for the page and read back.
+//! The case across its soil G range (issue 15's soil uncertainty) as a study for the worker: each design check at its worst over the range, then the band of the motion at the combined C.G. and each natural frequency's span, computed by the solver, packed for the page and read back.
 //!
 //! Over a range the checks cost [`plinth_solver::checks::RANGE_SAMPLES`] more analyses
-//! (docs/theory.md §12.6), beyond an edit's budget on the main thread: the page shows the
-//! current G's checks until this study answers for the case as it is.
+//! (docs/theory.md §12.6), and the band as many again (`plinth_solver::envelope`), beyond an
+//! edit's budget on the main thread: the page shows the current G's checks until this study
+//! answers for the case as it is, and the band once it has.
 
-use crate::packed::Reader;
+use crate::packed::{Packed, Reader};
 use plinth_solver::case::checks::Zone;
 use plinth_solver::checks::{checks_over_range_of, CheckRow, Checks, Criterion};
+use plinth_solver::envelope::{Envelope, EnvelopeRun};
 use serde_json::Value;
+
+/// What the study answers: the checks over the range, and the band once every value is solved.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RangeStudy {
+    /// Each check at its worst over the range, or why they cannot be made (in words).
+    pub checks: Result<Checks, String>,
+    /// The band of the motion and the natural frequencies' spans (`None` until computed).
+    pub envelope: Option<Envelope>,
+}
+
+/// The study being computed: the checks (one step: the solver's 22 analyses), then the band,
+/// one value of G a step.
+pub struct RangeRun {
+    doc: Value,
+    checks: Option<Result<Checks, String>>,
+    band: Option<EnvelopeRun>,
+}
+
+impl RangeRun {
+    /// Start on the case `doc`, its history sampled as the time chart's.
+    pub fn new(doc: &Value) -> RangeRun {
+        RangeRun {
+            doc: doc.clone(),
+            checks: None,
+            band: EnvelopeRun::new(doc, crate::views::TIME_POINTS),
+        }
+    }
+
+    /// Nothing is left to compute.
+    pub fn done(&self) -> bool {
+        self.checks.is_some() && self.band.as_ref().is_none_or(EnvelopeRun::done)
+    }
+
+    /// Parts done, and in all (the checks one, each value of the band one).
+    pub fn progress(&self) -> (usize, usize) {
+        let (done, all) = self.band.as_ref().map_or((0, 0), EnvelopeRun::progress);
+        (usize::from(self.checks.is_some()) + done, 1 + all)
+    }
+
+    /// One step; the answer, packed, after the checks and once the band is complete.
+    pub fn step(&mut self) -> Option<Packed> {
+        if self.checks.is_none() {
+            self.checks = Some(range_checks(&self.doc));
+            return Some(self.pack());
+        }
+        let band = self.band.as_mut()?;
+        band.step();
+        band.done().then(|| self.pack())
+    }
+
+    fn pack(&self) -> Packed {
+        let mut p = Packed::default();
+        let none = Err(String::new());
+        let checks = self.checks.as_ref().unwrap_or(&none);
+        let band = self
+            .band
+            .as_ref()
+            .filter(|b| b.done())
+            .and_then(EnvelopeRun::envelope);
+        pack_into(checks, band, &mut p.numbers, &mut p.texts);
+        p
+    }
+}
 
 /// The case `doc` gives a soil G range to check over (both ends numbers).
 pub fn has_range(doc: &Value) -> bool {
@@ -33,10 +98,72 @@ pub fn range_checks(doc: &Value) -> Result<Checks, String> {
 /// The zones, in the order of their numbers when packed.
 const ZONES: [Zone; 4] = [Zone::A, Zone::B, Zone::C, Zone::D];
 
+/// The study's answer onto the end of `n` and `t`: the checks ([`pack_checks`]), then the band:
+/// −1 for none, else the counts of DOFs, times, modes and values of G, the times, each DOF's
+/// name and its lower and upper values, the spans, the values.
+pub fn pack_into(
+    checks: &Result<Checks, String>,
+    band: Option<&Envelope>,
+    n: &mut Vec<f64>,
+    t: &mut Vec<String>,
+) {
+    pack_checks(checks, n, t);
+    let Some(e) = band else {
+        n.push(-1.0);
+        return;
+    };
+    n.extend(
+        [
+            e.dof_names.len(),
+            e.t_s.len(),
+            e.frequencies_hz.len(),
+            e.shear_modulus_pa.len(),
+        ]
+        .map(|c| c as f64),
+    );
+    n.extend(&e.t_s);
+    for (d, name) in e.dof_names.iter().enumerate() {
+        t.push(name.clone());
+        n.extend(&e.lower[d]);
+        n.extend(&e.upper[d]);
+    }
+    n.extend(e.frequencies_hz.iter().flatten());
+    n.extend(&e.shear_modulus_pa);
+}
+
+/// The study's answer back from what [`pack_into`] wrote (`u` notes lists of another shape).
+pub fn unpack_from(u: &mut Reader) -> RangeStudy {
+    let checks = unpack_checks(u);
+    let envelope = u.count().map(|dofs| {
+        let (times, modes, values) = (
+            u.count().unwrap_or(0),
+            u.count().unwrap_or(0),
+            u.count().unwrap_or(0),
+        );
+        let mut list = |k: usize| -> Vec<f64> { (0..k).map(|_| u.number()).collect() };
+        let t_s = list(times);
+        let (mut names, mut lower, mut upper) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..dofs {
+            names.push(u.text());
+            lower.push((0..times).map(|_| u.number()).collect());
+            upper.push((0..times).map(|_| u.number()).collect());
+        }
+        Envelope {
+            dof_names: names,
+            t_s,
+            lower,
+            upper,
+            frequencies_hz: (0..modes).map(|_| [u.number(), u.number()]).collect(),
+            shear_modulus_pa: (0..values).map(|_| u.number()).collect(),
+        }
+    });
+    RangeStudy { checks, envelope }
+}
+
 /// `checks` onto the end of `n` and `t`: the range, the governing row, the count of rows and of
 /// what was not checked; per row its criterion, value, limit, zone and G, and its subject; then
 /// what was not checked. Why there are none: −1 and the reason.
-pub fn pack_into(checks: &Result<Checks, String>, n: &mut Vec<f64>, t: &mut Vec<String>) {
+fn pack_checks(checks: &Result<Checks, String>, n: &mut Vec<f64>, t: &mut Vec<String>) {
     let c = match checks {
         Ok(c) => c,
         Err(why) => {
@@ -64,8 +191,8 @@ pub fn pack_into(checks: &Result<Checks, String>, n: &mut Vec<f64>, t: &mut Vec<
     t.extend(c.not_checked.iter().cloned());
 }
 
-/// The checks back from what [`pack_into`] wrote (`u` notes lists of another shape).
-pub fn unpack_from(u: &mut Reader) -> Result<Checks, String> {
+/// The checks back from what [`pack_checks`] wrote (`u` notes lists of another shape).
+fn unpack_checks(u: &mut Reader) -> Result<Checks, String> {
     let Some(rows) = u.count() else {
         return Err(u.text());
     };
@@ -102,7 +229,7 @@ mod tests {
 
     fn packed(c: &Result<Checks, String>) -> Packed {
         let mut p = Packed::default();
-        pack_into(c, &mut p.numbers, &mut p.texts);
+        pack_checks(c, &mut p.numbers, &mut p.texts);
         p
     }
 
@@ -131,7 +258,7 @@ mod tests {
             c.criteria.iter().any(|r| r.zone.is_some()),
             "a severity row"
         );
-        let back = unpack_from(&mut Reader::new(packed(&checks))).expect("read back");
+        let back = unpack_checks(&mut Reader::new(packed(&checks))).expect("read back");
         // Every field people see (a row's place among its case's rows is the solver's own).
         let seen = |c: &Checks| {
             let rows: Vec<_> = (c.criteria.iter())
@@ -157,11 +284,43 @@ mod tests {
         };
         assert_eq!(seen(&back), seen(c));
         let why: Result<Checks, String> = Err("the case is not valid".into());
-        assert_eq!(unpack_from(&mut Reader::new(packed(&why))), why);
+        assert_eq!(unpack_checks(&mut Reader::new(packed(&why))), why);
         doc["checks"]
             .as_object_mut()
             .unwrap()
             .remove("shear_modulus_to");
         assert!(!has_range(&doc));
+    }
+
+    #[test]
+    fn the_study_answers_the_checks_then_the_band_and_comes_back_as_packed() {
+        let mut doc: Value =
+            serde_json::from_str(plinth_solver::presets::get("paper-block-1.5m").unwrap()).unwrap();
+        doc["checks"] = serde_json::json!({"shear_modulus_from": 0.75, "shear_modulus_to": 1.25});
+        let mut run = RangeRun::new(&doc);
+        let mut answers = Vec::new();
+        while !run.done() {
+            answers.extend(run.step());
+        }
+        assert_eq!(answers.len(), 2, "the checks, then the band");
+        assert_eq!(run.progress(), (23, 23));
+        let read = |p: &Packed| {
+            let mut u = Reader::new(p.clone());
+            let study = unpack_from(&mut u);
+            u.finish(study).expect("read whole")
+        };
+        let first = read(&answers[0]);
+        assert!(first.checks.is_ok() && first.envelope.is_none());
+        let last = read(&answers[1]);
+        let e = last.envelope.expect("the band");
+        let mut direct = EnvelopeRun::new(&doc, crate::views::TIME_POINTS).unwrap();
+        while !direct.done() {
+            direct.step();
+        }
+        assert_eq!(
+            Some(&e),
+            direct.envelope(),
+            "the solver's band, read back whole"
+        );
     }
 }

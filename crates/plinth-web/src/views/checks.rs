@@ -16,7 +16,7 @@ fn shown_checks(app: &App) -> Option<(&Checks, Option<String>)> {
         return Some((current, None));
     }
     let (range, fresh) = match app.study(StudyKey::SoilRange) {
-        Some((Study::SoilRange(range), fresh)) => (Some(range), fresh),
+        Some((Study::SoilRange(range), fresh)) => (Some(&range.checks), fresh),
         _ => (None, false),
     };
     let (unit, factor) = Quantity::Modulus.unit(app.units);

@@ -14,6 +14,7 @@ pub mod sections;
 pub mod slider;
 #[cfg(test)]
 mod tests;
+mod time;
 
 pub use compare::{compared_dof, soil_comparison, Comparison};
 pub use explore::{explorer, Explorer};
@@ -21,6 +22,8 @@ pub use export::results_csv;
 pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 pub use paper::{caption as figure_caption, paper_view, PaperView};
+pub use time::{range_envelope, time_chart, time_cursor};
+use time::{shown_history, shown_state};
 
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
@@ -29,7 +32,6 @@ use plinth_solver::case::law::LawSpec;
 use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;
 use plinth_solver::progressive::Stage;
-use plinth_solver::steady_state::SteadyState;
 use plinth_solver::warning::Warning;
 use serde_json::Value;
 
@@ -92,126 +94,6 @@ pub fn series_names(app: &App) -> Vec<String> {
             .unwrap_or_default(),
         None => results.analysis.steady_state.dof_names.clone(),
     }
-}
-
-/// The steady state shown in the time chart: the C.G. DOFs, or the selected point's (seed Eq. 1,
-/// mapped from the DOFs on demand).
-#[inline(never)]
-fn shown_state(app: &App) -> Option<(String, std::borrow::Cow<'_, SteadyState>)> {
-    let results = app.results.as_ref()?;
-    if let Some(name) = &app.view.point {
-        if let Some(p) = results.points.iter().find(|p| &p.name == name) {
-            if let Ok(state) = results
-                .analysis
-                .steady_state
-                .map(&p.map, point_rows(p.map.nrows()))
-            {
-                return Some((format!("at {}", p.name), std::borrow::Cow::Owned(state)));
-            }
-        }
-    }
-    let at = if results.analysis.system.n_dof() == 6 {
-        "at the combined C.G."
-    } else {
-        ""
-    };
-    Some((
-        at.to_string(),
-        std::borrow::Cow::Borrowed(&results.analysis.steady_state),
-    ))
-}
-
-/// The time history of what is shown: the analysis' own samples for the DOFs.
-#[inline(never)]
-fn shown_history(app: &App, state: &SteadyState) -> plinth_solver::steady_state::TimeHistory {
-    match (
-        &app.view.point,
-        app.results
-            .as_ref()
-            .and_then(|r| r.analysis.time_history.as_ref()),
-    ) {
-        (None, Some(h)) if h.t_s.len() == TIME_POINTS => h.clone(),
-        _ => state.time_history(TIME_POINTS),
-    }
-}
-
-/// Response against time over the common period (seed Fig. 3 style).
-pub fn time_chart(app: &App) -> ChartSpec {
-    let Some((at, state)) = shown_state(app) else {
-        return ChartSpec::new("Response vs time", "t (s)", "response");
-    };
-    let history = shown_history(app, &state);
-    let shown: Vec<String> = history
-        .dof_names
-        .iter()
-        .filter(|d| !app.view.hidden.contains(d))
-        .cloned()
-        .collect();
-    let mut spec = ChartSpec::new(
-        format!(
-            "Steady-state response{}{at} over one period ({} s)",
-            if at.is_empty() { "" } else { " " },
-            format_number(state.period.period_s)
-        ),
-        "t (s)",
-        axis_label(&shown),
-    );
-    for (i, name) in history.dof_names.iter().enumerate() {
-        if app.view.hidden.contains(name) {
-            continue;
-        }
-        let (scale, _) = response_scale(name);
-        let mut points: Vec<(f64, f64)> = history
-            .t_s
-            .iter()
-            .zip(&history.values[i])
-            .map(|(&t, &v)| (t, v * scale))
-            .collect();
-        // Close the period so the curve spans [0, T].
-        if let Some(&(_, v0)) = points.first() {
-            points.push((state.period.period_s, v0));
-        }
-        spec.series.push(Series {
-            label: dof_label(name),
-            points,
-            color: i,
-            style: Style::Line,
-        });
-    }
-    mark_zero_series(&mut spec);
-    spec.markers.push(time_cursor(app));
-    if let (None, Some(Ok(v))) = (&app.view.point, app.cross_check.as_ref().map(|c| &c.result)) {
-        for (i, name) in v.integrated.dof_names.iter().enumerate() {
-            let zero = spec
-                .series
-                .iter()
-                .any(|s| s.label.starts_with(&dof_label(name)) && s.points.is_empty());
-            if app.view.hidden.contains(name) || zero {
-                continue;
-            }
-            let (scale, _) = response_scale(name);
-            spec.series.push(Series {
-                label: format!("{}: time integration", dof_symbol(name).0),
-                points: v
-                    .integrated
-                    .t_s
-                    .iter()
-                    .zip(&v.integrated.values[i])
-                    .map(|(&t, &x)| (t, x * scale))
-                    .collect(),
-                color: i,
-                style: Style::Dots,
-            });
-        }
-    }
-    spec.stale = app.stale;
-    spec
-}
-
-/// The time chart's cursor: the 3-D view's time (one `t` for both), and its label.
-pub fn time_cursor(app: &App) -> (f64, String) {
-    let t = app.view.motion.t_s;
-    (t, format!("t = {} s", format_number(t)))
 }
 
 /// The time-integration cross-check: differences and both run times (the seed's comparison).
@@ -312,6 +194,30 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     });
     mark_current_g(app, &mut spec);
     mark_zero_series(&mut spec);
+    // The soil G range the checks give, shaded under the curves.
+    let c = &app.doc["checks"];
+    let from_to = (
+        c["shear_modulus_from"].as_f64(),
+        c["shear_modulus_to"].as_f64(),
+    );
+    if let (Some(g), (Some(a), Some(b))) = (app.shear_modulus_pa(), from_to) {
+        let top = spec
+            .series
+            .iter()
+            .flat_map(|s| &s.points)
+            .map(|p| p.1)
+            .fold(0.0, f64::max);
+        let (a, b) = (a * g / factor, b * g / factor);
+        spec.series.insert(
+            0,
+            Series {
+                label: "soil G range of the design checks".into(),
+                points: vec![(a, 0.0), (b, 0.0), (b, top), (a, top)],
+                color: 6,
+                style: Style::Band,
+            },
+        );
+    }
     Some(spec)
 }
 
@@ -439,6 +345,28 @@ pub fn resonance_chart(app: &App) -> ChartSpec {
                 ),
             ));
         }
+    }
+    // Over a soil G range: each natural frequency's span, shaded up to the tallest stem.
+    if let Some(e) = range_envelope(app) {
+        let top = spec.series[0]
+            .points
+            .iter()
+            .map(|p| p.1)
+            .fold(0.0, f64::max);
+        let mut spans: Vec<Series> = e
+            .frequencies_hz
+            .iter()
+            .map(|&[a, b]| Series {
+                label: String::new(),
+                points: vec![(a, 0.0), (b, 0.0), (b, top), (a, top)],
+                color: 6,
+                style: Style::Band,
+            })
+            .collect();
+        if let Some(s) = spans.first_mut() {
+            s.label = "natural frequencies over the soil G range".into();
+        }
+        spec.series.splice(0..0, spans);
     }
     spec.stale = app.stale;
     spec

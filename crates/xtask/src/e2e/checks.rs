@@ -1,6 +1,6 @@
 //! Issue 15: the design checks on the page (a limit edited in the form changes the summary and its margin, a failing check is said to fail in words) and its print view.
 
-use super::driver::{choose, no_error_banner, open_fresh, text_of, Driver};
+use super::driver::{canvas, choose, no_error_banner, open_fresh, text_of, Driver};
 use super::Scenario;
 use serde_json::json;
 use std::time::{Duration, Instant};
@@ -12,7 +12,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         edit_a_limit,
     ),
     (
-        "checks: a soil G range typed in the form is checked on the worker, each check at its worst and the G where it is",
+        "checks: a soil G range typed in the form is checked on the worker, each check at its worst and the G where it is; the time chart and the resonance picture get their bands",
         soil_range,
     ),
     (
@@ -130,6 +130,11 @@ fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;
     choose(driver, "preset", "blank-block")?;
     summary_after(driver, "")?;
+    // The range changes no curve of the case itself: its charts change by the bands alone.
+    let before = [
+        canvas(driver, "#chart-time")?,
+        canvas(driver, "#chart-resonance")?,
+    ];
     driver.retype("#field-checks-shear_modulus_from", "0.5")?;
     driver.retype("#field-checks-shear_modulus_to", "1.5")?;
     // The blank block's G is 50 MPa: the range 25 to 75 MPa, checked at 22 values.
@@ -144,6 +149,28 @@ fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
     let table = table.as_str().unwrap_or("");
     if !table.contains("worst at") || !table.contains("G = ") {
         return Err(format!("over the range the checks' table reads '{table}'"));
+    }
+    // The band of the motion (the time chart) and the frequencies' spans (the resonance
+    // picture), once the worker has solved the range's 22 values of G.
+    let deadline = Instant::now() + Duration::from_secs(20);
+    loop {
+        let now = [
+            canvas(driver, "#chart-time")?,
+            canvas(driver, "#chart-resonance")?,
+        ];
+        if now
+            .iter()
+            .zip(&before)
+            .all(|(n, b)| n.1 != b.1 && n.0 > b.0)
+        {
+            break;
+        }
+        if Instant::now() > deadline {
+            return Err(format!(
+                "no band drawn over the range: {before:?} then {now:?}"
+            ));
+        }
+        std::thread::sleep(Duration::from_millis(100));
     }
     // The range removed: the case's own G again, nothing said of a range.
     // As a user erases a field: select its text (Ctrl+A), then Backspace.

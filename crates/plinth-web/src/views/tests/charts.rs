@@ -557,3 +557,80 @@ fn the_soil_model_comparison_chart_is_each_models_g_sweep_of_one_dof() {
     update(&mut app, Msg::CompareDof(None));
     assert_eq!(compared_dof(&app), dof);
 }
+
+/// Over a soil G range (issue 15's envelope bands): once the worker's band is of the case as it
+/// is, the time chart has under each moving DOF's curve its band (the solver's envelope, closed
+/// over the period as the curves are), the resonance picture each natural frequency's span, and
+/// the G sweep the range itself shaded; none without a range, or before the band comes.
+#[test]
+fn a_soil_g_range_shades_the_band_of_the_motion_the_frequencies_spans_and_the_range() {
+    let mut app = App::new("paper-block-1.5m");
+    crate::state::complete_sweep(&mut app);
+    let bands = |spec: &ChartSpec| {
+        spec.series
+            .iter()
+            .filter(|s| s.style == Style::Band)
+            .count()
+    };
+    assert_eq!(bands(&time_chart(&app)), 0);
+    assert_eq!(bands(&resonance_chart(&app)), 0);
+    assert_eq!(bands(&sweep_chart(&app).unwrap()), 0);
+    app.doc["checks"] = serde_json::json!({"shear_modulus_from": 0.5, "shear_modulus_to": 1.5});
+    crate::state::solve(&mut app, false);
+    assert_eq!(bands(&time_chart(&app)), 0, "not before the worker's band");
+    crate::state::complete_sweep(&mut app);
+    let e = range_envelope(&app).expect("the band").clone();
+    let g = app.shear_modulus_pa().unwrap();
+    let spec = time_chart(&app);
+    let lines: Vec<&Series> = spec
+        .series
+        .iter()
+        .filter(|s| s.style == Style::Line && !s.points.is_empty())
+        .collect();
+    assert_eq!(bands(&spec), lines.len(), "a band per moving DOF");
+    for (band, line) in spec.series.iter().zip(&lines) {
+        assert_eq!(band.style, Style::Band, "the bands first, under the curves");
+        assert_eq!(band.color, line.color);
+        let d = e
+            .dof_names
+            .iter()
+            .position(|n| dof_label(n) == line.label)
+            .unwrap();
+        let scale = response_scale(&e.dof_names[d]).0;
+        let n = e.t_s.len();
+        assert_eq!(band.points.len(), 2 * (n + 1));
+        assert_eq!(band.points[0], (0.0, e.upper[d][0] * scale));
+        assert_eq!(
+            band.points[n].1,
+            e.upper[d][0] * scale,
+            "closed at the period"
+        );
+        assert_eq!(band.points[n + 1].1, e.lower[d][0] * scale);
+        assert_eq!(band.points[2 * n + 1], (0.0, e.lower[d][0] * scale));
+    }
+    let r = resonance_chart(&app);
+    assert_eq!(bands(&r), e.frequencies_hz.len());
+    let spans: Vec<(f64, f64)> = r
+        .series
+        .iter()
+        .filter(|s| s.style == Style::Band)
+        .map(|s| (s.points[0].0, s.points[1].0))
+        .collect();
+    for (span, [a, b]) in spans.iter().zip(&e.frequencies_hz) {
+        assert_eq!(*span, (*a, *b));
+    }
+    let s = sweep_chart(&app).unwrap();
+    let band = s.series.iter().find(|s| s.style == Style::Band).unwrap();
+    assert_close(
+        "range from (MPa)",
+        band.points[0].0,
+        0.5 * g / 1e6,
+        Tol::rel(1e-12),
+    );
+    assert_close(
+        "range to (MPa)",
+        band.points[1].0,
+        1.5 * g / 1e6,
+        Tol::rel(1e-12),
+    );
+}

@@ -1,0 +1,221 @@
+//! The motion across the soil G range a case's checks give (issue 15's soil uncertainty; docs/theory.md §12.7): at each value of the range the steady state at the combined C.G. over the common period, the band between the least and the largest value of each DOF at each time, and each natural frequency's span; computed one value of G a step.
+//!
+//! The values are the design checks' ([`crate::checks::range_values`]: the two ends and 20
+//! between), so the band and the checks over the range speak of the same cases. The loads do
+//! not depend on G, so every value's history is sampled at the same times and the band is taken
+//! time by time. Between two sampled values of G the motion can leave the band (near a
+//! resonance crossed between them); docs/theory.md §12.6 bounds how far the sampling misses.
+
+use crate::analysis::{analyze_assembled, AnalysisOptions};
+use crate::assemble::assembled_from_value;
+use crate::case::path;
+use crate::sweep::SHEAR_MODULUS_PATH;
+use serde_json::Value;
+
+/// The band of the motion over the G range.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Envelope {
+    /// The values of G (Pa) whose motion is in the band (those where the case could be solved).
+    pub shear_modulus_pa: Vec<f64>,
+    /// The DOFs, one band each.
+    pub dof_names: Vec<String>,
+    /// Sample times over the common period (s), as [`crate::steady_state::TimeHistory::t_s`].
+    pub t_s: Vec<f64>,
+    /// `lower[d][j]`: the least value of DOF `d` at `t_s[j]` over the values (m or rad).
+    pub lower: Vec<Vec<f64>>,
+    /// `upper[d][j]`: the largest.
+    pub upper: Vec<Vec<f64>>,
+    /// Each undamped natural frequency's least and largest value over the values (Hz), lowest
+    /// mode first; as many as every value has.
+    pub frequencies_hz: Vec<[f64; 2]>,
+}
+
+/// The band computed one value of G a step.
+pub struct EnvelopeRun {
+    doc: Value,
+    values: Vec<f64>,
+    next: usize,
+    points: usize,
+    envelope: Option<Envelope>,
+}
+
+impl EnvelopeRun {
+    /// The band of the case `doc` over the G range its checks give, its history sampled at
+    /// `points` times a period; `None` when it gives none or has no soil G.
+    pub fn new(doc: &Value, points: usize) -> Option<EnvelopeRun> {
+        let g0 = path::get(doc, SHEAR_MODULUS_PATH)?.as_f64()?;
+        let c = &doc["checks"];
+        let range = (
+            c["shear_modulus_from"].as_f64()?,
+            c["shear_modulus_to"].as_f64()?,
+        );
+        Some(EnvelopeRun {
+            doc: doc.clone(),
+            values: crate::checks::range_values(g0, range),
+            next: 0,
+            points,
+            envelope: None,
+        })
+    }
+
+    /// Every value of G is solved.
+    pub fn done(&self) -> bool {
+        self.next >= self.values.len()
+    }
+
+    /// Values solved, and in all.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.next, self.values.len())
+    }
+
+    /// Solve the next value of G and widen the band by it (a value at which the case cannot be
+    /// solved is left out).
+    pub fn step(&mut self) {
+        let Some(&g) = self.values.get(self.next) else {
+            return;
+        };
+        self.next += 1;
+        let mut doc = self.doc.clone();
+        path::set(&mut doc, SHEAR_MODULUS_PATH, g.into());
+        let mut options = AnalysisOptions::sweep_dofs_only();
+        (options.eigen, options.amplitudes) = (true, false);
+        options.time_history_points = Some(self.points);
+        let Some(a) = assembled_from_value(&doc)
+            .ok()
+            .and_then(|c| analyze_assembled(&c.assembled, &options).ok())
+        else {
+            return;
+        };
+        let (Some(h), freqs) = (a.time_history, a.modes.unwrap_or_default()) else {
+            return;
+        };
+        let freqs: Vec<f64> = freqs.iter().map(|m| m.freq_hz).collect();
+        match &mut self.envelope {
+            None => {
+                self.envelope = Some(Envelope {
+                    shear_modulus_pa: vec![g],
+                    dof_names: h.dof_names,
+                    t_s: h.t_s,
+                    lower: h.values.clone(),
+                    upper: h.values,
+                    frequencies_hz: freqs.iter().map(|f| [*f, *f]).collect(),
+                });
+            }
+            Some(e) => {
+                e.shear_modulus_pa.push(g);
+                for (d, values) in h.values.iter().enumerate() {
+                    for (j, v) in values.iter().enumerate() {
+                        e.lower[d][j] = e.lower[d][j].min(*v);
+                        e.upper[d][j] = e.upper[d][j].max(*v);
+                    }
+                }
+                e.frequencies_hz.truncate(freqs.len());
+                for (span, f) in e.frequencies_hz.iter_mut().zip(&freqs) {
+                    *span = [span[0].min(*f), span[1].max(*f)];
+                }
+            }
+        }
+    }
+
+    /// The band of the values solved so far (`None` before any).
+    pub fn envelope(&self) -> Option<&Envelope> {
+        self.envelope.as_ref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tolerance::{assert_close, Tol};
+
+    fn engine_block(from: f64, to: f64) -> Value {
+        let mut doc: Value =
+            serde_json::from_str(crate::presets::get("paper-block-1.5m").unwrap()).unwrap();
+        doc["checks"] = serde_json::json!({"shear_modulus_from": from, "shear_modulus_to": to});
+        doc
+    }
+
+    #[test]
+    fn the_band_holds_every_sampled_history_and_touches_each_at_its_extremes() {
+        // The seed's engine block over 0.5× to 1.5× of its G: every value's own history (the
+        // case solved at that G, as the page solves its current point) lies in the band at every
+        // time, and each bound is some value's history there (to round-off).
+        let doc = engine_block(0.5, 1.5);
+        let mut run = EnvelopeRun::new(&doc, 256).unwrap();
+        while !run.done() {
+            run.step();
+        }
+        let e = run.envelope().unwrap();
+        assert_eq!(e.shear_modulus_pa.len(), crate::checks::RANGE_SAMPLES);
+        let mut touched = vec![vec![(false, false); e.t_s.len()]; e.dof_names.len()];
+        for g in &e.shear_modulus_pa {
+            let mut at = doc.clone();
+            at["soil"]["shear_modulus"] = (*g).into();
+            let mut options = AnalysisOptions::full();
+            options.time_history_points = Some(256);
+            let c = assembled_from_value(&at).unwrap();
+            let h = analyze_assembled(&c.assembled, &options)
+                .unwrap()
+                .time_history
+                .unwrap();
+            assert_eq!(h.t_s, e.t_s);
+            for (d, values) in h.values.iter().enumerate() {
+                let scale = e.upper[d]
+                    .iter()
+                    .chain(&e.lower[d])
+                    .fold(0.0f64, |m, v| m.max(v.abs()));
+                let tol = 1e-12 * scale.max(f64::MIN_POSITIVE);
+                for (j, v) in values.iter().enumerate() {
+                    assert!(
+                        e.lower[d][j] - tol <= *v && *v <= e.upper[d][j] + tol,
+                        "{} at {j}",
+                        e.dof_names[d]
+                    );
+                    touched[d][j].0 |= (v - e.lower[d][j]).abs() <= tol;
+                    touched[d][j].1 |= (v - e.upper[d][j]).abs() <= tol;
+                }
+            }
+        }
+        assert!(
+            touched.iter().flatten().all(|(lo, hi)| *lo && *hi),
+            "each bound is a sample"
+        );
+    }
+
+    #[test]
+    fn on_richart_lysmer_soil_each_natural_frequency_spans_the_square_root_of_the_range() {
+        // K ∝ G, M fixed (seed Table A1.1): every ω ∝ √G, so each mode's span over 0.5× to 1.5×
+        // is f(G₀)·[√0.5, √1.5] exactly.
+        let doc = engine_block(0.5, 1.5);
+        let mut run = EnvelopeRun::new(&doc, 64).unwrap();
+        while !run.done() {
+            run.step();
+        }
+        let e = run.envelope().unwrap();
+        let c = assembled_from_value(&doc).unwrap();
+        let own = analyze_assembled(&c.assembled, &AnalysisOptions::full()).unwrap();
+        let modes = own.modes.unwrap();
+        assert_eq!(e.frequencies_hz.len(), modes.len());
+        for (span, m) in e.frequencies_hz.iter().zip(&modes) {
+            assert_close(
+                "lowest f (Hz)",
+                span[0],
+                m.freq_hz * 0.5f64.sqrt(),
+                Tol::rel(1e-9),
+            );
+            assert_close(
+                "highest f (Hz)",
+                span[1],
+                m.freq_hz * 1.5f64.sqrt(),
+                Tol::rel(1e-9),
+            );
+        }
+    }
+
+    #[test]
+    fn no_range_no_band() {
+        let mut doc = engine_block(0.5, 1.5);
+        doc["checks"] = serde_json::json!({});
+        assert!(EnvelopeRun::new(&doc, 64).is_none());
+    }
+}
