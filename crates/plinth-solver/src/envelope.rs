@@ -128,6 +128,15 @@ mod tests {
     use super::*;
     use crate::tolerance::{assert_close, Tol};
 
+    /// The band of `doc` over its range, every value solved.
+    fn band(doc: &Value, points: usize) -> Envelope {
+        let mut run = EnvelopeRun::new(doc, points).unwrap();
+        while !run.done() {
+            run.step();
+        }
+        run.envelope().unwrap().clone()
+    }
+
     fn engine_block(from: f64, to: f64) -> Value {
         let mut doc: Value =
             serde_json::from_str(crate::presets::get("paper-block-1.5m").unwrap()).unwrap();
@@ -141,11 +150,7 @@ mod tests {
         // case solved at that G, as the page solves its current point) lies in the band at every
         // time, and each bound is some value's history there (to round-off).
         let doc = engine_block(0.5, 1.5);
-        let mut run = EnvelopeRun::new(&doc, 256).unwrap();
-        while !run.done() {
-            run.step();
-        }
-        let e = run.envelope().unwrap();
+        let e = band(&doc, 256);
         assert_eq!(e.shear_modulus_pa.len(), crate::checks::RANGE_SAMPLES);
         let mut touched = vec![vec![(false, false); e.t_s.len()]; e.dof_names.len()];
         for g in &e.shear_modulus_pa {
@@ -187,11 +192,7 @@ mod tests {
         // K ∝ G, M fixed (seed Table A1.1): every ω ∝ √G, so each mode's span over 0.5× to 1.5×
         // is f(G₀)·[√0.5, √1.5] exactly.
         let doc = engine_block(0.5, 1.5);
-        let mut run = EnvelopeRun::new(&doc, 64).unwrap();
-        while !run.done() {
-            run.step();
-        }
-        let e = run.envelope().unwrap();
+        let e = band(&doc, 64);
         let c = assembled_from_value(&doc).unwrap();
         let own = analyze_assembled(&c.assembled, &AnalysisOptions::full()).unwrap();
         let modes = own.modes.unwrap();

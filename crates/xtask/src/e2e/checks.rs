@@ -1,6 +1,8 @@
 //! Issue 15: the design checks on the page (a limit edited in the form changes the summary and its margin, a failing check is said to fail in words) and its print view.
 
-use super::driver::{canvas, choose, no_error_banner, open_fresh, text_of, Driver};
+use super::driver::{
+    canvas, choose, no_error_banner, open_fresh, text_of, wait_for, wait_within, Driver,
+};
 use super::Scenario;
 use serde_json::json;
 use std::time::{Duration, Instant};
@@ -113,17 +115,22 @@ pub(super) fn summary_after(driver: &Driver, before: &str) -> Result<String, Str
 
 /// The checks' summary once it holds `words`, or an error after 20 s.
 fn summary_with(driver: &Driver, words: &str) -> Result<String, String> {
-    let deadline = Instant::now() + Duration::from_secs(20);
-    loop {
-        let now = text_of(driver, "#checks")?;
-        if now.contains(words) {
-            return Ok(now);
-        }
-        if Instant::now() > deadline {
-            return Err(format!("the checks' summary never said '{words}': '{now}'"));
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let mut now = String::new();
+    let what = format!("the checks' summary does not say '{words}'");
+    wait_within(20, &what, || {
+        now = text_of(driver, "#checks")?;
+        Ok(now.contains(words))
+    })?;
+    Ok(now)
+}
+
+/// The text of the design checks' table ("" when there is none).
+fn checks_table(driver: &Driver) -> Result<String, String> {
+    let table = driver.exec(
+        "return [...document.querySelectorAll('#tables table')].map(t => t.textContent).find(t => t.includes('Design checks (')) || ''",
+        json!([]),
+    )?;
+    Ok(table.as_str().unwrap_or("").to_string())
 }
 
 fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
@@ -142,36 +149,22 @@ fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
     if !summary.contains("25 to 75 MPa") || !summary.contains(", at G = ") {
         return Err(format!("over the range the checks read '{summary}'"));
     }
-    let table = driver.exec(
-        "return [...document.querySelectorAll('#tables table')].map(t => t.textContent).find(t => t.includes('Design checks (')) || ''",
-        json!([]),
-    )?;
-    let table = table.as_str().unwrap_or("");
+    let table = checks_table(driver)?;
     if !table.contains("worst at") || !table.contains("G = ") {
         return Err(format!("over the range the checks' table reads '{table}'"));
     }
     // The band of the motion (the time chart) and the frequencies' spans (the resonance
     // picture), once the worker has solved the range's 22 values of G.
-    let deadline = Instant::now() + Duration::from_secs(20);
-    loop {
+    wait_within(20, "no band drawn over the range", || {
         let now = [
             canvas(driver, "#chart-time")?,
             canvas(driver, "#chart-resonance")?,
         ];
-        if now
+        Ok(now
             .iter()
             .zip(&before)
-            .all(|(n, b)| n.1 != b.1 && n.0 > b.0)
-        {
-            break;
-        }
-        if Instant::now() > deadline {
-            return Err(format!(
-                "no band drawn over the range: {before:?} then {now:?}"
-            ));
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    }
+            .all(|(n, b)| n.1 != b.1 && n.0 > b.0))
+    })?;
     // The range removed: the case's own G again, nothing said of a range.
     // As a user erases a field: select its text (Ctrl+A), then Backspace.
     for css in [
@@ -181,16 +174,9 @@ fn soil_range(driver: &Driver, url: &str) -> Result<(), String> {
         let e = driver.find(css)?;
         driver.send_keys(&e, "\u{E009}a\u{E000}\u{E003}")?;
     }
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while text_of(driver, "#checks")?.contains("soil G range") {
-        if Instant::now() > deadline {
-            return Err(format!(
-                "the range removed, the checks still speak of it: '{}'",
-                text_of(driver, "#checks")?
-            ));
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    wait_for("the range removed, the checks still speak of it", || {
+        Ok(!text_of(driver, "#checks")?.contains("soil G range"))
+    })?;
     no_error_banner(driver)
 }
 
@@ -228,11 +214,7 @@ fn edit_a_limit(driver: &Driver, url: &str) -> Result<(), String> {
             "with a 1 mm limit the displacement still fails: '{passing}'"
         ));
     }
-    let table = driver.exec(
-        "return [...document.querySelectorAll('#tables table')].map(t => t.textContent).find(t => t.includes('Design checks (')) || ''",
-        json!([]),
-    )?;
-    let table = table.as_str().unwrap_or("");
+    let table = checks_table(driver)?;
     if !table.contains("displacement") || !table.contains("passes") {
         return Err(format!("the checks' table reads '{table}'"));
     }

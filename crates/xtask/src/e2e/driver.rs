@@ -96,12 +96,22 @@ pub(crate) fn wait_ready(driver: &Driver) -> Result<(), String> {
 /// Wait until `done` holds, or fail with `what` after 10 s.
 pub(crate) fn wait_for(
     what: &str,
+    done: impl FnMut() -> Result<bool, String>,
+) -> Result<(), String> {
+    wait_within(10, what, done)
+}
+
+/// Wait until `done` holds, or fail with `what` after `seconds` (longer for work on the worker
+/// thread, which a loaded machine slows).
+pub(crate) fn wait_within(
+    seconds: u64,
+    what: &str,
     mut done: impl FnMut() -> Result<bool, String>,
 ) -> Result<(), String> {
-    let deadline = Instant::now() + Duration::from_secs(10);
+    let deadline = Instant::now() + Duration::from_secs(seconds);
     while !done()? {
         if Instant::now() > deadline {
-            return Err(format!("after 10 s, {what}"));
+            return Err(format!("after {seconds} s, {what}"));
         }
         std::thread::sleep(Duration::from_millis(50));
     }

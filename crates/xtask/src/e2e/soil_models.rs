@@ -1,6 +1,8 @@
 //! Issue 14: the soil model under the block, switched on the page: the schema's select, every chart that depends on the soil redrawn, no error; the comparison of the four models and its buttons.
 
-use super::driver::{canvas, choose, no_error_banner, open_fresh, table_rows, value_of, Driver};
+use super::driver::{
+    canvas, choose, no_error_banner, open_fresh, table_rows, value_of, wait_within, Driver,
+};
 use super::Scenario;
 use serde_json::json;
 use std::time::{Duration, Instant};
@@ -214,21 +216,17 @@ fn compare_chart_when(
     what: &str,
     done: impl Fn((u64, u64)) -> bool,
 ) -> Result<(u64, u64), String> {
-    let deadline = Instant::now() + Duration::from_secs(30);
-    loop {
+    let mut now = (0, 0);
+    let what = format!("the soil models' G sweep chart: {what}");
+    wait_within(30, &what, || {
         let shown = driver.exec(
             "const f = document.getElementById('chart-compare-figure'); return !!f && !f.hidden;",
             json!([]),
         )?;
-        let now = canvas(driver, "#chart-compare")?;
-        if shown == json!(true) && now.0 > 1000 && done(now) {
-            return Ok(now);
-        }
-        if Instant::now() > deadline {
-            return Err(format!("the soil models' G sweep chart: {what} ({now:?})"));
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    }
+        now = canvas(driver, "#chart-compare")?;
+        Ok(shown == json!(true) && now.0 > 1000 && done(now))
+    })?;
+    Ok(now)
 }
 
 /// The charts the soil changes: the response in time, the G sweep, the resonance picture.
