@@ -430,8 +430,6 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
 }
 
-/// A list of lines (stability, warnings and problems; the checks' summary), rebuilt only when its
-/// text changed.
 /// The result tables, each cell's text written only where it changed (`render_tables`).
 fn render_result_tables(
     doc: &Document,
@@ -451,6 +449,8 @@ fn render_result_tables(
     }
 }
 
+/// A list of lines (stability, warnings and problems; the checks' summary), rebuilt only when its
+/// text changed.
 fn render_list(
     doc: &Document,
     id: &str,
@@ -658,8 +658,8 @@ fn render_comparison(
     if *shown == c {
         return;
     }
-    // The chart alone when only it changed (the current G's marker, the DOF chosen: its select,
-    // in the chart's caption, changes only by the user).
+    // Its chart (its select, in the chart's caption, changes only by the user); the tables only
+    // when they changed (a G move changes the chart's marker alone).
     let chart = c.as_ref().and_then(|c| c.chart.as_ref());
     draw_chart("chart-compare", chart, widths);
     if same_tables(shown.as_ref(), c.as_ref()) {
