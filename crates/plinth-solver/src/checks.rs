@@ -345,6 +345,16 @@ fn govern(c: &mut Checks) {
 /// 20 between them, evenly spaced (docs/theory.md §12.6).
 pub const RANGE_SAMPLES: usize = 22;
 
+/// The soil G range a case document's checks give, as factors `(from, to)` on its G (both ends
+/// numbers; not validated: `ChecksSpec::shear_modulus_range` is the validated one).
+pub fn shear_modulus_range_of(doc: &serde_json::Value) -> Option<(f64, f64)> {
+    let c = &doc["checks"];
+    Some((
+        c["shear_modulus_from"].as_f64()?,
+        c["shear_modulus_to"].as_f64()?,
+    ))
+}
+
 /// The values of G a range of factors `(from, to)` on the case's `g0` is sampled at:
 /// [`RANGE_SAMPLES`] evenly spaced, the ends included (docs/theory.md §12.6).
 pub fn range_values(g0: f64, (from, to): (f64, f64)) -> Vec<f64> {

@@ -44,11 +44,7 @@ impl EnvelopeRun {
     /// `points` times a period; `None` when it gives none or has no soil G.
     pub fn new(doc: &Value, points: usize) -> Option<EnvelopeRun> {
         let g0 = path::get(doc, SHEAR_MODULUS_PATH)?.as_f64()?;
-        let c = &doc["checks"];
-        let range = (
-            c["shear_modulus_from"].as_f64()?,
-            c["shear_modulus_to"].as_f64()?,
-        );
+        let range = crate::checks::shear_modulus_range_of(doc)?;
         Some(EnvelopeRun {
             doc: doc.clone(),
             values: crate::checks::range_values(g0, range),

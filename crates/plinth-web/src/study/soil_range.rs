@@ -76,8 +76,7 @@ impl RangeRun {
 
 /// The case `doc` gives a soil G range to check over (both ends numbers).
 pub fn has_range(doc: &Value) -> bool {
-    let c = &doc["checks"];
-    c["shear_modulus_from"].is_number() && c["shear_modulus_to"].is_number()
+    plinth_solver::checks::shear_modulus_range_of(doc).is_some()
 }
 
 /// The checks of `doc` at its worst over its G range, or why they cannot be made (in words).

@@ -195,12 +195,8 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     mark_current_g(app, &mut spec);
     mark_zero_series(&mut spec);
     // The soil G range the checks give, shaded under the curves.
-    let c = &app.doc["checks"];
-    let from_to = (
-        c["shear_modulus_from"].as_f64(),
-        c["shear_modulus_to"].as_f64(),
-    );
-    if let (Some(g), (Some(a), Some(b))) = (app.shear_modulus_pa(), from_to) {
+    let range = plinth_solver::checks::shear_modulus_range_of(&app.doc);
+    if let (Some(g), Some((a, b))) = (app.shear_modulus_pa(), range) {
         let top = spec
             .series
             .iter()
