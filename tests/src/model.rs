@@ -28,6 +28,7 @@ pub fn load_on(n: usize, dof: usize, name: &str, law: TimeLaw) -> LoadComponent 
     let mut pattern = DVector::zeros(n);
     pattern[dof] = 1.0;
     LoadComponent {
+        machine: None,
         name: name.into(),
         pattern,
         law,

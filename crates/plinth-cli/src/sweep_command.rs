@@ -5,9 +5,10 @@ use crate::flags::MAX_SWEEP_VALUES;
 use plinth_solver::analysis::AnalysisOptions;
 use plinth_solver::case::Case;
 use plinth_solver::number::{exact, short};
-use plinth_solver::speed::{amplitudes_of, default_speeds, machine_of_path};
+use plinth_solver::speed::{amplitudes_of_motions, default_speeds, machine_of_path, machines_of};
 use plinth_solver::sweep::{
-    sweep, sweep_values, PathError, PointFailure, SweepOptions, SweepValue,
+    speed_sweep, sweep, sweep_values, PathError, PointFailure, SpeedSweepPoint, SweepOptions,
+    SweepValue,
 };
 use serde_json::Value;
 use std::fmt::Write as _;
@@ -59,6 +60,10 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
         PathError::Empty | PathError::Malformed(_) => Failure::Usage(format!("--param {e}")),
         other => Failure::Case(format!("error: {other}")),
     };
+    if let (Some(i), Some(numbers)) = (machine, &numbers) {
+        let points = speed_sweep(&base, i, numbers, &options.analysis).map_err(path_error)?;
+        return speed_rows(&case, i, param, points, stderr);
+    }
     // Numbers only: the one sweep as ever; with names, the same sweep at values that are names.
     let points: Vec<(String, String, _)> = match numbers {
         Some(numbers) => sweep(&base, None, param, &numbers, &options)
@@ -75,36 +80,13 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
             })
             .collect(),
     };
-    let mut out = String::from(if machine.is_some() {
-        "speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs\n"
-    } else {
-        "value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n"
-    });
+    let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
     let mut warned = std::collections::BTreeSet::new();
     for (column, x, outcome) in points {
-        let analysis = outcome.map_err(|f| {
-            let m = match f {
-                PointFailure::Invalid(p) => problem_lines(&p),
-                PointFailure::Solve(e) => format!("error: {e}"),
-            };
-            Failure::Case(format!("{m}\n(with {param} = {x})"))
-        })?;
+        let analysis = outcome.map_err(|f| point_failure(f, param, &x))?;
         for w in &analysis.warnings {
             if warned.insert(w.to_string()) {
                 let _ = writeln!(stderr, "warning ({param} = {x}): {w}");
-            }
-        }
-        if machine.is_some() {
-            for a in amplitudes_of(&analysis) {
-                let _ = writeln!(
-                    out,
-                    "{column},{},{},{},{},{}",
-                    a.point.as_deref().map_or(String::new(), csv_field),
-                    csv_field(&a.dof),
-                    exact(a.half_peak_to_peak),
-                    exact(a.max_abs),
-                    exact(a.velocity_max_abs)
-                );
             }
         }
         for a in analysis.amplitudes.iter().flatten() {
@@ -112,6 +94,63 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
         }
     }
     Ok(out)
+}
+
+/// The speed sweep's rows: each place's half peak-to-peak, max |x| and max |velocity| per DOF
+/// at each speed; its warnings to `stderr`, each once, and a word when the machine's loads and
+/// the others' were added at their worst relative phase.
+fn speed_rows(
+    case: &Case,
+    machine: usize,
+    param: &str,
+    points: Vec<SpeedSweepPoint>,
+    stderr: &mut String,
+) -> Result<String, Failure> {
+    let mut out = String::from("speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs\n");
+    let mut warned = std::collections::BTreeSet::new();
+    let mut told = false;
+    for p in points {
+        let x = short(p.value);
+        let response = p.outcome.map_err(|f| point_failure(f, param, &x))?;
+        if response.free_phase && !told {
+            told = true;
+            let name = machines_of(case)
+                .0
+                .get(machine)
+                .map_or("", |m| m.name.as_str());
+            let _ = writeln!(
+                stderr,
+                "note ({param}): the loads of {name} and the other loads are solved apart and added at their worst relative phase: machines that are not synchronised reach it as their phases drift (docs/theory.md §15.4)"
+            );
+        }
+        for w in &response.warnings {
+            if warned.insert(w.to_string()) {
+                let _ = writeln!(stderr, "warning ({param} = {x}): {w}");
+            }
+        }
+        for a in amplitudes_of_motions(&response.places) {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{}",
+                exact(p.value),
+                a.point.as_deref().map_or(String::new(), csv_field),
+                csv_field(&a.dof),
+                exact(a.half_peak_to_peak),
+                exact(a.max_abs),
+                exact(a.velocity_max_abs)
+            );
+        }
+    }
+    Ok(out)
+}
+
+/// A point's failure as the command's, naming the value.
+fn point_failure(f: PointFailure, param: &str, x: &str) -> Failure {
+    let m = match f {
+        PointFailure::Invalid(p) => problem_lines(&p),
+        PointFailure::Solve(e) => format!("error: {e}"),
+    };
+    Failure::Case(format!("{m}\n(with {param} = {x})"))
 }
 
 /// The solver's default speeds of machine `machine` (0.1× to 1.5× its running speed, denser near

@@ -11,7 +11,7 @@ use crate::error::SolveError;
 use crate::fourier::{
     harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum, LoadSpectrum,
 };
-use crate::load::TimeLaw;
+use crate::load::{LoadComponent, TimeLaw};
 use crate::range::{scale_in_range, OutOfRange, Quantity};
 use crate::rigid::RIGID_DOF_NAMES;
 use crate::signal::AmplitudeStats;
@@ -46,6 +46,40 @@ pub struct AnalysisOptions {
     /// Report how many harmonics reach this relative accuracy of the amplitudes (per DOF) and of
     /// each load table (dimensionless; `None` skips it).
     pub harmonics_accuracy: Option<f64>,
+    /// Which of the case's loads act ([`LoadSelection::All`] but in a speed sweep's parts).
+    pub loads: LoadSelection,
+}
+
+/// Which loads an analysis applies: a speed sweep solves the swept machine's loads and the
+/// others' apart ([`crate::speed`], docs/theory.md §15.4).
+#[derive(Clone, Debug, PartialEq)]
+pub enum LoadSelection {
+    /// Every load.
+    All,
+    /// Only the loads that follow this machine's speed.
+    OfMachine(String),
+    /// Every load but those that follow this machine's speed.
+    NotOfMachine(String),
+}
+
+impl LoadSelection {
+    /// Whether the load `load` acts.
+    pub fn includes(&self, load: &LoadComponent) -> bool {
+        match self {
+            LoadSelection::All => true,
+            LoadSelection::OfMachine(m) => load.machine.as_deref() == Some(m.as_str()),
+            LoadSelection::NotOfMachine(m) => load.machine.as_deref() != Some(m.as_str()),
+        }
+    }
+
+    /// The loads of `loads` that act (borrowed when every one does).
+    pub fn pick<'a>(&self, loads: &'a [LoadComponent]) -> std::borrow::Cow<'a, [LoadComponent]> {
+        if loads.iter().all(|l| self.includes(l)) {
+            std::borrow::Cow::Borrowed(loads)
+        } else {
+            std::borrow::Cow::Owned(loads.iter().filter(|l| self.includes(l)).cloned().collect())
+        }
+    }
 }
 
 impl AnalysisOptions {
@@ -62,6 +96,7 @@ impl AnalysisOptions {
             time_history_points: Some(1024),
             points: true,
             harmonics_accuracy: Some(1e-3),
+            loads: LoadSelection::All,
         }
     }
 
@@ -80,6 +115,7 @@ impl AnalysisOptions {
             time_history_points: None,
             points: true,
             harmonics_accuracy: None,
+            loads: LoadSelection::All,
         }
     }
 
@@ -187,7 +223,7 @@ pub fn analyze_assembled(
     options: &AnalysisOptions,
 ) -> Result<Analysis, SolveError> {
     let spectrum = load_spectrum(
-        &assembled.loads,
+        &options.loads.pick(&assembled.loads),
         assembled.system.n_dof(),
         options.steady_state.max_table_harmonics,
         options.steady_state.merge_rel_tol,

@@ -25,6 +25,7 @@ pub mod error;
 pub mod explore;
 pub mod fft;
 pub mod fourier;
+pub mod free_phase;
 pub mod gazetas;
 mod harmonic_solves;
 pub mod integrate;

@@ -17,6 +17,9 @@ pub struct LoadComponent {
     pub pattern: DVector<f64>,
     /// Scalar periodic time law (N or N·m).
     pub law: TimeLaw,
+    /// The machine whose speed the law follows (`None`: a load at its own frequencies). A speed
+    /// sweep solves the swept machine's loads apart from the others ([`crate::speed`]).
+    pub machine: Option<String>,
 }
 
 /// A scalar periodic function of time, in N (or N·m).

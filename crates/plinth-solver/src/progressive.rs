@@ -15,8 +15,9 @@
 
 use crate::analysis::AnalysisOptions;
 use crate::assemble::AssembledCase;
+use crate::free_phase::{motions_of, PlaceMotion};
 use crate::signal::AmplitudeStats;
-use crate::sweep::{sweep, PathError, SweepOptions};
+use crate::sweep::{speed_sweep, sweep, PathError, SweepOptions};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -123,25 +124,12 @@ pub struct PlaceAmplitudes {
 }
 
 impl PlaceAmplitudes {
-    /// The place whose steady state is `ss`, its displacement statistics `known` when computed.
-    pub fn of(ss: &crate::steady_state::SteadyState, known: Option<&Vec<AmplitudeStats>>) -> Self {
-        let computed;
-        let d = match known {
-            Some(d) => d,
-            None => {
-                computed = ss.amplitudes();
-                &computed
-            }
-        };
+    /// The amplitudes of the motion `m`.
+    pub fn of(m: &PlaceMotion) -> Self {
         Self {
-            half_peak_to_peak: d.iter().map(|a| a.half_peak_to_peak).collect(),
-            max_abs: d.iter().map(|a| a.max_abs).collect(),
-            velocity_max_abs: ss
-                .derivative(1)
-                .amplitudes()
-                .iter()
-                .map(|a| a.max_abs)
-                .collect(),
+            half_peak_to_peak: m.displacement.iter().map(|a| a.half_peak_to_peak).collect(),
+            max_abs: m.displacement.iter().map(|a| a.max_abs).collect(),
+            velocity_max_abs: m.velocity.iter().map(|a| a.max_abs).collect(),
         }
     }
 }
@@ -151,6 +139,8 @@ pub struct ProgressiveSweep {
     doc: Value,
     assembled: Option<AssembledCase>,
     path: String,
+    /// The machine whose speed is swept (`path` is its `speed_rpm`): the speed sweep's points.
+    machine: Option<usize>,
     options: SweepOptions,
     plan: SweepPlan,
     stage: Stage,
@@ -188,6 +178,7 @@ impl ProgressiveSweep {
             doc,
             assembled,
             path: path.to_string(),
+            machine: crate::speed::machine_of_path(path),
             options: options(plan.places),
             plan,
             stage: Stage::Coarse,
@@ -204,35 +195,8 @@ impl ProgressiveSweep {
         let take = max_points.min(self.queue.len());
         let values: Vec<f64> = self.queue.split_off(self.queue.len() - take);
         if !values.is_empty() {
-            if let Ok(points) = sweep(
-                &self.doc,
-                self.assembled.as_ref(),
-                &self.path,
-                &values,
-                &self.options,
-            ) {
-                for p in points {
-                    let Ok(a) = p.outcome else { continue };
-                    let places = if self.plan.places {
-                        std::iter::once((&a.steady_state, a.amplitudes.as_ref()))
-                            .chain(
-                                a.points
-                                    .iter()
-                                    .map(|p| (&p.steady_state, p.amplitudes.as_ref())),
-                            )
-                            .map(|(ss, known)| PlaceAmplitudes::of(ss, known))
-                            .collect()
-                    } else {
-                        Vec::new()
-                    };
-                    if let Some(amplitudes) = a.amplitudes {
-                        self.insert(SweptPoint {
-                            value: p.value,
-                            amplitudes,
-                            places,
-                        });
-                    }
-                }
+            for point in self.solve(&values) {
+                self.insert(point);
             }
             self.solved += values.len();
         }
@@ -242,6 +206,60 @@ impl ProgressiveSweep {
         let finished = self.stage;
         self.stage = self.next_stage();
         Some(finished)
+    }
+
+    /// The points of `values` that can be solved: a machine's speed through the speed sweep
+    /// (its loads and the others' at their worst relative phase), any other field through the
+    /// one sweep.
+    fn solve(&self, values: &[f64]) -> Vec<SweptPoint> {
+        let places = |motions: &[PlaceMotion]| -> Vec<PlaceAmplitudes> {
+            if self.plan.places {
+                motions.iter().map(PlaceAmplitudes::of).collect()
+            } else {
+                Vec::new()
+            }
+        };
+        if let Some(machine) = self.machine {
+            let Ok(points) = speed_sweep(&self.doc, machine, values, &self.options.analysis) else {
+                return Vec::new();
+            };
+            return points
+                .into_iter()
+                .filter_map(|p| {
+                    let r = p.outcome.ok()?;
+                    Some(SweptPoint {
+                        value: p.value,
+                        amplitudes: r.places.first()?.displacement.clone(),
+                        places: places(&r.places),
+                    })
+                })
+                .collect();
+        }
+        let Ok(points) = sweep(
+            &self.doc,
+            self.assembled.as_ref(),
+            &self.path,
+            values,
+            &self.options,
+        ) else {
+            return Vec::new();
+        };
+        points
+            .into_iter()
+            .filter_map(|p| {
+                let a = p.outcome.ok()?;
+                let motions = if self.plan.places {
+                    motions_of(&a)
+                } else {
+                    Vec::new()
+                };
+                Some(SweptPoint {
+                    value: p.value,
+                    amplitudes: a.amplitudes?,
+                    places: places(&motions),
+                })
+            })
+            .collect()
     }
 
     fn insert(&mut self, point: SweptPoint) {

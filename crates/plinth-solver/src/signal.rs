@@ -31,6 +31,33 @@ pub struct AmplitudeStats {
     pub t_max_s: f64,
 }
 
+impl AmplitudeStats {
+    /// The statistics of this signal plus `other` when their relative phase is free: the parts
+    /// of two machines that are not synchronised (docs/theory.md §15.3). For speeds that are not
+    /// rational multiples of each other the phases come arbitrarily close to any pair of values
+    /// over time (Kronecker's theorem), so the sum comes arbitrarily close to `max + other.max`
+    /// and to `min + other.min`; for speeds that are, these are the sum's extremes at the worst
+    /// relative phase. The mean square adds the two parts' oscillating mean squares: their cross
+    /// terms average to zero over time, or over the relative phase where a frequency is shared.
+    /// The times are this signal's: the sum reaches its extremes when `other` is at its own.
+    pub fn plus_free_phase(&self, other: &AmplitudeStats) -> AmplitudeStats {
+        let mean = self.mean + other.mean;
+        let (min, max) = (self.min + other.min, self.max + other.max);
+        let oscillating = |s: &AmplitudeStats| (s.rms * s.rms - s.mean * s.mean).max(0.0);
+        AmplitudeStats {
+            dof: self.dof.clone(),
+            mean,
+            min,
+            max,
+            max_abs: min.abs().max(max.abs()),
+            half_peak_to_peak: 0.5 * (max - min),
+            rms: (mean * mean + oscillating(self) + oscillating(other)).sqrt(),
+            t_min_s: self.t_min_s,
+            t_max_s: self.t_max_s,
+        }
+    }
+}
+
 /// Largest gap in the multiples of a periodic signal bridged by stepping the rotation `e^{iω0t}`
 /// (one complex product per step, about the cost of one `from_polar`'s sine and cosine over 16).
 const ROTATION_STEPS_MAX: u64 = 16;

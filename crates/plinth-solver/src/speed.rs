@@ -1,9 +1,11 @@
 //! Response against a machine's speed (the speed sweep) and the Campbell diagram's crossings.
 //!
-//! The speed sweep is [`crate::sweep::sweep`] over `machines[i].speed_rpm`: each speed is the
-//! case re-read at that speed, so a crank-angle table, the orders and the unbalance amplitudes
-//! (∝ speed², docs/theory.md §15.1) all follow, and frequency-dependent soil or piles are
-//! evaluated at every harmonic of every speed as in any solve. Its plan ([`speed_values`]) is a
+//! The speed sweep is [`crate::sweep::speed_sweep`] over `machines[i].speed_rpm`: each speed is
+//! the case re-read at that speed, so a crank-angle table, the orders and the unbalance
+//! amplitudes (∝ speed², docs/theory.md §15.1) all follow, and frequency-dependent soil or piles
+//! are evaluated at every harmonic of every speed as in any solve; other loads (another
+//! machine's) are solved apart and added at their worst relative phase ([`crate::free_phase`],
+//! docs/theory.md §15.4). Its plan ([`speed_values`]) is a
 //! uniform grid with points added near each speed where a load order meets a natural frequency.
 //!
 //! The Campbell diagram (docs/theory.md §15.4) draws the natural frequencies against speed and
@@ -16,8 +18,9 @@ use crate::analysis::{Analysis, AnalysisOptions};
 use crate::case::machines::{load_orders, MachineSpec};
 use crate::case::path::Step;
 use crate::case::Case;
+use crate::free_phase::{motions_of, PlaceMotion};
 use crate::stability::{undamped_modes, Modes};
-use crate::sweep::{sweep, PathError, PointFailure, SweepOptions};
+use crate::sweep::{PathError, PointFailure};
 use crate::system::LinearSystem;
 use serde::Serialize;
 use serde_json::Value;
@@ -111,6 +114,22 @@ pub fn machines_of(
                 .collect(),
         ),
     }
+}
+
+/// Whether the speed sweep of machine `machine` of `case` adds other loads at their worst
+/// relative phase ([`crate::sweep::speed_sweep`]): the machine runs and has loads, and some other
+/// load acts (one at its own frequencies, or another running machine's).
+pub fn adds_other_loads(case: &Case, machine: usize) -> bool {
+    let (machines, loads) = machines_of(case);
+    let Some(m) = machines.get(machine).filter(|m| m.running) else {
+        return false;
+    };
+    let runs = |name: &str| machines.iter().any(|k| k.name == name && k.running);
+    let own = loads.iter().any(|(l, _)| *l == Some(m.name.as_str()));
+    own && loads.iter().any(|(l, _)| match l {
+        None => true,
+        Some(l) => *l != m.name && runs(l),
+    })
 }
 
 /// The speeds (rpm) of a sweep from `from_rpm` to `to_rpm`: `count` uniformly spaced, and
@@ -247,31 +266,35 @@ pub struct SpeedPoint {
     pub outcome: Result<Vec<SpeedAmplitude>, PointFailure>,
 }
 
+/// The amplitudes of every place's motion, in order: each DOF's half peak-to-peak and max |x|
+/// of displacement and max |velocity|.
+pub fn amplitudes_of_motions(places: &[PlaceMotion]) -> Vec<SpeedAmplitude> {
+    places
+        .iter()
+        .flat_map(|p| {
+            p.displacement
+                .iter()
+                .zip(&p.velocity)
+                .map(|(d, v)| SpeedAmplitude {
+                    point: p.point.clone(),
+                    dof: d.dof.clone(),
+                    half_peak_to_peak: d.half_peak_to_peak,
+                    max_abs: d.max_abs,
+                    velocity_max_abs: v.max_abs,
+                })
+        })
+        .collect()
+}
+
 /// The amplitudes of an analysis: every DOF at the C.G., then every DOF of every output point.
 pub fn amplitudes_of(a: &Analysis) -> Vec<SpeedAmplitude> {
-    let mut out = Vec::new();
-    let mut push = |point: Option<&str>, ss: &crate::steady_state::SteadyState| {
-        let d = ss.amplitudes();
-        let v = ss.derivative(1).amplitudes();
-        for (d, v) in d.iter().zip(&v) {
-            out.push(SpeedAmplitude {
-                point: point.map(str::to_string),
-                dof: d.dof.clone(),
-                half_peak_to_peak: d.half_peak_to_peak,
-                max_abs: d.max_abs,
-                velocity_max_abs: v.max_abs,
-            });
-        }
-    };
-    push(None, &a.steady_state);
-    for p in &a.points {
-        push(Some(&p.name), &p.steady_state);
-    }
-    out
+    amplitudes_of_motions(&motions_of(a))
 }
 
 /// The response of the case of document `doc` at each of `speeds_rpm` of its machine `machine`
-/// (an index into `machines`), everything else as given: each speed solved as its own case.
+/// (an index into `machines`), everything else as given: each speed solved as its own case, the
+/// machine's loads and the others' apart at their worst relative phase where both act
+/// ([`crate::sweep::speed_sweep`]).
 pub fn speed_sweep(
     doc: &Value,
     machine: usize,
@@ -279,16 +302,12 @@ pub fn speed_sweep(
 ) -> Result<Vec<SpeedPoint>, PathError> {
     let mut analysis = AnalysisOptions::sweep();
     analysis.amplitudes = false;
-    let options = SweepOptions {
-        analysis,
-        shortcuts: false,
-    };
-    let points = sweep(doc, None, &machine_path(machine), speeds_rpm, &options)?;
+    let points = crate::sweep::speed_sweep(doc, machine, speeds_rpm, &analysis)?;
     Ok(points
         .into_iter()
         .map(|p| SpeedPoint {
             speed_rpm: p.value,
-            outcome: p.outcome.map(|a| amplitudes_of(&a)),
+            outcome: p.outcome.map(|r| amplitudes_of_motions(&r.places)),
         })
         .collect())
 }

@@ -726,11 +726,13 @@ mod tests {
         let sys = sdof(2.0, 3.0, 50.0);
         let loads = vec![
             LoadComponent {
+                machine: None,
                 name: "mean".into(),
                 pattern: DVector::from_element(1, 1.0),
                 law: TimeLaw::Constant(10.0),
             },
             LoadComponent {
+                machine: None,
                 name: "sine".into(),
                 pattern: DVector::from_element(1, 1.0),
                 law: TimeLaw::Harmonics(vec![HarmonicTerm {
@@ -779,6 +781,7 @@ mod tests {
                 .to_vec(),
         );
         let loads = vec![LoadComponent {
+            machine: None,
             name: "f".into(),
             pattern: DVector::from_row_slice(&[1.0, 0.5]),
             law,
@@ -811,11 +814,13 @@ mod tests {
         let sys = sdof(2.0, 3.0, 50.0);
         let loads = vec![
             LoadComponent {
+                machine: None,
                 name: "mean".into(),
                 pattern: DVector::from_element(1, 1.0),
                 law: TimeLaw::Constant(10.0),
             },
             LoadComponent {
+                machine: None,
                 name: "sine".into(),
                 pattern: DVector::from_element(1, 1.0),
                 law: TimeLaw::Harmonics(vec![HarmonicTerm {

@@ -17,14 +17,18 @@
 //! Neither moves the loads, so their spectrum is computed once. A value the shortcut cannot take
 //! (G ≤ 0, piles whose constants fail) goes the plain way, which names the problem.
 
-use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
+use crate::analysis::{
+    analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions, LoadSelection,
+};
 use crate::assemble::{assembled_from_value, AssembledCase, Foundation, PileModel, PiledBlock};
 use crate::case::path::{self, SyntaxError};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::load_spectrum;
+use crate::free_phase::{motions_of, plus_free_phase, PlaceMotion};
 use crate::piles::{PileGroup, PileSoilProperties};
 use crate::steady_state::Stiffness;
 use crate::system::LinearSystem;
+use crate::warning::Warning;
 use serde_json::Value;
 
 /// The field the shortcuts know: the soil's shear modulus G (Pa).
@@ -117,7 +121,7 @@ pub fn sweep(
         return Ok(values.iter().map(|&v| plain(v)).collect());
     };
     let Ok(spectrum) = load_spectrum(
-        &first.assembled.loads,
+        &options.analysis.loads.pick(&first.assembled.loads),
         first.assembled.system.n_dof(),
         options.analysis.steady_state.max_table_harmonics,
         options.analysis.steady_state.merge_rel_tol,
@@ -164,6 +168,94 @@ pub fn sweep(
                 return plain(g); // the plain way names the input out of range
             }
             SweepPoint { value: g, outcome }
+        })
+        .collect())
+}
+
+/// The response at one speed of [`speed_sweep`].
+#[derive(Clone, Debug)]
+pub struct SpeedResponse {
+    /// The motion at the C.G., then at every output point (with [`AnalysisOptions::points`]).
+    pub places: Vec<PlaceMotion>,
+    /// Whether the swept machine's loads and the others' were solved apart and added at their
+    /// worst relative phase ([`crate::free_phase`]); `false`: one analysis of every load.
+    pub free_phase: bool,
+    /// The analyses' warnings (the swept machine's part's first).
+    pub warnings: Vec<Warning>,
+}
+
+/// One speed of [`speed_sweep`].
+#[derive(Clone, Debug)]
+pub struct SpeedSweepPoint {
+    /// The machine's speed (rpm).
+    pub value: f64,
+    /// The response there, or why there is none.
+    pub outcome: Result<SpeedResponse, PointFailure>,
+}
+
+/// [`sweep`] of the speed of machine `machine` (an index into the case's `machines`) of the
+/// case of document `doc`, at `speeds_rpm`: each speed set in the document, which is then read,
+/// validated and assembled as a user editing it would. Where loads of the swept machine and other
+/// loads both act, the two are solved apart on that assembly and added at their worst relative
+/// phase (the machines are not synchronised: [`crate::free_phase`], docs/theory.md §15.4);
+/// otherwise each speed is one analysis, as the plain sweep's.
+pub fn speed_sweep(
+    doc: &Value,
+    machine: usize,
+    speeds_rpm: &[f64],
+    options: &AnalysisOptions,
+) -> Result<Vec<SpeedSweepPoint>, PathError> {
+    let path = crate::speed::machine_path(machine);
+    number_at(doc, &path)?;
+    let name = path::get(doc, &format!("machines[{machine}].name"))
+        .and_then(Value::as_str)
+        .map(str::to_string);
+    let point = |speed: f64| -> Result<SpeedResponse, PointFailure> {
+        let assembled = assembled_at(doc, &path, json_number(&path, speed))?;
+        let loads = &assembled.assembled.loads;
+        // The swept machine's loads and the others apart where both act, else every load.
+        let parts = match &name {
+            Some(m)
+                if loads.iter().any(|l| l.machine.as_ref() == Some(m))
+                    && loads.iter().any(|l| l.machine.as_ref() != Some(m)) =>
+            {
+                vec![
+                    LoadSelection::OfMachine(m.clone()),
+                    LoadSelection::NotOfMachine(m.clone()),
+                ]
+            }
+            _ => vec![LoadSelection::All],
+        };
+        let free_phase = parts.len() > 1;
+        let mut places: Vec<PlaceMotion> = Vec::new();
+        let mut warnings = Vec::new();
+        for loads in parts {
+            let a = analysed(
+                &assembled,
+                &AnalysisOptions {
+                    loads,
+                    ..options.clone()
+                },
+            )?;
+            let motions = motions_of(&a);
+            places = if places.is_empty() {
+                motions
+            } else {
+                plus_free_phase(&places, &motions)
+            };
+            warnings.extend(a.warnings);
+        }
+        Ok(SpeedResponse {
+            places,
+            free_phase,
+            warnings,
+        })
+    };
+    Ok(speeds_rpm
+        .iter()
+        .map(|&value| SpeedSweepPoint {
+            value,
+            outcome: point(value),
         })
         .collect())
 }
@@ -273,9 +365,21 @@ fn plain_point(
     value: Value,
     options: &AnalysisOptions,
 ) -> Result<Analysis, PointFailure> {
+    analysed(&assembled_at(doc, path, value)?, options)
+}
+
+/// The case of document `doc` with `value` set at `path`, read, validated and assembled.
+fn assembled_at(doc: &Value, path: &str, value: Value) -> Result<AssembledCase, PointFailure> {
     let mut doc = doc.clone();
     path::set(&mut doc, path, value);
-    let assembled = assembled_from_value(&doc).map_err(PointFailure::Invalid)?;
+    assembled_from_value(&doc).map_err(PointFailure::Invalid)
+}
+
+/// The analysis of an assembled case, a failure as a point's.
+fn analysed(
+    assembled: &AssembledCase,
+    options: &AnalysisOptions,
+) -> Result<Analysis, PointFailure> {
     analyze_assembled(&assembled.assembled, options).map_err(|e| match e {
         SolveError::Invalid(p) => PointFailure::Invalid(p),
         other => PointFailure::Solve(other),

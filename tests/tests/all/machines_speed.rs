@@ -2,8 +2,11 @@
 
 use plinth_solver::analysis::{analyze_assembled, Analysis, AnalysisOptions};
 use plinth_solver::case::{case_from_value, validate};
+use plinth_solver::free_phase::{motions_of, PlaceMotion};
 use plinth_solver::integrate::{verify, IntegratorOptions};
-use plinth_solver::speed::{amplitudes_of, campbell, crossings, speed_sweep, speed_values};
+use plinth_solver::speed::{
+    amplitudes_of, campbell, crossings, speed_sweep, speed_values, SpeedAmplitude,
+};
 use plinth_solver::steady_state::PeriodKind;
 use plinth_solver::tolerance::{assert_close, Tol};
 use plinth_solver::warning::Warning;
@@ -113,36 +116,137 @@ fn the_unbalance_peak_is_at_omega_n_over_the_root_of_one_minus_two_zeta_squared(
     }
 }
 
+/// `got` against `expected`, amplitude by amplitude, to `tol`.
+fn assert_amplitudes(what: &str, got: &[SpeedAmplitude], expected: &[SpeedAmplitude], tol: Tol) {
+    assert_eq!(got.len(), expected.len(), "{what}");
+    for (g, e) in got.iter().zip(expected) {
+        let what = format!("{what}, {:?} {}", g.point, g.dof);
+        assert_eq!((&g.point, &g.dof), (&e.point, &e.dof), "{what}");
+        assert_close(&what, g.max_abs, e.max_abs, tol);
+        assert_close(&what, g.half_peak_to_peak, e.half_peak_to_peak, tol);
+        assert_close(&what, g.velocity_max_abs, e.velocity_max_abs, tol);
+    }
+}
+
 #[test]
-fn a_speed_sweep_point_equals_the_solve_at_that_speed() {
-    let doc = plinth_tests::cases::preset_json("two-machines");
+fn a_speed_sweep_point_of_one_machine_equals_the_solve_at_that_speed() {
+    let mut doc = plinth_tests::cases::preset_json("two-machines");
+    doc["machines"][1]["running"] = json!(false);
     let speeds = [300.0, 1052.9793, 1480.0, 2000.0];
     let points = speed_sweep(&doc, 0, &speeds).unwrap();
     for p in points {
         let mut at = doc.clone();
         at["machines"][0]["speed_rpm"] = json!(p.speed_rpm);
-        let expected = amplitudes_of(&analyse(&at));
-        let got = p.outcome.expect("solved");
-        assert_eq!(got.len(), expected.len());
         // The same case solved the same way: equal to round-off (the sweep's analysis skips the
         // eigen-analysis, which does not touch the steady state).
-        for (g, e) in got.iter().zip(&expected) {
-            let what = format!("{} rpm, {:?} {}", p.speed_rpm, g.point, g.dof);
-            assert_close(&what, g.max_abs, e.max_abs, Tol::rel(1e-12));
-            assert_close(
-                &what,
-                g.half_peak_to_peak,
-                e.half_peak_to_peak,
-                Tol::rel(1e-12),
-            );
-            assert_close(
-                &what,
-                g.velocity_max_abs,
-                e.velocity_max_abs,
-                Tol::rel(1e-12),
-            );
+        let what = format!("{} rpm", p.speed_rpm);
+        let got = p.outcome.expect("solved");
+        assert_amplitudes(&what, &got, &amplitudes_of(&analyse(&at)), Tol::rel(1e-12));
+    }
+}
+
+/// The statistics of `doc` with only machine `on` running, place by place.
+fn alone(doc: &Value, on: usize) -> Vec<PlaceMotion> {
+    let mut d = doc.clone();
+    for (i, m) in d["machines"].as_array_mut().unwrap().iter_mut().enumerate() {
+        m["running"] = json!(i == on);
+    }
+    motions_of(&analyse(&d))
+}
+
+#[test]
+fn with_two_machines_a_speed_point_is_each_machine_alone_added_at_the_worst_phase() {
+    let doc = plinth_tests::cases::preset_json("two-machines");
+    let speeds = [300.0, 990.0, 1052.9793, 1480.0, 2000.0];
+    for (machine, other) in [(0, 1), (1, 0)] {
+        for p in speed_sweep(&doc, machine, &speeds).unwrap() {
+            let mut at = doc.clone();
+            at["machines"][machine]["speed_rpm"] = json!(p.speed_rpm);
+            let (own, rest) = (alone(&at, machine), alone(&at, other));
+            // By hand: the largest value is the two largest added, the least the two least.
+            let mut expected = Vec::new();
+            for (a, b) in own.iter().zip(&rest) {
+                for k in 0..a.displacement.len() {
+                    let (da, db) = (&a.displacement[k], &b.displacement[k]);
+                    let (va, vb) = (&a.velocity[k], &b.velocity[k]);
+                    let (max, min) = (da.max + db.max, da.min + db.min);
+                    expected.push(SpeedAmplitude {
+                        point: a.point.clone(),
+                        dof: da.dof.clone(),
+                        half_peak_to_peak: (max - min) / 2.0,
+                        max_abs: max.abs().max(min.abs()),
+                        velocity_max_abs: (va.max + vb.max).abs().max((va.min + vb.min).abs()),
+                    });
+                }
+            }
+            let what = format!("machine {machine} at {} rpm", p.speed_rpm);
+            let got = p.outcome.expect("solved");
+            assert_amplitudes(&what, &got, &expected, Tol::rel(1e-12));
         }
     }
+}
+
+#[test]
+fn unsynchronised_machines_reach_the_sum_of_their_amplitudes() {
+    // Two harmonic forces on the SDOF: over time (or at the worst phase) the response reaches
+    // |X₁| + |X₂| and −(|X₁| + |X₂|), its velocity Ω₁|X₁| + Ω₂|X₂| (Kronecker, theory §15.3), with
+    // |X| = F / √((k − mΩ²)² + (cΩ)²) the SDOF closed form.
+    let c = 2.0 * 0.05 * (K * M).sqrt();
+    let x = |f: f64, w: f64| f / ((K - M * w * w).powi(2) + (c * w).powi(2)).sqrt();
+    let b = 900.0;
+    let doc = two_speeds(1000.0, b);
+    // Incommensurate, 2:3 (periodic, the sum at the worst phase), and equal speeds.
+    let speeds = [1000.0 * (1.0 + 0.01 * 2f64.sqrt()), 1350.0, 900.0];
+    for p in speed_sweep(&doc, 0, &speeds).unwrap() {
+        let (wa, wb) = (p.speed_rpm * TAU / 60.0, b * TAU / 60.0);
+        // 1000 N and 600 N at 1000 rpm, both ∝ speed².
+        let (fa, fb) = (
+            1000.0 * (p.speed_rpm / 1000.0).powi(2),
+            600.0 * (b / 1000.0).powi(2),
+        );
+        let sum = x(fa, wa) + x(fb, wb);
+        let got = &p.outcome.expect("solved")[0];
+        let what = format!("{} rpm", p.speed_rpm);
+        assert_close(&what, got.max_abs, sum, Tol::rel(1e-10));
+        assert_close(&what, got.half_peak_to_peak, sum, Tol::rel(1e-10));
+        let v = wa * x(fa, wa) + wb * x(fb, wb);
+        assert_close(&what, got.velocity_max_abs, v, Tol::rel(1e-10));
+    }
+}
+
+#[test]
+fn a_long_window_of_the_response_approaches_the_worst_phase_from_below() {
+    // The fan at 1052.9793 rpm and the compressor at 990: no common period (theory §5.4). The
+    // largest |x| over a window of the response as it is (its phases as given) grows with the
+    // window towards the speed sweep's value and never passes it.
+    let mut doc = plinth_tests::cases::preset_json("two-machines");
+    let speed = 1052.9793;
+    let sweep = speed_sweep(&doc, 0, &[speed]).unwrap();
+    let top = sweep[0].outcome.as_ref().expect("solved");
+    doc["machines"][0]["speed_rpm"] = json!(speed);
+    let case = case_from_value(&doc).unwrap();
+    let assembled = plinth_solver::assemble::assemble(&validate(&case).unwrap()).unwrap();
+    let mut shortfall = Vec::new();
+    for window_s in [1.0, 30.0] {
+        let mut options = AnalysisOptions::sweep();
+        options.steady_state.window_s = Some(window_s);
+        let a = analyze_assembled(&assembled.assembled, &options).unwrap();
+        assert_eq!(a.steady_state.period.kind, PeriodKind::QuasiPeriodic);
+        let got = amplitudes_of(&a);
+        let mut worst = 0.0_f64;
+        for (g, t) in got.iter().zip(top) {
+            if t.max_abs > 0.0 {
+                assert!(
+                    g.max_abs <= t.max_abs * (1.0 + 1e-10),
+                    "{window_s} s: {g:?} above {t:?}"
+                );
+                worst = worst.max(1.0 - g.max_abs / t.max_abs);
+            }
+        }
+        shortfall.push(worst);
+    }
+    assert!(shortfall[1] < shortfall[0], "{shortfall:?}");
+    assert!(shortfall[1] < 1e-3, "{shortfall:?}");
 }
 
 #[test]
@@ -344,4 +448,26 @@ fn a_speed_that_makes_a_load_overflow_names_the_field_given() {
         "{}",
         problems[0].message
     );
+}
+
+#[test]
+fn the_speed_sweep_adds_other_loads_only_where_some_act() {
+    let doc = plinth_tests::cases::preset_json("two-machines");
+    let adds = |doc: &Value, machine: usize| {
+        plinth_solver::speed::adds_other_loads(&case_from_value(doc).unwrap(), machine)
+    };
+    assert!(adds(&doc, 0) && adds(&doc, 1));
+    let mut off = doc.clone();
+    off["machines"][1]["running"] = json!(false);
+    // The compressor off: the fan alone; the compressor's own sweep has nothing of its own.
+    assert!(!adds(&off, 0) && !adds(&off, 1));
+    // A load at its own frequency beside the fan is another load.
+    off["loads"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"name": "hum", "point": "fan",
+        "direction": "fz", "law": {"harmonics": [{"freq_hz": 50.0, "amplitude": 10.0}]}}));
+    assert!(adds(&off, 0));
+    let response = speed_sweep(&off, 0, &[1000.0]).unwrap();
+    assert!(response[0].outcome.is_ok());
 }

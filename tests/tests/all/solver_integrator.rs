@@ -57,11 +57,13 @@ fn random_loads(rng: &mut Rng, n: usize) -> Vec<LoadComponent> {
     let samples: Vec<f64> = (0..8).map(|_| 100.0 * rng.sym()).collect();
     vec![
         LoadComponent {
+            machine: None,
             name: "mean".into(),
             pattern: unit(0),
             law: TimeLaw::Constant(500.0 * rng.sym()),
         },
         LoadComponent {
+            machine: None,
             name: "harmonic".into(),
             pattern: unit(1),
             law: TimeLaw::Harmonics(vec![
@@ -78,6 +80,7 @@ fn random_loads(rng: &mut Rng, n: usize) -> Vec<LoadComponent> {
             ]),
         },
         LoadComponent {
+            machine: None,
             name: "table".into(),
             pattern: unit(2),
             law: TimeLaw::Table(SampledPeriod {

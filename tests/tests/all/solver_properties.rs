@@ -58,6 +58,7 @@ fn loads(n: usize) -> impl Strategy<Value = Vec<LoadComponent>> {
                     }])
                 };
                 LoadComponent {
+                    machine: None,
                     name: format!("F{i}"),
                     pattern,
                     law,

@@ -349,6 +349,8 @@ pub struct PlacedLoad {
     pub direction: LoadDirection,
     /// Its time law (N or N·m).
     pub law: TimeLaw,
+    /// The machine whose speed the law follows (none: its own frequencies).
+    pub machine: Option<String>,
 }
 
 /// The fields a block case and a pile case share, borrowed: what [`validate_block`] reads.
@@ -538,6 +540,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                         point_m,
                         direction: l.direction,
                         law,
+                        machine: l.machine.clone(),
                     });
                 }
             }

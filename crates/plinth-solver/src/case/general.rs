@@ -185,6 +185,7 @@ impl GeneralCase {
                             name: load.name.clone().unwrap_or_else(|| format!("F{}", i + 1)),
                             pattern,
                             law,
+                            machine: load.machine.clone(),
                         });
                     }
                 }
