@@ -9,9 +9,10 @@ use crate::assemble::check_system;
 use crate::case::Case;
 use crate::error::SolveError;
 use crate::fourier::{
-    harmonics_needed as fourier_harmonics_needed, load_spectrum, table_spectrum, LoadSpectrum,
+    harmonics_needed as fourier_harmonics_needed, selected_load_spectrum, table_spectrum,
+    LoadSpectrum,
 };
-use crate::load::{LoadComponent, TimeLaw};
+use crate::load::{LoadSelection, TimeLaw};
 use crate::range::{scale_in_range, OutOfRange, Quantity};
 use crate::rigid::RIGID_DOF_NAMES;
 use crate::signal::AmplitudeStats;
@@ -48,38 +49,6 @@ pub struct AnalysisOptions {
     pub harmonics_accuracy: Option<f64>,
     /// Which of the case's loads act ([`LoadSelection::All`] but in a speed sweep's parts).
     pub loads: LoadSelection,
-}
-
-/// Which loads an analysis applies: a speed sweep solves the swept machine's loads and the
-/// others' apart ([`crate::speed`], docs/theory.md §15.4).
-#[derive(Clone, Debug, PartialEq)]
-pub enum LoadSelection {
-    /// Every load.
-    All,
-    /// Only the loads that follow this machine's speed.
-    OfMachine(String),
-    /// Every load but those that follow this machine's speed.
-    NotOfMachine(String),
-}
-
-impl LoadSelection {
-    /// Whether the load `load` acts.
-    pub fn includes(&self, load: &LoadComponent) -> bool {
-        match self {
-            LoadSelection::All => true,
-            LoadSelection::OfMachine(m) => load.machine.as_deref() == Some(m.as_str()),
-            LoadSelection::NotOfMachine(m) => load.machine.as_deref() != Some(m.as_str()),
-        }
-    }
-
-    /// The loads of `loads` that act (borrowed when every one does).
-    pub fn pick<'a>(&self, loads: &'a [LoadComponent]) -> std::borrow::Cow<'a, [LoadComponent]> {
-        if loads.iter().all(|l| self.includes(l)) {
-            std::borrow::Cow::Borrowed(loads)
-        } else {
-            std::borrow::Cow::Owned(loads.iter().filter(|l| self.includes(l)).cloned().collect())
-        }
-    }
 }
 
 impl AnalysisOptions {
@@ -222,8 +191,9 @@ pub fn analyze_assembled(
     assembled: &Assembled,
     options: &AnalysisOptions,
 ) -> Result<Analysis, SolveError> {
-    let spectrum = load_spectrum(
-        &options.loads.pick(&assembled.loads),
+    let spectrum = selected_load_spectrum(
+        &assembled.loads,
+        options.loads,
         assembled.system.n_dof(),
         options.steady_state.max_table_harmonics,
         options.steady_state.merge_rel_tol,

@@ -168,7 +168,7 @@ fn assemble_block(v: &ValidBlock) -> (Assembled, BlockAssembly) {
             name: l.name.clone(),
             pattern: assembly.load_pattern(l.point_m, l.direction),
             law: l.law.clone(),
-            machine: l.machine.clone(),
+            machine: l.machine,
         })
         .collect();
     let frequency_dependent = v.model.frequency_dependent(&assembly);

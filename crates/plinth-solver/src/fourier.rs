@@ -14,7 +14,7 @@
 //! The DFT is [`crate::fft`]'s (radix-2, and Bluestein's algorithm for other lengths). Harmonic terms are taken as given; a constant adds to the mean.
 
 use crate::error::{InputProblem, SolveError};
-use crate::load::{LoadComponent, SampledPeriod, TimeLaw};
+use crate::load::{LoadComponent, LoadSelection, SampledPeriod, TimeLaw};
 use crate::range::{OutOfRange, Quantity};
 use nalgebra::DVector;
 use num_complex::Complex64;
@@ -188,12 +188,33 @@ pub fn load_spectrum(
     max_harmonics: Option<usize>,
     merge_rel_tol: f64,
 ) -> Result<LoadSpectrum, SolveError> {
+    selected_load_spectrum(
+        loads,
+        LoadSelection::All,
+        n_dof,
+        max_harmonics,
+        merge_rel_tol,
+    )
+}
+
+/// [`load_spectrum`] of the loads `selection` takes (the others left out, as if zero; a
+/// problem still names a load by its place in `loads`).
+pub fn selected_load_spectrum(
+    loads: &[LoadComponent],
+    selection: LoadSelection,
+    n_dof: usize,
+    max_harmonics: Option<usize>,
+    merge_rel_tol: f64,
+) -> Result<LoadSpectrum, SolveError> {
     let mut problems = Vec::new();
     let mut mean = DVector::<f64>::zeros(n_dof);
     let mut raw: Vec<(f64, usize, Complex64)> = Vec::new();
     let mut fundamentals = Vec::new();
     let mut spectra = Vec::with_capacity(loads.len());
     for (i, load) in loads.iter().enumerate() {
+        if !selection.includes(load) {
+            continue;
+        }
         if load.pattern.len() != n_dof {
             problems.push(InputProblem::new(
                 format!("loads[{i}]"),

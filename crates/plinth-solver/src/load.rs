@@ -17,9 +17,33 @@ pub struct LoadComponent {
     pub pattern: DVector<f64>,
     /// Scalar periodic time law (N or N·m).
     pub law: TimeLaw,
-    /// The machine whose speed the law follows (`None`: a load at its own frequencies). A speed
-    /// sweep solves the swept machine's loads apart from the others ([`crate::speed`]).
-    pub machine: Option<String>,
+    /// The machine whose speed the law follows, by its index in the case's `machines` (`None`: a
+    /// load at its own frequencies). A speed sweep solves the swept machine's loads apart from
+    /// the others ([`crate::free_phase`]).
+    pub machine: Option<usize>,
+}
+
+/// Which loads an analysis applies: a speed sweep solves the swept machine's loads and the
+/// others' apart ([`crate::speed`], docs/theory.md §15.4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LoadSelection {
+    /// Every load.
+    All,
+    /// Only the loads that follow the speed of this machine (its index in `machines`).
+    OfMachine(usize),
+    /// Every load but those that follow the speed of this machine.
+    NotOfMachine(usize),
+}
+
+impl LoadSelection {
+    /// Whether the load `load` acts.
+    pub fn includes(&self, load: &LoadComponent) -> bool {
+        match self {
+            LoadSelection::All => true,
+            LoadSelection::OfMachine(m) => load.machine == Some(*m),
+            LoadSelection::NotOfMachine(m) => load.machine != Some(*m),
+        }
+    }
 }
 
 /// A scalar periodic function of time, in N (or N·m).

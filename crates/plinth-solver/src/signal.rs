@@ -464,24 +464,98 @@ const EVAL_ROUND_OFF: f64 = 1e-12;
 /// An upper bound of `x` within `reach` (s) of a time where the evaluation gave `x`, `v`, `a`
 /// (value, first and second derivative; all of one sign, `mo` the signal's [`grid_moments`] and
 /// `mean` its mean): for `|s| ≤ S`, `x(t + s) ≤ x + v s + q s²` with `q = a/2 + B₃ S/6` and
-/// `B₃ = Σ|c_k| ω_k³ ≥ |x'''|`, whose largest value is `v²/(−4q)` above `x` when `q < 0`, else at
-/// most `|v| S + q S²`; plus the evaluation's round-off. Anything not finite compares as not
+/// `B₃ = Σ|c_k| ω_k³ ≥ |x'''|`, whose largest value over `|s| ≤ S` is `v²/(−4q)` above `x` when
+/// `q < 0` and its vertex `|v|/(−2q)` is within `S`, else `|v| S + q S²`; plus the evaluation's
+/// round-off. Anything not finite compares as not
 /// below a value (no cluster is then left).
 fn cluster_bound(mean: f64, mo: Moments, span: f64, x: f64, v: f64, a: f64, reach: f64) -> f64 {
     let r = reach / span;
     let q = 0.5 * a + mo.c_max * mo.m3 * (r * r * r) / 6.0 / (reach * reach);
-    let gain = if q < 0.0 {
+    // The parabola's vertex, where it lies within the reach; else its value at the reach's end.
+    let gain = if q < 0.0 && v.abs() <= -2.0 * q * reach {
         v * v / (-4.0 * q)
     } else {
         (v.abs() + q * reach) * reach
     };
-    let round_off = EVAL_ROUND_OFF * (mean.abs() + mo.c_max * (mo.m0 + r * (mo.m1 + r * mo.m2)));
-    let bound = x + gain + round_off;
+    let bound = x + gain + round_off(mean, mo, span, reach);
     if bound.is_nan() {
         f64::INFINITY
     } else {
         bound
     }
+}
+
+/// The round-off of an evaluation and of Taylor's bound over `reach` (s) of a signal of mean
+/// `mean` and [`grid_moments`] `mo` over `span`.
+fn round_off(mean: f64, mo: Moments, span: f64, reach: f64) -> f64 {
+    let r = reach / span;
+    EVAL_ROUND_OFF * (mean.abs() + mo.c_max * (mo.m0 + r * (mo.m1 + r * mo.m2)))
+}
+
+/// Most evaluations of one extremum's refinement: the bound of a pathological signal's cost (a
+/// refinement of a few clusters takes a few tens).
+const MAX_EVALUATIONS: usize = 400;
+
+/// What a [`newton_search`] found.
+struct Searched {
+    /// The best `(t, sign · x)` it evaluated.
+    best: (f64, f64),
+    /// Its evaluations.
+    evaluations: usize,
+    /// `None`: nothing in the interval beats the best known (Taylor's bound); else where the
+    /// search stopped, `(t, x, v, a)` (sign applied), the rest of the interval not yet covered.
+    open: Option<(f64, f64, f64, f64)>,
+}
+
+/// Newton's method for the largest `sign · x` within `[lo, hi]` from `t0`, at most 12 steps
+/// bounded by the grid step `h` (`shortfall`: the grid's, for the convergence test), beside the
+/// best value known so far `known`.
+fn newton_search(
+    series: &Series<'_>,
+    mo: Moments,
+    span: f64,
+    (h, shortfall, sign): (f64, f64, f64),
+    (lo, hi): (f64, f64),
+    t0: f64,
+    known: f64,
+) -> Searched {
+    let mut out = Searched {
+        best: (t0, f64::NEG_INFINITY),
+        evaluations: 0,
+        open: None,
+    };
+    let mut t = t0;
+    for _ in 0..12 {
+        let (x, v, a) = series.eval(t);
+        let (x, v, a) = (sign * x, sign * v, sign * a);
+        out.evaluations += 1;
+        out.open = Some((t, x, v, a));
+        if x > out.best.1 {
+            out.best = (t, x);
+        }
+        let best = out.best.1.max(known);
+        if cluster_bound(series.ev.mean, mo, span, x, v, a, (t - lo).max(hi - t)) <= best {
+            out.open = None;
+            break;
+        }
+        let step = if a < 0.0 {
+            -v / a
+        } else {
+            0.25 * h * v.signum()
+        };
+        // Near the peak a Newton step gains about v²/(2|a|): once that is below round-off of
+        // the value, further steps cannot change it (the time is then known to ~1e-8 of the
+        // span, far inside what any output needs).
+        if a < 0.0 && 0.5 * v * step <= VALUE_ROUND_OFF * (x.abs() + shortfall) {
+            break;
+        }
+        let t_new = (t + step.clamp(-h, h)).clamp(lo, hi);
+        if (t_new - t).abs() <= 1e-13 * span {
+            break;
+        }
+        t = t_new;
+    }
+    out
 }
 
 /// Refine the largest value of `sign · x(t)` from grid samples `grid[j] = x(j h)`; returns
@@ -494,8 +568,12 @@ fn cluster_bound(mean: f64, mo: Moments, span: f64, x: f64, v: f64, a: f64, reac
 /// a cluster has been evaluated at `t`, Taylor's bound with `|x'''| ≤ Σ|c_k| ω_k³` caps
 /// everything within its search interval (`cluster_bound`); when that cap does not beat the best
 /// value found either, the cluster is left: near-equal peaks (a response dominated by one
-/// harmonic has as many as its order) cost one evaluation each instead of a full refinement,
-/// and the result is the same to the bit, since no evaluation left out could have beaten it.
+/// harmonic has as many as its order) cost one evaluation each instead of a full refinement.
+/// A cluster may hold two peaks (near-equal ones a grid step or two apart, with a shallow dip
+/// between them that the grid does not show): a Newton search finds one, so what its peak's
+/// Taylor bound does not cover of the interval is searched again, and an interval that a search
+/// cannot reduce is halved, until every part is covered; the result is the largest value to the
+/// round-off of an evaluation and Newton's convergence test (`VALUE_ROUND_OFF`).
 fn refine_extremum(
     series: &Series<'_>,
     grid: &[f64],
@@ -562,6 +640,7 @@ fn refine_extremum(
     // Best first.
     crate::order::sort_by_f64_key(&mut clusters, |c| -c.0);
     clusters.truncate(MAX_CLUSTERS);
+    let mut evaluations = 0;
     for (bv, bi, first, last) in clusters {
         if bv + shortfall <= best.1 {
             continue;
@@ -594,33 +673,54 @@ fn refine_extremum(
                 t += (0.5 * h * (g(l) - g(r)) / denom).clamp(-h, h);
             }
         }
-        t = t.clamp(lo, hi);
-        for _ in 0..12 {
-            let (x, v, a) = series.eval(t);
-            let (x, v, a) = (sign * x, sign * v, sign * a);
-            if x > best.1 {
-                best = (t, x);
-            } else if cluster_bound(series.ev.mean, mo, span, x, v, a, (t - lo).max(hi - t))
-                <= best.1
-            {
+        // The parts of the search interval not yet shown to hold nothing above the best: a
+        // cluster may hold several peaks (two near-equal ones within a grid step or two), and a
+        // Newton search finds one of them.
+        let mut pending = vec![(lo, hi, t.clamp(lo, hi))];
+        while let Some((lo, hi, t0)) = pending.pop() {
+            if evaluations >= MAX_EVALUATIONS {
                 break;
             }
-            let step = if a < 0.0 {
-                -v / a
-            } else {
-                0.25 * h * v.signum()
+            let searched =
+                newton_search(series, mo, span, (h, shortfall, sign), (lo, hi), t0, best.1);
+            evaluations += searched.evaluations;
+            if searched.best.1 > best.1 {
+                best = searched.best;
+            }
+            let Some((t, x, v, a)) = searched.open else {
+                continue;
             };
-            // Near the peak a Newton step gains about v²/(2|a|): once that is below round-off of
-            // the value, further steps cannot change it (the time is then known to ~1e-8 of the
-            // span, far inside what any output needs).
-            if a < 0.0 && 0.5 * v * step <= VALUE_ROUND_OFF * (x.abs() + shortfall) {
-                break;
+            // Around a converged peak Taylor's bound covers |s| ≤ R = 2.5|x''|/B₃ (there
+            // `q = a/2 + B₃R/6 = a/12 < 0`, and v ≈ 0 gains 3v²/|a|); what is left of the
+            // interval is searched again from its middle, and an interval the search cannot
+            // reduce is halved.
+            let b3 = mo.c_max * mo.m3 / (span * span * span);
+            let mut reach = if a < 0.0 && b3 > 0.0 {
+                (-2.5 * a / b3).min(hi - lo)
+            } else {
+                0.0
+            };
+            // Within the round-off of the value and Newton's convergence test: nothing there can
+            // beat the best by more than the refinement resolves anyway.
+            let slack = round_off(series.ev.mean, mo, span, reach)
+                + VALUE_ROUND_OFF * (x.abs() + shortfall);
+            if reach > 0.0
+                && cluster_bound(series.ev.mean, mo, span, x, v, a, reach) > best.1 + slack
+            {
+                reach = 0.0;
             }
-            let t_new = (t + step.clamp(-h, h)).clamp(lo, hi);
-            if (t_new - t).abs() <= 1e-13 * span {
-                break;
+            let min_width = 1e-12 * span;
+            let (left, right) = if reach > 0.0 {
+                ((lo, t - reach), (t + reach, hi))
+            } else {
+                let mid = 0.5 * (lo + hi);
+                ((lo, mid), (mid, hi))
+            };
+            for (a, b) in [left, right] {
+                if b - a > min_width {
+                    pending.push((a, b, 0.5 * (a + b)));
+                }
             }
-            t = t_new;
         }
     }
     if periodic {
@@ -630,98 +730,5 @@ fn refine_extremum(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Multiples with gaps (one over [`ROTATION_STEPS_MAX`]) and zero amplitudes among them.
-    const MULTIPLES: [u64; 10] = [1, 2, 3, 5, 8, 9, 30, 31, 48, 72];
-
-    fn coeffs() -> Vec<Complex64> {
-        MULTIPLES
-            .iter()
-            .map(|&m| match m {
-                2 | 9 | 30 => Complex64::new(0.0, 0.0),
-                _ => Complex64::new(1e-6 / m as f64, -3e-7 * (m % 7) as f64 / m as f64),
-            })
-            .collect()
-    }
-
-    /// The sum the refinement had evaluated before [`Series`]: every harmonic, stepping the
-    /// rotation through each multiple.
-    fn stepped_sum(ev: &Evaluator<'_>, t: f64) -> (f64, f64, f64) {
-        let (mut x, mut v, mut a) = (ev.mean, 0.0, 0.0);
-        let step = Complex64::from_polar(1.0, ev.fundamental * t);
-        let (mut rot, mut m_cur) = (Complex64::new(1.0, 0.0), 0u64);
-        for ((c, &w), &m) in ev.coeffs.iter().zip(ev.omegas).zip(ev.multiples.unwrap()) {
-            if m - m_cur.min(m) > ROTATION_STEPS_MAX {
-                rot = Complex64::from_polar(1.0, ev.fundamental * t * m as f64);
-                m_cur = m;
-            }
-            while m_cur < m {
-                rot *= step;
-                m_cur += 1;
-            }
-            let e = c * rot;
-            x += e.re;
-            v -= w * e.im;
-            a -= w * w * e.re;
-        }
-        (x, v, a)
-    }
-
-    #[test]
-    fn a_series_evaluates_as_the_stepped_sum_to_the_bit() {
-        let (w0, c) = (52.36, coeffs());
-        let omegas: Vec<f64> = MULTIPLES.iter().map(|&m| w0 * m as f64).collect();
-        let ev = Evaluator {
-            mean: 2e-7,
-            coeffs: &c,
-            omegas: &omegas,
-            multiples: Some(&MULTIPLES),
-            fundamental: w0,
-        };
-        let series = Series::new(&ev);
-        assert_eq!(
-            series.terms.len(),
-            7,
-            "the three zero harmonics are left out"
-        );
-        for j in 0..200 {
-            let t = -0.01 + 0.13 * j as f64 / 199.0;
-            let (a, b) = (series.eval(t), stepped_sum(&ev, t));
-            for (p, q) in [(a.0, b.0), (a.1, b.1), (a.2, b.2)] {
-                assert_eq!(p.to_bits(), q.to_bits(), "at t = {t} s");
-            }
-        }
-    }
-
-    #[test]
-    fn a_cluster_bound_bounds_the_signal_within_its_reach() {
-        let (w0, c) = (52.36, coeffs());
-        let omegas: Vec<f64> = MULTIPLES.iter().map(|&m| w0 * m as f64).collect();
-        let ev = Evaluator {
-            mean: 2e-7,
-            coeffs: &c,
-            omegas: &omegas,
-            multiples: Some(&MULTIPLES),
-            fundamental: w0,
-        };
-        let span = std::f64::consts::TAU / w0;
-        let mo = grid_moments(&ev, span).unwrap();
-        let series = Series::new(&ev);
-        for j in 0..100 {
-            let t = span * j as f64 / 100.0;
-            for reach in [span / 400.0, span / 100.0, span / 20.0] {
-                for sign in [1.0, -1.0] {
-                    let (x, v, a) = series.eval(t);
-                    let bound =
-                        cluster_bound(ev.mean, mo, span, sign * x, sign * v, sign * a, reach);
-                    let largest = (0..=200)
-                        .map(|k| sign * series.eval(t - reach + 2.0 * reach * k as f64 / 200.0).0)
-                        .fold(f64::NEG_INFINITY, f64::max);
-                    assert!(largest <= bound, "t {t} reach {reach}: {largest} > {bound}");
-                }
-            }
-        }
-    }
-}
+#[path = "signal_tests.rs"]
+mod tests;

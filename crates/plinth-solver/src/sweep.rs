@@ -17,14 +17,13 @@
 //! Neither moves the loads, so their spectrum is computed once. A value the shortcut cannot take
 //! (G ≤ 0, piles whose constants fail) goes the plain way, which names the problem.
 
-use crate::analysis::{
-    analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions, LoadSelection,
-};
+use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
 use crate::assemble::{assembled_from_value, AssembledCase, Foundation, PileModel, PiledBlock};
 use crate::case::path::{self, SyntaxError};
 use crate::error::{InputProblem, SolveError};
-use crate::fourier::load_spectrum;
+use crate::fourier::selected_load_spectrum;
 use crate::free_phase::{motions_of, plus_free_phase, PlaceMotion};
+use crate::load::LoadSelection;
 use crate::piles::{PileGroup, PileSoilProperties};
 use crate::steady_state::Stiffness;
 use crate::system::LinearSystem;
@@ -120,8 +119,9 @@ pub fn sweep(
     let Some(first) = assembled.filter(|_| options.shortcuts && path == SHEAR_MODULUS_PATH) else {
         return Ok(values.iter().map(|&v| plain(v)).collect());
     };
-    let Ok(spectrum) = load_spectrum(
-        &options.analysis.loads.pick(&first.assembled.loads),
+    let Ok(spectrum) = selected_load_spectrum(
+        &first.assembled.loads,
+        options.analysis.loads,
         first.assembled.system.n_dof(),
         options.analysis.steady_state.max_table_harmonics,
         options.analysis.steady_state.merge_rel_tol,
@@ -207,24 +207,19 @@ pub fn speed_sweep(
 ) -> Result<Vec<SpeedSweepPoint>, PathError> {
     let path = crate::speed::machine_path(machine);
     number_at(doc, &path)?;
-    let name = path::get(doc, &format!("machines[{machine}].name"))
-        .and_then(Value::as_str)
-        .map(str::to_string);
     let point = |speed: f64| -> Result<SpeedResponse, PointFailure> {
         let assembled = assembled_at(doc, &path, json_number(&path, speed))?;
         let loads = &assembled.assembled.loads;
         // The swept machine's loads and the others apart where both act, else every load.
-        let parts = match &name {
-            Some(m)
-                if loads.iter().any(|l| l.machine.as_ref() == Some(m))
-                    && loads.iter().any(|l| l.machine.as_ref() != Some(m)) =>
-            {
-                vec![
-                    LoadSelection::OfMachine(m.clone()),
-                    LoadSelection::NotOfMachine(m.clone()),
-                ]
-            }
-            _ => vec![LoadSelection::All],
+        let parts = if loads.iter().any(|l| l.machine == Some(machine))
+            && loads.iter().any(|l| l.machine != Some(machine))
+        {
+            vec![
+                LoadSelection::OfMachine(machine),
+                LoadSelection::NotOfMachine(machine),
+            ]
+        } else {
+            vec![LoadSelection::All]
         };
         let free_phase = parts.len() > 1;
         let mut places: Vec<PlaceMotion> = Vec::new();

@@ -146,9 +146,10 @@ proptest! {
 
     /// Amplitude statistics are consistent with each other and with dense sampling: refined
     /// extrema bound every sample (they are true extrema of the same function) and sit within
-    /// 1e-4 of the range of the dense sample extrema (issue 3's accuracy). The dense grid's own
-    /// shortfall is ≤ h²/8 · ω_max² · Σ|X| with h = (2π/7 s)/20 000 and ω_max = 35 rad/s, about
-    /// 3e-7 Σ|X|, far inside that.
+    /// the dense grid's own shortfall of the dense sample extrema: ≤ h²/8 · ω_max² · Σ|X| with
+    /// h = (2π/7 s)/20 000 and ω_max = 35 rad/s, about 3e-7 Σ|X|, so 1e-6 of Σ|X| + |mean|.
+    /// (It was 1e-4 of the range, which let a refinement that missed one of two near-equal
+    /// extremes in one run of its grid, 5e-4 of the range, pass: `signal.rs`'s tests.)
     #[test]
     fn amplitude_statistics_are_consistent((sys, loads) in case()) {
         let ss = steady_state_linear(&sys, &loads, &SteadyStateOptions::standard()).unwrap();
@@ -164,9 +165,8 @@ proptest! {
             let s_max = dense.values[d].iter().copied().fold(f64::NEG_INFINITY, f64::max);
             let s_min = dense.values[d].iter().copied().fold(f64::INFINITY, f64::min);
             prop_assert!(a.max + slack >= s_max && a.min - slack <= s_min);
-            let range = (a.max - a.min).max(1e-300);
-            prop_assert!(a.max - s_max <= 1e-4 * range, "max {} vs dense {}", a.max, s_max);
-            prop_assert!(s_min - a.min <= 1e-4 * range, "min {} vs dense {}", a.min, s_min);
+            prop_assert!(a.max - s_max <= 1e-6 * bound, "max {} vs dense {}", a.max, s_max);
+            prop_assert!(s_min - a.min <= 1e-6 * bound, "min {} vs dense {}", a.min, s_min);
         }
     }
 

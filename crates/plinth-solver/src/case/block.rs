@@ -349,8 +349,9 @@ pub struct PlacedLoad {
     pub direction: LoadDirection,
     /// Its time law (N or N·m).
     pub law: TimeLaw,
-    /// The machine whose speed the law follows (none: its own frequencies).
-    pub machine: Option<String>,
+    /// The machine whose speed the law follows, by its index in `machines` (none: its own
+    /// frequencies).
+    pub machine: Option<usize>,
 }
 
 /// The fields a block case and a pile case share, borrowed: what [`validate_block`] reads.
@@ -540,7 +541,10 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                         point_m,
                         direction: l.direction,
                         law,
-                        machine: l.machine.clone(),
+                        machine: l
+                            .machine
+                            .as_ref()
+                            .and_then(|m| c.machines.iter().position(|k| &k.name == m)),
                     });
                 }
             }

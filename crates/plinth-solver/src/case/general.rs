@@ -185,7 +185,10 @@ impl GeneralCase {
                             name: load.name.clone().unwrap_or_else(|| format!("F{}", i + 1)),
                             pattern,
                             law,
-                            machine: load.machine.clone(),
+                            machine: load
+                                .machine
+                                .as_ref()
+                                .and_then(|m| self.machines.iter().position(|k| &k.name == m)),
                         });
                     }
                 }
