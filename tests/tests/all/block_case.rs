@@ -371,3 +371,75 @@ fn the_documented_block_example_runs() {
     assert_eq!(a.modes.as_ref().map(Vec::len), Some(6));
     assert!(a.points.iter().any(|p| p.name == "bearing"));
 }
+
+/// `R diag(d) Rᵀ` for R the rotation by `angle` about the axis (1, 1, 1)/√3: a tensor whose
+/// principal moments are `d` but whose entries are all non-zero.
+fn rotated_inertia(d: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
+    let k = 1.0 / 3f64.sqrt();
+    let (c, s) = (angle.cos(), angle.sin());
+    let kx = [[0.0, -k, k], [k, 0.0, -k], [-k, k, 0.0]];
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            // Rodrigues: R = I + sin θ K + (1 − cos θ) K².
+            let k2: f64 = (0..3).map(|m| kx[i][m] * kx[m][j]).sum();
+            r[i][j] = f64::from(u8::from(i == j)) + s * kx[i][j] + (1.0 - c) * k2;
+        }
+    }
+    let mut out = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            out[i][j] = (0..3).map(|m| r[i][m] * d[m] * r[j][m]).sum();
+        }
+    }
+    out
+}
+
+#[test]
+fn an_inertia_tensor_is_checked_by_its_principal_moments() {
+    // (principal moments, what the check says: `None` for a valid tensor)
+    let table: [([f64; 3], Option<&str>); 4] = [
+        ([1.0, 2.0, 2.5], None),
+        (
+            [1.0, 2.0, 3.5],
+            Some("(1.000000e0, 2.000000e0, 3.500000e0) kg·m², least first"),
+        ),
+        (
+            [3.5, 1.0, 2.0],
+            Some("(1.000000e0, 2.000000e0, 3.500000e0) kg·m², least first"),
+        ),
+        (
+            [-1.0, 2.0, 2.5],
+            Some("(-1.000000e0, 2.000000e0, 2.500000e0) kg·m², least first"),
+        ),
+    ];
+    for (d, expected) in table {
+        let mut v = preset_json("paper-block-1.5m");
+        v["units"][0]["inertia"] = json!(rotated_inertia(d, 0.7));
+        let problems = match block_case(&v).assemble() {
+            Err(p) => p,
+            Ok(_) => Vec::new(),
+        };
+        let at: Vec<_> = problems
+            .iter()
+            .filter(|p| p.field == "units[0].inertia")
+            .collect();
+        match expected {
+            None => assert!(at.is_empty(), "{d:?}: {at:?}"),
+            Some(words) => {
+                assert_eq!(at.len(), 1, "{d:?}: {problems:?}");
+                assert!(at[0].message.contains(words), "{d:?}: {}", at[0].message);
+            }
+        }
+    }
+    // Not symmetric: said so, before any principal moment.
+    let mut v = preset_json("paper-block-1.5m");
+    v["units"][0]["inertia"] = json!([[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    let Err(problems) = block_case(&v).assemble() else {
+        panic!("a tensor that is not symmetric accepted")
+    };
+    assert!(
+        problems[0].message.contains("must be symmetric"),
+        "{problems:?}"
+    );
+}

@@ -263,14 +263,18 @@ fn check_inertia(j: &[[f64; 3]; 3], field: &str, problems: &mut Vec<InputProblem
     }
     // A physical tensor has principal moments ≥ 0 that obey the triangle inequality
     // I_1 ≤ I_2 + I_3 (each is Σ m of a sum of two squares).
-    let e = m.symmetric_eigenvalues();
+    // Through the dynamic-size decomposition the modes use: a second, 3×3 instantiation of it
+    // costs the page about 2 KB of code for this one check.
+    let e = nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()).symmetric_eigenvalues();
+    let mut e = [e[0], e[1], e[2]];
+    e.sort_by(f64::total_cmp);
     let tol = INERTIA_REL_TOL * scale;
     let (a, b, c) = (e[0], e[1], e[2]);
     if e.iter().any(|&v| v < -tol) || a > b + c + tol || b > a + c + tol || c > a + b + tol {
         problems.push(InputProblem::new(
             field,
             format!(
-                "is not a physical inertia tensor: its principal moments ({a:.6e}, {b:.6e}, {c:.6e}) kg·m² must be ≥ 0 and each at most the sum of the other two"
+                "is not a physical inertia tensor: its principal moments ({a:.6e}, {b:.6e}, {c:.6e}) kg·m², least first, must be ≥ 0 and each at most the sum of the other two"
             ),
         ));
     }
