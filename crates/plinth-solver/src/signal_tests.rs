@@ -38,8 +38,9 @@ fn stepped_sum(ev: &Evaluator<'_>, t: f64) -> (f64, f64, f64) {
     (x, v, a)
 }
 
-#[test]
-fn a_series_evaluates_as_the_stepped_sum_to_the_bit() {
+/// `f` of the periodic signal of [`coeffs`] at [`MULTIPLES`] of 52.36 rad/s (mean 2e-7) and its
+/// fundamental.
+fn with_sample_signal<R>(f: impl FnOnce(&Evaluator<'_>, f64) -> R) -> R {
     let (w0, c) = (52.36, coeffs());
     let omegas: Vec<f64> = MULTIPLES.iter().map(|&m| w0 * m as f64).collect();
     let ev = Evaluator {
@@ -49,48 +50,49 @@ fn a_series_evaluates_as_the_stepped_sum_to_the_bit() {
         multiples: Some(&MULTIPLES),
         fundamental: w0,
     };
-    let series = Series::new(&ev);
-    assert_eq!(
-        series.terms.len(),
-        7,
-        "the three zero harmonics are left out"
-    );
-    for j in 0..200 {
-        let t = -0.01 + 0.13 * j as f64 / 199.0;
-        let (a, b) = (series.eval(t), stepped_sum(&ev, t));
-        for (p, q) in [(a.0, b.0), (a.1, b.1), (a.2, b.2)] {
-            assert_eq!(p.to_bits(), q.to_bits(), "at t = {t} s");
+    f(&ev, w0)
+}
+
+#[test]
+fn a_series_evaluates_as_the_stepped_sum_to_the_bit() {
+    with_sample_signal(|ev, _| {
+        let series = Series::new(ev);
+        assert_eq!(
+            series.terms.len(),
+            7,
+            "the three zero harmonics are left out"
+        );
+        for j in 0..200 {
+            let t = -0.01 + 0.13 * j as f64 / 199.0;
+            let (a, b) = (series.eval(t), stepped_sum(ev, t));
+            for (p, q) in [(a.0, b.0), (a.1, b.1), (a.2, b.2)] {
+                assert_eq!(p.to_bits(), q.to_bits(), "at t = {t} s");
+            }
         }
-    }
+    });
 }
 
 #[test]
 fn a_cluster_bound_bounds_the_signal_within_its_reach() {
-    let (w0, c) = (52.36, coeffs());
-    let omegas: Vec<f64> = MULTIPLES.iter().map(|&m| w0 * m as f64).collect();
-    let ev = Evaluator {
-        mean: 2e-7,
-        coeffs: &c,
-        omegas: &omegas,
-        multiples: Some(&MULTIPLES),
-        fundamental: w0,
-    };
-    let span = std::f64::consts::TAU / w0;
-    let mo = grid_moments(&ev, span).unwrap();
-    let series = Series::new(&ev);
-    for j in 0..100 {
-        let t = span * j as f64 / 100.0;
-        for reach in [span / 400.0, span / 100.0, span / 20.0] {
-            for sign in [1.0, -1.0] {
-                let (x, v, a) = series.eval(t);
-                let bound = cluster_bound(ev.mean, mo, span, sign * x, sign * v, sign * a, reach);
-                let largest = (0..=200)
-                    .map(|k| sign * series.eval(t - reach + 2.0 * reach * k as f64 / 200.0).0)
-                    .fold(f64::NEG_INFINITY, f64::max);
-                assert!(largest <= bound, "t {t} reach {reach}: {largest} > {bound}");
+    with_sample_signal(|ev, w0| {
+        let span = std::f64::consts::TAU / w0;
+        let mo = grid_moments(ev, span).unwrap();
+        let series = Series::new(ev);
+        for j in 0..100 {
+            let t = span * j as f64 / 100.0;
+            for reach in [span / 400.0, span / 100.0, span / 20.0] {
+                for sign in [1.0, -1.0] {
+                    let (x, v, a) = series.eval(t);
+                    let bound =
+                        cluster_bound(ev.mean, mo, span, sign * x, sign * v, sign * a, reach);
+                    let largest = (0..=200)
+                        .map(|k| sign * series.eval(t - reach + 2.0 * reach * k as f64 / 200.0).0)
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    assert!(largest <= bound, "t {t} reach {reach}: {largest} > {bound}");
+                }
             }
         }
-    }
+    });
 }
 
 /// The extremes of the periodic signal `c` (harmonics at `multiples` of `w0`) by
