@@ -116,22 +116,6 @@ pub fn machines_of(
     }
 }
 
-/// Whether the speed sweep of machine `machine` of `case` adds other loads at their worst
-/// relative phase ([`crate::sweep::speed_sweep`]): the machine runs and has loads, and some other
-/// load acts (one at its own frequencies, or another running machine's).
-pub fn adds_other_loads(case: &Case, machine: usize) -> bool {
-    let (machines, loads) = machines_of(case);
-    let Some(m) = machines.get(machine).filter(|m| m.running) else {
-        return false;
-    };
-    let runs = |name: &str| machines.iter().any(|k| k.name == name && k.running);
-    let own = loads.iter().any(|(l, _)| *l == Some(m.name.as_str()));
-    own && loads.iter().any(|(l, _)| match l {
-        None => true,
-        Some(l) => *l != m.name && runs(l),
-    })
-}
-
 /// The speeds (rpm) of a sweep from `from_rpm` to `to_rpm`: `count` uniformly spaced, and
 /// [`CROSSING_POINTS`] on each side of every crossing speed `60 · f_n / order` inside the range,
 /// sorted, each once.

@@ -452,22 +452,23 @@ fn a_speed_that_makes_a_load_overflow_names_the_field_given() {
 
 #[test]
 fn the_speed_sweep_adds_other_loads_only_where_some_act() {
-    let doc = plinth_tests::cases::preset_json("two-machines");
-    let adds = |doc: &Value, machine: usize| {
-        plinth_solver::speed::adds_other_loads(&case_from_value(doc).unwrap(), machine)
+    // Whether the sweep solved the machine's loads and the others apart, at one speed.
+    let apart = |doc: &Value, machine: usize| {
+        let options = AnalysisOptions::sweep();
+        let points = plinth_solver::sweep::speed_sweep(doc, machine, &[1000.0], &options).unwrap();
+        points[0].outcome.as_ref().expect("solved").free_phase
     };
-    assert!(adds(&doc, 0) && adds(&doc, 1));
+    let doc = plinth_tests::cases::preset_json("two-machines");
+    assert!(apart(&doc, 0) && apart(&doc, 1));
     let mut off = doc.clone();
     off["machines"][1]["running"] = json!(false);
     // The compressor off: the fan alone; the compressor's own sweep has nothing of its own.
-    assert!(!adds(&off, 0) && !adds(&off, 1));
+    assert!(!apart(&off, 0) && !apart(&off, 1));
     // A load at its own frequency beside the fan is another load.
     off["loads"]
         .as_array_mut()
         .unwrap()
         .push(json!({"name": "hum", "point": "fan",
         "direction": "fz", "law": {"harmonics": [{"freq_hz": 50.0, "amplitude": 10.0}]}}));
-    assert!(adds(&off, 0));
-    let response = speed_sweep(&off, 0, &[1000.0]).unwrap();
-    assert!(response[0].outcome.is_ok());
+    assert!(apart(&off, 0));
 }
