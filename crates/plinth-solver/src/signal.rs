@@ -466,8 +466,7 @@ const EVAL_ROUND_OFF: f64 = 1e-12;
 /// `mean` its mean): for `|s| ≤ S`, `x(t + s) ≤ x + v s + q s²` with `q = a/2 + B₃ S/6` and
 /// `B₃ = Σ|c_k| ω_k³ ≥ |x'''|`, whose largest value over `|s| ≤ S` is `v²/(−4q)` above `x` when
 /// `q < 0` and its vertex `|v|/(−2q)` is within `S`, else `|v| S + q S²`; plus the evaluation's
-/// round-off. Anything not finite compares as not
-/// below a value (no cluster is then left).
+/// round-off. Anything not finite compares as not below a value (no cluster is then left).
 fn cluster_bound(mean: f64, mo: Moments, span: f64, x: f64, v: f64, a: f64, reach: f64) -> f64 {
     let r = reach / span;
     let q = 0.5 * a + mo.c_max * mo.m3 * (r * r * r) / 6.0 / (reach * reach);
@@ -641,6 +640,8 @@ fn refine_extremum(
     crate::order::sort_by_f64_key(&mut clusters, |c| -c.0);
     clusters.truncate(MAX_CLUSTERS);
     let mut evaluations = 0;
+    // The parts of a cluster's search interval still to search (one buffer for every cluster).
+    let mut pending: Vec<(f64, f64, f64)> = Vec::new();
     for (bv, bi, first, last) in clusters {
         if bv + shortfall <= best.1 {
             continue;
@@ -676,7 +677,8 @@ fn refine_extremum(
         // The parts of the search interval not yet shown to hold nothing above the best: a
         // cluster may hold several peaks (two near-equal ones within a grid step or two), and a
         // Newton search finds one of them.
-        let mut pending = vec![(lo, hi, t.clamp(lo, hi))];
+        pending.clear();
+        pending.push((lo, hi, t.clamp(lo, hi)));
         while let Some((lo, hi, t0)) = pending.pop() {
             if evaluations >= MAX_EVALUATIONS {
                 break;

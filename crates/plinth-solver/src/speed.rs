@@ -5,8 +5,8 @@
 //! amplitudes (∝ speed², docs/theory.md §15.1) all follow, and frequency-dependent soil or piles
 //! are evaluated at every harmonic of every speed as in any solve; other loads (another
 //! machine's) are solved apart and added at their worst relative phase ([`crate::free_phase`],
-//! docs/theory.md §15.4). Its plan ([`speed_values`]) is a
-//! uniform grid with points added near each speed where a load order meets a natural frequency.
+//! docs/theory.md §15.4). Its plan ([`speed_values`]) is a uniform grid with points added near
+//! each speed where a load order meets a natural frequency.
 //!
 //! The Campbell diagram (docs/theory.md §15.4) draws the natural frequencies against speed and
 //! each load order's line `f = order · speed / 60`; a crossing is where a line meets a natural
