@@ -84,11 +84,7 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
     let mut warned = std::collections::BTreeSet::new();
     for (column, x, outcome) in points {
         let analysis = outcome.map_err(|f| point_failure(f, param, &x))?;
-        for w in &analysis.warnings {
-            if warned.insert(w.to_string()) {
-                let _ = writeln!(stderr, "warning ({param} = {x}): {w}");
-            }
-        }
+        warn_once(&analysis.warnings, &mut warned, param, &x, stderr);
         for a in analysis.amplitudes.iter().flatten() {
             let _ = writeln!(out, "{column},{}", amplitude_row(a));
         }
@@ -123,11 +119,7 @@ fn speed_rows(
                 "note ({param}): the loads of {name} and the other loads are solved apart and added at their worst relative phase: machines that are not synchronised reach it as their phases drift (docs/theory.md §15.4)"
             );
         }
-        for w in &response.warnings {
-            if warned.insert(w.to_string()) {
-                let _ = writeln!(stderr, "warning ({param} = {x}): {w}");
-            }
-        }
+        warn_once(&response.warnings, &mut warned, param, &x, stderr);
         for a in amplitudes_of_motions(&response.places) {
             let _ = writeln!(
                 out,
@@ -142,6 +134,21 @@ fn speed_rows(
         }
     }
     Ok(out)
+}
+
+/// Each of `warnings` (at `param` = `x`) onto `stderr` unless `warned` already holds its words.
+fn warn_once(
+    warnings: &[plinth_solver::warning::Warning],
+    warned: &mut std::collections::BTreeSet<String>,
+    param: &str,
+    x: &str,
+    stderr: &mut String,
+) {
+    for w in warnings {
+        if warned.insert(w.to_string()) {
+            let _ = writeln!(stderr, "warning ({param} = {x}): {w}");
+        }
+    }
 }
 
 /// A point's failure as the command's, naming the value.
