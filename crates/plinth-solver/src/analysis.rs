@@ -392,7 +392,10 @@ fn analyze_checked(
     if options.points {
         for p in &assembled.points {
             let mapped = steady.map(&p.map, point_row_names(p.map.nrows()))?;
-            let amps = options.amplitudes.then(|| mapped.amplitudes());
+            // A point's rotations are the C.G.'s: their statistics are not computed again.
+            let amps = amplitudes
+                .as_deref()
+                .map(|known| mapped.amplitudes_reusing(&steady, known));
             if !steady_in_range(&mapped) || amps.as_deref().is_some_and(|a| !stats_in_range(a)) {
                 return Err(OutOfRange::new(Quantity::PointResponse).into());
             }

@@ -13,6 +13,20 @@ pub fn clip(text: &str) -> std::borrow::Cow<'_, str> {
         None => text.into(),
     }
 }
+/// `items` joined by `separator`: what `[S]::join` does, in one loop shared by every list of
+/// names and numbers a message or the page writes (std's join, instantiated once for `&str` and
+/// once for `String` items, cost the page's download 1.1 KB each: BENCHMARKS.md, "Page size").
+pub fn joined<S: AsRef<str>>(items: &[S], separator: &str) -> String {
+    let mut out = String::new();
+    for (i, item) in items.iter().enumerate() {
+        if i > 0 {
+            out.push_str(separator);
+        }
+        out.push_str(item.as_ref());
+    }
+    out
+}
+
 use std::fmt;
 
 /// One thing wrong with the input, located by a dotted path into the case JSON.

@@ -32,19 +32,6 @@ pub struct PlaceMotion {
 }
 
 impl PlaceMotion {
-    /// The place whose steady state is `ss`, its displacement statistics `known` when computed.
-    pub fn of(
-        point: Option<&str>,
-        ss: &SteadyState,
-        known: Option<&Vec<AmplitudeStats>>,
-    ) -> PlaceMotion {
-        PlaceMotion {
-            point: point.map(str::to_string),
-            displacement: known.cloned().unwrap_or_else(|| ss.amplitudes()),
-            velocity: ss.derivative(1).amplitudes(),
-        }
-    }
-
     /// This place's motion plus `other`'s (the same place under the other loads), their relative
     /// phase free ([`AmplitudeStats::plus_free_phase`]).
     pub fn plus_free_phase(&self, other: &PlaceMotion) -> PlaceMotion {
@@ -56,19 +43,39 @@ impl PlaceMotion {
     }
 }
 
-/// The motion of every place of an analysis: the C.G., then every output point it computed.
+/// The motion of every place of an analysis: the C.G., then every output point it computed (a
+/// point's rows that copy the C.G.'s, its rotations, given the C.G.'s statistics).
 pub fn motions_of(a: &Analysis) -> Vec<PlaceMotion> {
-    std::iter::once(PlaceMotion::of(
-        None,
-        &a.steady_state,
-        a.amplitudes.as_ref(),
-    ))
-    .chain(
-        a.points
-            .iter()
-            .map(|p| PlaceMotion::of(Some(&p.name), &p.steady_state, p.amplitudes.as_ref())),
-    )
-    .collect()
+    let velocity = a.steady_state.derivative(1);
+    let cg = PlaceMotion {
+        point: None,
+        displacement: a
+            .amplitudes
+            .clone()
+            .unwrap_or_else(|| a.steady_state.amplitudes()),
+        velocity: velocity.amplitudes(),
+    };
+    let mut places = Vec::with_capacity(1 + a.points.len());
+    places.push(cg);
+    for p in &a.points {
+        let cg = &places[0];
+        let displacement = match &p.amplitudes {
+            Some(known) => known.clone(),
+            None => p
+                .steady_state
+                .amplitudes_reusing(&a.steady_state, &cg.displacement),
+        };
+        let velocity = p
+            .steady_state
+            .derivative(1)
+            .amplitudes_reusing(&velocity, &cg.velocity);
+        places.push(PlaceMotion {
+            point: Some(p.name.clone()),
+            displacement,
+            velocity,
+        });
+    }
+    places
 }
 
 /// The motion of every place (as [`motions_of`]) of the sum of `parts`, the analyses of the parts

@@ -172,7 +172,10 @@ impl OutOfRange {
                         .iter()
                         .map(|(p, v)| format!("{p} = {}", short(*v)))
                         .collect();
-                    s.push_str(&format!("; also extreme: {}", others.join(", ")));
+                    s.push_str(&format!(
+                        "; also extreme: {}",
+                        crate::error::joined(&others, ", ")
+                    ));
                 }
                 s
             }

@@ -199,18 +199,31 @@ struct GridWork {
 }
 
 /// The [`AmplitudeStats`] of every signal of `evaluators` over `[0, span)`, named `names` (one
-/// per signal); the method is described at [`crate::steady_state::SteadyState::amplitudes`].
+/// per signal), those `stats` gives already as given; the method is described at
+/// [`crate::steady_state::SteadyState::amplitudes`].
 pub(crate) fn amplitude_stats(
     evaluators: &[Evaluator<'_>],
     names: &[String],
     span: f64,
+    mut given: Vec<Option<AmplitudeStats>>,
 ) -> Vec<AmplitudeStats> {
-    let moments: Vec<Option<Moments>> =
-        evaluators.iter().map(|ev| grid_moments(ev, span)).collect();
+    let mut moments = Vec::with_capacity(evaluators.len());
+    for (d, ev) in evaluators.iter().enumerate() {
+        if given[d].is_none() {
+            given[d] = one_harmonic_stats(ev, span, &names[d]);
+        }
+        // A signal given or in closed form needs no grid.
+        moments.push(given[d].is_none().then(|| grid_moments(ev, span)).flatten());
+    }
     let mut work = GridWork::default();
     let mut stats = Vec::with_capacity(evaluators.len());
     let mut d = 0;
     while d < evaluators.len() {
+        if let Some(s) = given[d].take() {
+            stats.push(s);
+            d += 1;
+            continue;
+        }
         let name = |d: usize| names[d].clone();
         // Two periodic signals share one complex inverse FFT (the second as the imaginary
         // part): half the transforms of one per DOF.
@@ -243,6 +256,37 @@ pub(crate) fn amplitude_stats(
         d += 1;
     }
     stats
+}
+
+/// The statistics of a signal of one harmonic that moves, `mean + |c| cos(ωt + arg c)`, over a
+/// span of at least its period, in closed form: the extremes `mean ± |c|` at `ωt ≡ −arg c` and
+/// half a period later (a machine's unbalance alone); `None` for any other signal.
+fn one_harmonic_stats(ev: &Evaluator<'_>, span: f64, name: &str) -> Option<AmplitudeStats> {
+    let mut moving = ev
+        .coeffs
+        .iter()
+        .zip(ev.omegas)
+        .filter(|(c, _)| c.re != 0.0 || c.im != 0.0);
+    let (c, &w) = moving.next()?;
+    // A periodic signal's span is a whole number of the harmonic's periods, to round-off.
+    let turns = w * span / std::f64::consts::TAU;
+    if moving.next().is_some() || turns.is_nan() || turns < 1.0 - 1e-12 {
+        return None;
+    }
+    let (amplitude, period) = (c.norm(), std::f64::consts::TAU / w);
+    let (mean, t_max) = (ev.mean, (-c.arg() / w).rem_euclid(period));
+    let (max, min) = (mean + amplitude, mean - amplitude);
+    (amplitude.is_finite() && max.is_finite() && min.is_finite()).then(|| AmplitudeStats {
+        dof: name.to_string(),
+        mean,
+        min,
+        max,
+        max_abs: max.abs().max(min.abs()),
+        half_peak_to_peak: amplitude,
+        rms: rms(mean, ev.coeffs),
+        t_min_s: (t_max + period / 2.0).rem_euclid(period),
+        t_max_s: t_max,
+    })
 }
 
 /// What sets a signal's grid, in scaled form so that nothing overflows or underflows (a

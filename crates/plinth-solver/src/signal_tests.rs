@@ -1,6 +1,7 @@
-//! Tests of the amplitude statistics: the series' evaluation, Taylor's bound of a cluster, and the refined extremes against dense samples (near-equal extremes within one run of the grid).
+//! Tests of the amplitude statistics: the series' evaluation, Taylor's bound of a cluster, the refined extremes against dense samples (near-equal extremes within one run of the grid), and the closed form of one harmonic against the refinement.
 
 use super::*;
+use crate::tolerance::{assert_close, Tol};
 
 /// Multiples with gaps (one over [`ROTATION_STEPS_MAX`]) and zero amplitudes among them.
 const MULTIPLES: [u64; 10] = [1, 2, 3, 5, 8, 9, 30, 31, 48, 72];
@@ -112,7 +113,12 @@ fn refined_and_sampled(
         fundamental: w0,
     };
     let span = std::f64::consts::TAU / w0;
-    let stats = amplitude_stats(std::slice::from_ref(&ev), &["x".to_string()], span);
+    let stats = amplitude_stats(
+        std::slice::from_ref(&ev),
+        &["x".to_string()],
+        span,
+        vec![None],
+    );
     let series = Series::new(&ev);
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for j in 0..samples {
@@ -172,4 +178,74 @@ proptest::proptest! {
         proptest::prop_assert!(stats.max - hi <= 2e-7 * scale, "{:?} vs {}", stats, hi);
         proptest::prop_assert!(lo - stats.min <= 2e-7 * scale, "{:?} vs {}", stats, lo);
     }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(256))]
+    /// A signal of one harmonic (any amplitude, phase, mean and multiple of the fundamental,
+    /// zero harmonics around it, periodic or over a window) is given in closed form, and that
+    /// form agrees with the grid and Newton refinement every other signal gets: the extremes to
+    /// 1e-14 of the amplitude (both exact to round-off), the times to where the signal reaches
+    /// them (the value there within 1e-12 of the amplitude: near an extreme the value moves as
+    /// the square of the time's error), each time within the span.
+    #[test]
+    fn one_harmonic_in_closed_form_agrees_with_the_refinement(
+        magnitude_exp in -12.0..3.0f64,
+        phase in -std::f64::consts::PI..std::f64::consts::PI,
+        mean_ratio in -2.0..2.0f64,
+        multiple in 1u64..6,
+        periodic in proptest::bool::ANY,
+    ) {
+        let w0 = 7.3;
+        let amplitude = 10f64.powf(magnitude_exp);
+        let multiples = [multiple, multiple + 1];
+        let c = [Complex64::from_polar(amplitude, phase), Complex64::new(0.0, 0.0)];
+        let omegas: Vec<f64> = multiples.iter().map(|&m| w0 * m as f64).collect();
+        let ev = Evaluator {
+            mean: mean_ratio * amplitude,
+            coeffs: &c,
+            omegas: &omegas,
+            multiples: periodic.then_some(&multiples[..]),
+            fundamental: w0,
+        };
+        // A window (quasi-periodic) of 1.37 fundamental periods, else one period.
+        let span = std::f64::consts::TAU / w0 * if periodic { 1.0 } else { 1.37 };
+        let closed = one_harmonic_stats(&ev, span, "x").expect("one harmonic");
+        let refined = signal_stats(
+            &ev,
+            grid_moments(&ev, span),
+            span,
+            &mut GridWork::default(),
+            "x".to_string(),
+        );
+        let tol = Tol::abs(1e-14 * amplitude);
+        assert_close("max", closed.max, refined.max, tol);
+        assert_close("min", closed.min, refined.min, tol);
+        assert_close("½ p-p", closed.half_peak_to_peak, refined.half_peak_to_peak, tol);
+        proptest::prop_assert_eq!(closed.rms, refined.rms);
+        let series = Series::new(&ev);
+        for (t, value) in [(closed.t_max_s, closed.max), (closed.t_min_s, closed.min)] {
+            proptest::prop_assert!((0.0..span).contains(&t), "{} outside [0, {})", t, span);
+            assert_close("x(t)", series.eval(t).0, value, Tol::abs(1e-12 * amplitude));
+        }
+    }
+}
+
+#[test]
+fn two_harmonics_or_a_span_shorter_than_the_period_are_not_in_closed_form() {
+    let (c, omegas) = (
+        [Complex64::new(1.0, 0.5), Complex64::new(0.1, 0.0)],
+        [2.0, 4.0],
+    );
+    let ev = |coeffs| Evaluator {
+        mean: 0.0,
+        coeffs,
+        omegas: &omegas,
+        multiples: None,
+        fundamental: 2.0,
+    };
+    let period = std::f64::consts::TAU / 2.0;
+    assert!(one_harmonic_stats(&ev(&c), period, "x").is_none());
+    assert!(one_harmonic_stats(&ev(&c[..1]), 0.9 * period, "x").is_none());
+    assert!(one_harmonic_stats(&ev(&c[..1]), period, "x").is_some());
 }

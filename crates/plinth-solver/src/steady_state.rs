@@ -317,7 +317,7 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
     else {
         return format!(
             "the mean load acts on {}; the rank of K could not be found",
-            loaded.join(", ")
+            crate::error::joined(&loaded, ", ")
         );
     };
     let s_max = svd.singular_values.max();
@@ -325,7 +325,7 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
     let rank = svd.singular_values.iter().filter(|s| **s > tol).count();
     let mut detail = format!(
         "K has numerical rank {rank} of {n}; the mean load acts on {}",
-        loaded.join(", ")
+        crate::error::joined(&loaded, ", ")
     );
     if let Some(v_t) = svd.v_t {
         let (imin, _) =
@@ -605,28 +605,68 @@ impl SteadyState {
     /// refined by Newton's method on `x'(t) = 0` unless the bound shows it cannot win, so extrema
     /// are exact to round-off rather than to the grid.
     pub fn amplitudes(&self) -> Vec<AmplitudeStats> {
+        self.amplitudes_reusing(self, &[])
+    }
+
+    /// [`SteadyState::amplitudes`], each row that is the same signal as a row `j` of `reference`
+    /// (the same period, harmonics and coefficients: a rigid body's point turns as its C.G. does,
+    /// so the rows θx, θy, θz of a point's map copy the C.G.'s) given `known[j]`, the statistics
+    /// of that row, under its own name: the same numbers, not computed again.
+    pub fn amplitudes_reusing(
+        &self,
+        reference: &SteadyState,
+        known: &[AmplitudeStats],
+    ) -> Vec<AmplitudeStats> {
         let omegas: Vec<f64> = self.harmonics.iter().map(|h| h.omega_rad_s).collect();
         let multiples: Option<Vec<u64>> = if self.period.kind == PeriodKind::Periodic {
             self.harmonics.iter().map(|h| h.multiple).collect()
         } else {
             None
         };
-        let coeffs: Vec<Vec<Complex64>> = (0..self.n_dof())
-            .map(|d| self.harmonics.iter().map(|h| h.response[d]).collect())
-            .collect();
-        let evaluators: Vec<Evaluator<'_>> = coeffs
-            .iter()
-            .enumerate()
-            .map(|(d, c)| Evaluator {
+        let n = self.n_dof();
+        let mut coeffs = Vec::with_capacity(n);
+        let mut given = Vec::with_capacity(n);
+        for d in 0..n {
+            coeffs.push(
+                self.harmonics
+                    .iter()
+                    .map(|h| h.response[d])
+                    .collect::<Vec<_>>(),
+            );
+            given.push(
+                (0..known.len())
+                    .find(|&j| self.same_signal(d, reference, j))
+                    .map(|j| AmplitudeStats {
+                        dof: self.dof_names[d].clone(),
+                        ..known[j].clone()
+                    }),
+            );
+        }
+        let mut evaluators = Vec::with_capacity(n);
+        for (d, c) in coeffs.iter().enumerate() {
+            evaluators.push(Evaluator {
                 mean: self.static_response[d],
                 coeffs: c,
                 omegas: &omegas,
                 multiples: multiples.as_deref(),
                 fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
+            });
+        }
+        amplitude_stats(&evaluators, &self.dof_names, self.period.period_s, given)
+    }
+
+    /// Whether row `d` of this steady state and row `j` of `other` are one signal: the same
+    /// span and harmonics, and equal coefficients.
+    fn same_signal(&self, d: usize, other: &SteadyState, j: usize) -> bool {
+        j < other.n_dof()
+            && self.period == other.period
+            && self.static_response[d] == other.static_response[j]
+            && self.harmonics.len() == other.harmonics.len()
+            && self.harmonics.iter().zip(&other.harmonics).all(|(a, b)| {
+                a.omega_rad_s == b.omega_rad_s
+                    && a.multiple == b.multiple
+                    && a.response[d] == b.response[j]
             })
-            .collect();
-        let span = self.period.period_s;
-        amplitude_stats(&evaluators, &self.dof_names, span)
     }
 
     /// Per DOF, how many of the lowest distinct harmonics are needed so that dropping all higher

@@ -18,7 +18,9 @@
 //! (G ≤ 0, piles whose constants fail) goes the plain way, which names the problem.
 
 use crate::analysis::{analyze_assembled, analyze_spectrum, Analysis, AnalysisOptions};
-use crate::assemble::{assembled_from_value, AssembledCase, Foundation, PileModel, PiledBlock};
+use crate::assemble::{
+    assemble_case, assembled_from_value, AssembledCase, Foundation, PileModel, PiledBlock,
+};
 use crate::case::path::{self, SyntaxError};
 use crate::error::{InputProblem, SolveError};
 use crate::fourier::selected_load_spectrum;
@@ -206,8 +208,19 @@ pub fn speed_sweep(
 ) -> Result<Vec<SpeedSweepPoint>, PathError> {
     let path = crate::speed::machine_path(machine);
     number_at(doc, &path)?;
-    let point = |speed: f64| -> Result<SpeedResponse, PointFailure> {
-        let assembled = assembled_at(doc, &path, json_number(&path, speed))?;
+    // The document read once: each speed set in the case, which is then validated and assembled
+    // (the same case as the document read again with the speed in it).
+    let mut read = crate::case::case_from_value(doc);
+    let mut point = |speed: f64| -> Result<SpeedResponse, PointFailure> {
+        let assembled = match &mut read {
+            Ok(case) => {
+                if let Some(m) = case.machines_mut().get_mut(machine) {
+                    m.speed_rpm = speed;
+                }
+                assemble_case(case).map_err(PointFailure::Invalid)?
+            }
+            Err(_) => assembled_at(doc, &path, json_number(&path, speed))?,
+        };
         // Each machine's loads (and those of no machine) apart where more than one part acts.
         let Some(parts) = analysed_apart(&assembled.assembled, options).map_err(failure)? else {
             let a = analysed(&assembled, options)?;
@@ -228,13 +241,14 @@ pub fn speed_sweep(
             warnings,
         })
     };
-    Ok(speeds_rpm
-        .iter()
-        .map(|&value| SpeedSweepPoint {
+    let mut points = Vec::with_capacity(speeds_rpm.len());
+    for &value in speeds_rpm {
+        points.push(SpeedSweepPoint {
             value,
             outcome: point(value),
-        })
-        .collect())
+        });
+    }
+    Ok(points)
 }
 
 /// A value of [`sweep_values`]: a number, or a name (a choice such as `soil.model`'s).

@@ -12,6 +12,7 @@ use crate::units::{format_number, parse_number, DisplayUnits, Quantity, UnitSyst
 use plinth_solver::case::entries::new_entry;
 use plinth_solver::case::law::CLOSING_WITHOUT_STEP_REL_TOL;
 use plinth_solver::case::schema::{self, Choice, Kind};
+use plinth_solver::error::joined;
 use serde_json::Value;
 
 /// Path of the soil shear modulus (Pa): the slider's field and the sweep's parameter.
@@ -223,16 +224,17 @@ pub fn format_value(value: Option<&Value>, kind: FieldKind, units: UnitSystem) -
         (Some(Value::Number(n)), FieldKind::Number(q)) => {
             q.format(n.as_f64().unwrap_or(0.0), units)
         }
-        (Some(Value::Array(values)), FieldKind::Table) => values
-            .iter()
-            .map(|v| v.as_f64().map(format_number).unwrap_or_default())
-            .collect::<Vec<_>>()
-            .join("\n"),
-        (Some(Value::Array(names)), FieldKind::Names) => names
-            .iter()
-            .filter_map(Value::as_str)
-            .collect::<Vec<_>>()
-            .join(", "),
+        (Some(Value::Array(values)), FieldKind::Table) => joined(
+            &values
+                .iter()
+                .map(|v| v.as_f64().map(format_number).unwrap_or_default())
+                .collect::<Vec<_>>(),
+            "\n",
+        ),
+        (Some(Value::Array(names)), FieldKind::Names) => joined(
+            &names.iter().filter_map(Value::as_str).collect::<Vec<_>>(),
+            ", ",
+        ),
         (Some(Value::String(s)), _) => s.clone(),
         (Some(Value::Bool(b)), _) => b.to_string(),
         (Some(Value::Number(n)), _) => n.to_string(),
@@ -288,7 +290,7 @@ pub fn parse_table(text: &str) -> Result<Vec<f64>, String> {
         };
         return Err(format!(
             "{}{more}",
-            bad.into_iter().take(3).collect::<Vec<_>>().join("; ")
+            joined(&bad.into_iter().take(3).collect::<Vec<_>>(), "; ")
         ));
     }
     if values.len() < 2 {

@@ -1,4 +1,4 @@
-//! The analysis layer: stability classes, undamped modes and their labels, resonance and ill-conditioning warnings.
+//! The analysis layer: stability classes, undamped modes and their labels, resonance and ill-conditioning warnings, and the output points' statistics (their rotations the C.G.'s).
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::load::LoadComponent;
@@ -154,4 +154,48 @@ fn near_singular_harmonic_solve_warns_about_conditioning() {
     let rcond = out.steady_state.harmonics[0].rcond.unwrap();
     // |Z11| = 2e-10 ωn², ‖Z‖₁ = 99 ωn², ‖Z⁻¹‖₁ = 1/|Z11|: rcond = 2e-10/99 (closed form).
     assert_close("rcond", rcond, 2.0e-10 / 99.0, Tol::rel(1e-6));
+}
+
+#[test]
+fn a_points_statistics_given_by_the_cg_equal_its_own_computed_afresh() {
+    // Each output point's displacement and velocity statistics as the analysis and the speed
+    // sweep give them (the rows that copy a C.G. row, its rotations, take the C.G.'s numbers)
+    // against the point's own steady state's statistics, every row computed: the same signal,
+    // grids paired differently, so equal to the refinement's round-off (1e-12 of the row's
+    // largest |x|). The engine case (72 harmonics), the machines (one or two harmonics a part).
+    for name in ["paper-block-1.5m", "paper-piles", "two-machines"] {
+        let case = plinth_tests::cases::preset(name);
+        let assembled = case.assemble().expect("the preset assembles");
+        let a = analyze_assembled(&assembled, &AnalysisOptions::sweep()).expect("it solves");
+        let cg = &a.amplitudes.as_ref().expect("amplitudes")[3..];
+        let motions = plinth_solver::free_phase::motions_of(&a);
+        assert_eq!(motions.len(), 1 + a.points.len(), "{name}");
+        for (p, m) in a.points.iter().zip(&motions[1..]) {
+            let fresh = [
+                p.steady_state.amplitudes(),
+                p.steady_state.derivative(1).amplitudes(),
+            ];
+            for (given, fresh) in [&m.displacement, &m.velocity].into_iter().zip(&fresh) {
+                assert_eq!(given.len(), 6, "{name} {}", p.name);
+                for (g, f) in given.iter().zip(fresh) {
+                    let what = format!("{name} {} {}", p.name, g.dof);
+                    assert_eq!(g.dof, f.dof, "{what}");
+                    let tol = Tol::abs(1e-12 * f.max_abs.max(f64::MIN_POSITIVE));
+                    for (x, y) in [(g.max, f.max), (g.min, f.min), (g.mean, f.mean)] {
+                        assert_close(&what, x, y, tol);
+                    }
+                    assert_close(&what, g.rms, f.rms, tol);
+                }
+            }
+            // The rotations are the C.G.'s, exactly.
+            for (g, c) in m.displacement[3..].iter().zip(cg) {
+                assert_eq!(
+                    (g.max, g.min, g.rms),
+                    (c.max, c.min, c.rms),
+                    "{name} {}",
+                    p.name
+                );
+            }
+        }
+    }
 }

@@ -515,7 +515,7 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
                         format!(
                             "no unit is named \"{}\" (units: {})",
                             crate::error::clip(name),
-                            crate::error::clip(&known.join(", "))
+                            crate::error::clip(&crate::error::joined(&known, ", "))
                         ),
                     ));
                     (name.clone(), None)

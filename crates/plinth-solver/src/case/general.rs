@@ -165,7 +165,7 @@ impl GeneralCase {
                     format!(
                         "`{}` is not a DOF of this case (DOFs: {})",
                         crate::error::clip(&load.dof),
-                        crate::error::clip(&names.join(", "))
+                        crate::error::clip(&crate::error::joined(&names, ", "))
                     ),
                 ));
             }

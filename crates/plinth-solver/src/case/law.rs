@@ -448,7 +448,7 @@ impl TableSpec {
                     field,
                     format!(
                         "{} gives a {what} of {} s, outside the range the solver computes in ({} to {} s)",
-                        given.join(", "),
+                        crate::error::joined(&given, ", "),
                         short(v),
                         short(SCALE_MIN),
                         short(SCALE_MAX)

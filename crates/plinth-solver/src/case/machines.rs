@@ -89,7 +89,7 @@ pub fn law_at_machine(
                 format!(
                     "no machine is named \"{}\" (machines: {})",
                     crate::error::clip(name),
-                    crate::error::clip(&known.join(", "))
+                    crate::error::clip(&crate::error::joined(&known, ", "))
                 )
             },
         )]);

@@ -235,7 +235,7 @@ pub fn problem(field: &str, message: &str) -> InputProblem {
     // serde quotes names in backticks: `name`, then the known ones.
     let ticked: Vec<&str> = message.split('`').skip(1).step_by(2).collect();
     let name = clip(ticked.first().copied().unwrap_or(""));
-    let known = ticked.get(1..).unwrap_or(&[]).join(", ");
+    let known = crate::error::joined(ticked.get(1..).unwrap_or(&[]), ", ");
     let parent = path::parent(field).unwrap_or("");
     let (at, words) = if message.starts_with("missing field") {
         let at = path::child_key(if field == "(case)" { "" } else { field }, &name);
@@ -298,7 +298,13 @@ pub fn problem(field: &str, message: &str) -> InputProblem {
     } else if let Some((found, expected)) = message
         .strip_prefix("invalid type: ")
         .or_else(|| message.strip_prefix("invalid value: "))
-        .and_then(|rest| rest.rsplit_once(", expected "))
+        .and_then(|rest| {
+            // The last ", expected " (a quoted value may hold one), found by the forward search
+            // the page has anyway: `rsplit_once` cost it a reverse one (565 B).
+            const SEP: &str = ", expected ";
+            let (at, _) = rest.match_indices(SEP).last()?;
+            Some((&rest[..at], &rest[at + SEP.len()..]))
+        })
     {
         (
             field.to_string(),

@@ -122,6 +122,15 @@ impl Case {
         )
     }
 
+    /// Its machines, to set one's speed (the speed sweep's points).
+    pub fn machines_mut(&mut self) -> &mut Vec<machines::MachineSpec> {
+        match self {
+            Case::General(c) => &mut c.machines,
+            Case::Block(c) => &mut c.machines,
+            Case::Piles(c) => &mut c.machines,
+        }
+    }
+
     /// Check every field, or list every problem at once: [`validate`].
     pub fn validate(&self) -> Result<ValidCase, Vec<InputProblem>> {
         validate(self)

@@ -66,7 +66,7 @@ fn wrong_type(v: &Value, at: &str, expected: &str) -> InputProblem {
 /// `` `a`, `b`, `c` ``.
 fn ticked(names: &[&str]) -> String {
     let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-    quoted.join(", ")
+    crate::error::joined(&quoted, ", ")
 }
 
 /// One JSON object at `at`, whose fields are `fields` (in the order they are declared).

@@ -265,7 +265,7 @@ pub fn words(doc: &serde_json::Value, path: &str) -> String {
             }
         }
     }
-    parts.join(" › ")
+    crate::error::joined(&parts, " › ")
 }
 
 /// The schema entry of a concrete path (`units[2].mass` → the entry `units[].mass`), or `None`

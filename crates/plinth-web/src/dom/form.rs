@@ -9,6 +9,7 @@ use crate::json_path::dom_id;
 use crate::state::{self, App, Msg};
 use crate::units::{Quantity, UnitSystem};
 use crate::views::slider::{scale, slider_id, slider_quantity};
+use plinth_solver::error::joined;
 use wasm_bindgen::JsCast;
 use web_sys::{Document, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
 
@@ -482,7 +483,7 @@ fn sync_slider(app: &App, path: &str, slider: &HtmlInputElement, ticks: Option<E
     if let Some(ticks) = ticks {
         let labels = crate::views::slider::ticks(app, path);
         let text: Vec<&str> = labels.iter().map(|(_, t)| t.as_str()).collect();
-        let text = text.join(" ");
+        let text = joined(&text, " ");
         // Rebuilt only when the labels change (a G move inside the range keeps them).
         if ticks.get_attribute("data-labels").as_deref() != Some(text.as_str()) {
             let _ = ticks.set_attribute("data-labels", &text);

@@ -7,6 +7,7 @@ use crate::canvas::Canvas;
 use crate::chart::{ChartSpec, PixelMap};
 use crate::state::{App, Measure};
 use crate::views::{self, Table};
+use plinth_solver::error::joined;
 use plotters_backend::DrawingBackend;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Document, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement};
@@ -417,7 +418,7 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     lap("3-D", &mut parts);
     if let Some(status) = by_id("status") {
         let text: Vec<String> = parts.iter().map(|(n, ms)| format!("{n}:{ms:.1}")).collect();
-        let _ = status.set_attribute("data-draw-parts", &text.join(" "));
+        let _ = status.set_attribute("data-draw-parts", &joined(&text, " "));
     }
 }
 

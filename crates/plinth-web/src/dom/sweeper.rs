@@ -12,6 +12,7 @@ use super::{by_id, now_ms, outputs, Handle};
 use crate::state::Msg;
 use crate::study::StudyKey;
 use crate::sweep_job::{SweepReply, SweepRequest, SweepRun};
+use plinth_solver::error::joined;
 use wasm_bindgen::closure::Closure;
 use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsValue};
@@ -322,7 +323,7 @@ impl Handle {
         let completed: Vec<String> = page.sweeper.completed.iter().map(u64::to_string).collect();
         let mut attrs = vec![
             ("data-sweep-discarded", job.discarded.to_string()),
-            ("data-sweep-completed", completed.join(" ")),
+            ("data-sweep-completed", joined(&completed, " ")),
             ("data-sweep-draws", page.sweeper.draws.to_string()),
         ];
         if redraw.sweep {

@@ -7,6 +7,7 @@ use crate::json_path;
 use plinth_solver::case::block::BlockSpec;
 use plinth_solver::case::piles::GridSpec;
 use plinth_solver::case::{messages, valid_from_value};
+use plinth_solver::error::joined;
 use serde_json::Value;
 
 /// The piles' soil layers (the layered profile's).
@@ -161,7 +162,7 @@ pub(super) fn pile_grid(
             .map(|p| format!("{}: {}", words(&p.field), p.message)),
     );
     if !problems.is_empty() {
-        return Err(problems.join("; "));
+        return Err(joined(&problems, "; "));
     }
     Ok(Value::Array(
         positions

@@ -6,6 +6,7 @@ use crate::study::{Study, StudyKey};
 use crate::units::{format_number, DisplayUnits as _, Quantity};
 use plinth_solver::case::schema;
 use plinth_solver::checks::{CheckRow, Checks, Criterion, RANGE_SAMPLES};
+use plinth_solver::error::joined;
 use plinth_solver::number::significant;
 
 /// How the page speaks of a range: of the soil's G, "the soil G range" and "G"; of another
@@ -191,7 +192,7 @@ pub fn summary(app: &App) -> Vec<(bool, String)> {
     if let Some((last, first)) = checks.worst_phase_of.split_last() {
         let parts = match first {
             [] => last.clone(),
-            _ => first.join(", ") + " and " + last,
+            _ => joined(first, ", ") + " and " + last,
         };
         out.push((
             false,

@@ -6,6 +6,7 @@ use crate::state::App;
 use crate::study::{case_model, Study, StudyKey};
 use crate::units::{format_number, DisplayUnits as _, Quantity};
 use plinth_solver::block::SoilModel;
+use plinth_solver::error::joined;
 use plinth_solver::rigid::RIGID_DOF_NAMES;
 
 /// The comparison: the models' table, each row's model, and the named points' table.
@@ -61,7 +62,7 @@ pub fn soil_comparison(app: &App) -> Option<Comparison> {
         let f = match &row.frequencies_hz {
             Some(f) => {
                 let f: Vec<String> = f.iter().map(|f| format_number(*f)).collect();
-                f.join(", ")
+                joined(&f, ", ")
             }
             None => "cannot be solved with this model".into(),
         };

@@ -4,6 +4,7 @@ use super::{dof_symbol, Table};
 use crate::chart::{ChartSpec, Series, Style};
 use crate::state::App;
 use crate::study::{Explored, Study, StudyKey};
+use plinth_solver::error::joined;
 
 /// The explorer of the current case, once made for it.
 #[derive(Clone, Debug, PartialEq)]
@@ -86,7 +87,7 @@ fn lay_out(e: &Explored) -> (Table, ChartSpec) {
                     cells.push(percent(h) + " / " + &percent(m));
                 }
                 let f: Vec<String> = fx.frequencies.iter().map(percent).collect();
-                cells.push(f.join(", "));
+                cells.push(joined(&f, ", "));
                 cells.push(match fx.stable {
                     Some(true) => "decay".into(),
                     Some(false) => "grow: unstable".into(),

@@ -6,6 +6,7 @@ use crate::state::{App, Measure};
 use crate::units::format_number;
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::case::machines::law_at_machine;
+use plinth_solver::error::joined;
 use plinth_solver::load::TimeLaw;
 use serde_json::Value;
 
@@ -150,7 +151,7 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
         ChartSpec::new(
             format!("Peak velocity, max |v|, vs the first machine's speed {at}"),
             "speed (rpm)",
-            format!("max |v| ({})", units.join(", ")),
+            format!("max |v| ({})", joined(&units, ", ")),
         )
     } else {
         ChartSpec::new(
