@@ -196,6 +196,15 @@ struct GridWork {
     buf: Vec<Complex64>,
     grid: Vec<f64>,
     grid_b: Vec<f64>,
+    refine: RefineWork,
+}
+
+/// Reused buffers of [`refine_extremum`]: the grid's clusters and the parts of a cluster's
+/// search interval still to search.
+#[derive(Default)]
+struct RefineWork {
+    clusters: Vec<(f64, usize, usize, usize)>,
+    pending: Vec<(f64, f64, f64)>,
 }
 
 /// The [`AmplitudeStats`] of every signal of `evaluators` over `[0, span)`, named `names` (one
@@ -233,7 +242,16 @@ pub(crate) fn amplitude_stats(
                 let n = na.max(nb);
                 periodic_grids(a, Some(b), n, &mut work);
                 let h = span / n as f64;
-                stats.push(stats_on_grid(a, Some(ma), &work.grid, h, span, name(d)));
+                let refine = &mut work.refine;
+                stats.push(stats_on_grid(
+                    a,
+                    Some(ma),
+                    &work.grid,
+                    h,
+                    span,
+                    name(d),
+                    refine,
+                ));
                 stats.push(stats_on_grid(
                     b,
                     Some(mb),
@@ -241,6 +259,7 @@ pub(crate) fn amplitude_stats(
                     h,
                     span,
                     name(d + 1),
+                    refine,
                 ));
                 d += 2;
                 continue;
@@ -423,7 +442,7 @@ fn signal_stats(
     name: String,
 ) -> AmplitudeStats {
     let Some(mo) = moments else {
-        return stats_on_grid(ev, None, &[], 0.0, span, name);
+        return stats_on_grid(ev, None, &[], 0.0, span, name, &mut work.refine);
     };
     let (h, grid): (f64, &[f64]) = match periodic_grid_len(ev, mo) {
         Some(n) => {
@@ -454,7 +473,7 @@ fn signal_stats(
             (dt, &work.grid)
         }
     };
-    stats_on_grid(ev, moments, grid, h, span, name)
+    stats_on_grid(ev, moments, grid, h, span, name, &mut work.refine)
 }
 
 /// The statistics of a signal from its samples `grid[j] = x(j h)` (periodic when the evaluator
@@ -467,6 +486,7 @@ fn stats_on_grid(
     h: f64,
     span: f64,
     name: String,
+    work: &mut RefineWork,
 ) -> AmplitudeStats {
     let mean = ev.mean;
     let rms = rms(mean, ev.coeffs);
@@ -484,8 +504,8 @@ fn stats_on_grid(
         };
     };
     let series = Series::new(ev);
-    let (t_max, max) = refine_extremum(&series, grid, h, span, mo, 1.0);
-    let (t_min, min_neg) = refine_extremum(&series, grid, h, span, mo, -1.0);
+    let (t_max, max) = refine_extremum(&series, grid, (h, span), mo, 1.0, work);
+    let (t_min, min_neg) = refine_extremum(&series, grid, (h, span), mo, -1.0, work);
     let min = -min_neg;
     AmplitudeStats {
         dof: name,
@@ -620,10 +640,10 @@ fn newton_search(
 fn refine_extremum(
     series: &Series<'_>,
     grid: &[f64],
-    h: f64,
-    span: f64,
+    (h, span): (f64, f64),
     mo: Moments,
     sign: f64,
+    work: &mut RefineWork,
 ) -> (f64, f64) {
     let shortfall = (h / span) * (h / span) / 8.0 * mo.m2 * mo.c_max;
     let periodic = series.ev.multiples.is_some();
@@ -643,7 +663,8 @@ fn refine_extremum(
     let threshold = v_best - shortfall;
     // Clusters: runs of consecutive grid points at or above the threshold, as
     // (best value, best index, first index, last index); a run may wrap when periodic.
-    let mut clusters: Vec<(f64, usize, usize, usize)> = Vec::new();
+    let clusters = &mut work.clusters;
+    clusters.clear();
     let start = if periodic {
         // Start scanning just after a point below the threshold so no run is split.
         (0..n).find(|&j| g(j) < threshold).map_or(0, |j| j + 1)
@@ -680,15 +701,23 @@ fn refine_extremum(
             j += 1;
         }
     }
-    // Best first.
-    crate::order::sort_by_f64_key(&mut clusters, |c| -c.0);
-    clusters.truncate(MAX_CLUSTERS);
     let mut evaluations = 0;
     // The parts of a cluster's search interval still to search (one buffer for every cluster).
-    let mut pending: Vec<(f64, f64, f64)> = Vec::new();
-    for (bv, bi, first, last) in clusters {
+    let pending = &mut work.pending;
+    // Best first, ties in the order found, at most MAX_CLUSTERS: each the largest of those left
+    // (a selection, not a sort: a sort cost four allocations a call, and the first cluster that
+    // cannot beat the best ends the search, so few are ever selected).
+    for _ in 0..clusters.len().min(MAX_CLUSTERS) {
+        let mut k = 0;
+        for i in 1..clusters.len() {
+            if clusters[i].0 > clusters[k].0 {
+                k = i;
+            }
+        }
+        let (bv, bi, first, last) = clusters.remove(k);
+        // The grid's values are finite, so every cluster left is at most as good as this one.
         if bv + shortfall <= best.1 {
-            continue;
+            break;
         }
         // Search interval: the cluster widened by one step (unwrapped times when periodic).
         let t_first = first as f64 * h;

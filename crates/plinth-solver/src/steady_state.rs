@@ -623,16 +623,12 @@ impl SteadyState {
         } else {
             None
         };
-        let n = self.n_dof();
-        let mut coeffs = Vec::with_capacity(n);
+        let (n, count) = (self.n_dof(), self.harmonics.len());
+        // Every row's coefficients in one buffer (row `d` at `d·count..`): one allocation.
+        let mut coeffs = Vec::with_capacity(n * count);
         let mut given = Vec::with_capacity(n);
         for d in 0..n {
-            coeffs.push(
-                self.harmonics
-                    .iter()
-                    .map(|h| h.response[d])
-                    .collect::<Vec<_>>(),
-            );
+            coeffs.extend(self.harmonics.iter().map(|h| h.response[d]));
             given.push(
                 (0..known.len())
                     .find(|&j| self.same_signal(d, reference, j))
@@ -643,10 +639,10 @@ impl SteadyState {
             );
         }
         let mut evaluators = Vec::with_capacity(n);
-        for (d, c) in coeffs.iter().enumerate() {
+        for d in 0..n {
             evaluators.push(Evaluator {
                 mean: self.static_response[d],
-                coeffs: c,
+                coeffs: &coeffs[d * count..(d + 1) * count],
                 omegas: &omegas,
                 multiples: multiples.as_deref(),
                 fundamental: self.period.fundamental_omega_rad_s.unwrap_or(0.0),
