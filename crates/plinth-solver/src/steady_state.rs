@@ -310,10 +310,11 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
         .map(|(_, n)| n.as_str())
         .collect();
     // K is finite here (checked by the caller): nalgebra's SVD does not return on non-finite
-    // input. Its iterations are capped too, so the diagnosis terminates on any matrix.
-    let Some(svd) = k
-        .clone()
-        .try_svd(false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+    // input. Its iterations are capped too, so the diagnosis terminates on any matrix. Unordered:
+    // nothing below depends on the singular values' order (the least is found by a scan), and
+    // their sort was the page's second copy of the standard library's sort (BENCHMARKS.md).
+    let Some(svd) =
+        nalgebra::SVD::try_new_unordered(k.clone(), false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
     else {
         return format!(
             "the mean load acts on {}; the rank of K could not be found",
