@@ -2,10 +2,10 @@
 //! piles costs, for callgrind (`BENCHMARKS.md`, "Piles in their soil").
 //!
 //! `cargo build --release -p plinth-solver --example parabolic_piles`, then `valgrind
-//! --tool=callgrind <binary>` and `valgrind --tool=callgrind <binary> 0`: the first runs 10
-//! analyses (`AnalysisOptions::full`, assembly included) of `paper-piles` with the piles'
+//! --tool=callgrind <binary>` and `valgrind --tool=callgrind <binary> 0`: the first runs one
+//! analysis (`AnalysisOptions::full`, assembly included) of `paper-piles` with the piles'
 //! impedances at every load harmonic (D = 0.05) in the parabolic profile, the second everything
-//! but them; the difference over 10 is one analysis.
+//! but it; the difference is one analysis.
 
 use plinth_solver::analysis::{analyze, AnalysisOptions};
 use plinth_solver::case::parse_case;
@@ -19,17 +19,16 @@ fn main() {
     v["piles"]["soil_damping_ratio"] = json!(0.05);
     v["piles"]["soil_profile"] = "parabolic".into();
     let case = parse_case(&v.to_string()).expect("the case parses");
-    let n: usize = std::env::args()
-        .nth(1)
-        .map_or(10, |a| a.parse().expect("a number of analyses"));
+    if std::env::args().nth(1).as_deref() == Some("0") {
+        return;
+    }
+    let a = analyze(&case, &AnalysisOptions::full()).expect("the case solves");
+    // A digest of every statistic, so that a change to the solver shows if it moves any number.
     let mut digest = 0xcbf2_9ce4_8422_2325u64;
-    for _ in 0..n {
-        let a = analyze(&case, &AnalysisOptions::full()).expect("the case solves");
-        for s in a.amplitudes.as_deref().unwrap_or(&[]) {
-            for x in [s.mean, s.min, s.max, s.rms] {
-                digest = (digest ^ x.to_bits()).wrapping_mul(0x100_0000_01b3);
-            }
+    for s in a.amplitudes.as_deref().unwrap_or(&[]) {
+        for x in [s.mean, s.min, s.max, s.rms] {
+            digest = (digest ^ x.to_bits()).wrapping_mul(0x100_0000_01b3);
         }
     }
-    println!("{n} analyses, digest {digest:016x}");
+    println!("one analysis, digest {digest:016x}");
 }
