@@ -105,10 +105,67 @@ pub(super) fn fe(
     fe_with(pile, a0, max_element, true)
 }
 
-/// Chebyshev nodes of the parabolic profile's reaction table ([`ReactionTable`]). With 40 the
-/// table agrees with the direct evaluation to 1e-10 of each reaction or better over a range of
-/// 40 (a pile's mesh spans a0 to about 12 a0 at L/r0 = 30, 29 a0 at L/r0 = 1000), tested below.
+/// Chebyshev nodes of the parabolic profile's reaction table ([`ReactionTable`]) over a range
+/// of 40 in a0. With 40 the table agrees with the direct evaluation to 1e-10 of each reaction
+/// or better over that range (a pile's mesh spans a0 to about 12 a0 at L/r0 = 30, 29 a0 at
+/// L/r0 = 1000), tested below; a wider table has proportionally more ([`table_nodes`]).
 const TABLE_NODES: usize = 40;
+
+/// The width in `ln a0` of the steps the tables' ends are rounded to ([`shared_table`]): an
+/// octave, so the harmonics of one load (a0 at 1×, 2×, … 72× the fundamental's) share about
+/// seven tables instead of filling one each.
+const TABLE_STEP: f64 = std::f64::consts::LN_2;
+
+/// Most tables kept ([`shared_table`]); past it the kept ones are dropped.
+const TABLES_KEPT: usize = 64;
+
+/// Nodes of a table over a range of `width` in `ln a0`: [`TABLE_NODES`] per `ln 40`.
+fn table_nodes(width: f64) -> usize {
+    ((TABLE_NODES as f64 * width / 40f64.ln()).ceil() as usize).max(TABLE_NODES / 2)
+}
+
+/// The tables filled so far, by (ν, D, first step, steps): a table is a function of its key
+/// alone, so taking a kept one gives the numbers that filling it again would.
+type KeptTables = Vec<((u64, u64, i64, i64), std::rc::Rc<ReactionTable>)>;
+
+std::thread_local! {
+    static TABLES: std::cell::RefCell<KeptTables> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// A table covering `a_min … a_max` whose ends are whole [`TABLE_STEP`]s of `ln a0` (so it
+/// depends on the range's steps only, not on its exact ends), kept for the next range in the
+/// same steps: the parabolic profile at every load harmonic filled a table of 40 Hankel
+/// evaluations per harmonic, 44 % of its analysis (BENCHMARKS.md, "Piles in their soil").
+fn shared_table(
+    a_min: f64,
+    a_max: f64,
+    nu: f64,
+    d: f64,
+) -> Result<std::rc::Rc<ReactionTable>, ReactionError> {
+    let first = (a_min.ln() / TABLE_STEP).floor();
+    let steps = ((a_max.ln() / TABLE_STEP - first).ceil()).max(1.0);
+    let key = (nu.to_bits(), d.to_bits(), first as i64, steps as i64);
+    if let Some(t) =
+        TABLES.with_borrow(|kept| kept.iter().find(|(k, _)| *k == key).map(|(_, t)| t.clone()))
+    {
+        return Ok(t);
+    }
+    let (lo, hi) = (first * TABLE_STEP, (first + steps) * TABLE_STEP);
+    let table = std::rc::Rc::new(ReactionTable::new(
+        lo.exp(),
+        hi.exp(),
+        nu,
+        d,
+        table_nodes(hi - lo),
+    )?);
+    TABLES.with_borrow_mut(|kept| {
+        if kept.len() >= TABLES_KEPT {
+            kept.clear();
+        }
+        kept.push((key, table.clone()));
+    });
+    Ok(table)
+}
 
 /// The plane-strain reactions of one soil (ν, D) over a range of `a0`, interpolated in `ln a0`
 /// from their values at Chebyshev nodes (barycentric form, first-kind nodes; Berrut & Trefethen
@@ -122,9 +179,14 @@ struct ReactionTable {
 }
 
 impl ReactionTable {
-    fn new(a_min: f64, a_max: f64, nu: f64, d: f64) -> Result<ReactionTable, ReactionError> {
+    fn new(
+        a_min: f64,
+        a_max: f64,
+        nu: f64,
+        d: f64,
+        n: usize,
+    ) -> Result<ReactionTable, ReactionError> {
         let ends = (a_min.ln(), a_max.ln());
-        let n = TABLE_NODES;
         let mut nodes = Vec::with_capacity(n);
         for k in 0..n {
             let theta = std::f64::consts::PI * (k as f64 + 0.5) / n as f64;
@@ -183,9 +245,7 @@ fn fe_with(
             let top = pile.profile.local(pile, gauss[0].0 * nodes[1], len);
             let a_max = a0 * top.frequency_factor;
             (a_max > a0 * (1.0 + 1e-9))
-                .then(|| {
-                    ReactionTable::new(a0, a_max, pile.soil_poisson_ratio, pile.soil_damping_ratio)
-                })
+                .then(|| shared_table(a0, a_max, pile.soil_poisson_ratio, pile.soil_damping_ratio))
                 .transpose()?
         }
         _ => None,
@@ -396,7 +456,7 @@ mod tests {
         // relative, for slow and fast loading, elastic and damped soil, two Poisson's ratios.
         for a0 in [0.01, 0.3, 8.0] {
             for (nu, d) in [(0.35, 0.0), (0.45, 0.05)] {
-                let t = ReactionTable::new(a0, 40.0 * a0, nu, d).unwrap();
+                let t = ReactionTable::new(a0, 40.0 * a0, nu, d, TABLE_NODES).unwrap();
                 for k in 0..200 {
                     let a = a0 * 40f64.powf(k as f64 / 199.0);
                     let r = plane_strain::reactions(a, nu, d).unwrap();
@@ -444,6 +504,68 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    #[test]
+    fn a_wider_table_with_its_nodes_is_the_reactions_over_its_range() {
+        // The kept tables span whole octaves of a0, up to the range a mesh needs (29 a0 at
+        // L/r0 = 1000) rounded up and an octave more: 2 to 256 here, with
+        // `table_nodes(width)` nodes; 200 points each against the direct evaluation, 1e-10.
+        for steps in [1, 3, 6, 8] {
+            let width = steps as f64 * TABLE_STEP;
+            for a0 in [0.001, 0.3, 8.0] {
+                for (nu, d) in [(0.35, 0.0), (0.45, 0.05)] {
+                    let t = ReactionTable::new(a0, a0 * width.exp(), nu, d, table_nodes(width))
+                        .unwrap();
+                    for k in 0..200 {
+                        let a = a0 * (width * k as f64 / 199.0).exp();
+                        let r = plane_strain::reactions(a, nu, d).unwrap();
+                        let q = t.at(a);
+                        for (x, y) in [
+                            (q.horizontal, r.horizontal),
+                            (q.vertical, r.vertical),
+                            (q.torsion, r.torsion),
+                        ] {
+                            let e = (x - y).norm() / y.norm();
+                            assert!(e < 1e-10, "{steps} steps, a0 {a0}, ν {nu}, D {d}: {e:e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_kept_table_gives_the_numbers_a_new_one_would() {
+        // A pile solved at the harmonics of one load, then again with nothing kept: the same
+        // numbers bit for bit (a table is a function of its key), and the range of each a0
+        // inside its table.
+        let p = parabolic(1000.0, 30.0, 0.05);
+        let solve = || -> Vec<Complex64> {
+            (1..=12)
+                .flat_map(|m| {
+                    let f = fe(&p, 0.05 * m as f64, FE_MAX_ELEMENT_R0).unwrap();
+                    [f.f7, f.f9, f.f11, f.f18, f.ft]
+                })
+                .collect()
+        };
+        TABLES.with_borrow_mut(Vec::clear);
+        let first = solve();
+        let kept = TABLES.with_borrow(Vec::len);
+        assert!((1..12).contains(&kept), "{kept} tables for 12 harmonics");
+        let again = solve();
+        TABLES.with_borrow_mut(Vec::clear);
+        let fresh = solve();
+        assert_eq!(first, again);
+        assert_eq!(first, fresh);
+        for a in [0.05, 0.6, 7.3] {
+            let t = shared_table(a, 20.0 * a, 0.35, 0.05).unwrap();
+            assert!(
+                t.ends.0 <= a.ln() && (20.0 * a).ln() <= t.ends.1,
+                "{a}: {:?}",
+                t.ends
+            );
         }
     }
 }
