@@ -38,7 +38,7 @@ const DEBIAN_RUST_PACKAGES: &[&str] = &[
     "lld-22",
 ];
 /// Bump when the std build flags below change: forces a rebuild of the wasm32 std.
-const STD_RECIPE_VERSION: &str = "plinth-std-recipe-2";
+const STD_RECIPE_VERSION: &str = "plinth-std-recipe-3";
 const DEBIAN_TOOLCHAIN: &str = "debweb";
 
 /// What later steps need to know about the machine.
@@ -381,6 +381,9 @@ opt-level = 3
         .env_remove("CARGO_TARGET_DIR")
         .args(["build", "--release", "--offline", "--target", "wasm32-unknown-unknown"])
         .args(["-Zno-embed-metadata", "-Zbuild-std=std,panic_abort,panic_unwind,proc_macro,test"])
+        // std's own size-first code paths (smaller sorts, formatting and collections; the
+        // page's download, BENCHMARKS.md "Page size").
+        .arg("-Zbuild-std-features=optimize_for_size")
         .arg("--config")
         .arg("source.crates-io.replace-with='rust-src-vendor'")
         .arg("--config")
