@@ -160,10 +160,10 @@ impl SpeedBand {
         (place * self.dofs + dof) * 3 + measure
     }
 
-    /// The band widened by one value's speed sweep `points` (at [`SpeedBand::speeds_rpm`]; a
-    /// speed whose point failed is left as it was).
-    fn widen(&mut self, points: Vec<SpeedSweepPoint>) {
-        for (s, p) in points.into_iter().enumerate() {
+    /// The band widened by one value's speed sweep `points` (at [`SpeedBand::speeds_rpm`] from
+    /// the `first`; a speed whose point failed is left as it was).
+    fn widen(&mut self, first: usize, points: Vec<SpeedSweepPoint>) {
+        for (s, p) in (first..).zip(points) {
             let (Ok(r), Some(lo), Some(hi)) =
                 (p.outcome, self.lower.get_mut(s), self.upper.get_mut(s))
             else {
@@ -199,31 +199,101 @@ pub fn speed_band(
     speeds_rpm: &[f64],
     options: &AnalysisOptions,
 ) -> Option<SpeedBand> {
-    let range = crate::checks::range_of(doc)?;
-    if crate::speed::machine_of_path(&range.path) == Some(machine) {
-        return None;
+    let mut run = SpeedBandRun::new(doc, machine, speeds_rpm, options, speeds_rpm.len())?;
+    while !run.done() {
+        run.step();
     }
-    let (_, values) = crate::checks::sampled_range(doc, &range).ok()?;
-    let n = speeds_rpm.len();
-    let mut band = SpeedBand {
-        path: range.path.clone(),
-        speeds_rpm: speeds_rpm.to_vec(),
-        dofs: 0,
-        lower: vec![Vec::new(); n],
-        upper: vec![Vec::new(); n],
-    };
-    for v in values {
-        let mut at = doc.clone();
-        path::set(
-            &mut at,
-            &range.path,
-            crate::sweep::json_number(&range.path, v),
-        );
-        if let Ok(points) = crate::sweep::speed_sweep(&at, machine, speeds_rpm, options) {
-            band.widen(points);
+    Some(run.band)
+}
+
+/// [`speed_band`] computed a few speeds of one value a step (the page's worker: a newer request
+/// waits for one step at most).
+pub struct SpeedBandRun {
+    doc: Value,
+    machine: usize,
+    values: Vec<f64>,
+    options: AnalysisOptions,
+    /// Speeds a step.
+    chunk: usize,
+    /// The value and the speed the next step starts at.
+    next: (usize, usize),
+    band: SpeedBand,
+}
+
+impl SpeedBandRun {
+    /// The band of the speed sweep of machine `machine` of `doc` at `speeds_rpm` over its
+    /// checks' range, `chunk` speeds a step; `None` as [`speed_band`] gives none.
+    pub fn new(
+        doc: &Value,
+        machine: usize,
+        speeds_rpm: &[f64],
+        options: &AnalysisOptions,
+        chunk: usize,
+    ) -> Option<SpeedBandRun> {
+        let range = crate::checks::range_of(doc)?;
+        if crate::speed::machine_of_path(&range.path) == Some(machine) || speeds_rpm.is_empty() {
+            return None;
         }
+        let (_, values) = crate::checks::sampled_range(doc, &range).ok()?;
+        let n = speeds_rpm.len();
+        Some(SpeedBandRun {
+            doc: doc.clone(),
+            machine,
+            values,
+            options: options.clone(),
+            chunk: chunk.max(1),
+            next: (0, 0),
+            band: SpeedBand {
+                path: range.path,
+                speeds_rpm: speeds_rpm.to_vec(),
+                dofs: 0,
+                lower: vec![Vec::new(); n],
+                upper: vec![Vec::new(); n],
+            },
+        })
     }
-    Some(band)
+
+    /// Every value is swept.
+    pub fn done(&self) -> bool {
+        self.next.0 >= self.values.len()
+    }
+
+    /// Steps done, and in all.
+    pub fn progress(&self) -> (usize, usize) {
+        let per_value = self.band.speeds_rpm.len().div_ceil(self.chunk);
+        let (v, s) = self.next;
+        (
+            v * per_value + s.div_ceil(self.chunk),
+            self.values.len() * per_value,
+        )
+    }
+
+    /// Sweep the next speeds of the value under way and widen the band by them (a value at which
+    /// the case cannot be read leaves it as it was).
+    pub fn step(&mut self) {
+        let Some(&v) = self.values.get(self.next.0) else {
+            return;
+        };
+        let speeds = &self.band.speeds_rpm;
+        let (from, to) = (self.next.1, (self.next.1 + self.chunk).min(speeds.len()));
+        let path = &self.band.path;
+        let mut at = self.doc.clone();
+        path::set(&mut at, path, crate::sweep::json_number(path, v));
+        let swept = crate::sweep::speed_sweep(&at, self.machine, &speeds[from..to], &self.options);
+        if let Ok(points) = swept {
+            self.band.widen(from, points);
+        }
+        self.next = if to >= self.band.speeds_rpm.len() {
+            (self.next.0 + 1, 0)
+        } else {
+            (self.next.0, to)
+        };
+    }
+
+    /// The band of the speeds swept so far.
+    pub fn band(&self) -> &SpeedBand {
+        &self.band
+    }
 }
 
 #[cfg(test)]

@@ -147,9 +147,13 @@ impl Study {
         match self {
             Study::SoilModels(rows) => return pack_models(rows),
             Study::Paper(p) => p.pack_into(&mut n, &mut t),
-            Study::SoilRange(r) => {
-                soil_range::pack_into(&r.checks, r.envelope.as_ref(), &mut n, &mut t)
-            }
+            Study::SoilRange(r) => soil_range::pack_into(
+                &r.checks,
+                r.envelope.as_ref(),
+                r.speed_band.as_ref(),
+                &mut n,
+                &mut t,
+            ),
             Study::Assumptions(Err(why)) => {
                 n.push(-1.0);
                 t.push(why.clone());

@@ -561,6 +561,30 @@ fn the_speed_band_over_a_range_holds_every_values_speed_sweep_and_touches_its_bo
 }
 
 #[test]
+fn the_speed_band_in_steps_of_a_few_speeds_is_the_band_at_once() {
+    // The page's worker steps the band 20 speeds at a time; here 7 (the last step of each
+    // value shorter): the same band bit for bit, its progress counted in steps, every step of
+    // every value done.
+    let mut doc = plinth_tests::cases::preset_json("two-machines");
+    doc["checks"] = json!({"shear_modulus_from": 0.5, "shear_modulus_to": 1.5});
+    let speeds: Vec<f64> = (0..16).map(|i| 200.0 + 120.0 * i as f64).collect();
+    let options = AnalysisOptions::sweep();
+    let whole = plinth_solver::envelope::speed_band(&doc, 0, &speeds, &options).expect("a band");
+    let mut run =
+        plinth_solver::envelope::SpeedBandRun::new(&doc, 0, &speeds, &options, 7).expect("a run");
+    let values = plinth_solver::checks::RANGE_SAMPLES;
+    assert_eq!(run.progress(), (0, values * 3));
+    let mut steps = 0;
+    while !run.done() {
+        run.step();
+        steps += 1;
+    }
+    assert_eq!(steps, values * 3);
+    assert_eq!(run.progress(), (values * 3, values * 3));
+    assert_eq!(run.band(), &whole);
+}
+
+#[test]
 fn no_speed_band_over_a_range_of_the_machines_own_speed_or_without_a_range() {
     let mut doc = plinth_tests::cases::preset_json("two-machines");
     let options = AnalysisOptions::sweep();

@@ -1,4 +1,4 @@
-//! The case across its soil G range (issue 15's soil uncertainty) as a study for the worker: each design check at its worst over the range, then the band of the motion at the combined C.G. and each natural frequency's span, computed by the solver, packed for the page and read back.
+//! The case across its soil G range (issue 15's soil uncertainty) as a study for the worker: each design check at its worst over the range, then the band of the motion at the combined C.G. and each natural frequency's span, then the band of the first machine's speed sweep, computed by the solver, packed for the page and read back.
 //!
 //! Over a range the checks cost [`plinth_solver::checks::RANGE_SAMPLES`] more analyses
 //! (docs/theory.md §12.6), and the band as many again (`plinth_solver::envelope`), beyond an
@@ -8,8 +8,12 @@
 use crate::packed::{Packed, Reader};
 use plinth_solver::case::checks::Zone;
 use plinth_solver::checks::{checks_over_range_of, CheckRow, CheckedRange, Checks, Criterion};
-use plinth_solver::envelope::{Envelope, EnvelopeRun};
+use plinth_solver::envelope::{Envelope, EnvelopeRun, SpeedBand, SpeedBandRun};
 use serde_json::Value;
+
+/// Speeds of the speed band swept a step (one value's sweep at 20 speeds: about as long as an
+/// analysis of the time band's, so a newer request waits for no more than before).
+const SPEEDS_A_STEP: usize = 20;
 
 /// What the study answers: the checks over the range, and the band once every value is solved.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,14 +22,18 @@ pub struct RangeStudy {
     pub checks: Result<Checks, String>,
     /// The band of the motion and the natural frequencies' spans (`None` until computed).
     pub envelope: Option<Envelope>,
+    /// The band of the first machine's speed sweep (`None` until computed, and without a
+    /// machine or with a range of its own speed).
+    pub speed_band: Option<SpeedBand>,
 }
 
 /// The study being computed: the checks (one step: the solver's 22 analyses), then the band,
-/// one value of G a step.
+/// one value of G a step, then the speed band, [`SPEEDS_A_STEP`] speeds a step.
 pub struct RangeRun {
     doc: Value,
     checks: Option<Result<Checks, String>>,
     band: Option<EnvelopeRun>,
+    speeds: Option<SpeedBandRun>,
 }
 
 impl RangeRun {
@@ -35,29 +43,42 @@ impl RangeRun {
             doc: doc.clone(),
             checks: None,
             band: EnvelopeRun::new(doc, crate::views::TIME_POINTS),
+            speeds: speed_band_run(doc),
         }
     }
 
     /// Nothing is left to compute.
     pub fn done(&self) -> bool {
-        self.checks.is_some() && self.band.as_ref().is_none_or(EnvelopeRun::done)
+        self.checks.is_some()
+            && self.band.as_ref().is_none_or(EnvelopeRun::done)
+            && self.speeds.as_ref().is_none_or(SpeedBandRun::done)
     }
 
-    /// Parts done, and in all (the checks one, each value of the band one).
+    /// Parts done, and in all (the checks one, each value of the band one, each step of the
+    /// speed band one).
     pub fn progress(&self) -> (usize, usize) {
         let (done, all) = self.band.as_ref().map_or((0, 0), EnvelopeRun::progress);
-        (usize::from(self.checks.is_some()) + done, 1 + all)
+        let (s_done, s_all) = self.speeds.as_ref().map_or((0, 0), SpeedBandRun::progress);
+        (
+            usize::from(self.checks.is_some()) + done + s_done,
+            1 + all + s_all,
+        )
     }
 
-    /// One step; the answer, packed, after the checks and once the band is complete.
+    /// One step; the answer, packed, after the checks, once the band is complete and once the
+    /// speed band is.
     pub fn step(&mut self) -> Option<Packed> {
         if self.checks.is_none() {
             self.checks = Some(range_checks(&self.doc));
             return Some(self.pack());
         }
-        let band = self.band.as_mut()?;
-        band.step();
-        band.done().then(|| self.pack())
+        if let Some(band) = self.band.as_mut().filter(|b| !b.done()) {
+            band.step();
+            return band.done().then(|| self.pack());
+        }
+        let speeds = self.speeds.as_mut()?;
+        speeds.step();
+        speeds.done().then(|| self.pack())
     }
 
     fn pack(&self) -> Packed {
@@ -69,9 +90,71 @@ impl RangeRun {
             .as_ref()
             .filter(|b| b.done())
             .and_then(EnvelopeRun::envelope);
-        pack_into(checks, band, &mut p.numbers, &mut p.texts);
+        let speeds = self
+            .speeds
+            .as_ref()
+            .filter(|b| b.done())
+            .map(SpeedBandRun::band);
+        pack_into(checks, band, speeds, &mut p.numbers, &mut p.texts);
         p
     }
+}
+
+/// The band of the speed sweep the page draws (the first machine's, at the speed sweep's
+/// uniform speeds: [`plinth_solver::speed::DEFAULT_SPEEDS`] steps over
+/// [`plinth_solver::speed::DEFAULT_RANGE`] of its running speed; every place, as the sweep's).
+fn speed_band_run(doc: &Value) -> Option<SpeedBandRun> {
+    use plinth_solver::speed::{machine_path, DEFAULT_RANGE, DEFAULT_SPEEDS};
+    let rpm = plinth_solver::case::path::get(doc, &machine_path(0))
+        .and_then(Value::as_f64)
+        .filter(|r| *r > 0.0)?;
+    let (a, b) = (DEFAULT_RANGE.0 * rpm, DEFAULT_RANGE.1 * rpm);
+    let speeds: Vec<f64> = (0..=DEFAULT_SPEEDS)
+        .map(|i| a + (b - a) * i as f64 / DEFAULT_SPEEDS as f64)
+        .collect();
+    let options = plinth_solver::analysis::AnalysisOptions {
+        points: true,
+        ..plinth_solver::analysis::AnalysisOptions::sweep_dofs_only()
+    };
+    SpeedBandRun::new(doc, 0, &speeds, &options, SPEEDS_A_STEP)
+}
+
+/// The speed band onto the end of `n` and `t`: −1 for none, else the counts of speeds and of
+/// DOFs, the speeds, the path, and per speed its row's length and its lower and upper values.
+fn pack_speed_band(band: Option<&SpeedBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
+    let Some(b) = band else {
+        n.push(-1.0);
+        return;
+    };
+    n.extend([b.speeds_rpm.len() as f64, b.dofs as f64]);
+    n.extend(&b.speeds_rpm);
+    t.push(b.path.clone());
+    for (lo, hi) in b.lower.iter().zip(&b.upper) {
+        n.push(lo.len() as f64);
+        n.extend(lo);
+        n.extend(hi);
+    }
+}
+
+/// The speed band back from what [`pack_speed_band`] wrote.
+fn unpack_speed_band(u: &mut Reader) -> Option<SpeedBand> {
+    let speeds = u.count()?;
+    let dofs = u.count().unwrap_or(0);
+    let speeds_rpm = (0..speeds).map(|_| u.number()).collect();
+    let path = u.text();
+    let (mut lower, mut upper) = (Vec::with_capacity(speeds), Vec::with_capacity(speeds));
+    for _ in 0..speeds {
+        let k = u.count().unwrap_or(0);
+        lower.push((0..k).map(|_| u.number()).collect());
+        upper.push((0..k).map(|_| u.number()).collect());
+    }
+    Some(SpeedBand {
+        path,
+        speeds_rpm,
+        dofs,
+        lower,
+        upper,
+    })
 }
 
 /// The case `doc` gives a range to check over (of the soil G or another input; its path and
@@ -98,16 +181,19 @@ pub fn range_checks(doc: &Value) -> Result<Checks, String> {
 /// The zones, in the order of their numbers when packed.
 const ZONES: [Zone; 4] = [Zone::A, Zone::B, Zone::C, Zone::D];
 
-/// The study's answer onto the end of `n` and `t`: the checks ([`pack_checks`]), then the band:
-/// −1 for none, else the counts of DOFs, times, modes and values, the times, the ranged input's
-/// path, each DOF's name and its lower and upper values, the spans, the values.
+/// The study's answer onto the end of `n` and `t`: the checks ([`pack_checks`]), the speed band
+/// ([`pack_speed_band`]), then the band: −1 for none, else the counts of DOFs, times, modes and
+/// values, the times, the ranged input's path, each DOF's name and its lower and upper values,
+/// the spans, the values.
 pub fn pack_into(
     checks: &Result<Checks, String>,
     band: Option<&Envelope>,
+    speeds: Option<&SpeedBand>,
     n: &mut Vec<f64>,
     t: &mut Vec<String>,
 ) {
     pack_checks(checks, n, t);
+    pack_speed_band(speeds, n, t);
     let Some(e) = band else {
         n.push(-1.0);
         return;
@@ -135,6 +221,7 @@ pub fn pack_into(
 /// The study's answer back from what [`pack_into`] wrote (`u` notes lists of another shape).
 pub fn unpack_from(u: &mut Reader) -> RangeStudy {
     let checks = unpack_checks(u);
+    let speed_band = unpack_speed_band(u);
     let envelope = u.count().map(|dofs| {
         let (times, modes, values) = (
             u.count().unwrap_or(0),
@@ -160,7 +247,11 @@ pub fn unpack_from(u: &mut Reader) -> RangeStudy {
             values: (0..values).map(|_| u.number()).collect(),
         }
     });
-    RangeStudy { checks, envelope }
+    RangeStudy {
+        checks,
+        envelope,
+        speed_band,
+    }
 }
 
 /// `checks` onto the end of `n` and `t`: the range's ends, the governing row, the count of rows
@@ -345,5 +436,51 @@ mod tests {
             direct.envelope(),
             "the solver's band, read back whole"
         );
+    }
+
+    #[test]
+    fn with_a_machine_the_study_answers_the_speed_band_last_and_it_comes_back_as_packed() {
+        // The two-machine preset with the fan alone running and no named points, its soil G
+        // ranged 0.8× to 1.2×: the checks, then the band of the motion, then the band of the
+        // fan's speed sweep over the range at the speed sweep's uniform speeds (0.1× to 1.5× of
+        // 1480 rpm, 201 of them), which is the solver's band at those speeds, read back whole.
+        let mut doc: Value =
+            serde_json::from_str(plinth_solver::presets::get("two-machines").unwrap()).unwrap();
+        doc["machines"][1]["running"] = false.into();
+        doc["points"] = serde_json::json!([]);
+        doc["checks"] = serde_json::json!({"shear_modulus_from": 0.8, "shear_modulus_to": 1.2});
+        let mut run = RangeRun::new(&doc);
+        let mut answers = Vec::new();
+        while !run.done() {
+            answers.extend(run.step());
+        }
+        assert_eq!(answers.len(), 3, "the checks, the band, the speed band");
+        let (done, all) = run.progress();
+        assert_eq!(done, all);
+        let read = |p: &Packed| {
+            let mut u = Reader::new(p.clone());
+            let study = unpack_from(&mut u);
+            u.finish(study).expect("read whole")
+        };
+        let second = read(&answers[1]);
+        assert!(
+            second.envelope.is_some() && second.speed_band.is_none(),
+            "{:?} {:?}",
+            second.envelope.is_some(),
+            second.speed_band.is_some()
+        );
+        let b = read(&answers[2]).speed_band.expect("the speed band");
+        let n = plinth_solver::speed::DEFAULT_SPEEDS;
+        assert_eq!(b.speeds_rpm.len(), n + 1);
+        assert_eq!(
+            (b.speeds_rpm[0], b.speeds_rpm[n]),
+            (0.1 * 1480.0, 1.5 * 1480.0)
+        );
+        let options = plinth_solver::analysis::AnalysisOptions {
+            points: true,
+            ..plinth_solver::analysis::AnalysisOptions::sweep_dofs_only()
+        };
+        let direct = plinth_solver::envelope::speed_band(&doc, 0, &b.speeds_rpm, &options);
+        assert_eq!(Some(b), direct);
     }
 }

@@ -181,6 +181,7 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
         };
         v * scale
     });
+    speed_bands(app, &mut spec, &names, place, velocity);
     let natural: Vec<f64> = results
         .analysis
         .modes
@@ -204,6 +205,57 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
     ));
     resonance_speed_bands(app, &mut spec, &first);
     Some(spec)
+}
+
+/// Over the checks' range (once the worker has it, `plinth_solver::envelope::SpeedBand`): under
+/// each curve drawn, the band from the least to the largest of its amplitude over the range's
+/// values at each speed of the sweep's uniform grid (issue 15's envelope bands).
+fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, velocity: bool) {
+    let band = match app.study(crate::study::StudyKey::SoilRange) {
+        Some((crate::study::Study::SoilRange(r), true)) => r.speed_band.as_ref(),
+        _ => None,
+    };
+    let (Some(b), Some(range)) = (band, super::checks::range_name(app)) else {
+        return;
+    };
+    let measure = match (velocity, app.view.measure) {
+        (true, _) => 2,
+        (false, Measure::HalfPeakToPeak) => 0,
+        (false, Measure::MaxAbs) => 1,
+    };
+    let mut bands = Vec::new();
+    for (d, name) in names.iter().enumerate() {
+        if app.view.hidden.contains(name) || d >= b.dofs {
+            continue;
+        }
+        let scale = if velocity {
+            super::motion::rate_scale(name, 1).0
+        } else {
+            super::response_scale(name).0
+        };
+        let k = b.at(place, d, measure);
+        // The upper bound along the speeds, the lower back (a speed no value solved is left out).
+        let (mut upper, mut lower) = (Vec::new(), Vec::new());
+        for (s, (lo, hi)) in b.speeds_rpm.iter().zip(b.lower.iter().zip(&b.upper)) {
+            if let (Some(l), Some(h)) = (lo.get(k), hi.get(k)) {
+                upper.push((*s, h * scale));
+                lower.push((*s, l * scale));
+            }
+        }
+        lower.reverse();
+        upper.append(&mut lower);
+        bands.push(Series {
+            label: String::new(),
+            points: upper,
+            color: d,
+            style: Style::Band,
+        });
+    }
+    if let Some(first) = bands.first_mut() {
+        first.label = format!("band over {range}");
+    }
+    bands.append(&mut spec.series);
+    spec.series = bands;
 }
 
 /// Over the checks' range (once the worker has its band): the speeds at which one of the first

@@ -195,7 +195,8 @@ fn the_speed_charts_are_the_solve_at_each_speed_at_the_cg_and_at_a_point() {
 /// Over a soil G range (the fan alone, as above): the Campbell diagram shades each natural
 /// frequency's span across the range (the worker's band: `envelope.rs`), and the speed charts
 /// shade the speeds where the fan's order runs inside a span, `60 f / order` at both ends,
-/// clipped to the swept speeds, each written out here from the band's spans.
+/// clipped to the swept speeds, each written out here from the band's spans, and under each
+/// curve the worker's speed band at its place, DOF and measure.
 #[test]
 fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances() {
     let mut app = fan_alone();
@@ -237,10 +238,11 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
     assert!(!want.is_empty(), "some resonance inside the swept speeds");
     for velocity in [false, true] {
         let spec = speed_chart(&app, velocity).unwrap();
+        // The resonance speeds' shading (colour 6), under the amplitude bands (below).
         let got: Vec<(f64, f64)> = spec
             .series
             .iter()
-            .filter(|s| s.style == Style::Band)
+            .filter(|s| s.style == Style::Band && s.color == 6)
             .map(|s| (s.points[0].0, s.points[1].0))
             .collect();
         assert_eq!(got, want);
@@ -248,5 +250,49 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
             spec.series[0].label,
             "resonance speeds over the soil G range"
         );
+        // Under each curve its band over the range: the solver's speed band at the curve's
+        // place, DOF and measure, the upper bound along the speeds and the lower back.
+        let b = match app.study(crate::study::StudyKey::SoilRange) {
+            Some((crate::study::Study::SoilRange(r), true)) => r.speed_band.clone(),
+            _ => None,
+        }
+        .expect("the speed band");
+        let curves: Vec<&Series> = spec
+            .series
+            .iter()
+            .filter(|s| s.style == Style::Line)
+            .collect();
+        let bands: Vec<&Series> = spec
+            .series
+            .iter()
+            .filter(|s| s.style == Style::Band && s.color != 6)
+            .collect();
+        assert_eq!(bands.len(), curves.len());
+        assert_eq!(bands[0].label, "band over the soil G range");
+        let measure = if velocity { 2 } else { 0 };
+        for (band, curve) in bands.iter().zip(&curves) {
+            let d = curve.color;
+            let name = &b_names(&app)[d];
+            let scale = if velocity {
+                crate::views::motion::rate_scale(name, 1).0
+            } else {
+                crate::views::response_scale(name).0
+            };
+            let k = b.at(0, d, measure);
+            let n = b.speeds_rpm.len();
+            assert_eq!(band.points.len(), 2 * n);
+            for (s, speed) in b.speeds_rpm.iter().enumerate() {
+                assert_eq!(band.points[s], (*speed, b.upper[s][k] * scale));
+                assert_eq!(band.points[2 * n - 1 - s], (*speed, b.lower[s][k] * scale));
+            }
+        }
     }
+}
+
+/// The C.G.'s DOF names of the case's speed sweep.
+fn b_names(app: &App) -> Vec<String> {
+    app.sweeps.get(crate::state::SweepKey::Speed).unwrap().stats[0]
+        .iter()
+        .map(|s| s.dof.clone())
+        .collect()
 }
