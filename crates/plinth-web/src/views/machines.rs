@@ -181,6 +181,12 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
         };
         v * scale
     });
+    if velocity {
+        // The curves' names in the velocity's unit, as the axis (the legend and the readout).
+        for s in spec.series.iter_mut().filter(|s| s.style == Style::Line) {
+            s.label = super::motion::rate_label(&names[s.color], 1);
+        }
+    }
     speed_bands(app, &mut spec, &names, place, velocity);
     let natural: Vec<f64> = results
         .analysis
@@ -215,7 +221,7 @@ fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, 
         Some((crate::study::Study::SoilRange(r), true)) => r.speed_band.as_ref(),
         _ => None,
     };
-    let (Some(b), Some(range)) = (band, super::checks::range_name(app)) else {
+    let Some(b) = band else {
         return;
     };
     let measure = match (velocity, app.view.measure) {
@@ -251,9 +257,8 @@ fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, 
             style: Style::Band,
         });
     }
-    if let Some(first) = bands.first_mut() {
-        first.label = format!("band over {range}");
-    }
+    // Unlabelled, as the time chart's: the cursor's readout gives each curve's span over the
+    // range from the band of its colour (`chart::readout`).
     bands.append(&mut spec.series);
     spec.series = bands;
 }

@@ -19,6 +19,15 @@ pub fn dof_label(dof: &str) -> String {
     }
 }
 
+/// [`dof_label`] of the `order`-th time derivative, in its unit ([`rate_scale`]): "p —
+/// translation along x (mm/s)".
+pub fn rate_label(dof: &str, order: u32) -> String {
+    match dof_symbol(dof) {
+        (symbol, "") => symbol.to_string(),
+        (symbol, meaning) => format!("{symbol} — {meaning} ({})", rate_scale(dof, order).1),
+    }
+}
+
 /// Which amplitude is which, said wherever amplitudes are shown.
 pub(super) const AMPLITUDE_NOTE: &str =
     "(max |x| includes the static offset; half peak-to-peak does not)";

@@ -1,6 +1,6 @@
 //! Issue 15: machines on the page: a switch and a speed per machine, and the response and the Campbell diagram follow them.
 
-use super::driver::{canvas, choose, no_error_banner, open_fresh, value_of, Driver};
+use super::driver::{canvas, choose, no_error_banner, open_fresh, value_of, wait_within, Driver};
 use super::Scenario;
 use serde_json::json;
 use std::time::{Duration, Instant};
@@ -15,7 +15,58 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         "machines: each machine's speed has a slider with tick labels in rpm; moving it sets the speed, redraws and changes the checks",
         speed_slider,
     ),
+    (
+        "machines: over a soil G range typed in the form, both charts against speed read each curve's band over the range at the pointer, once the worker has it",
+        speed_band,
+    ),
 ];
+
+/// The readout under `chart` with the pointer over its middle.
+fn readout_at_middle(driver: &Driver, chart: &str) -> Result<String, String> {
+    let v = driver.exec(
+        "const c = document.getElementById(arguments[0]); const r = c.getBoundingClientRect();
+         c.dispatchEvent(new PointerEvent('pointermove', {bubbles: true,
+           clientX: r.left + r.width / 2, clientY: r.top + r.height / 2}));
+         const o = document.getElementById(arguments[0] + '-readout');
+         return o ? o.textContent : '';",
+        json!([chart]),
+    )?;
+    Ok(v.as_str().unwrap_or("").to_string())
+}
+
+fn speed_band(driver: &Driver, url: &str) -> Result<(), String> {
+    open_fresh(driver, url)?;
+    choose(driver, "preset", "two-machines")?;
+    wait_within(
+        60,
+        "the two-machines case shows no chart against speed",
+        || Ok(readout_at_middle(driver, "chart-speed")?.starts_with("speed (rpm): ")),
+    )?;
+    let before = readout_at_middle(driver, "chart-speed")?;
+    if before.contains("over the range") {
+        return Err(format!("without a range the speed chart reads '{before}'"));
+    }
+    driver.retype("#field-checks-shear_modulus_from", "0.5")?;
+    driver.retype("#field-checks-shear_modulus_to", "1.5")?;
+    // The worker's band after the checks and the time chart's: 22 speed sweeps of 201 speeds.
+    let typed = Instant::now();
+    for chart in ["chart-speed", "chart-speed-velocity"] {
+        wait_within(
+            120,
+            &format!("{chart} reads no band over the range"),
+            || Ok(readout_at_middle(driver, chart)?.contains(" (over the range ")),
+        )?;
+    }
+    println!(
+        "    the speed band over the G range read out {:.1} s after the range was typed",
+        typed.elapsed().as_secs_f64()
+    );
+    let read = readout_at_middle(driver, "chart-speed-velocity")?;
+    if !read.starts_with("speed (rpm): ") || !read.contains("mm/s") {
+        return Err(format!("the velocity chart reads '{read}'"));
+    }
+    no_error_banner(driver)
+}
 
 /// The charts a machine changes: the response in time, against speed (amplitude and velocity),
 /// and the Campbell diagram.

@@ -268,7 +268,22 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
             .filter(|s| s.style == Style::Band && s.color != 6)
             .collect();
         assert_eq!(bands.len(), curves.len());
-        assert_eq!(bands[0].label, "band over the soil G range");
+        assert!(
+            bands.iter().all(|b| b.label.is_empty()),
+            "read out, not in the legend"
+        );
+        // Each curve named in its chart's unit: the velocity's in mm/s or mrad/s.
+        for c in &curves {
+            let unit = c.label.rsplit('(').next().unwrap_or("");
+            let want = if velocity {
+                ["mm/s)", "mrad/s)"]
+            } else {
+                ["µm)", "µrad)"]
+            };
+            assert!(want.contains(&unit), "{}", c.label);
+        }
+        let read = crate::chart::readout(&spec, b.speeds_rpm[100]).expect("a readout");
+        assert!(read.contains(" (over the range "), "{read}");
         let measure = if velocity { 2 } else { 0 };
         for (band, curve) in bands.iter().zip(&curves) {
             let d = curve.color;
