@@ -451,23 +451,33 @@ mod tests {
     }
 
     #[test]
-    fn the_reaction_table_is_the_reactions_over_its_range() {
-        // 200 points across a0 … 40 a0 against the direct evaluation (Hankel functions): 1e-10
+    fn a_reaction_table_with_its_nodes_is_the_reactions_over_its_range() {
+        // 200 points across each range against the direct evaluation (Hankel functions): 1e-10
         // relative, for slow and fast loading, elastic and damped soil, two Poisson's ratios.
-        for a0 in [0.01, 0.3, 8.0] {
-            for (nu, d) in [(0.35, 0.0), (0.45, 0.05)] {
-                let t = ReactionTable::new(a0, 40.0 * a0, nu, d, TABLE_NODES).unwrap();
-                for k in 0..200 {
-                    let a = a0 * 40f64.powf(k as f64 / 199.0);
-                    let r = plane_strain::reactions(a, nu, d).unwrap();
-                    let q = t.at(a);
-                    for (x, y) in [
-                        (q.horizontal, r.horizontal),
-                        (q.vertical, r.vertical),
-                        (q.torsion, r.torsion),
-                    ] {
-                        let e = (x - y).norm() / y.norm();
-                        assert!(e < 1e-10, "a0 {a0}, ν {nu}, D {d}, a {a}: {e:e}");
+        // The ranges: 40 in a0 (`TABLE_NODES` nodes), and the kept tables' whole octaves, up to
+        // the range a mesh needs (29 a0 at L/r0 = 1000) rounded up and an octave more: 2 to 256
+        // (`table_nodes(width)` nodes, which is `TABLE_NODES` for 40).
+        assert_eq!(table_nodes(40f64.ln()), TABLE_NODES);
+        let widths = [40f64.ln()]
+            .into_iter()
+            .chain([1, 3, 6, 8].map(|k| k as f64 * TABLE_STEP));
+        for width in widths {
+            for a0 in [0.001, 0.01, 0.3, 8.0] {
+                for (nu, d) in [(0.35, 0.0), (0.45, 0.05)] {
+                    let t = ReactionTable::new(a0, a0 * width.exp(), nu, d, table_nodes(width))
+                        .unwrap();
+                    for k in 0..200 {
+                        let a = a0 * (width * k as f64 / 199.0).exp();
+                        let r = plane_strain::reactions(a, nu, d).unwrap();
+                        let q = t.at(a);
+                        for (x, y) in [
+                            (q.horizontal, r.horizontal),
+                            (q.vertical, r.vertical),
+                            (q.torsion, r.torsion),
+                        ] {
+                            let e = (x - y).norm() / y.norm();
+                            assert!(e < 1e-10, "range e^{width}, a0 {a0}, ν {nu}, D {d}: {e:e}");
+                        }
                     }
                 }
             }
@@ -501,35 +511,6 @@ mod tests {
                             e < 1e-5,
                             "{name} at E/G {ep_g}, L/r0 {len}, D {damping}, a0 {a0}: {e:e}"
                         );
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn a_wider_table_with_its_nodes_is_the_reactions_over_its_range() {
-        // The kept tables span whole octaves of a0, up to the range a mesh needs (29 a0 at
-        // L/r0 = 1000) rounded up and an octave more: 2 to 256 here, with
-        // `table_nodes(width)` nodes; 200 points each against the direct evaluation, 1e-10.
-        for steps in [1, 3, 6, 8] {
-            let width = steps as f64 * TABLE_STEP;
-            for a0 in [0.001, 0.3, 8.0] {
-                for (nu, d) in [(0.35, 0.0), (0.45, 0.05)] {
-                    let t = ReactionTable::new(a0, a0 * width.exp(), nu, d, table_nodes(width))
-                        .unwrap();
-                    for k in 0..200 {
-                        let a = a0 * (width * k as f64 / 199.0).exp();
-                        let r = plane_strain::reactions(a, nu, d).unwrap();
-                        let q = t.at(a);
-                        for (x, y) in [
-                            (q.horizontal, r.horizontal),
-                            (q.vertical, r.vertical),
-                            (q.torsion, r.torsion),
-                        ] {
-                            let e = (x - y).norm() / y.norm();
-                            assert!(e < 1e-10, "{steps} steps, a0 {a0}, ν {nu}, D {d}: {e:e}");
-                        }
                     }
                 }
             }
