@@ -195,9 +195,9 @@ pub struct SpeedSweepPoint {
 }
 
 /// [`sweep`] of the speed of machine `machine` (an index into the case's `machines`) of the
-/// case of document `doc`, at `speeds_rpm`: each speed set in the document, which is then read,
-/// validated and assembled as a user editing it would. Where loads of the swept machine and other
-/// loads both act, the two are solved apart on that assembly and added at their worst relative
+/// case of document `doc`, at `speeds_rpm`: the document read once, each speed set in the case,
+/// which is then validated and assembled as a user editing it would. Where loads of the swept
+/// machine and other loads both act, the two are solved apart on that assembly and added at their worst relative
 /// phase (the machines are not synchronised: [`crate::free_phase`], docs/theory.md §15.4);
 /// otherwise each speed is one analysis, as the plain sweep's.
 pub fn speed_sweep(
@@ -209,7 +209,9 @@ pub fn speed_sweep(
     let path = crate::speed::machine_path(machine);
     number_at(doc, &path)?;
     // The document read once: each speed set in the case, which is then validated and assembled
-    // (the same case as the document read again with the speed in it).
+    // (the same case as the document read again with the speed in it). The speed is a number
+    // (above), and reading takes any number, so a document that cannot be read fails the same
+    // way at every speed.
     let mut read = crate::case::case_from_value(doc);
     let mut point = |speed: f64| -> Result<SpeedResponse, PointFailure> {
         let assembled = match &mut read {
@@ -219,7 +221,7 @@ pub fn speed_sweep(
                 }
                 assemble_case(case).map_err(PointFailure::Invalid)?
             }
-            Err(_) => assembled_at(doc, &path, json_number(&path, speed))?,
+            Err(problem) => return Err(PointFailure::Invalid(vec![problem.clone()])),
         };
         // Each machine's loads (and those of no machine) apart where more than one part acts.
         let Some(parts) = analysed_apart(&assembled.assembled, options).map_err(failure)? else {

@@ -561,6 +561,29 @@ fn the_speed_band_over_a_range_holds_every_values_speed_sweep_and_touches_its_bo
 }
 
 #[test]
+fn a_case_that_cannot_be_read_fails_every_speed_with_its_problem() {
+    // A field the soil does not have: the case read with the speed set in it names it, and
+    // so does every speed of the sweep.
+    let mut doc = plinth_tests::cases::preset_json("two-machines");
+    doc["soil"]["colour"] = json!("brown");
+    let mut at = doc.clone();
+    at["machines"][0]["speed_rpm"] = json!(700.0);
+    let problem = case_from_value(&at).expect_err("not a case");
+    assert_eq!(problem.field, "soil.colour");
+    let points =
+        plinth_solver::sweep::speed_sweep(&doc, 0, &[700.0, 1500.0], &AnalysisOptions::sweep())
+            .expect("a machine's speed");
+    for p in points {
+        match p.outcome {
+            Err(plinth_solver::sweep::PointFailure::Invalid(got)) => {
+                assert_eq!(got, vec![problem.clone()], "{} rpm", p.value)
+            }
+            other => panic!("{} rpm: {other:?}", p.value),
+        }
+    }
+}
+
+#[test]
 fn the_speed_band_in_steps_of_a_few_speeds_is_the_band_at_once() {
     // The page's worker steps the band 20 speeds at a time; here 7 (the last step of each
     // value shorter): the same band bit for bit, its progress counted in steps, every step of
