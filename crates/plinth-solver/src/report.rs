@@ -13,7 +13,7 @@ use crate::case::Case;
 use crate::integrate::{Verification, VerificationMethod};
 use crate::mass::Part;
 use crate::novak::{AxialTip, PileConstants, SoilProfile};
-use crate::piles::{ImpedanceMode, PileTip};
+use crate::piles::{ImpedanceMode, PileGroup, PileTip};
 use crate::signal::AmplitudeStats;
 use crate::soil::{ModeConstants, SoilMode};
 use crate::stability::Mode;
@@ -500,6 +500,17 @@ pub const HEAD_FORCE_CONVENTION: &str = "force and moment applied by the cap to 
 
 /// The kind-specific sections of an assembled case whose C.G. moves as `steady_state`.
 pub fn sections(case: &AssembledCase, steady_state: &SteadyState) -> Sections {
+    let mut out = sections_but_head_forces(case);
+    if let Foundation::Piles(p) = &case.foundation {
+        out.pile_head_forces = Some(head_forces(&p.group, steady_state));
+    }
+    out
+}
+
+/// [`sections`] without the pile head forces, which need the motion and are most of the
+/// sections' cost (each force's statistics refined as the DOFs' are): the page draws them after
+/// its charts ([`head_forces`]).
+pub fn sections_but_head_forces(case: &AssembledCase) -> Sections {
     match &case.foundation {
         Foundation::General => Sections::default(),
         Foundation::Block(b) => Sections {
@@ -508,7 +519,29 @@ pub fn sections(case: &AssembledCase, steady_state: &SteadyState) -> Sections {
             soil_inertia_axes: Some(b.soil_inertia_axes),
             ..Sections::default()
         },
-        Foundation::Piles(p) => pile_sections(p, steady_state),
+        Foundation::Piles(p) => pile_sections(p),
+    }
+}
+
+/// The force and moment at each pile head of the group `g` whose cap's C.G. moves as
+/// `steady_state`, or why they could not be computed.
+pub fn head_forces(g: &PileGroup, steady_state: &SteadyState) -> HeadForces {
+    match g.head_forces(steady_state) {
+        Ok(forces) => HeadForces::Computed {
+            convention: HEAD_FORCE_CONVENTION,
+            piles: g
+                .piles()
+                .iter()
+                .zip(forces)
+                .map(|(pile, f)| PileHeadForces {
+                    name: pile.name.clone(),
+                    components: f.amplitudes().into_iter().map(force_component).collect(),
+                })
+                .collect(),
+        },
+        Err(e) => HeadForces::Failed {
+            error: e.to_string(),
+        },
     }
 }
 
@@ -601,7 +634,7 @@ fn soil_row(c: &ModeConstants) -> SoilConstantsRow {
     }
 }
 
-fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
+fn pile_sections(p: &PiledBlock) -> Sections {
     let g = &p.group;
     let soil = g.soil();
     let constants = g
@@ -650,23 +683,6 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
             }
         })
         .collect();
-    let head_forces = match g.head_forces(steady_state) {
-        Ok(forces) => HeadForces::Computed {
-            convention: HEAD_FORCE_CONVENTION,
-            piles: g
-                .piles()
-                .iter()
-                .zip(forces)
-                .map(|(pile, f)| PileHeadForces {
-                    name: pile.name.clone(),
-                    components: f.amplitudes().into_iter().map(force_component).collect(),
-                })
-                .collect(),
-        },
-        Err(e) => HeadForces::Failed {
-            error: e.to_string(),
-        },
-    };
     Sections {
         mass_properties: Some(mass_properties(&p.block)),
         soil_constants: p.base_soil.then(|| soil_constants(&p.block)),
@@ -684,7 +700,7 @@ fn pile_sections(p: &PiledBlock, steady_state: &SteadyState) -> Sections {
             dof_order: ["p", "q", "r", "theta_x", "theta_y", "theta_z"],
             interaction: interaction_report(g),
         }),
-        pile_head_forces: Some(head_forces),
+        pile_head_forces: None,
     }
 }
 

@@ -72,6 +72,8 @@ struct Page {
     save_timer: Option<i32>,
     /// The 3-D view's frame loop.
     anim: scene3d::Anim,
+    /// The result tables a slider's move left are to be drawn in the next idle time.
+    tables_queued: bool,
 }
 
 /// The one handle to the page, cloned into every callback that needs it.
@@ -142,6 +144,19 @@ fn add_option(doc: &Document, s: &HtmlSelectElement, value: &str, label: &str) {
     let _ = s.append_child(&o);
 }
 
+/// Call `f` in the main thread's next idle time (`requestIdleCallback`), or, in a browser
+/// without it, from a timer.
+fn when_idle(f: &JsValue) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let asked = js_sys::Reflect::has(&window, &"requestIdleCallback".into()).unwrap_or(false)
+        && window.request_idle_callback(f.unchecked_ref()).is_ok();
+    if !asked {
+        let _ = window.set_timeout_with_callback(f.unchecked_ref());
+    }
+}
+
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
@@ -188,6 +203,7 @@ fn mount() {
         sweeper: sweeper::Sweeper::default(),
         save_timer: None,
         anim: scene3d::Anim::default(),
+        tables_queued: false,
     })));
     page.install_listeners(&doc);
     page.start_sweeper();
@@ -211,7 +227,7 @@ fn mount() {
         shown.form_rebuilt();
         form::render(app, &mut shown.problems);
         // Every chart and table (the load previews live in the form, drawn now that it is there).
-        outputs::render(app, shown, false);
+        outputs::render(app, shown, false, false);
         let end = now_ms();
         outputs::set_status(app, 0.0, (plotted - t0) + (end - t1));
         // The time to the first plot and its parts (BENCHMARKS.md, "First plot").
@@ -349,7 +365,7 @@ impl Handle {
         skeleton::sync_header(app);
         let t_form = now_ms();
         if redraw.outputs {
-            outputs::render(app, shown, redraw.only_g);
+            outputs::render(app, shown, redraw.only_g, redraw.tables_later);
         } else if redraw.motion {
             scene3d::draw(app, shown);
         }
@@ -386,8 +402,37 @@ impl Handle {
             storage::autosave(&page.app);
         }
         drop(page);
+        if redraw.tables_later {
+            self.tables_when_idle();
+        }
         self.send_pending_sweep();
         t1 - t0
+    }
+
+    /// The head forces and the result tables a slider's move left for after its charts, in the
+    /// next idle time; how long they took goes to the status line's `data-tables-ms`.
+    fn tables_when_idle(&self) {
+        if std::mem::replace(&mut self.0.borrow_mut().tables_queued, true) {
+            return;
+        }
+        let page = self.clone();
+        when_idle(&Closure::once_into_js(move || {
+            let mut p = page.0.borrow_mut();
+            let Page {
+                app,
+                shown,
+                tables_queued,
+                ..
+            } = &mut *p;
+            *tables_queued = false;
+            let t0 = now_ms();
+            state::complete_head_forces(app);
+            outputs::render_tables_later(app, shown);
+            if let Some(status) = by_id("status") {
+                let ms = format!("{:.1}", now_ms() - t0);
+                let _ = status.set_attribute("data-tables-ms", &ms);
+            }
+        }));
     }
 
     /// Autosave after [`SLIDE_SAVE_PAUSE_MS`]; the timer, or `None` (then saved at once).
@@ -466,7 +511,7 @@ impl Handle {
                     if let Ok(mut p) = page.0.try_borrow_mut() {
                         let Page { app, shown, .. } = &mut *p;
                         shown.resized();
-                        outputs::render(app, shown, false);
+                        outputs::render(app, shown, false, false);
                     }
                 });
                 if let Some(w) = web_sys::window() {

@@ -316,8 +316,9 @@ pub(super) fn render_first_plot(app: &App, shown: &mut Shown) {
     draw_time(app, shown);
 }
 
-/// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay.
-pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
+/// Redraw the results; with `only_g`, the charts that cannot depend on the soil G stay; with
+/// `tables_later`, the result tables wait for [`render_tables_later`].
+pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool, tables_later: bool) {
     let doc = document();
     let mut parts: Vec<(&str, f64)> = Vec::new();
     let mut mark = now_ms();
@@ -400,7 +401,9 @@ pub(super) fn render(app: &App, shown: &mut Shown, only_g: bool) {
     }
     lap("loads+plan", &mut parts);
     set_sweep_status(app, false);
-    render_result_tables(&doc, app, amplitudes, shown);
+    if !tables_later {
+        render_result_tables(&doc, app, amplitudes, shown);
+    }
     lap("tables", &mut parts);
     render_comparison(&doc, app, &mut shown.comparison, &mut shown.widths);
     render_explorer(&doc, app, shown);
@@ -429,6 +432,15 @@ fn render_result_tables(
     amplitudes: Option<views::Table>,
     shown: &mut Shown,
 ) {
+    // After a slider's move the tables wait for the head forces: drawn with them
+    // (`render_tables_later`), not without them in between.
+    if app
+        .results
+        .as_ref()
+        .is_some_and(|r| r.head_forces_of.is_some())
+    {
+        return;
+    }
     if let Some(tables) = by_id("tables") {
         let mut all = Vec::new();
         all.extend(views::checks::table(app));
@@ -439,6 +451,17 @@ fn render_result_tables(
         all.extend(views::matrix_tables(app));
         render_tables(doc, &tables, &all, &mut shown.tables);
     }
+}
+
+/// The result tables a slider's move left for after its charts (with the head forces, once
+/// computed).
+pub(super) fn render_tables_later(app: &App, shown: &mut Shown) {
+    render_result_tables(
+        &document(),
+        app,
+        views::amplitude_view(app).unzip().0,
+        shown,
+    );
 }
 
 /// A list of lines (stability, warnings and problems; the checks' summary), rebuilt only when its

@@ -258,14 +258,7 @@ impl Handle {
                 .unwrap_or(IDLE_SLICE_MS);
             page.idle_slice(spare.clamp(1.0, IDLE_SLICE_MS));
         });
-        let Some(window) = web_sys::window() else {
-            return;
-        };
-        let asked = js_sys::Reflect::has(&window, &"requestIdleCallback".into()).unwrap_or(false)
-            && window.request_idle_callback(slice.unchecked_ref()).is_ok();
-        if !asked {
-            let _ = window.set_timeout_with_callback(slice.unchecked_ref());
-        }
+        super::when_idle(&slice);
     }
 
     fn idle_slice(&self, budget_ms: f64) {

@@ -3,10 +3,11 @@
 use super::{App, Results};
 use crate::json_path;
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
-use plinth_solver::assemble::assemble;
+use plinth_solver::assemble::{assemble, Foundation};
 use plinth_solver::case::{case_from_value, validate};
 use plinth_solver::error::SolveError;
 use plinth_solver::integrate::{verify, IntegratorOptions, Verification};
+use plinth_solver::report::head_forces;
 
 /// What the page computes for the current case: everything but the output points, whose
 /// response is mapped from the DOFs only for the point on show.
@@ -61,15 +62,20 @@ pub fn solve(app: &mut App, with_sweep: bool) {
                 }
             };
             super::sweep::request_sweeps(app, with_sweep);
+            let sections = plinth_solver::report::sections_but_head_forces(&assembled);
+            let efficiency =
+                plinth_solver::interaction::efficiency_curve(&assembled, &analysis.steady_state);
+            let head_forces_of = match assembled.foundation {
+                Foundation::Piles(p) => Some(Box::new(p.group)),
+                _ => None,
+            };
             app.results = Some(Results {
-                sections: plinth_solver::report::sections(&assembled, &analysis.steady_state),
-                efficiency: plinth_solver::interaction::efficiency_curve(
-                    &assembled,
-                    &analysis.steady_state,
-                ),
+                sections,
+                efficiency,
                 analysis,
                 points: assembled.assembled.points,
                 checks: Some(checks),
+                head_forces_of,
             });
             app.stale = false;
         }
@@ -78,6 +84,19 @@ pub fn solve(app: &mut App, with_sweep: bool) {
             mark_stale(app);
         }
     }
+}
+
+/// Compute the pile head forces the last solve left for later (after a slider's move, the page
+/// draws its charts first); whether there were any to compute.
+pub fn complete_head_forces(app: &mut App) -> bool {
+    let Some(r) = app.results.as_mut() else {
+        return false;
+    };
+    let Some(group) = r.head_forces_of.take() else {
+        return false;
+    };
+    r.sections.pile_head_forces = Some(head_forces(&group, &r.analysis.steady_state));
+    true
 }
 
 /// The results shown are not those of the document: marked stale, and the sweep being computed

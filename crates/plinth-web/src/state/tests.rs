@@ -816,3 +816,35 @@ fn add_on_an_empty_list_puts_in_the_new_entry_of_the_list() {
         app.case_problems
     );
 }
+
+#[test]
+fn a_slider_move_leaves_the_head_forces_for_after_the_charts_and_they_are_those_of_an_edit() {
+    let g = |app: &App| app.shear_modulus_pa().unwrap();
+    let mut app = App::new("paper-piles");
+    let at = 1.3 * g(&app);
+    let slide = Msg::Slide {
+        path: form::SHEAR_MODULUS_PATH.into(),
+        si: at,
+    };
+    let redraw = update(&mut app, slide);
+    assert!(redraw.tables_later);
+    let r = app.results.as_ref().unwrap();
+    assert!(r.sections.pile_head_forces.is_none() && r.head_forces_of.is_some());
+    assert!(complete_head_forces(&mut app));
+    assert!(!complete_head_forces(&mut app), "computed once");
+    let later = &app.results.as_ref().unwrap().sections;
+    assert!(later.pile_head_forces.is_some());
+    // All the sections at once from the same document, as the report makes them: the same.
+    let assembled = assemble(&validate(&case_from_value(&app.doc).unwrap()).unwrap()).unwrap();
+    let a = plinth_solver::analysis::analyze_assembled(&assembled.assembled, &page_options());
+    let at_once = plinth_solver::report::sections(&assembled, &a.unwrap().steady_state);
+    assert_eq!(*later, at_once);
+    // A block has no head forces: its tables are drawn later, nothing is left to compute.
+    let mut block = App::new("paper-block-1.5m");
+    let slide = Msg::Slide {
+        path: form::SHEAR_MODULUS_PATH.into(),
+        si: 1.3 * g(&block),
+    };
+    assert!(update(&mut block, slide).tables_later);
+    assert!(!complete_head_forces(&mut block));
+}

@@ -460,7 +460,7 @@ const frame = () => new Promise(r => requestAnimationFrame(() => setTimeout(r, 0
 // total (solve + draw), the solve and the draw parts. The element is looked up at each edit,
 // since a preset change rebuilds the form.
 const edits = async (id, count, value) => {
-  const total = [], solve = [], parts = [];
+  const total = [], solve = [], parts = [], later = [];
   for (let i = 0; i < count; i++) {
     await frame();
     const el = document.getElementById(id);
@@ -473,8 +473,10 @@ const edits = async (id, count, value) => {
     total.push(Number(status.dataset.solveMs) + Number(status.dataset.drawMs));
     solve.push(Number(status.dataset.solveMs));
     parts.push(status.dataset.drawParts + ' | ' + status.dataset.frameParts);
+    // A slider's move on piles leaves the head forces and tables for the idle time after it.
+    if (status.dataset.tablesMs) later.push(Number(status.dataset.tablesMs));
   }
-  return {total, solve, parts, medians: partMedians(parts)};
+  return {total, solve, parts, later, medians: partMedians(parts)};
 };
 const slide = (el, i) => String(Number(el.min) + (i % 20 + 1) / 21 * (Number(el.max) - Number(el.min)));
 const poisson = (el, i) => String(0.28 + 0.002 * (i % 5));
@@ -500,7 +502,8 @@ const poisson = (el, i) => String(0.28 + 0.002 * (i % 5));
         first_plot_parts: first, slider_draw_parts_sample: s.parts[20],
         last_draw_parts: o.parts[o.parts.length - 1], piles_slider_median_ms: med(ps.total),
         piles_other_edit_median_ms: med(po.total), slider_part_medians_ms: s.medians,
-        other_edit_part_medians_ms: o.medians, piles_slider_part_medians_ms: ps.medians});
+        other_edit_part_medians_ms: o.medians, piles_slider_part_medians_ms: ps.medians,
+        piles_slider_tables_after_ms: ps.later.length ? med(ps.later) : null});
 })();";
     let v = driver.exec_async(script, json!([]))?;
     std::fs::write(out, serde_json::to_string_pretty(&v).unwrap_or_default())
