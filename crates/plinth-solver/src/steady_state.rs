@@ -52,10 +52,11 @@ pub const QUASI_MAX_HARMONICS: usize = 2048;
 /// 1.4 ns × points × harmonics (direct) and 6 ns × points (FFT), which cross at 4 to 5 harmonics.
 pub const DIRECT_SUM_MAX_HARMONICS: usize = 4;
 
-/// Iteration cap of the SVD that diagnoses a singular K: nalgebra's implicit QR sweeps converge
-/// in a few per singular value (Golub & Van Loan, *Matrix Computations*, 4th ed., §8.6.3, about
-/// two per value); 1000 is far above that for the solver's sizes and bounds a pathological input.
-const SVD_MAX_ITERATIONS: usize = 1000;
+/// Iteration cap of the eigen-decomposition of KᵀK that diagnoses a singular K (docs/theory.md
+/// §5.3): nalgebra's implicit symmetric QR steps converge in a few per eigenvalue (Golub & Van
+/// Loan, *Matrix Computations*, 4th ed., §8.3); 1000 is far above that for the solver's sizes and
+/// bounds a pathological input.
+const EIGEN_MAX_ITERATIONS: usize = 1000;
 
 /// Options of a steady-state solve. There is no `Default`: the caller decides;
 /// [`SteadyStateOptions::standard`] gives documented sensible values.
@@ -309,45 +310,47 @@ fn singular_static_detail(k: &DMatrix<f64>, mean: &DVector<f64>, names: &[String
         .filter(|(f, _)| **f != 0.0)
         .map(|(_, n)| n.as_str())
         .collect();
-    // K is finite here (checked by the caller): nalgebra's SVD does not return on non-finite
-    // input. Its iterations are capped too, so the diagnosis terminates on any matrix. Unordered:
-    // nothing below depends on the singular values' order (the least is found by a scan), and
-    // their sort was the page's second copy of the standard library's sort (BENCHMARKS.md).
-    let Some(svd) =
-        nalgebra::SVD::try_new_unordered(k.clone(), false, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+    // K's singular values σᵢ = √λᵢ and right singular vectors from the symmetric eigen-
+    // decomposition of KᵀK (K scaled to a largest entry of 1 first, so KᵀK neither overflows nor
+    // underflows), the decomposition the modes use: no SVD in the page (docs/theory.md §5.3). It
+    // resolves σ down to about √(n ε) σ_max (λ's round-off is ~n ε λ_max), so the rank counted is
+    // at that tolerance: a K this solve refuses has rcond < ε, far below it. K is finite here
+    // (checked by the caller), and the iterations are capped: the diagnosis ends on any matrix.
+    let scale = k.amax();
+    let ks = if scale > 0.0 { k / scale } else { k.clone() };
+    let ktk = ks.transpose() * &ks;
+    let Some(eig) = nalgebra::SymmetricEigen::try_new(ktk, f64::EPSILON, EIGEN_MAX_ITERATIONS)
     else {
         return format!(
             "the mean load acts on {}; the rank of K could not be found",
             crate::error::joined(&loaded, ", ")
         );
     };
-    let s_max = svd.singular_values.max();
-    let tol = n as f64 * f64::EPSILON * s_max;
-    let rank = svd.singular_values.iter().filter(|s| **s > tol).count();
+    let lambda_max = eig.eigenvalues.max();
+    let tol = n as f64 * f64::EPSILON * lambda_max;
+    let rank = eig.eigenvalues.iter().filter(|l| **l > tol).count();
     let mut detail = format!(
         "K has numerical rank {rank} of {n}; the mean load acts on {}",
         crate::error::joined(&loaded, ", ")
     );
-    if let Some(v_t) = svd.v_t {
-        let (imin, _) =
-            svd.singular_values
-                .iter()
-                .enumerate()
-                .fold(
-                    (0, f64::INFINITY),
-                    |b, (i, s)| if *s < b.1 { (i, *s) } else { b },
-                );
-        let v = v_t.row(imin);
-        let (jmax, _) =
-            v.iter().enumerate().fold(
-                (0, 0.0),
-                |b, (j, x)| if x.abs() > b.1 { (j, x.abs()) } else { b },
-            );
-        detail.push_str(&format!(
-            "; the unrestrained motion is mostly {}",
-            names.get(jmax).map(String::as_str).unwrap_or("?")
-        ));
-    }
+    let (imin, _) = eig
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .fold(
+            (0, f64::INFINITY),
+            |b, (i, l)| if *l < b.1 { (i, *l) } else { b },
+        );
+    let v = eig.eigenvectors.column(imin);
+    let (jmax, _) =
+        v.iter().enumerate().fold(
+            (0, 0.0),
+            |b, (j, x)| if x.abs() > b.1 { (j, x.abs()) } else { b },
+        );
+    detail.push_str(&format!(
+        "; the unrestrained motion is mostly {}",
+        names.get(jmax).map(String::as_str).unwrap_or("?")
+    ));
     detail
 }
 

@@ -278,6 +278,64 @@ fn singular_stiffness_with_a_mean_load_names_the_cause() {
     assert!(ok.is_ok());
 }
 
+/// The singular-K diagnosis on stiffnesses whose rank and null direction are known by hand:
+/// non-symmetric, at the ends of the solver's range of magnitudes, a null direction that is no
+/// DOF's alone.
+#[test]
+fn a_singular_stiffness_is_diagnosed_with_its_rank_and_null_direction() {
+    // (name, K row by row, rank, the DOF the null direction moves most)
+    let cases: &[(&str, &[&[f64]], usize, &str)] = &[
+        // Rows 2 and 1 in proportion 3: null direction (2, −1)/√5.
+        ("non-symmetric rank 1", &[&[1.0, 2.0], &[3.0, 6.0]], 1, "x1"),
+        // 14 I − v vᵀ with v = (1, 2, 3): K v = 0, a mechanism moving every DOF, x3 most.
+        (
+            "mechanism",
+            &[&[13.0, -2.0, -3.0], &[-2.0, 10.0, -6.0], &[-3.0, -6.0, 5.0]],
+            2,
+            "x3",
+        ),
+        (
+            "tiny magnitudes",
+            &[&[1e-140, 2e-140], &[2e-140, 4e-140]],
+            1,
+            "x1",
+        ),
+        (
+            "huge magnitudes",
+            &[&[1e140, 2e140], &[2e140, 4e140]],
+            1,
+            "x1",
+        ),
+    ];
+    for (name, rows, rank, mostly) in cases {
+        let n = rows.len();
+        let names: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
+        let sys = LinearSystem {
+            dof_names: names,
+            mass: DMatrix::identity(n, n),
+            damping: DMatrix::identity(n, n),
+            stiffness: DMatrix::from_fn(n, n, |i, j| rows[i][j]),
+        };
+        let err = steady_state_linear(
+            &sys,
+            &[load_on(n, 0, "mean", TimeLaw::Constant(10.0))],
+            &SteadyStateOptions::standard(),
+        )
+        .unwrap_err();
+        let SolveError::SingularStatic { detail } = &err else {
+            panic!("{name}: expected SingularStatic, got {err}")
+        };
+        assert!(
+            detail.contains(&format!("rank {rank} of {n}")),
+            "{name}: {detail}"
+        );
+        assert!(
+            detail.contains(&format!("mostly {mostly}")),
+            "{name}: {detail}"
+        );
+    }
+}
+
 #[test]
 fn undamped_resonance_is_a_singular_harmonic() {
     let sys = LinearSystem {
