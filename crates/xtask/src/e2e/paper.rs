@@ -32,9 +32,11 @@ fn seed_figures(driver: &Driver, url: &str) -> Result<(), String> {
         "document.getElementById('show-seed-figures').click()",
         json!([]),
     )?;
-    // Fig. 3 is one step: drawn within seconds, its instability stated.
+    // Fig. 3 is one step: drawn within seconds, its instability stated (the chart's frame may
+    // be drawn while the note still says it is computing: both are waited for).
     wait_for("Fig. 3 was not drawn", || {
-        Ok(canvas(driver, "#chart-paper")?.0 > 1000)
+        Ok(canvas(driver, "#chart-paper")?.0 > 1000
+            && !text_of(driver, "#paper-note")?.starts_with("Computing"))
     })?;
     let note = text_of(driver, "#paper-note")?;
     if !note.contains("unstable") || !note.contains("shooting") {
