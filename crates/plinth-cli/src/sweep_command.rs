@@ -4,7 +4,7 @@ use super::{amplitude_row, assembled, csv_field, parse, problem_lines, validated
 use crate::flags::MAX_SWEEP_VALUES;
 use plinth_solver::analysis::AnalysisOptions;
 use plinth_solver::case::Case;
-use plinth_solver::envelope::SpeedBand;
+use plinth_solver::envelope::SweepBand;
 use plinth_solver::number::{exact, short};
 use plinth_solver::speed::{amplitudes_of_motions, default_speeds, machine_of_path, machines_of};
 use plinth_solver::sweep::{
@@ -76,8 +76,8 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
         return speed_rows(&case, i, param, points, band.as_ref(), stderr);
     }
     // Numbers only: the one sweep as ever; with names, the same sweep at values that are names.
-    let points: Vec<(String, String, _)> = match numbers {
-        Some(numbers) => sweep(&base, None, param, &numbers, &options)
+    let points: Vec<(String, String, _)> = match &numbers {
+        Some(numbers) => sweep(&base, None, param, numbers, &options)
             .map_err(path_error)?
             .into_iter()
             .map(|p| (exact(p.value), short(p.value), p.outcome))
@@ -91,13 +91,37 @@ pub(crate) fn run_sweep(text: &str, flags: &Flags, stderr: &mut String) -> Resul
             })
             .collect(),
     };
-    let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms\n");
+    // The soil's G over the checks' range of another input: the band of the G sweep across it.
+    let band = numbers
+        .as_ref()
+        .filter(|_| param == plinth_solver::sweep::SHEAR_MODULUS_PATH)
+        .and_then(|gs| plinth_solver::envelope::shear_modulus_band(&base, gs, &options.analysis));
+    let mut out = String::from("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms");
+    if let Some(b) = &band {
+        out.push_str(",half_peak_to_peak_low,half_peak_to_peak_high,max_abs_low,max_abs_high");
+        let _ = writeln!(
+            stderr,
+            "note ({param}): the checks give a range of {}: every G is solved at its {} values too, and the *_low and *_high columns are the least and the largest over them (docs/theory.md §12.7)",
+            b.path,
+            plinth_solver::checks::RANGE_SAMPLES
+        );
+    }
+    out.push('\n');
     let mut warned = std::collections::BTreeSet::new();
-    for (column, x, outcome) in points {
+    for (s, (column, x, outcome)) in points.into_iter().enumerate() {
         let analysis = outcome.map_err(|f| point_failure(f, param, &x))?;
         warn_once(&analysis.warnings, &mut warned, param, &x, stderr);
-        for a in analysis.amplitudes.iter().flatten() {
-            let _ = writeln!(out, "{column},{}", amplitude_row(a));
+        for (d, a) in analysis.amplitudes.iter().flatten().enumerate() {
+            let _ = write!(out, "{column},{}", amplitude_row(a));
+            if let Some(b) = &band {
+                for m in 0..2 {
+                    let k = b.at(0, d, m);
+                    let (lo, hi) = (b.lower[s].get(k), b.upper[s].get(k));
+                    let cell = |x: Option<&f64>| x.map_or_else(String::new, |x| exact(*x));
+                    let _ = write!(out, ",{},{}", cell(lo), cell(hi));
+                }
+            }
+            out.push('\n');
         }
     }
     Ok(out)
@@ -112,7 +136,7 @@ fn speed_rows(
     machine: usize,
     param: &str,
     points: Vec<SpeedSweepPoint>,
-    band: Option<&SpeedBand>,
+    band: Option<&SweepBand>,
     stderr: &mut String,
 ) -> Result<String, Failure> {
     let mut out = String::from("speed_rpm,point,dof,half_peak_to_peak,max_abs,velocity_max_abs");

@@ -481,6 +481,60 @@ fn over_the_checks_range_a_speed_sweep_gives_the_band_of_each_amplitude() {
 }
 
 #[test]
+fn over_the_checks_range_of_another_input_a_g_sweep_gives_the_band_of_each_amplitude() {
+    // The seed's engine block, its engine's mass over 0.9× to 1.1×: the solver's band of the G
+    // sweep (`envelope::shear_modulus_band`, tests/all/range_bands checks it against each
+    // value's own sweep) in four more columns, each amplitude inside its own low and high (the
+    // band takes the G sweep's shortcuts: 1e-9), and a note on stderr.
+    let o = plinth(&["preset", "paper-block-1.5m"], None);
+    let mut case: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    case["checks"] =
+        serde_json::json!({"range": {"path": "units[0].mass", "from": 0.9, "to": 1.1}});
+    let values = [2e7, 5e7, 8e7];
+    let args = [
+        "sweep",
+        "-",
+        "--param",
+        "soil.shear_modulus",
+        "--values",
+        "2e7,5e7,8e7",
+    ];
+    let o = plinth(&args, Some(&case.to_string()));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("the *_low and *_high columns"));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("value,dof,mean,min,max,max_abs,half_peak_to_peak,rms,half_peak_to_peak_low,half_peak_to_peak_high,max_abs_low,max_abs_high")
+    );
+    let options = plinth_solver::analysis::AnalysisOptions::sweep_dofs_only();
+    let band =
+        plinth_solver::envelope::shear_modulus_band(&case, &values, &options).expect("a band");
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            let mut row = vec![cells[0].parse().unwrap()];
+            row.extend(cells[2..].iter().map(|c| c.parse::<f64>().unwrap()));
+            row
+        })
+        .collect();
+    assert_eq!(rows.len(), 3 * 6);
+    for (i, row) in rows.iter().enumerate() {
+        let (s, d) = (i / 6, i % 6);
+        assert_eq!(row[0], values[s]);
+        // Half peak-to-peak (band measure 0) and max |x| (1), each inside its (low, high).
+        for (m, x) in [(0, row[5]), (1, row[4])] {
+            let k = band.at(0, d, m);
+            let (lo, hi) = (row[7 + 2 * m], row[8 + 2 * m]);
+            assert_eq!((lo, hi), (band.lower[s][k], band.upper[s][k]));
+            let tol = 1e-9 * hi.abs() + 1e-300;
+            assert!(lo - tol <= x && x <= hi + tol, "row {i}, measure {m}");
+        }
+    }
+}
+
+#[test]
 fn amplitudes_of_unsynchronised_machines_say_they_have_the_cases_phases() {
     let both = stdout(&plinth(&["preset", "two-machines"], None));
     let o = plinth(&["amplitudes", "-"], Some(&both));

@@ -1,4 +1,4 @@
-//! The motion across the range of an input a case's checks give (the soil's G or another, issue 15's uncertainty; docs/theory.md §12.7): at each value of the range the steady state at the combined C.G. over the common period, the band between the least and the largest value of each DOF at each time, and each natural frequency's span, computed one value a step; and the band of a machine's speed sweep.
+//! The motion across the range of an input a case's checks give (the soil's G or another, issue 15's uncertainty; docs/theory.md §12.7): at each value of the range the steady state at the combined C.G. over the common period, the band between the least and the largest value of each DOF at each time, and each natural frequency's span, computed one value a step; and the band of a machine's speed sweep and of the soil G sweep.
 //!
 //! The values are the design checks' ([`crate::checks::range_values`]: the two ends and 20
 //! between), so the band and the checks over the range speak of the same cases. Every value's
@@ -9,9 +9,9 @@
 //! sampling misses.
 
 use crate::analysis::{analyze_assembled, AnalysisOptions};
-use crate::assemble::assembled_from_value;
+use crate::assemble::{assembled_from_value, AssembledCase};
 use crate::case::path;
-use crate::sweep::SpeedSweepPoint;
+use crate::sweep::{SpeedSweepPoint, SweepPoint, SHEAR_MODULUS_PATH};
 use serde_json::Value;
 
 /// The band of the motion over the range.
@@ -134,48 +134,55 @@ impl EnvelopeRun {
     }
 }
 
-/// The band of a machine's speed sweep over the range the case's checks give: at each speed, the
-/// least and the largest of each place's amplitudes over the range's values (docs/theory.md
-/// §12.7).
+/// What a band's sweep sweeps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Swept {
+    /// The speed of machine `i` (rpm), swept as [`crate::sweep::speed_sweep`]: every place (the
+    /// C.G., then each output point), three measures (half peak-to-peak, max |x|, max |velocity|).
+    Speed(usize),
+    /// The soil's G (Pa), swept as the page's G sweep ([`crate::sweep::sweep`] with its exact
+    /// shortcuts): the DOFs at the C.G., two measures (half peak-to-peak, max |x|).
+    ShearModulus,
+}
+
+/// The band of a sweep (a machine's speed, or the soil's G) over the range the case's checks
+/// give: at each swept value, the least and the largest of each place's amplitudes over the
+/// range's values (docs/theory.md §12.7).
 #[derive(Clone, Debug, PartialEq)]
-pub struct SpeedBand {
+pub struct SweepBand {
     /// The ranged input's path.
     pub path: String,
-    /// The speeds (rpm).
-    pub speeds_rpm: Vec<f64>,
+    /// The swept values (rpm for a speed, Pa for G).
+    pub swept: Vec<f64>,
     /// DOFs per place.
     pub dofs: usize,
-    /// `lower[s]`: at speed `s` the least over the values of every place's (the C.G., then each
-    /// output point) every DOF's half peak-to-peak, max |x| and max |velocity| (m or rad, m/s or
-    /// rad/s; indexed by [`SpeedBand::at`]); empty where no value could be solved.
+    /// Measures per DOF: 3 for a speed sweep, 2 for a G sweep ([`Swept`]).
+    pub measures: usize,
+    /// `lower[s]`: at swept value `s` the least over the range's values of every place's every
+    /// DOF's every measure (m or rad, m/s or rad/s; indexed by [`SweepBand::at`]); empty where no
+    /// value could be solved.
     pub lower: Vec<Vec<f64>>,
     /// `upper[s]`: the largest.
     pub upper: Vec<Vec<f64>>,
 }
 
-impl SpeedBand {
-    /// Where in a speed's row `place`'s `dof` is, for `measure` 0 (half peak-to-peak), 1 (max |x|)
-    /// or 2 (max |velocity|).
+impl SweepBand {
+    /// Where in a swept value's row `place`'s `dof` is, for `measure` 0 (half peak-to-peak), 1
+    /// (max |x|) or 2 (max |velocity|, a speed sweep's only).
     pub fn at(&self, place: usize, dof: usize, measure: usize) -> usize {
-        (place * self.dofs + dof) * 3 + measure
+        (place * self.dofs + dof) * self.measures + measure
     }
 
-    /// The band widened by one value's speed sweep `points` (at [`SpeedBand::speeds_rpm`] from
-    /// the `first`; a speed whose point failed is left as it was).
-    fn widen(&mut self, first: usize, points: Vec<SpeedSweepPoint>) {
-        for (s, p) in (first..).zip(points) {
-            let (Ok(r), Some(lo), Some(hi)) =
-                (p.outcome, self.lower.get_mut(s), self.upper.get_mut(s))
+    /// The band widened by one value's rows (at [`SweepBand::swept`] from the `first`; a swept
+    /// value without a row, whose point failed, is left as it was).
+    fn widen(&mut self, first: usize, rows: Vec<Option<(usize, Vec<f64>)>>) {
+        for (s, row) in (first..).zip(rows) {
+            let (Some((dofs, row)), Some(lo), Some(hi)) =
+                (row, self.lower.get_mut(s), self.upper.get_mut(s))
             else {
                 continue;
             };
-            self.dofs = r.places.first().map_or(0, |m| m.displacement.len());
-            let mut row = Vec::new();
-            for m in &r.places {
-                for (x, v) in m.displacement.iter().zip(&m.velocity) {
-                    row.extend([x.half_peak_to_peak, x.max_abs, v.max_abs]);
-                }
-            }
+            self.dofs = dofs;
             if lo.is_empty() {
                 lo.clone_from(&row);
                 *hi = row;
@@ -198,69 +205,96 @@ pub fn speed_band(
     machine: usize,
     speeds_rpm: &[f64],
     options: &AnalysisOptions,
-) -> Option<SpeedBand> {
-    let mut run = SpeedBandRun::new(doc, machine, speeds_rpm, options, speeds_rpm.len())?;
+) -> Option<SweepBand> {
+    let n = speeds_rpm.len();
+    let mut run = SweepBandRun::new(doc, Swept::Speed(machine), speeds_rpm, options, n)?;
     while !run.done() {
         run.step();
     }
     Some(run.band)
 }
 
-/// [`speed_band`] computed a few speeds of one value a step (the page's worker: a newer request
-/// waits for one step at most).
-pub struct SpeedBandRun {
-    doc: Value,
-    machine: usize,
-    values: Vec<f64>,
-    options: AnalysisOptions,
-    /// Speeds a step.
-    chunk: usize,
-    /// The value and the speed the next step starts at.
-    next: (usize, usize),
-    band: SpeedBand,
+/// The band of the soil G sweep of the case `doc` at `g_pa` over the range its checks give (the
+/// case solved at each of the range's values, then swept as the page's G sweep with `options`);
+/// `None` without a range, when the range is of G (the sweep's own axis), or without a soil G.
+pub fn shear_modulus_band(
+    doc: &Value,
+    g_pa: &[f64],
+    options: &AnalysisOptions,
+) -> Option<SweepBand> {
+    let n = g_pa.len();
+    let mut run = SweepBandRun::new(doc, Swept::ShearModulus, g_pa, options, n)?;
+    while !run.done() {
+        run.step();
+    }
+    Some(run.band)
 }
 
-impl SpeedBandRun {
-    /// The band of the speed sweep of machine `machine` of `doc` at `speeds_rpm` over its
-    /// checks' range, `chunk` speeds a step; `None` as [`speed_band`] gives none.
+/// A [`SweepBand`] computed a few swept values of one range value a step (the page's worker: a
+/// newer request waits for one step at most).
+pub struct SweepBandRun {
+    doc: Value,
+    swept: Swept,
+    values: Vec<f64>,
+    options: AnalysisOptions,
+    /// Swept values a step.
+    chunk: usize,
+    /// The range value and the swept value the next step starts at.
+    next: (usize, usize),
+    /// The case at the range value under way, assembled (a G sweep's shortcuts start from it).
+    assembled: Option<AssembledCase>,
+    band: SweepBand,
+}
+
+impl SweepBandRun {
+    /// The band of the sweep `swept` of `doc` at `xs` over its checks' range, `chunk` swept
+    /// values a step; `None` as [`speed_band`] and [`shear_modulus_band`] give none.
     pub fn new(
         doc: &Value,
-        machine: usize,
-        speeds_rpm: &[f64],
+        swept: Swept,
+        xs: &[f64],
         options: &AnalysisOptions,
         chunk: usize,
-    ) -> Option<SpeedBandRun> {
+    ) -> Option<SweepBandRun> {
         let range = crate::checks::range_of(doc)?;
-        if crate::speed::machine_of_path(&range.path) == Some(machine) || speeds_rpm.is_empty() {
+        let own_axis = match swept {
+            Swept::Speed(m) => crate::speed::machine_of_path(&range.path) == Some(m),
+            Swept::ShearModulus => {
+                range.is_shear_modulus() || !path::get(doc, SHEAR_MODULUS_PATH)?.is_number()
+            }
+        };
+        if own_axis || xs.is_empty() {
             return None;
         }
         let (_, values) = crate::checks::sampled_range(doc, &range).ok()?;
-        let n = speeds_rpm.len();
-        Some(SpeedBandRun {
+        let n = xs.len();
+        Some(SweepBandRun {
             doc: doc.clone(),
-            machine,
+            swept,
             values,
             options: options.clone(),
             chunk: chunk.max(1),
             next: (0, 0),
-            band: SpeedBand {
+            assembled: None,
+            band: SweepBand {
                 path: range.path,
-                speeds_rpm: speeds_rpm.to_vec(),
+                swept: xs.to_vec(),
                 dofs: 0,
+                measures: if swept == Swept::ShearModulus { 2 } else { 3 },
                 lower: vec![Vec::new(); n],
                 upper: vec![Vec::new(); n],
             },
         })
     }
 
-    /// Every value is swept.
+    /// Every range value is swept.
     pub fn done(&self) -> bool {
         self.next.0 >= self.values.len()
     }
 
     /// Steps done, and in all.
     pub fn progress(&self) -> (usize, usize) {
-        let per_value = self.band.speeds_rpm.len().div_ceil(self.chunk);
+        let per_value = self.band.swept.len().div_ceil(self.chunk);
         let (v, s) = self.next;
         (
             v * per_value + s.div_ceil(self.chunk),
@@ -268,32 +302,74 @@ impl SpeedBandRun {
         )
     }
 
-    /// Sweep the next speeds of the value under way and widen the band by them (a value at which
-    /// the case cannot be read leaves it as it was).
+    /// Sweep the next swept values of the range value under way and widen the band by them (a
+    /// range value at which the case cannot be read leaves it as it was).
     pub fn step(&mut self) {
         let Some(&v) = self.values.get(self.next.0) else {
             return;
         };
-        let speeds = &self.band.speeds_rpm;
-        let (from, to) = (self.next.1, (self.next.1 + self.chunk).min(speeds.len()));
+        let xs = &self.band.swept;
+        let (from, to) = (self.next.1, (self.next.1 + self.chunk).min(xs.len()));
         let path = &self.band.path;
         let mut at = self.doc.clone();
         path::set(&mut at, path, crate::sweep::json_number(path, v));
-        let swept = crate::sweep::speed_sweep(&at, self.machine, &speeds[from..to], &self.options);
-        if let Ok(points) = swept {
-            self.band.widen(from, points);
-        }
-        self.next = if to >= self.band.speeds_rpm.len() {
+        let rows = match self.swept {
+            Swept::Speed(machine) => {
+                let swept = crate::sweep::speed_sweep(&at, machine, &xs[from..to], &self.options);
+                swept.into_iter().flatten().map(speed_row).collect()
+            }
+            Swept::ShearModulus => {
+                if from == 0 {
+                    self.assembled = assembled_from_value(&at).ok();
+                }
+                let options = crate::sweep::SweepOptions {
+                    analysis: self.options.clone(),
+                    shortcuts: true,
+                };
+                let points = crate::sweep::sweep(
+                    &at,
+                    self.assembled.as_ref(),
+                    SHEAR_MODULUS_PATH,
+                    &xs[from..to],
+                    &options,
+                );
+                points.into_iter().flatten().map(g_row).collect()
+            }
+        };
+        self.band.widen(from, rows);
+        self.next = if to >= self.band.swept.len() {
             (self.next.0 + 1, 0)
         } else {
             (self.next.0, to)
         };
     }
 
-    /// The band of the speeds swept so far.
-    pub fn band(&self) -> &SpeedBand {
+    /// The band of the values swept so far.
+    pub fn band(&self) -> &SweepBand {
         &self.band
     }
+}
+
+/// A speed sweep point's row of a band: every place's every DOF's half peak-to-peak, max |x| and
+/// max |velocity|, and the DOFs per place (`None` where the point failed).
+fn speed_row(p: SpeedSweepPoint) -> Option<(usize, Vec<f64>)> {
+    let r = p.outcome.ok()?;
+    let dofs = r.places.first().map_or(0, |m| m.displacement.len());
+    let mut row = Vec::new();
+    for m in &r.places {
+        for (x, v) in m.displacement.iter().zip(&m.velocity) {
+            row.extend([x.half_peak_to_peak, x.max_abs, v.max_abs]);
+        }
+    }
+    Some((dofs, row))
+}
+
+/// A G sweep point's row of a band: each DOF's half peak-to-peak and max |x| at the C.G., and
+/// the DOFs (`None` where the point failed).
+fn g_row(p: SweepPoint) -> Option<(usize, Vec<f64>)> {
+    let a = p.outcome.ok()?.amplitudes?;
+    let row = a.iter().flat_map(|x| [x.half_peak_to_peak, x.max_abs]);
+    Some((a.len(), row.collect()))
 }
 
 #[cfg(test)]

@@ -83,6 +83,13 @@ impl SweepPlan {
         }
     }
 
+    /// The uniform grid's values, the range's ends included (before any peak's refinement).
+    pub fn uniform_grid(&self) -> Vec<f64> {
+        (0..self.uniform_points.max(2))
+            .map(|i| self.uniform(i))
+            .collect()
+    }
+
     /// The `i`-th value of the uniform grid.
     fn uniform(&self, i: usize) -> f64 {
         let (a, b) = self.range;

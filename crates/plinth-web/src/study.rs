@@ -150,7 +150,7 @@ impl Study {
             Study::SoilRange(r) => soil_range::pack_into(
                 &r.checks,
                 r.envelope.as_ref(),
-                r.speed_band.as_ref(),
+                [r.g_band.as_ref(), r.speed_band.as_ref()],
                 &mut n,
                 &mut t,
             ),
@@ -413,7 +413,9 @@ impl StudyRun {
                 run: Box::default(),
                 sent: 0,
             },
-            StudyKey::SoilRange => StudyRun::SoilRange(Box::new(soil_range::RangeRun::new(doc))),
+            StudyKey::SoilRange => {
+                StudyRun::SoilRange(Box::new(soil_range::RangeRun::new(doc, range_pa)))
+            }
         }
     }
 

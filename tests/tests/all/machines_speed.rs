@@ -593,8 +593,14 @@ fn the_speed_band_in_steps_of_a_few_speeds_is_the_band_at_once() {
     let speeds: Vec<f64> = (0..16).map(|i| 200.0 + 120.0 * i as f64).collect();
     let options = AnalysisOptions::sweep();
     let whole = plinth_solver::envelope::speed_band(&doc, 0, &speeds, &options).expect("a band");
-    let mut run =
-        plinth_solver::envelope::SpeedBandRun::new(&doc, 0, &speeds, &options, 7).expect("a run");
+    let mut run = plinth_solver::envelope::SweepBandRun::new(
+        &doc,
+        plinth_solver::envelope::Swept::Speed(0),
+        &speeds,
+        &options,
+        7,
+    )
+    .expect("a run");
     let values = plinth_solver::checks::RANGE_SAMPLES;
     assert_eq!(run.progress(), (0, values * 3));
     let mut steps = 0;

@@ -16,6 +16,7 @@ mod pile_interaction;
 mod pile_layers;
 mod pile_novak;
 mod pile_plane_strain;
+mod range_bands;
 mod robust_format;
 mod robust_numerics;
 mod seed_figures;

@@ -1,4 +1,4 @@
-//! The case across its soil G range (issue 15's soil uncertainty) as a study for the worker: each design check at its worst over the range, then the band of the motion at the combined C.G. and each natural frequency's span, then the band of the first machine's speed sweep, computed by the solver, packed for the page and read back.
+//! The case across its checks' range (of the soil G or another input: issue 15's soil uncertainty) as a study for the worker: each design check at its worst over the range, then the band of the motion at the combined C.G. and each natural frequency's span, then the band of the soil G sweep, then that of the first machine's speed sweep, computed by the solver, packed for the page and read back.
 //!
 //! Over a range the checks cost [`plinth_solver::checks::RANGE_SAMPLES`] more analyses
 //! (docs/theory.md §12.6), and the band as many again (`plinth_solver::envelope`), beyond an
@@ -8,12 +8,16 @@
 use crate::packed::{Packed, Reader};
 use plinth_solver::case::checks::Zone;
 use plinth_solver::checks::{checks_over_range_of, CheckRow, CheckedRange, Checks, Criterion};
-use plinth_solver::envelope::{Envelope, EnvelopeRun, SpeedBand, SpeedBandRun};
+use plinth_solver::envelope::{Envelope, EnvelopeRun, SweepBand, SweepBandRun, Swept};
 use serde_json::Value;
 
 /// Speeds of the speed band swept a step (one value's sweep at 20 speeds: about as long as an
 /// analysis of the time band's, so a newer request waits for no more than before).
 const SPEEDS_A_STEP: usize = 20;
+
+/// Values of G of the G sweep's band swept a step (a G sweep point, with its exact shortcuts,
+/// costs about a tenth of a speed's: 101 values in two steps are as long as a speed step).
+const G_A_STEP: usize = 51;
 
 /// What the study answers: the checks over the range, and the band once every value is solved.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,28 +26,39 @@ pub struct RangeStudy {
     pub checks: Result<Checks, String>,
     /// The band of the motion and the natural frequencies' spans (`None` until computed).
     pub envelope: Option<Envelope>,
+    /// The band of the soil G sweep at its uniform grid (`None` until computed, and without a
+    /// soil G or with a range of G itself, the sweep's own axis).
+    pub g_band: Option<SweepBand>,
     /// The band of the first machine's speed sweep (`None` until computed, and without a
     /// machine or with a range of its own speed).
-    pub speed_band: Option<SpeedBand>,
+    pub speed_band: Option<SweepBand>,
 }
 
 /// The study being computed: the checks (one step: the solver's 22 analyses), then the band,
-/// one value of G a step, then the speed band, [`SPEEDS_A_STEP`] speeds a step.
+/// one value of the range a step, then the G sweep's band, [`G_A_STEP`] values of G a step, then
+/// the speed band, [`SPEEDS_A_STEP`] speeds a step.
 pub struct RangeRun {
     doc: Value,
     checks: Option<Result<Checks, String>>,
     band: Option<EnvelopeRun>,
-    speeds: Option<SpeedBandRun>,
+    /// The bands of the G sweep and of the speed sweep, in that order.
+    sweeps: [Option<SweepBandRun>; 2],
 }
 
 impl RangeRun {
-    /// Start on the case `doc`, its history sampled as the time chart's.
-    pub fn new(doc: &Value) -> RangeRun {
+    /// Start on the case `doc`, its history sampled as the time chart's, its G sweep's band at
+    /// the uniform grid of the page's G sweep over `range_pa`.
+    pub fn new(doc: &Value, range_pa: (f64, f64)) -> RangeRun {
+        let g = plinth_solver::progressive::SweepPlan::page(range_pa).uniform_grid();
+        let options = plinth_solver::analysis::AnalysisOptions::sweep_dofs_only();
         RangeRun {
             doc: doc.clone(),
             checks: None,
             band: EnvelopeRun::new(doc, crate::views::TIME_POINTS),
-            speeds: speed_band_run(doc),
+            sweeps: [
+                SweepBandRun::new(doc, Swept::ShearModulus, &g, &options, G_A_STEP),
+                speed_band_run(doc),
+            ],
         }
     }
 
@@ -51,22 +66,20 @@ impl RangeRun {
     pub fn done(&self) -> bool {
         self.checks.is_some()
             && self.band.as_ref().is_none_or(EnvelopeRun::done)
-            && self.speeds.as_ref().is_none_or(SpeedBandRun::done)
+            && self.sweeps.iter().flatten().all(SweepBandRun::done)
     }
 
     /// Parts done, and in all (the checks one, each value of the band one, each step of the
-    /// speed band one).
+    /// sweeps' bands one).
     pub fn progress(&self) -> (usize, usize) {
-        let (done, all) = self.band.as_ref().map_or((0, 0), EnvelopeRun::progress);
-        let (s_done, s_all) = self.speeds.as_ref().map_or((0, 0), SpeedBandRun::progress);
-        (
-            usize::from(self.checks.is_some()) + done + s_done,
-            1 + all + s_all,
-        )
+        let (mut done, mut all) = self.band.as_ref().map_or((0, 0), EnvelopeRun::progress);
+        for (d, a) in self.sweeps.iter().flatten().map(SweepBandRun::progress) {
+            (done, all) = (done + d, all + a);
+        }
+        (usize::from(self.checks.is_some()) + done, 1 + all)
     }
 
-    /// One step; the answer, packed, after the checks, once the band is complete and once the
-    /// speed band is.
+    /// One step; the answer, packed, after the checks, and once each band is complete.
     pub fn step(&mut self) -> Option<Packed> {
         if self.checks.is_none() {
             self.checks = Some(range_checks(&self.doc));
@@ -76,9 +89,9 @@ impl RangeRun {
             band.step();
             return band.done().then(|| self.pack());
         }
-        let speeds = self.speeds.as_mut()?;
-        speeds.step();
-        speeds.done().then(|| self.pack())
+        let sweep = self.sweeps.iter_mut().flatten().find(|b| !b.done())?;
+        sweep.step();
+        sweep.done().then(|| self.pack())
     }
 
     fn pack(&self) -> Packed {
@@ -90,12 +103,11 @@ impl RangeRun {
             .as_ref()
             .filter(|b| b.done())
             .and_then(EnvelopeRun::envelope);
-        let speeds = self
-            .speeds
-            .as_ref()
-            .filter(|b| b.done())
-            .map(SpeedBandRun::band);
-        pack_into(checks, band, speeds, &mut p.numbers, &mut p.texts);
+        let [g, speeds] = self
+            .sweeps
+            .each_ref()
+            .map(|b| b.as_ref().filter(|b| b.done()).map(SweepBandRun::band));
+        pack_into(checks, band, [g, speeds], &mut p.numbers, &mut p.texts);
         p
     }
 }
@@ -103,7 +115,7 @@ impl RangeRun {
 /// The band of the speed sweep the page draws (the first machine's, at the speed sweep's
 /// uniform speeds: [`plinth_solver::speed::DEFAULT_SPEEDS`] steps over
 /// [`plinth_solver::speed::DEFAULT_RANGE`] of its running speed; every place, as the sweep's).
-fn speed_band_run(doc: &Value) -> Option<SpeedBandRun> {
+fn speed_band_run(doc: &Value) -> Option<SweepBandRun> {
     use plinth_solver::speed::{machine_path, DEFAULT_RANGE, DEFAULT_SPEEDS};
     let rpm = plinth_solver::case::path::get(doc, &machine_path(0))
         .and_then(Value::as_f64)
@@ -116,18 +128,19 @@ fn speed_band_run(doc: &Value) -> Option<SpeedBandRun> {
         points: true,
         ..plinth_solver::analysis::AnalysisOptions::sweep_dofs_only()
     };
-    SpeedBandRun::new(doc, 0, &speeds, &options, SPEEDS_A_STEP)
+    SweepBandRun::new(doc, Swept::Speed(0), &speeds, &options, SPEEDS_A_STEP)
 }
 
-/// The speed band onto the end of `n` and `t`: −1 for none, else the counts of speeds and of
-/// DOFs, the speeds, the path, and per speed its row's length and its lower and upper values.
-fn pack_speed_band(band: Option<&SpeedBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
+/// A sweep's band onto the end of `n` and `t`: −1 for none, else the counts of swept values, of
+/// DOFs and of measures, the swept values, the path, and per swept value its row's length and
+/// its lower and upper values.
+fn pack_band(band: Option<&SweepBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
     let Some(b) = band else {
         n.push(-1.0);
         return;
     };
-    n.extend([b.speeds_rpm.len() as f64, b.dofs as f64]);
-    n.extend(&b.speeds_rpm);
+    n.extend([b.swept.len() as f64, b.dofs as f64, b.measures as f64]);
+    n.extend(&b.swept);
     t.push(b.path.clone());
     for (lo, hi) in b.lower.iter().zip(&b.upper) {
         n.push(lo.len() as f64);
@@ -136,22 +149,24 @@ fn pack_speed_band(band: Option<&SpeedBand>, n: &mut Vec<f64>, t: &mut Vec<Strin
     }
 }
 
-/// The speed band back from what [`pack_speed_band`] wrote.
-fn unpack_speed_band(u: &mut Reader) -> Option<SpeedBand> {
-    let speeds = u.count()?;
+/// A sweep's band back from what [`pack_band`] wrote.
+fn unpack_band(u: &mut Reader) -> Option<SweepBand> {
+    let count = u.count()?;
     let dofs = u.count().unwrap_or(0);
-    let speeds_rpm = (0..speeds).map(|_| u.number()).collect();
+    let measures = u.count().unwrap_or(0);
+    let swept = (0..count).map(|_| u.number()).collect();
     let path = u.text();
-    let (mut lower, mut upper) = (Vec::with_capacity(speeds), Vec::with_capacity(speeds));
-    for _ in 0..speeds {
+    let (mut lower, mut upper) = (Vec::with_capacity(count), Vec::with_capacity(count));
+    for _ in 0..count {
         let k = u.count().unwrap_or(0);
         lower.push((0..k).map(|_| u.number()).collect());
         upper.push((0..k).map(|_| u.number()).collect());
     }
-    Some(SpeedBand {
+    Some(SweepBand {
         path,
-        speeds_rpm,
+        swept,
         dofs,
+        measures,
         lower,
         upper,
     })
@@ -181,19 +196,21 @@ pub fn range_checks(doc: &Value) -> Result<Checks, String> {
 /// The zones, in the order of their numbers when packed.
 const ZONES: [Zone; 4] = [Zone::A, Zone::B, Zone::C, Zone::D];
 
-/// The study's answer onto the end of `n` and `t`: the checks ([`pack_checks`]), the speed band
-/// ([`pack_speed_band`]), then the band: −1 for none, else the counts of DOFs, times, modes and
+/// The study's answer onto the end of `n` and `t`: the checks ([`pack_checks`]), the G sweep's
+/// and the speed sweep's bands ([`pack_band`]), then the band: −1 for none, else the counts of DOFs, times, modes and
 /// values, the times, the ranged input's path, each DOF's name and its lower and upper values,
 /// the spans, the values.
 pub fn pack_into(
     checks: &Result<Checks, String>,
     band: Option<&Envelope>,
-    speeds: Option<&SpeedBand>,
+    sweeps: [Option<&SweepBand>; 2],
     n: &mut Vec<f64>,
     t: &mut Vec<String>,
 ) {
     pack_checks(checks, n, t);
-    pack_speed_band(speeds, n, t);
+    for b in sweeps {
+        pack_band(b, n, t);
+    }
     let Some(e) = band else {
         n.push(-1.0);
         return;
@@ -221,7 +238,8 @@ pub fn pack_into(
 /// The study's answer back from what [`pack_into`] wrote (`u` notes lists of another shape).
 pub fn unpack_from(u: &mut Reader) -> RangeStudy {
     let checks = unpack_checks(u);
-    let speed_band = unpack_speed_band(u);
+    let g_band = unpack_band(u);
+    let speed_band = unpack_band(u);
     let envelope = u.count().map(|dofs| {
         let (times, modes, values) = (
             u.count().unwrap_or(0),
@@ -250,6 +268,7 @@ pub fn unpack_from(u: &mut Reader) -> RangeStudy {
     RangeStudy {
         checks,
         envelope,
+        g_band,
         speed_band,
     }
 }
@@ -339,6 +358,9 @@ mod tests {
     use super::*;
     use crate::packed::Packed;
 
+    /// A G sweep's range (Pa): the seed's 0.1e7 to 1e7 kgf/m².
+    const G_SWEPT: (f64, f64) = (0.1e7 * 9.80665, 1e7 * 9.80665);
+
     fn packed(c: &Result<Checks, String>) -> Packed {
         let mut p = Packed::default();
         pack_checks(c, &mut p.numbers, &mut p.texts);
@@ -411,7 +433,7 @@ mod tests {
         let mut doc: Value =
             serde_json::from_str(plinth_solver::presets::get("paper-block-1.5m").unwrap()).unwrap();
         doc["checks"] = serde_json::json!({"shear_modulus_from": 0.75, "shear_modulus_to": 1.25});
-        let mut run = RangeRun::new(&doc);
+        let mut run = RangeRun::new(&doc, G_SWEPT);
         let mut answers = Vec::new();
         while !run.done() {
             answers.extend(run.step());
@@ -449,7 +471,7 @@ mod tests {
         doc["machines"][1]["running"] = false.into();
         doc["points"] = serde_json::json!([]);
         doc["checks"] = serde_json::json!({"shear_modulus_from": 0.8, "shear_modulus_to": 1.2});
-        let mut run = RangeRun::new(&doc);
+        let mut run = RangeRun::new(&doc, G_SWEPT);
         let mut answers = Vec::new();
         while !run.done() {
             answers.extend(run.step());
@@ -471,16 +493,44 @@ mod tests {
         );
         let b = read(&answers[2]).speed_band.expect("the speed band");
         let n = plinth_solver::speed::DEFAULT_SPEEDS;
-        assert_eq!(b.speeds_rpm.len(), n + 1);
-        assert_eq!(
-            (b.speeds_rpm[0], b.speeds_rpm[n]),
-            (0.1 * 1480.0, 1.5 * 1480.0)
-        );
+        assert_eq!(b.swept.len(), n + 1);
+        assert_eq!((b.swept[0], b.swept[n]), (0.1 * 1480.0, 1.5 * 1480.0));
         let options = plinth_solver::analysis::AnalysisOptions {
             points: true,
             ..plinth_solver::analysis::AnalysisOptions::sweep_dofs_only()
         };
-        let direct = plinth_solver::envelope::speed_band(&doc, 0, &b.speeds_rpm, &options);
+        let direct = plinth_solver::envelope::speed_band(&doc, 0, &b.swept, &options);
         assert_eq!(Some(b), direct);
+    }
+
+    #[test]
+    fn over_a_range_of_another_input_the_study_answers_the_g_sweeps_band_and_it_comes_back_as_packed(
+    ) {
+        // The seed's engine block with its engine's mass ranged 0.9× to 1.1×: the checks, the
+        // band of the motion, then the band of the G sweep at the uniform grid of the page's G
+        // sweep (101 values), the solver's band, read back whole; with a range of G itself the
+        // G sweep has no band (G is its axis).
+        let mut doc: Value =
+            serde_json::from_str(plinth_solver::presets::get("paper-block-1.5m").unwrap()).unwrap();
+        doc["checks"] =
+            serde_json::json!({"range": {"path": "units[0].mass", "from": 0.9, "to": 1.1}});
+        let mut run = RangeRun::new(&doc, G_SWEPT);
+        let mut answers = Vec::new();
+        while !run.done() {
+            answers.extend(run.step());
+        }
+        assert_eq!(answers.len(), 3, "the checks, the band, the G sweep's band");
+        let mut u = Reader::new(answers[2].clone());
+        let study = unpack_from(&mut u);
+        let study = u.finish(study).expect("read whole");
+        assert!(study.speed_band.is_none(), "no machine");
+        let b = study.g_band.expect("the G sweep's band");
+        let grid = plinth_solver::progressive::SweepPlan::page(G_SWEPT).uniform_grid();
+        assert_eq!((b.swept.len(), b.measures, b.dofs), (101, 2, 6));
+        let options = plinth_solver::analysis::AnalysisOptions::sweep_dofs_only();
+        let direct = plinth_solver::envelope::shear_modulus_band(&doc, &grid, &options);
+        assert_eq!(Some(b), direct);
+        doc["checks"] = serde_json::json!({"shear_modulus_from": 0.5, "shear_modulus_to": 1.5});
+        assert!(plinth_solver::envelope::shear_modulus_band(&doc, &grid, &options).is_none());
     }
 }

@@ -213,7 +213,7 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
     Some(spec)
 }
 
-/// Over the checks' range (once the worker has it, `plinth_solver::envelope::SpeedBand`): under
+/// Over the checks' range (once the worker has it, `plinth_solver::envelope::SweepBand`): under
 /// each curve drawn, the band from the least to the largest of its amplitude over the range's
 /// values at each speed of the sweep's uniform grid (issue 15's envelope bands).
 fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, velocity: bool) {
@@ -229,38 +229,14 @@ fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, 
         (false, Measure::HalfPeakToPeak) => 0,
         (false, Measure::MaxAbs) => 1,
     };
-    let mut bands = Vec::new();
-    for (d, name) in names.iter().enumerate() {
-        if app.view.hidden.contains(name) || d >= b.dofs {
-            continue;
-        }
-        let scale = if velocity {
+    let scale = |name: &str| {
+        if velocity {
             super::motion::rate_scale(name, 1).0
         } else {
             super::response_scale(name).0
-        };
-        let k = b.at(place, d, measure);
-        // The upper bound along the speeds, the lower back (a speed no value solved is left out).
-        let (mut upper, mut lower) = (Vec::new(), Vec::new());
-        for (s, (lo, hi)) in b.speeds_rpm.iter().zip(b.lower.iter().zip(&b.upper)) {
-            if let (Some(l), Some(h)) = (lo.get(k), hi.get(k)) {
-                upper.push((*s, h * scale));
-                lower.push((*s, l * scale));
-            }
         }
-        lower.reverse();
-        upper.append(&mut lower);
-        bands.push(Series {
-            label: String::new(),
-            points: upper,
-            color: d,
-            style: Style::Band,
-        });
-    }
-    // Unlabelled, as the time chart's: the cursor's readout gives each curve's span over the
-    // range from the band of its colour (`chart::readout`).
-    bands.append(&mut spec.series);
-    spec.series = bands;
+    };
+    super::sweep_bands(app, spec, b, names, (place, measure), 1.0, scale);
 }
 
 /// Over the checks' range (once the worker has its band): the speeds at which one of the first

@@ -12,6 +12,7 @@ mod paper;
 pub mod scene;
 pub mod sections;
 pub mod slider;
+mod sweep;
 #[cfg(test)]
 mod tests;
 mod time;
@@ -22,6 +23,8 @@ pub use export::results_csv;
 pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 pub use paper::{caption as figure_caption, paper_view, PaperView};
+use sweep::{mark_current_g, shown_names, sweep_bands, sweep_curves};
+pub use sweep::{sweep_chart, sweep_note};
 pub use time::{range_envelope, time_chart, time_cursor};
 use time::{shown_history, shown_state};
 
@@ -31,7 +34,6 @@ use crate::units::{format_number, DisplayUnits as _, Quantity};
 use plinth_solver::case::law::LawSpec;
 use plinth_solver::fourier::table_spectrum;
 use plinth_solver::load::TimeLaw;
-use plinth_solver::progressive::Stage;
 use plinth_solver::warning::Warning;
 use serde_json::Value;
 
@@ -176,110 +178,6 @@ fn mark_zero_series(spec: &mut ChartSpec) {
             s.label.push_str(" ≡ 0");
         }
     }
-}
-
-/// Amplitude against soil G (seed Figs. 4 and 6), current G marked.
-pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
-    let (unit, factor) = Quantity::Modulus.unit(app.units);
-    let sweep = app.sweep()?;
-    let measure = app.view.measure;
-    let names: Vec<String> = sweep.stats.first()?.iter().map(|s| s.dof.clone()).collect();
-    let mut spec = ChartSpec::new(
-        format!("Steady-state amplitude vs soil G: {}", measure.label()),
-        format!("G ({unit})"),
-        axis_label(&shown_names(app, &names)),
-    );
-    sweep_curves(app, &mut spec, &sweep.values, factor, &names, |i, d| {
-        measure.of(&sweep.stats[i][d]) * response_scale(&names[d]).0
-    });
-    mark_current_g(app, &mut spec);
-    mark_zero_series(&mut spec);
-    // The soil G range the checks give, shaded under the curves.
-    let range = plinth_solver::checks::shear_modulus_range_of(&app.doc);
-    if let (Some(g), Some((a, b))) = (app.shear_modulus_pa(), range) {
-        let top = highest(&spec);
-        let (a, b) = (a * g / factor, b * g / factor);
-        spec.series.insert(
-            0,
-            Series {
-                label: "soil G range of the design checks".into(),
-                points: vec![(a, 0.0), (b, 0.0), (b, top), (a, top)],
-                color: 6,
-                style: Style::Band,
-            },
-        );
-    }
-    Some(spec)
-}
-
-/// The current soil G as a marker of a chart against G (in the page's units).
-fn mark_current_g(app: &App, spec: &mut ChartSpec) {
-    let (unit, factor) = Quantity::Modulus.unit(app.units);
-    if let Some(g) = app.shear_modulus_pa() {
-        spec.markers.push((
-            g / factor,
-            format!("current G = {} {unit}", format_number(g / factor)),
-        ));
-    }
-}
-
-/// The DOFs `names` not hidden from the charts.
-fn shown_names(app: &App, names: &[String]) -> Vec<String> {
-    names
-        .iter()
-        .filter(|d| !app.view.hidden.contains(d))
-        .cloned()
-        .collect()
-}
-
-/// A sweep's curves into `spec`: for each DOF `names[d]` not hidden, `y(i, d)` (in the page's
-/// units) against `values[i] / factor`.
-fn sweep_curves(
-    app: &App,
-    spec: &mut ChartSpec,
-    values: &[f64],
-    factor: f64,
-    names: &[String],
-    y: impl Fn(usize, usize) -> f64,
-) {
-    for (d, name) in names.iter().enumerate() {
-        if app.view.hidden.contains(name) {
-            continue;
-        }
-        spec.series.push(Series {
-            label: dof_label(name),
-            points: values
-                .iter()
-                .enumerate()
-                .map(|(i, v)| (v / factor, y(i, d)))
-                .collect(),
-            color: d,
-            style: Style::Line,
-        });
-    }
-    spec.stale = app.stale;
-}
-
-/// The quiet note under the sweep chart while its curves are recomputed (`None` once they are
-/// those of the case as it is): the curves drawn stay until the new ones replace them.
-pub fn sweep_note(app: &App) -> Option<String> {
-    let job = &app.sweep_job;
-    if !job.sweeping() {
-        return None;
-    }
-    let (solved, planned) = job.progress;
-    let count = if planned > 0 {
-        format!(" ({solved} of {planned} values)")
-    } else {
-        String::new()
-    };
-    let drawn = match job.stage(crate::state::SweepKey::ShearModulus) {
-        None if app.sweep().is_some() => "the curves drawn are those before the last edit",
-        None => "computing the first values",
-        Some(Stage::Coarse) => "a coarse grid is drawn; computing the full grid",
-        Some(_) => "adding values near the peaks",
-    };
-    Some(format!("Updating the sweep: {drawn}{count}…"))
 }
 
 /// Natural frequencies against the load harmonics: the resonance picture.

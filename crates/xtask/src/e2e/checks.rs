@@ -1,7 +1,8 @@
 //! Issue 15: the design checks on the page (a limit edited in the form changes the summary and its margin, a failing check is said to fail in words) and its print view.
 
 use super::driver::{
-    canvas, choose, no_error_banner, open_fresh, text_of, wait_for, wait_within, Driver,
+    canvas, choose, no_error_banner, open_fresh, readout_at_middle, text_of, wait_for, wait_within,
+    Driver,
 };
 use super::Scenario;
 use serde_json::json;
@@ -18,7 +19,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         soil_range,
     ),
     (
-        "checks: a range of another input (the engine's mass on the seed's block) chosen in the form is checked on the worker, each check at its worst and the mass where it is; none takes it out",
+        "checks: a range of another input (the engine's mass on the seed's block) chosen in the form is checked on the worker, each check at its worst and the mass where it is, and each G sweep curve gets its band; none takes it out",
         other_range,
     ),
     (
@@ -69,6 +70,18 @@ fn other_range(driver: &Driver, url: &str) -> Result<(), String> {
             "over the mass range the checks' table reads '{table}'"
         ));
     }
+    // The G sweep's band over the mass range, after the checks and the time chart's band: the
+    // readout at the pointer gives each curve's span over the range.
+    let typed = Instant::now();
+    wait_within(
+        120,
+        "the G sweep chart reads no band over the mass range",
+        || Ok(readout_at_middle(driver, "chart-sweep")?.contains(" (over the range ")),
+    )?;
+    println!(
+        "    the G sweep's band over the mass range read out {:.1} s after the checks",
+        typed.elapsed().as_secs_f64()
+    );
     choose(driver, "field-checks-range-path", "")?;
     wait_for("the range taken out, the checks still speak of it", || {
         Ok(!text_of(driver, "#checks")?.contains("Checked across the range"))

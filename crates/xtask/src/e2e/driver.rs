@@ -378,3 +378,16 @@ fn reply(result: Result<ureq::Response, ureq::Error>) -> Result<Value, String> {
         Err(e) => Err(format!("WebDriver request failed: {e}")),
     }
 }
+
+/// The readout under `chart` with the pointer over its middle.
+pub(crate) fn readout_at_middle(driver: &Driver, chart: &str) -> Result<String, String> {
+    let v = driver.exec(
+        "const c = document.getElementById(arguments[0]); const r = c.getBoundingClientRect();
+         c.dispatchEvent(new PointerEvent('pointermove', {bubbles: true,
+           clientX: r.left + r.width / 2, clientY: r.top + r.height / 2}));
+         const o = document.getElementById(arguments[0] + '-readout');
+         return o ? o.textContent : '';",
+        json!([chart]),
+    )?;
+    Ok(v.as_str().unwrap_or("").to_string())
+}

@@ -1,6 +1,8 @@
 //! Issue 15: machines on the page: a switch and a speed per machine, and the response and the Campbell diagram follow them.
 
-use super::driver::{canvas, choose, no_error_banner, open_fresh, value_of, wait_within, Driver};
+use super::driver::{
+    canvas, choose, no_error_banner, open_fresh, readout_at_middle, value_of, wait_within, Driver,
+};
 use super::Scenario;
 use serde_json::json;
 use std::time::{Duration, Instant};
@@ -20,19 +22,6 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         speed_band,
     ),
 ];
-
-/// The readout under `chart` with the pointer over its middle.
-fn readout_at_middle(driver: &Driver, chart: &str) -> Result<String, String> {
-    let v = driver.exec(
-        "const c = document.getElementById(arguments[0]); const r = c.getBoundingClientRect();
-         c.dispatchEvent(new PointerEvent('pointermove', {bubbles: true,
-           clientX: r.left + r.width / 2, clientY: r.top + r.height / 2}));
-         const o = document.getElementById(arguments[0] + '-readout');
-         return o ? o.textContent : '';",
-        json!([chart]),
-    )?;
-    Ok(v.as_str().unwrap_or("").to_string())
-}
 
 fn speed_band(driver: &Driver, url: &str) -> Result<(), String> {
     open_fresh(driver, url)?;

@@ -678,3 +678,52 @@ fn a_soil_g_range_shades_the_band_of_the_motion_the_frequencies_spans_and_the_ra
         Tol::rel(1e-12),
     );
 }
+
+/// Over a range of another input (the engine's mass, 0.9× to 1.1×): once the worker's band is of
+/// the case as it is, the G sweep chart has under each curve its band over the range (the
+/// solver's G sweep band at the uniform grid, in the chart's units, for the measure shown), and
+/// no G range shaded (the range is not of G).
+#[test]
+fn a_range_of_another_input_shades_each_g_sweep_curve_with_its_band() {
+    let mut app = App::new("paper-block-1.5m");
+    app.doc["checks"] =
+        serde_json::json!({"range": {"path": "units[0].mass", "from": 0.9, "to": 1.1}});
+    crate::state::solve(&mut app, true);
+    crate::state::complete_sweep(&mut app);
+    let b = match app.study(crate::study::StudyKey::SoilRange) {
+        Some((crate::study::Study::SoilRange(r), true)) => r.g_band.clone().expect("a band"),
+        _ => panic!("the range study answered"),
+    };
+    for (measure, m) in [(Measure::HalfPeakToPeak, 0), (Measure::MaxAbs, 1)] {
+        update(&mut app, Msg::SetMeasure(measure));
+        let spec = sweep_chart(&app).unwrap();
+        let lines: Vec<&Series> = spec
+            .series
+            .iter()
+            .filter(|s| s.style == Style::Line)
+            .collect();
+        let bands: Vec<&Series> = spec
+            .series
+            .iter()
+            .filter(|s| s.style == Style::Band)
+            .collect();
+        assert_eq!(bands.len(), lines.len(), "a band per curve, no G range");
+        let names: Vec<String> = app.sweep().unwrap().stats[0]
+            .iter()
+            .map(|s| s.dof.clone())
+            .collect();
+        let n = b.swept.len();
+        for (band, line) in bands.iter().zip(&lines) {
+            assert_eq!(band.color, line.color);
+            assert!(band.label.is_empty(), "unlabelled, as the time chart's");
+            let d = line.color;
+            let scale = response_scale(&names[d]).0;
+            let k = b.at(0, d, m);
+            assert_eq!(band.points.len(), 2 * n);
+            for (i, g) in b.swept.iter().enumerate() {
+                assert_eq!(band.points[i], (g / 1e6, b.upper[i][k] * scale));
+                assert_eq!(band.points[2 * n - 1 - i], (g / 1e6, b.lower[i][k] * scale));
+            }
+        }
+    }
+}

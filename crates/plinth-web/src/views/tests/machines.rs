@@ -282,7 +282,7 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
             };
             assert!(want.contains(&unit), "{}", c.label);
         }
-        let read = crate::chart::readout(&spec, b.speeds_rpm[100]).expect("a readout");
+        let read = crate::chart::readout(&spec, b.swept[100]).expect("a readout");
         assert!(read.contains(" (over the range "), "{read}");
         let measure = if velocity { 2 } else { 0 };
         for (band, curve) in bands.iter().zip(&curves) {
@@ -294,9 +294,9 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
                 crate::views::response_scale(name).0
             };
             let k = b.at(0, d, measure);
-            let n = b.speeds_rpm.len();
+            let n = b.swept.len();
             assert_eq!(band.points.len(), 2 * n);
-            for (s, speed) in b.speeds_rpm.iter().enumerate() {
+            for (s, speed) in b.swept.iter().enumerate() {
                 assert_eq!(band.points[s], (*speed, b.upper[s][k] * scale));
                 assert_eq!(band.points[2 * n - 1 - s], (*speed, b.lower[s][k] * scale));
             }
