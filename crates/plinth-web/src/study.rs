@@ -7,6 +7,8 @@
 //! one analysis per step, so a newer edit abandons it between two analyses. What crosses back
 //! is [`Study`]: the numbers the page shows, not the solver's analyses.
 
+mod soil_models;
+use soil_models::{model_band_step, next_band, pack_models};
 mod soil_range;
 
 pub use soil_range::{has_range, RangeStudy};
@@ -19,6 +21,7 @@ use plinth_solver::analysis::Analysis;
 use plinth_solver::block::SoilModel;
 use plinth_solver::case::path;
 use plinth_solver::compare::soil_model_row;
+use plinth_solver::envelope::{SweepBand, SweepBandRun};
 use plinth_solver::explore::{self, ExploreOptions, Row, Variant};
 use plinth_solver::progressive::{ProgressiveSweep, Stage, SweepPlan};
 use plinth_solver::seed_figures::SeedFiguresRun;
@@ -67,6 +70,9 @@ pub struct ModelSummary {
     /// Its G sweep over the page's range, once computed (none for the case's own model, whose
     /// sweep is the page's G sweep, and for a model the case cannot be solved with).
     pub sweep: Option<Sweep>,
+    /// That sweep's band over a range of another input the checks give, once computed (none
+    /// without such a range, and for the case's own model, whose band is the range study's).
+    pub band: Option<SweepBand>,
 }
 
 /// One choice of the explorer, switched.
@@ -191,36 +197,7 @@ impl Study {
         let mut reader = Reader::new(packed);
         let u = &mut reader;
         let study = match key {
-            StudyKey::SoilModels => {
-                let mut rows = Vec::new();
-                for _ in 0..u.count().unwrap_or(0) {
-                    let m = u.number();
-                    let model = (m >= 0.0)
-                        .then(|| SoilModel::ALL.get(m as usize))
-                        .flatten()
-                        .copied();
-                    if model.is_none() {
-                        u.refuse();
-                    }
-                    let frequencies_hz = u.count().map(|k| (0..k).map(|_| u.number()).collect());
-                    let mut points = Vec::new();
-                    for _ in 0..u.count().unwrap_or(0) {
-                        let name = u.text();
-                        let dofs = (0..u.count().unwrap_or(0))
-                            .map(|_| (u.text(), u.number(), u.number()))
-                            .collect();
-                        points.push((name, dofs));
-                    }
-                    let sweep = (u.number() > 0.5).then(|| Sweep::unpack_from(u));
-                    rows.push(ModelSummary {
-                        model: model.unwrap_or_default(),
-                        frequencies_hz,
-                        points,
-                        sweep,
-                    });
-                }
-                Study::SoilModels(rows)
-            }
+            StudyKey::SoilModels => Study::SoilModels(soil_models::unpack_models(u)),
             StudyKey::Assumptions => match u.count() {
                 None => Study::Assumptions(Err(u.text())),
                 Some(n_dofs) => {
@@ -264,41 +241,6 @@ impl Study {
         };
         // Every number and text read, none missing: lists of another shape are not this study.
         reader.finish(study)
-    }
-}
-/// The soil models' answer as it crosses to the page ([`Study::unpack`] reads it back), packed
-/// from the run's own rows (no copy of them).
-fn pack_models(rows: &[ModelSummary]) -> Packed {
-    let mut n: Vec<f64> = Vec::new();
-    let mut t: Vec<String> = Vec::new();
-    n.push(rows.len() as f64);
-    for r in rows {
-        let model = SoilModel::ALL.iter().position(|m| *m == r.model);
-        n.push(model.unwrap_or(0) as f64);
-        match &r.frequencies_hz {
-            Some(f) => {
-                n.push(f.len() as f64);
-                n.extend(f);
-            }
-            None => n.push(-1.0),
-        }
-        n.push(r.points.len() as f64);
-        for (name, dofs) in &r.points {
-            t.push(name.clone());
-            n.push(dofs.len() as f64);
-            for (dof, half, max) in dofs {
-                t.push(dof.clone());
-                n.extend([*half, *max]);
-            }
-        }
-        n.push(f64::from(u8::from(r.sweep.is_some())));
-        if let Some(sweep) = &r.sweep {
-            sweep.pack_into(&mut n, &mut t);
-        }
-    }
-    Packed {
-        numbers: n,
-        texts: t,
     }
 }
 
@@ -361,6 +303,8 @@ pub enum StudyRun {
         range_pa: (f64, f64),
         sweeping: Option<(SoilModel, Box<ProgressiveSweep>)>,
         carried: Vec<ModelSummary>,
+        /// Then each swept model's band over a range of another input, the one under way.
+        banding: Option<(SoilModel, Box<SweepBandRun>)>,
     },
     /// The explorer: the case as set first, then each choice.
     Assumptions {
@@ -395,6 +339,7 @@ impl StudyRun {
                 range_pa,
                 sweeping: None,
                 carried: Vec::new(),
+                banding: None,
             },
             StudyKey::Assumptions => {
                 let (variants, failed) = match explore::variants(doc, &ExploreOptions::standard()) {
@@ -479,10 +424,16 @@ impl StudyRun {
     /// Parts done and parts in all.
     pub fn progress(&self) -> (usize, usize) {
         match self {
-            StudyRun::SoilModels { next, rows, .. } => {
+            StudyRun::SoilModels {
+                doc, next, rows, ..
+            } => {
                 let all = SoilModel::ALL.len();
                 let swept = rows.iter().filter(|r| r.sweep.is_some()).count();
-                (*next + swept, 2 * all - 1)
+                // With a range of another input, each other model's band too.
+                let other = plinth_solver::checks::range_of(doc).filter(|r| !r.is_shear_modulus());
+                let bands = if other.is_some() { all - 1 } else { 0 };
+                let banded = rows.iter().filter(|r| r.band.is_some()).count();
+                (*next + swept + banded, 2 * all - 1 + bands)
             }
             StudyRun::Assumptions {
                 variants,
@@ -506,11 +457,14 @@ impl StudyRun {
                 next,
                 rows,
                 sweeping,
+                banding,
                 ..
             } => {
                 *next >= SoilModel::ALL.len()
                     && sweeping.is_none()
                     && next_sweep(doc, rows).is_none()
+                    && banding.is_none()
+                    && next_band(doc, rows).is_none()
             }
             StudyRun::Assumptions {
                 variants,
@@ -547,6 +501,7 @@ impl StudyRun {
                 range_pa,
                 sweeping,
                 carried,
+                banding,
             } => {
                 let all = SoilModel::ALL.len();
                 if let Some(&model) = SoilModel::ALL.get(*next) {
@@ -566,17 +521,25 @@ impl StudyRun {
                                     .collect()
                                 })
                                 .unwrap_or_default(),
-                            // A sweep taken over from an older request (`carry_over`).
+                            // A sweep and its band taken over from an older request
+                            // (`carry_over`).
                             sweep: carried
                                 .iter_mut()
                                 .find(|r| r.model == model)
                                 .and_then(|r| r.sweep.take()),
+                            band: carried
+                                .iter_mut()
+                                .find(|r| r.model == model)
+                                .and_then(|r| r.band.take()),
                         });
                     }
                     return (*next >= all).then(|| pack_models(rows));
                 }
                 // Then each other model's G sweep, a few values a step (the case's own is the
-                // page's G sweep).
+                // page's G sweep); then, over a range of another input, each one's band.
+                if sweeping.is_none() && next_sweep(doc, rows).is_none() {
+                    return model_band_step(doc, rows, *range_pa, banding);
+                }
                 if sweeping.is_none() {
                     let model = rows[next_sweep(doc, rows)?].model;
                     let plan = SweepPlan::page(*range_pa);

@@ -134,7 +134,7 @@ fn speed_band_run(doc: &Value) -> Option<SweepBandRun> {
 /// A sweep's band onto the end of `n` and `t`: −1 for none, else the counts of swept values, of
 /// DOFs and of measures, the swept values, the path, and per swept value its row's length and
 /// its lower and upper values.
-fn pack_band(band: Option<&SweepBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
+pub(crate) fn pack_band(band: Option<&SweepBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
     let Some(b) = band else {
         n.push(-1.0);
         return;
@@ -150,7 +150,7 @@ fn pack_band(band: Option<&SweepBand>, n: &mut Vec<f64>, t: &mut Vec<String>) {
 }
 
 /// A sweep's band back from what [`pack_band`] wrote.
-fn unpack_band(u: &mut Reader) -> Option<SweepBand> {
+pub(crate) fn unpack_band(u: &mut Reader) -> Option<SweepBand> {
     let count = u.count()?;
     let dofs = u.count().unwrap_or(0);
     let measures = u.count().unwrap_or(0);

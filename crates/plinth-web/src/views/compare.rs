@@ -131,18 +131,38 @@ fn sweeps_chart(
         format!("G ({unit})"),
         format!("amplitude ({})", response_scale(dof).1),
     );
+    // Over a range of another input the checks give: each model's band (the case's own from the
+    // range study, the others' from this one), unlabelled under the curves.
+    let own_band = match app.study(crate::study::StudyKey::SoilRange) {
+        Some((crate::study::Study::SoilRange(r), true)) => r.g_band.as_ref(),
+        _ => None,
+    };
+    let m = usize::from(measure == crate::state::Measure::MaxAbs);
+    let mut bands = Vec::new();
     for (color, model) in SoilModel::ALL.iter().enumerate() {
         let own = model.key() == selected;
-        let sweep = if own {
-            app.sweep()
+        let row = rows.iter().find(|r| r.model == *model);
+        let (sweep, band) = if own {
+            (app.sweep(), own_band)
         } else {
-            rows.iter()
-                .find(|r| r.model == *model)
-                .and_then(|r| r.sweep.as_ref())
+            (
+                row.and_then(|r| r.sweep.as_ref()),
+                row.and_then(|r| r.band.as_ref()),
+            )
         };
         let Some(sweep) = sweep else {
             continue;
         };
+        let d = sweep
+            .stats
+            .first()
+            .and_then(|s| s.iter().position(|s| s.dof == dof));
+        if let (Some(b), Some(d)) = (band, d) {
+            if d < b.dofs {
+                let scale = response_scale(dof).0;
+                bands.push(super::band_series(b, (0, d, m), color, factor, scale));
+            }
+        }
         let points = sweep
             .values
             .iter()
@@ -162,6 +182,8 @@ fn sweeps_chart(
             style: if own { Style::Line } else { Style::Dashed },
         });
     }
+    bands.append(&mut spec.series);
+    spec.series = bands;
     super::mark_current_g(app, &mut spec);
     spec.stale = app.stale;
     Some(spec)

@@ -85,6 +85,7 @@ pub fn chart(app: &crate::state::App, id: &str) -> Option<crate::chart::ChartSpe
         "chart-campbell" => super::campbell_chart(app),
         "chart-load" => super::load_chart(app, app.view.load_index),
         "chart-efficiency" => super::efficiency_chart(app),
+        "chart-compare" => super::soil_comparison(app).and_then(|c| c.chart),
         _ => None,
     }
 }

@@ -197,9 +197,12 @@ impl Html {
     fn study_chart(&mut self, f: Figure) {
         let figure_id = format!("{}-figure", f.id);
         self.open("figure", "chart", &figure_id, &[("hidden", "")]);
-        self.canvas(f.id, "760", &f.height.to_string(), f.title, &[]);
+        // The comparison's curves are read at the cursor as the results' charts are.
+        let readout = f.id == explain::COMPARE.id;
+        let focus: &[(&str, &str)] = if readout { &[("tabindex", "0")] } else { &[] };
+        self.canvas(f.id, "760", &f.height.to_string(), f.title, focus);
         self.open("figcaption", "", "", &[]);
-        if f.id == explain::COMPARE.id {
+        if readout {
             self.select_open("", &[], "compare-dof", "Motion compared");
             self.option("", "the translation that moves most");
             for dof in plinth_solver::rigid::RIGID_DOF_NAMES {
@@ -210,6 +213,15 @@ impl Html {
         }
         self.png_button(f.id, f.title);
         self.close("figcaption");
+        if readout {
+            self.leaf(
+                "p",
+                "chart-note readout",
+                &format!("{}-readout", f.id),
+                &[("aria-live", "polite")],
+                "Point at the chart, or focus it and press ← →, for its values there.",
+            );
+        }
         self.explain(f.about);
         self.close("figure");
     }

@@ -23,7 +23,7 @@ pub use export::results_csv;
 pub use machines::{campbell_chart, speed_chart};
 pub use motion::{amplitude_table, amplitude_view, dof_label, dof_symbol, time_note};
 pub use paper::{caption as figure_caption, paper_view, PaperView};
-use sweep::{mark_current_g, shown_names, sweep_bands, sweep_curves};
+use sweep::{band_series, mark_current_g, shown_names, sweep_bands, sweep_curves};
 pub use sweep::{sweep_chart, sweep_note};
 pub use time::{range_envelope, time_chart, time_cursor};
 use time::{shown_history, shown_state};

@@ -114,30 +114,41 @@ pub(super) fn sweep_bands(
 ) {
     let mut bands = Vec::new();
     for (d, name) in names.iter().enumerate() {
-        if app.view.hidden.contains(name) || d >= b.dofs {
-            continue;
+        if !app.view.hidden.contains(name) && d < b.dofs {
+            let at = (place, d, measure);
+            bands.push(band_series(b, at, d, x_factor, scale(name)));
         }
-        let (k, y) = (b.at(place, d, measure), scale(name));
-        // The upper bound along the swept values, the lower back (a value no range value solved
-        // is left out).
-        let (mut upper, mut lower) = (Vec::new(), Vec::new());
-        for (x, (lo, hi)) in b.swept.iter().zip(b.lower.iter().zip(&b.upper)) {
-            if let (Some(l), Some(h)) = (lo.get(k), hi.get(k)) {
-                upper.push((x / x_factor, h * y));
-                lower.push((x / x_factor, l * y));
-            }
-        }
-        lower.reverse();
-        upper.append(&mut lower);
-        bands.push(Series {
-            label: String::new(),
-            points: upper,
-            color: d,
-            style: Style::Band,
-        });
     }
     bands.append(&mut spec.series);
     spec.series = bands;
+}
+
+/// The band of `b` at `(place, dof, measure)` as a chart series of colour `color`: the upper
+/// bound along the swept values (each over `x_factor`), the lower back, times `scale` (a swept
+/// value no range value solved is left out).
+pub(super) fn band_series(
+    b: &plinth_solver::envelope::SweepBand,
+    (place, dof, measure): (usize, usize, usize),
+    color: usize,
+    x_factor: f64,
+    scale: f64,
+) -> Series {
+    let k = b.at(place, dof, measure);
+    let (mut upper, mut lower) = (Vec::new(), Vec::new());
+    for (x, (lo, hi)) in b.swept.iter().zip(b.lower.iter().zip(&b.upper)) {
+        if let (Some(l), Some(h)) = (lo.get(k), hi.get(k)) {
+            upper.push((x / x_factor, h * scale));
+            lower.push((x / x_factor, l * scale));
+        }
+    }
+    lower.reverse();
+    upper.append(&mut lower);
+    Series {
+        label: String::new(),
+        points: upper,
+        color,
+        style: Style::Band,
+    }
 }
 
 /// The quiet note under the sweep chart while its curves are recomputed (`None` once they are

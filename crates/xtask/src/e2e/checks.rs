@@ -19,7 +19,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
         soil_range,
     ),
     (
-        "checks: a range of another input (the engine's mass on the seed's block) chosen in the form is checked on the worker, each check at its worst and the mass where it is, and each G sweep curve gets its band; none takes it out",
+        "checks: a range of another input (the engine's mass on the seed's block) chosen in the form is checked on the worker, each check at its worst and the mass where it is, and each G sweep curve and each soil model's gets its band; none takes it out",
         other_range,
     ),
     (
@@ -81,6 +81,22 @@ fn other_range(driver: &Driver, url: &str) -> Result<(), String> {
     println!(
         "    the G sweep's band over the mass range read out {:.1} s after the checks",
         typed.elapsed().as_secs_f64()
+    );
+    // The soil models compared: each of the four models' curves gets its band too (the case's
+    // own from the range study, each other's from the comparison: 22 G sweeps a model).
+    let asked = Instant::now();
+    driver.exec("document.querySelector('#compare-soil').click()", json!([]))?;
+    wait_within(
+        180,
+        "the soil-model comparison reads no band over the mass range for every model",
+        || {
+            let read = readout_at_middle(driver, "chart-compare")?;
+            Ok(read.matches(" (over the range ").count() == 4)
+        },
+    )?;
+    println!(
+        "    the soil models' bands over the mass range read out {:.1} s after the comparison was asked for",
+        asked.elapsed().as_secs_f64()
     );
     choose(driver, "field-checks-range-path", "")?;
     wait_for("the range taken out, the checks still speak of it", || {

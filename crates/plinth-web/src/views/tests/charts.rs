@@ -727,3 +727,55 @@ fn a_range_of_another_input_shades_each_g_sweep_curve_with_its_band() {
         }
     }
 }
+
+/// Over a range of another input (the engine's mass, 0.9× to 1.1×), the soil-model comparison's
+/// chart shades each model's curve with its band over the range: the case's own model's from the
+/// range study, each other's from the comparison study, each the solver's G sweep band of the
+/// case with that model at the uniform grid of the page's G sweep, at the DOF compared (the
+/// first two models checked so).
+#[test]
+fn over_a_range_of_another_input_each_soil_models_curve_has_its_band() {
+    use plinth_solver::block::SoilModel;
+    let mut app = App::new("paper-block-1.5m");
+    app.doc["checks"] =
+        serde_json::json!({"range": {"path": "units[0].mass", "from": 0.9, "to": 1.1}});
+    crate::state::solve(&mut app, true);
+    update(&mut app, Msg::CompareSoilModels);
+    crate::state::complete_sweep(&mut app);
+    let spec = soil_comparison(&app)
+        .unwrap()
+        .chart
+        .expect("every model swept");
+    let bands: Vec<&Series> = spec
+        .series
+        .iter()
+        .filter(|s| s.style == Style::Band)
+        .collect();
+    let curves = spec
+        .series
+        .iter()
+        .filter(|s| s.style != Style::Band && !s.points.is_empty());
+    assert_eq!(bands.len(), curves.count(), "a band per model's curve");
+    let dof = compared_dof(&app);
+    let d = plinth_solver::rigid::RIGID_DOF_NAMES
+        .iter()
+        .position(|n| *n == dof)
+        .unwrap();
+    let options = plinth_solver::analysis::AnalysisOptions::sweep_dofs_only();
+    let grid = plinth_solver::progressive::SweepPlan::page(app.view.sweep_range_pa).uniform_grid();
+    // Two of them checked against the solver (the case's own, Richart–Lysmer, and one other):
+    // each band costs 22 G sweeps.
+    for band in bands.into_iter().filter(|b| b.color < 2) {
+        let model = SoilModel::ALL[band.color];
+        let mut doc = app.doc.clone();
+        doc["soil"]["model"] = model.key().into();
+        let b = plinth_solver::envelope::shear_modulus_band(&doc, &grid, &options).unwrap();
+        let k = b.at(0, d, 0);
+        let scale = response_scale(dof).0;
+        let n = grid.len();
+        assert_eq!(band.points.len(), 2 * n, "{}", model.title());
+        for (i, g) in grid.iter().enumerate() {
+            assert_eq!(band.points[i], (g / 1e6, b.upper[i][k] * scale));
+        }
+    }
+}
