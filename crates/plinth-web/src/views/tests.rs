@@ -109,6 +109,11 @@ fn xyz(v: &Value) -> [f64; 3] {
     std::array::from_fn(|i| v[i].as_f64().unwrap())
 }
 
+/// The series of `spec` drawn in `style`, in their order.
+pub(super) fn of_style(spec: &ChartSpec, style: Style) -> Vec<&Series> {
+    spec.series.iter().filter(|s| s.style == style).collect()
+}
+
 fn series<'a>(spec: &'a ChartSpec, label: &str) -> &'a Series {
     spec.series
         .iter()

@@ -697,16 +697,7 @@ fn a_range_of_another_input_shades_each_g_sweep_curve_with_its_band() {
     for (measure, m) in [(Measure::HalfPeakToPeak, 0), (Measure::MaxAbs, 1)] {
         update(&mut app, Msg::SetMeasure(measure));
         let spec = sweep_chart(&app).unwrap();
-        let lines: Vec<&Series> = spec
-            .series
-            .iter()
-            .filter(|s| s.style == Style::Line)
-            .collect();
-        let bands: Vec<&Series> = spec
-            .series
-            .iter()
-            .filter(|s| s.style == Style::Band)
-            .collect();
+        let (lines, bands) = (of_style(&spec, Style::Line), of_style(&spec, Style::Band));
         assert_eq!(bands.len(), lines.len(), "a band per curve, no G range");
         let names: Vec<String> = app.sweep().unwrap().stats[0]
             .iter()
@@ -746,11 +737,7 @@ fn over_a_range_of_another_input_each_soil_models_curve_has_its_band() {
         .unwrap()
         .chart
         .expect("every model swept");
-    let bands: Vec<&Series> = spec
-        .series
-        .iter()
-        .filter(|s| s.style == Style::Band)
-        .collect();
+    let bands = of_style(&spec, Style::Band);
     let curves = spec
         .series
         .iter()

@@ -257,16 +257,9 @@ fn over_a_range_the_campbell_diagram_and_the_speed_charts_shade_the_resonances()
             _ => None,
         }
         .expect("the speed band");
-        let curves: Vec<&Series> = spec
-            .series
-            .iter()
-            .filter(|s| s.style == Style::Line)
-            .collect();
-        let bands: Vec<&Series> = spec
-            .series
-            .iter()
-            .filter(|s| s.style == Style::Band && s.color != 6)
-            .collect();
+        let curves = super::of_style(&spec, Style::Line);
+        let mut bands = super::of_style(&spec, Style::Band);
+        bands.retain(|b| b.color != 6);
         assert_eq!(bands.len(), curves.len());
         assert!(
             bands.iter().all(|b| b.label.is_empty()),
