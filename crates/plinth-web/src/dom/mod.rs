@@ -415,6 +415,11 @@ impl Handle {
         if std::mem::replace(&mut self.0.borrow_mut().tables_queued, true) {
             return;
         }
+        // Until then the tables hold the last values drawn: say they are being updated.
+        let tables = by_id("tables");
+        if let Some(t) = &tables {
+            set_attr(t, "aria-busy", "true");
+        }
         let page = self.clone();
         when_idle(&Closure::once_into_js(move || {
             let mut p = page.0.borrow_mut();
@@ -428,6 +433,9 @@ impl Handle {
             let t0 = now_ms();
             state::complete_head_forces(app);
             outputs::render_tables_later(app, shown);
+            if let Some(t) = &tables {
+                set_attr(t, "aria-busy", "false");
+            }
             if let Some(status) = by_id("status") {
                 let ms = format!("{:.1}", now_ms() - t0);
                 let _ = status.set_attribute("data-tables-ms", &ms);

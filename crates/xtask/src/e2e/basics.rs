@@ -2,7 +2,8 @@
 //! matrices are edited, a reload and a share link keep the case, keyboard and narrow screens work.
 
 use super::driver::{
-    canvas, no_error_banner, open_fresh, wait_for, wait_ready, Driver, KEY_ARROW_RIGHT, KEY_TAB,
+    canvas, choose, no_error_banner, open_fresh, wait_for, wait_ready, Driver, KEY_ARROW_RIGHT,
+    KEY_TAB,
 };
 use super::Scenario;
 use crate::run::root;
@@ -15,7 +16,7 @@ pub(super) const SCENARIOS: &[(&str, Scenario)] = &[
     ("page loads and plots the engine case", loads_and_plots),
     ("editing an input redraws the chart", edit_redraws),
     ("every preset loads and plots", each_preset_loads),
-    ("moving the G slider redraws the plots", slider_moves_plots),
+    ("moving the G slider redraws the plots, and the result tables after them (the head forces on piles)", slider_moves_plots),
     (
         "a malformed table is named next to its field and kept",
         malformed_table_is_named_and_kept,
@@ -106,6 +107,32 @@ fn slider_moves_plots(driver: &Driver, url: &str) -> Result<(), String> {
     )?;
     if field.as_str().unwrap_or("").is_empty() {
         return Err("the G number field did not follow the slider".into());
+    }
+    // The result tables follow in the idle time after the charts, on piles with their head
+    // forces: each move's tables are those of the G it set, and no longer said to be updating.
+    choose(driver, "preset", "paper-piles")?;
+    for at in [0.3, 0.7] {
+        let tables = |d: &Driver| -> Result<(String, String), String> {
+            let v = d.exec(
+                "const t = document.getElementById('tables');
+                 return [t.textContent, t.getAttribute('aria-busy') || ''];",
+                json!([]),
+            )?;
+            let s = |i: usize| v[i].as_str().unwrap_or("").to_string();
+            Ok((s(0), s(1)))
+        };
+        let before = tables(driver)?.0;
+        driver.exec(
+            "const s = document.getElementById('g-slider'); s.value = String(Number(s.min) + arguments[0] * (Number(s.max) - Number(s.min))); s.dispatchEvent(new Event('input', {bubbles: true}));",
+            json!([at]),
+        )?;
+        wait_for(
+            "the result tables did not follow a G slider move on piles",
+            || {
+                let (text, busy) = tables(driver)?;
+                Ok(text != before && busy != "true" && text.contains("Pile head forces"))
+            },
+        )?;
     }
     no_error_banner(driver)
 }
