@@ -433,8 +433,9 @@ fn the_beat_envelope_of_incommensurate_speeds_matches_a_long_time_integration() 
 
 #[test]
 fn a_speed_that_makes_a_load_overflow_names_the_field_given() {
-    // (1e200 rpm)² overflows: the unbalance is named, once, not the amplitude it was made into.
-    let doc = sdof_unbalance(0.05, 1e200, 0.01);
+    // m·e = 1e100 kg·m at 1e150 rpm (within the solver's range) gives m·e·Ω² ≈ 1e398 N, which
+    // overflows: the unbalance is named, once, not the amplitude it was made into.
+    let doc = sdof_unbalance(0.05, 1e150, 1e100);
     let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
     assert_eq!(problems.len(), 1, "{problems:?}");
     assert_eq!(
@@ -444,7 +445,20 @@ fn a_speed_that_makes_a_load_overflow_names_the_field_given() {
     assert!(
         problems[0]
             .message
-            .starts_with("at the machine's 1e200 rpm this gives ∞"),
+            .starts_with("at the machine's 1e150 rpm this gives ∞"),
+        "{}",
+        problems[0].message
+    );
+    // A speed beyond that range is the speed's own problem (the fuzzer's finding: 1.8e308 rpm
+    // made the speed sweep's 1.5× infinite), once.
+    let doc = sdof_unbalance(0.05, 1e200, 0.01);
+    let problems = validate(&case_from_value(&doc).unwrap()).unwrap_err();
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert_eq!(problems[0].field, "machines[0].speed_rpm");
+    assert!(
+        problems[0]
+            .message
+            .starts_with("must be between 1e-150 and 1e150 rpm"),
         "{}",
         problems[0].message
     );

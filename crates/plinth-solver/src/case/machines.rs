@@ -54,10 +54,15 @@ pub fn check_machines(machines: &[MachineSpec], problems: &mut Vec<InputProblem>
                 ),
             ));
         }
-        if !(m.speed_rpm.is_finite() && m.speed_rpm > 0.0) {
+        // Positive, and within the range the solver computes in: a speed valid by itself can
+        // overflow what follows from it (the speed sweep's 1.5×, its loads' frequencies).
+        if !(m.speed_rpm > 0.0 && crate::range::in_range(m.speed_rpm)) {
             problems.push(InputProblem::new(
                 format!("machines[{i}].speed_rpm"),
-                format!("must be positive (got {} rpm)", short(m.speed_rpm)),
+                format!(
+                    "must be between 1e-150 and 1e150 rpm (got {} rpm)",
+                    short(m.speed_rpm)
+                ),
             ));
         }
     }
@@ -94,8 +99,9 @@ pub fn law_at_machine(
             },
         )]);
     };
-    // An invalid speed is reported at the machine; the law is checked at a stand-in speed.
-    let rpm = if m.speed_rpm.is_finite() && m.speed_rpm > 0.0 {
+    // An invalid speed (not positive, or outside the solver's range) is reported at the
+    // machine; the law is checked at a stand-in speed.
+    let rpm = if m.speed_rpm > 0.0 && crate::range::in_range(m.speed_rpm) {
         m.speed_rpm
     } else {
         1.0
