@@ -68,6 +68,13 @@ pub const MAX_LOAD_HARMONICS: usize = 32_768;
 /// the limit only keeps a pathological file (100 000 components peaked at 2.2 GB) out.
 pub const MAX_LOADS: usize = 1_000;
 
+/// Most machine units of a block or pile case. Each unit's name is compared with every one
+/// before it, and the problems with each other (`error::dedup_problems`): 62 500 units of a
+/// 4 MB case took 7.3 s to be refused (`plinth amplitudes`, the fuzzer's run 9; 0.2 s with the
+/// limit); 1 000 units on the seed's block solve in 0.03 s and 19 MB. A foundation carries a
+/// handful.
+pub const MAX_UNITS: usize = 1_000;
+
 /// Most extra output points of a case. Measured: 200 points under 1000 harmonics solve in
 /// 0.35 s and 45 MB; each point stores its response at every harmonic, so points × harmonics is
 /// limited too ([`MAX_POINT_HARMONICS`]).

@@ -8,7 +8,8 @@
 //! response found periodic, no quasi-periodic warning) or `no_warning_containing` (a word no
 //! warning may contain). `generate_table` (`path`, `samples`,
 //! `period_s`) puts a long generated table at `path`; `repeat_first_load` (a count) replaces the
-//! loads by that many copies of the first; `budget_s` overrides the time budget.
+//! loads by that many copies of the first, `repeat_first_unit` the machine units likewise;
+//! `budget_s` overrides the time budget.
 
 use plinth_solver::analysis::{analyze_assembled, AnalysisOptions};
 use plinth_solver::assemble::assemble;
@@ -131,6 +132,11 @@ fn numeric_regressions_give_an_error_naming_the_field_or_finite_exact_results() 
             // Many load components: copies of the first.
             let first = doc["loads"][0].clone();
             doc["loads"] = Value::Array(vec![first; n as usize]);
+        }
+        if let Some(n) = spec["repeat_first_unit"].as_u64() {
+            // Many machine units: copies of the first (each name then used again).
+            let first = doc["units"][0].clone();
+            doc["units"] = Value::Array(vec![first; n as usize]);
         }
         let budget = spec["budget_s"].as_f64().unwrap_or(BUDGET_S);
         let outcome = within(budget, move || run(doc))

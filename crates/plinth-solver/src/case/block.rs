@@ -391,11 +391,20 @@ pub(crate) fn validate_block(c: BlockParts<'_>) -> Result<ValidBlock, Vec<InputP
     let mut problems = Vec::new();
     check_format_version(c.version, "version", &mut problems);
 
-    for (i, u) in c.units.iter().enumerate() {
+    // Each unit's name is checked against those before it: too many units are refused whole.
+    let units = if c.units.len() > crate::limits::MAX_UNITS {
+        let (max, n) = (crate::limits::MAX_UNITS, c.units.len());
+        let message = format!("a case may have at most {max} machine units (got {n})");
+        problems.push(InputProblem::new("units", message));
+        &c.units[..0]
+    } else {
+        c.units
+    };
+    for (i, u) in units.iter().enumerate() {
         let f = format!("units[{i}]");
         if u.name.trim().is_empty() {
             problems.push(InputProblem::new(format!("{f}.name"), "must not be empty"));
-        } else if c.units[..i].iter().any(|o| o.name == u.name) {
+        } else if units[..i].iter().any(|o| o.name == u.name) {
             problems.push(InputProblem::new(
                 format!("{f}.name"),
                 format!("the unit name \"{}\" is used twice", u.name),
