@@ -430,8 +430,11 @@ impl StudyRun {
                 let all = SoilModel::ALL.len();
                 let swept = rows.iter().filter(|r| r.sweep.is_some()).count();
                 // With a range of another input, each other model's band too.
-                let other = plinth_solver::checks::range_of(doc).filter(|r| !r.is_shear_modulus());
-                let bands = if other.is_some() { all - 1 } else { 0 };
+                let bands = if soil_models::other_range(doc) {
+                    all - 1
+                } else {
+                    0
+                };
                 let banded = rows.iter().filter(|r| r.band.is_some()).count();
                 (*next + swept + banded, 2 * all - 1 + bands)
             }
@@ -508,6 +511,11 @@ impl StudyRun {
                     *next += 1;
                     if let Some(row) = soil_model_row(doc, model) {
                         let a = row.outcome.as_ref().ok();
+                        // A sweep and its band taken over from an older request (`carry_over`).
+                        let (sweep, band) = carried
+                            .iter_mut()
+                            .find(|r| r.model == model)
+                            .map_or((None, None), |r| (r.sweep.take(), r.band.take()));
                         rows.push(ModelSummary {
                             model,
                             frequencies_hz: a
@@ -521,16 +529,8 @@ impl StudyRun {
                                     .collect()
                                 })
                                 .unwrap_or_default(),
-                            // A sweep and its band taken over from an older request
-                            // (`carry_over`).
-                            sweep: carried
-                                .iter_mut()
-                                .find(|r| r.model == model)
-                                .and_then(|r| r.sweep.take()),
-                            band: carried
-                                .iter_mut()
-                                .find(|r| r.model == model)
-                                .and_then(|r| r.band.take()),
+                            sweep,
+                            band,
                         });
                     }
                     return (*next >= all).then(|| pack_models(rows));

@@ -132,12 +132,17 @@ pub(super) fn model_band_step(
 /// The next model whose G sweep's band over a range of another input is to compute: swept, not
 /// the case's own (the range study's band is its), and only when the checks give such a range.
 pub(super) fn next_band(doc: &Value, rows: &[ModelSummary]) -> Option<usize> {
-    let range = plinth_solver::checks::range_of(doc)?;
-    if range.is_shear_modulus() {
+    if !other_range(doc) {
         return None;
     }
     let own = case_model(doc);
     let pending = |r: &ModelSummary| r.sweep.is_some() && r.band.is_none();
     rows.iter()
         .position(|r| pending(r) && r.frequencies_hz.is_some() && r.model.key() != own)
+}
+
+/// The checks of the case `doc` give a range of another input than the soil's G (the models'
+/// G sweeps then get their bands over it).
+pub(super) fn other_range(doc: &Value) -> bool {
+    plinth_solver::checks::range_of(doc).is_some_and(|r| !r.is_shear_modulus())
 }
