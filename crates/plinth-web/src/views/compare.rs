@@ -133,10 +133,7 @@ fn sweeps_chart(
     );
     // Over a range of another input the checks give: each model's band (the case's own from the
     // range study, the others' from this one), unlabelled under the curves.
-    let own_band = match app.study(crate::study::StudyKey::SoilRange) {
-        Some((crate::study::Study::SoilRange(r), true)) => r.g_band.as_ref(),
-        _ => None,
-    };
+    let own_band = super::time::range_study(app).and_then(|r| r.g_band.as_ref());
     let m = usize::from(measure == crate::state::Measure::MaxAbs);
     let mut bands = Vec::new();
     for (color, model) in SoilModel::ALL.iter().enumerate() {

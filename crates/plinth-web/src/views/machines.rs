@@ -217,11 +217,7 @@ pub fn speed_chart(app: &App, velocity: bool) -> Option<ChartSpec> {
 /// each curve drawn, the band from the least to the largest of its amplitude over the range's
 /// values at each speed of the sweep's uniform grid (issue 15's envelope bands).
 fn speed_bands(app: &App, spec: &mut ChartSpec, names: &[String], place: usize, velocity: bool) {
-    let band = match app.study(crate::study::StudyKey::SoilRange) {
-        Some((crate::study::Study::SoilRange(r), true)) => r.speed_band.as_ref(),
-        _ => None,
-    };
-    let Some(b) = band else {
+    let Some(b) = super::time::range_study(app).and_then(|r| r.speed_band.as_ref()) else {
         return;
     };
     let measure = match (velocity, app.view.measure) {

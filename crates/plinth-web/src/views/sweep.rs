@@ -24,14 +24,10 @@ pub fn sweep_chart(app: &App) -> Option<ChartSpec> {
     mark_zero_series(&mut spec);
     // Over a range of another input the checks give (once the worker has it): each curve's band
     // (after the curves' ≡ 0 marks: a band is unlabelled).
-    if let Some((crate::study::Study::SoilRange(r), true)) =
-        app.study(crate::study::StudyKey::SoilRange)
-    {
-        if let Some(b) = &r.g_band {
-            let m = usize::from(measure == crate::state::Measure::MaxAbs);
-            let scale = |name: &str| response_scale(name).0;
-            sweep_bands(app, &mut spec, b, &names, (0, m), factor, scale);
-        }
+    if let Some(b) = super::time::range_study(app).and_then(|r| r.g_band.as_ref()) {
+        let m = usize::from(measure == crate::state::Measure::MaxAbs);
+        let scale = |name: &str| response_scale(name).0;
+        sweep_bands(app, &mut spec, b, &names, (0, m), factor, scale);
     }
     // The soil G range the checks give, shaded under the curves.
     let range = plinth_solver::checks::shear_modulus_range_of(&app.doc);

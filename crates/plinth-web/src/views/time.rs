@@ -164,13 +164,19 @@ fn time_bands(app: &App, spec: &mut ChartSpec, period_s: f64) {
     spec.series = bands;
 }
 
+/// The worker's answer across the range of the checks, when it is of the case as it is (the
+/// bands every chart shades come from it).
+pub fn range_study(app: &App) -> Option<&crate::study::RangeStudy> {
+    match app.study(crate::study::StudyKey::SoilRange)? {
+        (crate::study::Study::SoilRange(r), true) => Some(r),
+        _ => None,
+    }
+}
+
 /// The band of the motion over the range of the checks, when the worker has computed it for the
 /// case as it is.
 pub fn range_envelope(app: &App) -> Option<&plinth_solver::envelope::Envelope> {
-    match app.study(crate::study::StudyKey::SoilRange)? {
-        (crate::study::Study::SoilRange(r), true) => r.envelope.as_ref(),
-        _ => None,
-    }
+    range_study(app)?.envelope.as_ref()
 }
 
 /// The time chart's cursor: the 3-D view's time (one `t` for both), and its label.
